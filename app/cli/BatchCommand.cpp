@@ -2,7 +2,8 @@
 //
 // Blows are matched in the order given, each starting from the previous blow's solution. With --jobs K
 // the list is cut into K contiguous runs matched in parallel (one core each); the first blow of every
-// run starts from the thesis routine, the others from their predecessor.
+// run starts from the thesis routine, the others from their predecessor. A blow of a different pile
+// (length or impedance) than its predecessor starts afresh: another pile's solution is no warm start.
 
 #include <algorithm>
 #include <atomic>
@@ -25,6 +26,12 @@
 namespace dm::cli {
 
 namespace {
+
+bool samePile(const PileModel& a, const PileModel& b) {
+  auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), std::abs(y)); };
+  return close(a.length(), b.length()) && close(a.impedanceAtTop(), b.impedanceAtTop()) &&
+         a.segments().size() == b.segments().size();
+}
 
 struct BlowInput {
   std::string path;
@@ -89,6 +96,9 @@ void registerBatch(CLI::App& app) {
         req.method = parseMatchMethod(*method);
         req.elements = *elements;
         req.optimizer.threads = 1;  // one core per run: --jobs decides the parallelism
+        if (i > begin && !samePile(inputs[static_cast<std::size_t>(i)].blow.pile,
+                                   inputs[static_cast<std::size_t>(i - 1)].blow.pile))
+          previous.reset();
         req.start = previous;
         try {
           reports[static_cast<std::size_t>(i)] = matchBlow(inputs[static_cast<std::size_t>(i)].blow, req);

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   dm::cli::registerBatch(app);
   dm::cli::registerStats(app);
   dm::cli::registerCalc(app);
+  dm::cli::registerTwins(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -200,6 +200,23 @@ void parseDamping(Obj& o, const std::string& base, double impedance, double& out
   out = abs ? *abs : rel.value_or(0.0);
 }
 
+std::vector<ShaftLayer> parseLayers(Obj& sh, const std::string& key) {
+  std::vector<ShaftLayer> out;
+  if (!sh.has(key)) return out;
+  const json& layers = sh.raw(key);
+  if (!layers.is_array() || layers.empty()) Obj::failAt(sh.at(key), "expected a non-empty array");
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    Obj l(layers[i], sh.at(key) + "[" + std::to_string(i) + "]");
+    ShaftLayer layer;
+    layer.from_m = l.quantity("from", kLength);
+    layer.to_m = l.quantity("to", kLength);
+    layer.weight = l.number("weight");
+    l.finish();
+    out.push_back(layer);
+  }
+  return out;
+}
+
 SynthSoil parseSoil(Obj o, double impedance) {
   SynthSoil s;
   if (o.has("shaft")) {
@@ -212,20 +229,9 @@ SynthSoil parseSoil(Obj o, double impedance) {
         Obj::failAt(sh.at("shape"), e.what());
       }
     }();
-    if (sh.has("layers")) {
-      const json& layers = sh.raw("layers");
-      if (!layers.is_array()) Obj::failAt(sh.at("layers"), "expected an array");
-      for (std::size_t i = 0; i < layers.size(); ++i) {
-        Obj l(layers[i], sh.at("layers") + "[" + std::to_string(i) + "]");
-        ShaftLayer layer;
-        layer.from_m = l.quantity("from", kLength);
-        layer.to_m = l.quantity("to", kLength);
-        layer.weight = l.number("weight");
-        l.finish();
-        s.layers.push_back(layer);
-      }
-      if (s.shape != ShaftShape::List) sh.fail("\"layers\" are only used with shape \"list\"");
-    }
+    s.layers = parseLayers(sh, "layers");
+    if (!s.layers.empty() && s.shape != ShaftShape::List) sh.fail("\"layers\" are only used with shape \"list\"");
+    s.dampingLayers = parseLayers(sh, "damping_layers");
     s.skinQuake_m = sh.quantity("quake", kSmallLength, s.skinQuake_m);
     parseDamping(sh, "damping", impedance, s.skinDamping_Nspm);
     sh.finish();
@@ -410,6 +416,12 @@ nlohmann::json SynthModel::toJson() const {
     json layers = json::array();
     for (const auto& l : soil.layers) layers.push_back({{"from_m", l.from_m}, {"to_m", l.to_m}, {"weight", l.weight}});
     shaft["layers"] = layers;
+  }
+  if (!soil.dampingLayers.empty()) {
+    json layers = json::array();
+    for (const auto& l : soil.dampingLayers)
+      layers.push_back({{"from_m", l.from_m}, {"to_m", l.to_m}, {"weight", l.weight}});
+    shaft["damping_layers"] = layers;
   }
   j["soil"] = {
       {"shaft", shaft},

@@ -26,6 +26,9 @@ struct SynthSoil {
   double shaftUltimate_N = 0.0;  //!< sum of the skin S_{i,0}
   ShaftShape shape = ShaftShape::Uniform;
   std::vector<ShaftLayer> layers;  //!< used when shape == List
+  //! Relative skin damping per depth band. Empty: the skin damping follows the ultimate. Used by the
+  //! thesis twins, whose damping is placed by Table 4.1 independently of the shear.
+  std::vector<ShaftLayer> dampingLayers;
   double skinQuake_m = 0.0025;     //!< q on every skin element
   double skinDamping_Nspm = 0.0;   //!< total skin damping, spread like the ultimate
   double toeUltimate_N = 0.0;      //!< S_{n,0}
@@ -41,6 +44,8 @@ struct SynthSoilElements {
   std::vector<double> skinDamping_Nspm;  //!< per element
   //! Relative weight of each element in the shaft distribution, normalized to sum 1.
   static std::vector<double> shapeWeights(const SynthSoil& soil, int elements, double length_m);
+  //! Relative weight of each element in the skin damping: dampingLayers if given, else shapeWeights.
+  static std::vector<double> dampingWeights(const SynthSoil& soil, int elements, double length_m);
   //! Spread the totals of \p soil over \p elements equal elements of a pile \p length_m long.
   static SynthSoilElements distribute(const SynthSoil& soil, int elements, double length_m);
 };
