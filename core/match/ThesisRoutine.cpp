@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -44,6 +45,7 @@ struct Trial {
   MatchQuality quality;
   Eigen::VectorXd errorDelta;
   double score = 1e300;
+  double actualDamping = 0.0;  // max D of the analysis that gave quality
 };
 
 class Routine {
@@ -202,6 +204,8 @@ class Routine {
   // The iteration of one distribution (A3.68-A3.76); keeps the best cycle.
   void iterate(Trial& tr, int distribution) {
     Trial best = tr;
+    double lastE1 = std::numeric_limits<double>::infinity();
+    bool e1Stalled = false;
     for (int cycle = 1; cycle <= m_p.maxCycles; ++cycle) {
       if (cancelled()) break;
       const SolverResult r = analyse(tr.soil);
@@ -209,16 +213,27 @@ class Routine {
       tr.errorDelta = smooth(m_m.measuredForce() - fc, m_smooth);
       tr.quality = evaluateMatch(m_t, m_m.measuredForce(), fc, m_m.windowsFor(r));
       tr.score = score(tr.quality);
+      tr.actualDamping = totalMaxDamping(r);
       post(tr, distribution, cycle);
       m_log << "  d" << distribution << " cycle " << cycle << ": E1 " << tr.quality.e1 << " E2 " << tr.quality.e2
             << " E3 " << tr.quality.e3 << " shear " << tr.soil.totalUltimate() << " toe " << tr.soil.ultimate_N(m_n - 1)
             << "\n";
       if (tr.score < best.score) best = tr;
-      if (tr.quality.criteriaMet()) break;
+      // The A3.7 example goes on exchanging damping and shear by E3 while |E3| < CR3 (E3 = 26 kip there);
+      // the distribution is accepted once E3 is also within half its limit.
+      if (tr.quality.criteriaMet() && std::fabs(tr.quality.e3) <= 0.5 * tr.quality.cr3) break;
+      // The skin correction is repeated while it reduces |E1|; once it no longer does ("the Delta curve
+      // portion ... for 2L/c after impact cannot be reduced to small values", A3.7), E1 is left as it is
+      // and the toe (E2) and the damping/shear exchange (E3, A3.76) are corrected from there.
+      if (std::fabs(tr.quality.e1) > tr.quality.cr1 && !e1Stalled && std::fabs(tr.quality.e1) >= 0.9 * lastE1) {
+        e1Stalled = true;
+        if (best.score < tr.score) tr = best;  // continue from the best skin distribution
+      }
       const MatchQuality& q = tr.quality;
-      const double actualD = totalMaxDamping(r);
+      const double actualD = tr.actualDamping;
       const double ratio = actualD > 0.0 ? tr.targetDamping / actualD : 1.0;
-      if (std::fabs(q.e1) > q.cr1) {
+      lastE1 = std::fabs(q.e1);
+      if (std::fabs(q.e1) > q.cr1 && !e1Stalled) {
         // Skin and toe shear from the reduced Error Delta curve (A3.72, A3.73); damping to its target.
         Eigen::MatrixXd C, E;
         influence(r, tr.soil, C, E);

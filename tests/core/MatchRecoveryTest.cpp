@@ -192,10 +192,10 @@ TEST_F(MatchRecovery, AutoRecoversShearToeAndRange) {
   EXPECT_GE(t.rangeOk, 0.8 * t.n);
 }
 
-// Open acceptance item of the matching issue: the thesis routine is within 15% on 11 of 16 cases (needs 13);
-// it over-predicts where skin damping is high, as the thesis itself reports for cohesive soils (Ch. IV.2).
-// Disabled so that CI stays meaningful; run with --gtest_also_run_disabled_tests to see the table.
-TEST_F(MatchRecovery, DISABLED_ThesisRoutineRecoversShear) {
+// Method thesis: total shear within 15% on >= 80% of the cases. The worst cases are the heavily
+// skin-damped concrete piles, where the thesis routine over-predicts shear, as the thesis itself reports
+// for cohesive soils (Ch. IV.2).
+TEST_F(MatchRecovery, ThesisRoutineRecoversShear) {
   int ok = 0;
   std::printf("\nmethod thesis, N = 10\n%-34s %9s %9s\n", "case", "shear", "toe/R");
   for (const Case& c : s_cases) {
