@@ -1,15 +1,18 @@
-// deltamatch-cli match RECORD [--method auto|thesis] [--elements N] [--json OUT]
+// deltamatch-cli match RECORD [--method auto|thesis] [--elements N] [--json OUT] [--load-test FILE]
 
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "CliCommands.h"
 #include "match/BlowMatcher.h"
+#include "match/LoadTestCorrelation.h"
 #include "match/MatchReportJson.h"
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
+#include "statics/FieldLoadTestReader.h"
 
 namespace dm::cli {
 
@@ -35,20 +38,45 @@ void registerMatch(CLI::App& app) {
   auto method = std::make_shared<std::string>("auto");
   auto elements = std::make_shared<int>(10);
   auto json = std::make_shared<std::string>();
+  auto loadTest = std::make_shared<std::string>();
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
   cmd->add_option("--json", *json, "write the result as JSON (keys in README)");
+  cmd->add_option("--load-test", *loadTest,
+                  "field static load test (deltamatch-loadtest CSV): adds R_d and the bounds of (3.4)");
   cmd->callback([=] {
     const Record rec = RecordReader().readFile(*record);
     const BlowSignals blow = condition(rec);
+    // Read the load test before matching: a bad file stops the command before any work (exit 2).
+    std::optional<LoadTestCurve> test;
+    if (!loadTest->empty()) test = FieldLoadTestReader().readFile(*loadTest);
     MatchRequest req;
     req.method = parseMatchMethod(*method);
     req.elements = *elements;
     const MatchReport rep = matchBlow(blow, req);
     printSummary(*record, rep);
+    std::optional<CorrelationResult> corr;
+    if (test) {
+      corr = correlateWithLoadTest(rep, blow, *test);
+      std::printf("  max d_A %.2f mm; R_d %s; (3.4) bounds %.2f .. %.2f mm\n", corr->maxDynamicDisplacement_m * 1e3,
+                  corr->rd_N ? (std::to_string(static_cast<long>(*corr->rd_N / 1e3 + 0.5)) + " kN").c_str()
+                             : "outside the load test",
+                  corr->lowerDisplacement_m * 1e3, corr->upperDisplacement_m * 1e3);
+    }
     if (!json->empty()) {
       nlohmann::json j = matchReportToJson(rep, blow);
+      if (corr) {
+        auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
+        j["correlation"] = {{"load_test", *loadTest},
+                            {"max_dynamic_displacement_m", corr->maxDynamicDisplacement_m},
+                            {"R_d_N", opt(corr->rd_N)},
+                            {"lower_displacement_m", corr->lowerDisplacement_m},
+                            {"upper_displacement_m", corr->upperDisplacement_m},
+                            {"R_d_lower_N", opt(corr->rdLower_N)},
+                            {"R_d_upper_N", opt(corr->rdUpper_N)},
+                            {"within_bounds", corr->withinBounds()}};
+      }
       j["record"] = *record;
       j["name"] = rec.name;
       j["blow"] = rec.blow;

@@ -83,6 +83,46 @@ TEST_F(CliMatch, MatchWritesTheDocumentedJsonForBothMethods) {
   }
 }
 
+// R_d from a field load test at max d_A (Ch. III.1) and the (3.4) bounds, checked by hand from the JSON.
+TEST_F(CliMatch, LoadTestGivesRdAtMaxDynamicDisplacementAndTheBoundsOfThreeFour) {
+  const fs::path test = m_dir / "loadtest.csv";
+  // Bilinear: 100 kN/mm to 10 mm, then 10 kN/mm (the f60_mixed blow moves the top about 13 mm).
+  std::ofstream(test) << "# deltamatch-loadtest 1\nload_kN,displacement_mm\n0,0\n1000,10\n1200,30\n";
+  const fs::path json = m_dir / "corr.json";
+  const CliResult r = cli("match \"" + dm::test::sourcePath("data/f60_mixed.csv") + "\" --load-test \"" +
+                          test.string() + "\" --json \"" + json.string() + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("R_d"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  ASSERT_TRUE(j.contains("correlation"));
+  const auto& c = j["correlation"];
+  const double d = c["max_dynamic_displacement_m"].get<double>();
+  ASSERT_GT(d, 0.010);
+  ASSERT_LT(d, 0.030);
+  EXPECT_NEAR(c["R_d_N"].get<double>(), 1000e3 + (d - 0.010) * 10e6, 1.0);  // on the second branch
+  // (3.4): L R_o / (2 EA) + q_1 and L R_o / EA + q_1, with EA = Z c of the F-60 pile and q_1 the quake
+  // of the shallowest element carrying shear.
+  const double L = 60.5 * 0.3048, EA = 9.82 * 0.0254 * 0.0254 * 30e6 * 6894.757293168361;
+  double q1 = 0.0;
+  for (const auto& e : j["elements_detail"])
+    if (e["S0_N"].get<double>() > 0.0) {
+      q1 = e["quake_m"].get<double>();
+      break;
+    }
+  const double Ro = j["capacity_N"].get<double>();
+  EXPECT_NEAR(c["lower_displacement_m"].get<double>(), 0.5 * L * Ro / EA + q1, 1e-6);
+  EXPECT_NEAR(c["upper_displacement_m"].get<double>(), L * Ro / EA + q1, 1e-6);
+  EXPECT_EQ(c["within_bounds"].get<bool>(),
+            c["lower_displacement_m"].get<double>() <= d && d <= c["upper_displacement_m"].get<double>());
+  // A bad load test stops the command before matching, naming file and line.
+  std::ofstream(test) << "# deltamatch-loadtest 1\nload_kN,displacement_mm\n0,0\n1000,x\n";
+  const CliResult bad = cli("match \"" + dm::test::sourcePath("data/f60_mixed.csv") + "\" --load-test \"" +
+                            test.string() + "\" --json \"" + (m_dir / "no.json").string() + "\"");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("loadtest.csv:4"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(m_dir / "no.json"));
+}
+
 TEST_F(CliMatch, BadInputExitsTwoAndWritesNothing) {
   const fs::path json = m_dir / "out.json";
   for (const std::string bad : {"tests/data/bad/record/ragged_row.csv", "tests/data/bad/record/empty.csv",

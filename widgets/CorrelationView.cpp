@@ -1,0 +1,83 @@
+#include "widgets/CorrelationView.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <qwt_plot_curve.h>
+#include <qwt_plot_zoomer.h>
+#include <qwt_symbol.h>
+#include <qwt_text.h>
+#include <QColor>
+#include <QFont>
+
+#include "widgets/EigenSeriesData.h"
+
+namespace dm {
+
+const QString CorrelationView::kPoints = QStringLiteral("points");
+const QString CorrelationView::kFit = QStringLiteral("fit");
+const QString CorrelationView::kUpper = QStringLiteral("fit+sigma");
+const QString CorrelationView::kLower = QStringLiteral("fit-sigma");
+const QString CorrelationView::kEqual = QStringLiteral("equal");
+
+namespace {
+const QColor kPointColor(0, 80, 190);
+const QColor kFitColor(200, 30, 30);
+const QColor kBandColor(230, 120, 0);
+const QColor kEqualColor(110, 110, 110);
+
+QString number(double v, int digits) { return QString::number(v, 'f', digits); }
+}  // namespace
+
+CorrelationView::CorrelationView(QWidget* parent) : PlotView(parent) {}
+
+void CorrelationView::setData(const Eigen::Ref<const Eigen::VectorXd>& x_N, const Eigen::Ref<const Eigen::VectorXd>& y_N,
+                              const QString& xName, const QString& yName, units::System system,
+                              LinearRegression::Denominator denominator) {
+  m_fit.emplace(x_N, y_N, denominator);  // throws std::invalid_argument for unusable data
+  const LinearRegression& f = *m_fit;
+  const bool us = system == units::System::US;
+  const double unit = us ? units::kip : units::kN;
+  const QString unitName = us ? QStringLiteral("kip") : QStringLiteral("kN");
+  const SeriesMap toDisplay{1.0 / unit, 0.0};
+  setAxisQuantities(xName, unitName, yName, unitName);
+
+  QwtPlotCurve* points = setCurve(kPoints, QStringLiteral("data (n = %1)").arg(f.n()),
+                                  new EigenSeriesData(Eigen::VectorXd(x_N), Eigen::VectorXd(y_N), toDisplay, toDisplay),
+                                  QPen(kPointColor, 1.0));
+  points->setStyle(QwtPlotCurve::NoCurve);
+  points->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(kPointColor), QPen(kPointColor), QSize(7, 7)));
+  points->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+  points->setLegendAttribute(QwtPlotCurve::LegendShowLine, false);
+
+  // Lines over the range from 0 to a little beyond the largest value, as in the thesis figures.
+  const double hi = 1.1 * std::max(x_N.maxCoeff(), y_N.maxCoeff());
+  const Eigen::Vector2d xs(0.0, hi);
+  auto line = [&](const QString& id, const QString& title, double m, double b, const QPen& pen) {
+    const Eigen::Vector2d ys(b, m * hi + b);
+    setCurve(id, title, new EigenSeriesData(Eigen::VectorXd(xs), Eigen::VectorXd(ys), toDisplay, toDisplay), pen);
+  };
+  const double bDisplay = f.intercept() / unit;
+  const double sbDisplay = f.sigmaIntercept() / unit;
+  line(kFit,
+       QStringLiteral("fit (3.5): y = %1 x %2 %3 %4, r = %5")
+           .arg(number(f.slope(), 3), bDisplay < 0 ? QStringLiteral("\u2212") : QStringLiteral("+"),
+                number(std::abs(bDisplay), 1), unitName, number(f.r(), 3)),
+       f.slope(), f.intercept(), QPen(kFitColor, 2.0));
+  line(kUpper,
+       QStringLiteral("\u00b1\u03c3 (3.6): \u03c3_m = %1, \u03c3_b = %2 %3")
+           .arg(number(f.sigmaSlope(), 3), number(sbDisplay, 1), unitName),
+       f.slope() + f.sigmaSlope(), f.intercept() + f.sigmaIntercept(), QPen(kBandColor, 1.2, Qt::DashLine));
+  line(kLower, QString(), f.slope() - f.sigmaSlope(), f.intercept() - f.sigmaIntercept(),
+       QPen(kBandColor, 1.2, Qt::DashLine));
+  if (QwtPlotCurve* lower = curve(kLower)) lower->setItemAttribute(QwtPlotItem::Legend, false);
+  line(kEqual, QStringLiteral("y = x"), 1.0, 0.0, QPen(kEqualColor, 1.0, Qt::DotLine));
+
+  // Equal scales from zero, so the 45-degree line reads as one.
+  setAxisScale(QwtPlot::xBottom, 0.0, hi / unit);
+  setAxisScale(QwtPlot::yLeft, 0.0, hi / unit);
+  replot();
+  zoomer()->setZoomBase(false);
+}
+
+}  // namespace dm

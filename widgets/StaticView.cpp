@@ -1,0 +1,123 @@
+#include "widgets/StaticView.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <qwt_scale_engine.h>
+#include <qwt_text.h>
+#include <QColor>
+
+#include "widgets/EigenSeriesData.h"
+
+namespace dm {
+
+const QString StaticView::kPredicted = QStringLiteral("predicted");
+const QString StaticView::kLoadTest = QStringLiteral("load test");
+const QString StaticView::kMaxDisplacement = QStringLiteral("max d_A");
+const QString StaticView::kLowerBound = QStringLiteral("(3.4) lower");
+const QString StaticView::kUpperBound = QStringLiteral("(3.4) upper");
+const QString StaticView::kRd = QStringLiteral("R_d");
+const QString StaticView::kRo = QStringLiteral("R_o");
+
+namespace {
+const QColor kPredictedColor(200, 30, 30);
+const QColor kLoadTestColor(0, 80, 190);
+const QColor kDisplacementColor(0, 130, 60);
+const QColor kBoundColor(150, 150, 150);
+const QColor kRdColor(0, 80, 190);
+}  // namespace
+
+StaticView::StaticView(QWidget* parent) : PlotView(parent) {
+  setTitle(QStringLiteral("Load\u2013penetration"));
+  // Settlement downwards, as in the thesis's load-penetration figures.
+  axisScaleEngine(QwtPlot::yLeft)->setAttribute(QwtScaleEngine::Inverted, true);
+  redraw();
+}
+
+void StaticView::setUnitSystem(units::System system) {
+  m_system = system;
+  redraw();
+}
+
+void StaticView::setPredicted(const StaticCurve& curve) {
+  if (curve.points.empty()) throw std::invalid_argument("StaticView::setPredicted: empty static curve");
+  m_predicted = curve;
+  redraw();
+}
+
+void StaticView::setLoadTest(const LoadTestCurve& test) {
+  test.validate();
+  m_loadTest = test;
+  redraw();
+}
+
+void StaticView::setCorrelation(const CorrelationResult& result) {
+  m_correlation = result;
+  redraw();
+}
+
+void StaticView::clear() {
+  m_predicted.reset();
+  m_loadTest.reset();
+  m_correlation.reset();
+  redraw();
+}
+
+void StaticView::redraw() {
+  const bool us = m_system == units::System::US;
+  const double force = us ? units::kip : units::kN;
+  const double length = us ? units::inch : 1e-3;
+  const QString forceName = us ? QStringLiteral("kip") : QStringLiteral("kN");
+  const QString lengthName = us ? QStringLiteral("in") : QStringLiteral("mm");
+  setAxisQuantities(QStringLiteral("load"), forceName, QStringLiteral("top displacement"), lengthName);
+  const SeriesMap toForce{1.0 / force, 0.0};
+  const SeriesMap toLength{1.0 / length, 0.0};
+  removeCurve(kPredicted);
+  removeCurve(kLoadTest);
+  clearMarkers();
+
+  double maxDisplacement = 0.0;
+  if (m_loadTest) maxDisplacement = std::max(maxDisplacement, m_loadTest->displacement_m.maxCoeff());
+  if (m_correlation)
+    maxDisplacement = std::max({maxDisplacement, m_correlation->maxDynamicDisplacement_m,
+                                m_correlation->upperDisplacement_m});
+  if (m_predicted) {
+    const Eigen::MatrixX2d c = m_predicted->curve();
+    const double last = c(c.rows() - 1, 1);
+    // After the last yield event the load stays at R_u (StaticCurve): draw that plateau too.
+    const double end = std::max(1.5 * last, maxDisplacement);
+    Eigen::VectorXd load(c.rows() + 1), disp(c.rows() + 1);
+    load.head(c.rows()) = c.col(0);
+    disp.head(c.rows()) = c.col(1);
+    load(c.rows()) = m_predicted->ultimate_N;
+    disp(c.rows()) = end;
+    setCurve(kPredicted, QStringLiteral("predicted static test (App. A2)"),
+             new EigenSeriesData(std::move(load), std::move(disp), toForce, toLength), QPen(kPredictedColor, 2.0));
+    setVerticalMarker(kRo,
+                      m_predicted->ultimate_N / force,
+                      QStringLiteral("R_o = %1 %2").arg(QString::number(m_predicted->ultimate_N / force, 'f', 0), forceName),
+                      kPredictedColor, false, Qt::AlignBottom | Qt::AlignLeft);
+  }
+  if (m_loadTest)
+    setCurve(kLoadTest, QStringLiteral("field load test"),
+             new EigenSeriesData(m_loadTest->load_N, m_loadTest->displacement_m, toForce, toLength),
+             QPen(kLoadTestColor, 1.5));
+  if (m_correlation) {
+    const CorrelationResult& r = *m_correlation;
+    setHorizontalMarker(kMaxDisplacement, r.maxDynamicDisplacement_m / length,
+                        QStringLiteral("max d_A = %1 %2")
+                            .arg(QString::number(r.maxDynamicDisplacement_m / length, 'f', us ? 3 : 1), lengthName),
+                        kDisplacementColor, Qt::AlignBottom | Qt::AlignRight);
+    setHorizontalMarker(kLowerBound, r.lowerDisplacement_m / length, QStringLiteral("(3.4) lower"), kBoundColor,
+                        Qt::AlignTop | Qt::AlignRight);
+    setHorizontalMarker(kUpperBound, r.upperDisplacement_m / length, QStringLiteral("(3.4) upper"), kBoundColor,
+                        Qt::AlignBottom | Qt::AlignRight);
+    if (r.rd_N)
+      setVerticalMarker(kRd, *r.rd_N / force,
+                        QStringLiteral("R_d = %1 %2").arg(QString::number(*r.rd_N / force, 'f', 0), forceName),
+                        kRdColor, false, Qt::AlignTop | Qt::AlignLeft);
+  }
+  rescale();
+}
+
+}  // namespace dm
