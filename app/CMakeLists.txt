@@ -1,8 +1,18 @@
 # deltamatch-cli: headless; CLI11 for the command line. deltamatch: the Qt GUI.
+# With the GUI enabled the CLI also renders figures through the widgets (off-screen); without it the
+# figure options report that they are unavailable.
 find_package(CLI11 REQUIRED)
 file(GLOB DM_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(deltamatch-cli ${DM_CLI_SOURCES})
+if(DM_BUILD_GUI)
+  file(GLOB DM_CLI_FIGURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/figures/*.cpp)
+else()
+  file(GLOB DM_CLI_FIGURE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/nofigures/*.cpp)
+endif()
+add_executable(deltamatch-cli ${DM_CLI_SOURCES} ${DM_CLI_FIGURE_SOURCES})
 target_link_libraries(deltamatch-cli PRIVATE DeltaMatch::core CLI11::CLI11 dm_warnings)
+if(DM_BUILD_GUI)
+  target_link_libraries(deltamatch-cli PRIVATE DeltaMatch::widgets)
+endif()
 
 if(DM_BUILD_GUI)
   file(GLOB DM_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.h)

@@ -11,6 +11,9 @@ target_link_libraries(dm_core_tests PRIVATE DeltaMatch::core GTest::gtest_main d
 target_compile_definitions(dm_core_tests PRIVATE ${DM_SOURCE_DIR_DEFINE}
                            DM_CLI_PATH="$<TARGET_FILE:deltamatch-cli>")
 add_dependencies(dm_core_tests deltamatch-cli)
+if(DM_BUILD_GUI)
+  target_compile_definitions(dm_core_tests PRIVATE DM_CLI_HAS_FIGURES=1)
+endif()
 gtest_discover_tests(dm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 if(DM_BUILD_GUI)

@@ -16,6 +16,9 @@ target_link_libraries(dm_widgets
   PRIVATE dm_warnings)
 # Fail the build on API deprecated before Qt 5.15, so the same code keeps compiling on Qt 6.
 target_compile_definitions(dm_widgets PUBLIC QT_DISABLE_DEPRECATED_BEFORE=0x050F00)
+# No `signals`/`slots`/`emit` macros: engine headers (e.g. SynthResult::signals) are included next to Qt
+# (the CLI, tests), and the force-included Qwt header below brings Qt into every translation unit.
+target_compile_definitions(dm_widgets PUBLIC QT_NO_KEYWORDS)
 target_compile_features(dm_widgets PUBLIC cxx_std_20)
 
 # Qwt 6.1.x declares `explicit QwtSeriesStore<T>();` and `~QwtSeriesStore<T>();`, which C++20

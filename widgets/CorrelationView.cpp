@@ -71,6 +71,7 @@ void CorrelationView::setData(const Eigen::Ref<const Eigen::VectorXd>& x_N, cons
   line(kLower, QString(), f.slope() - f.sigmaSlope(), f.intercept() - f.sigmaIntercept(),
        QPen(kBandColor, 1.2, Qt::DashLine));
   if (QwtPlotCurve* lower = curve(kLower)) lower->setItemAttribute(QwtPlotItem::Legend, false);
+  updateLegend();
   line(kEqual, QStringLiteral("y = x"), 1.0, 0.0, QPen(kEqualColor, 1.0, Qt::DotLine));
 
   // Equal scales from zero, so the 45-degree line reads as one.

@@ -1,8 +1,11 @@
 // deltamatch-cli stats TABLE.csv --x COLUMN --y COLUMN [--exclude ROWS] [--sigma n-2|n] [--json OUT]
+//                     [--figure FILE.png|svg|pdf [--size WxH] [--dpi N] [--units si|us]]
 // Least-squares line y = m x + b (thesis (3.5), (3.6)) over the rows of a CSV table such as
 // data/thesis/table_3_4.csv. Rows whose first-column value is listed in --exclude are left out;
 // rows with an empty x or y cell are skipped and counted. --sigma n uses the residual variance SSE/n
 // for sigma_m and sigma_b, which is what reproduces the thesis's Table 3.6 (Phase IIA, Phase III).
+// --figure draws the points, the fit and the +-sigma lines as in Figs. 3.50-3.52; the columns must be
+// forces with the unit in the name (_N, _kN or _kip).
 
 #include <cstdio>
 #include <iostream>
@@ -15,9 +18,11 @@
 #include <nlohmann/json.hpp>
 
 #include "CliCommands.h"
+#include "CliFigures.h"
 #include "record/RecordError.h"
 #include "stats/CsvTable.h"
 #include "stats/LinearRegression.h"
+#include "units/Units.h"
 
 namespace dm::cli {
 
@@ -47,6 +52,17 @@ int requireColumn(const CsvTable& t, const std::string& name, const char* option
   return *idx;
 }
 
+//! SI factor of a force column from its name's unit suffix; throws InputError for other columns.
+double forceFactor(const std::string& column) {
+  auto endsWith = [&](const std::string& suffix) {
+    return column.size() > suffix.size() && column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (endsWith("_kip")) return units::kip;
+  if (endsWith("_kN")) return units::kN;
+  if (endsWith("_N")) return 1.0;
+  throw InputError("--figure: column '" + column + "' is not a force with its unit in the name (_N, _kN or _kip)");
+}
+
 }  // namespace
 
 void registerStats(CLI::App& app) {
@@ -65,6 +81,15 @@ void registerStats(CLI::App& app) {
   cmd->add_option("--sigma", *sigma, "residual variance for sigma_m, sigma_b: SSE/(n-2) (default) or SSE/n (thesis)")
       ->check(CLI::IsMember({"n-2", "n"}));
   cmd->add_option("--json", *json, "write n, m, b, sigma_m, sigma_b, r, skipped as JSON");
+  auto figure = std::make_shared<std::string>();
+  auto size = std::make_shared<std::string>("900x700");
+  auto dpi = std::make_shared<int>(96);
+  auto unitsText = std::make_shared<std::string>();
+  cmd->add_option("--figure", *figure, "draw the points, fit and +-sigma lines (Figs. 3.50-3.52): .png, .svg or .pdf");
+  cmd->add_option("--size", *size, "figure size WxH in pixels (default 900x700)");
+  cmd->add_option("--dpi", *dpi, "figure resolution (default 96)");
+  cmd->add_option("--units", *unitsText, "figure units si (kN) or us (kip); default: those of the x column")
+      ->check(CLI::IsMember({"si", "us"}));
   cmd->callback([=] {
     const CsvTable t = CsvTable::readFile(*table);
     const int xc = requireColumn(t, *xName, "--x");
@@ -103,6 +128,17 @@ void registerStats(CLI::App& app) {
                 yName->c_str(), xName->c_str(), fit.n(), excludedRows, skipped);
     std::printf("  m = %.4f +- %.4f, b = %.3f +- %.3f, r = %.4f (sigmas from %s)\n", fit.slope(), fit.sigmaSlope(),
                 fit.intercept(), fit.sigmaIntercept(), fit.r(), *sigma == "n" ? "SSE/n" : "SSE/(n-2)");
+    if (!figure->empty()) {
+      const double fx = forceFactor(*xName), fy = forceFactor(*yName);
+      const units::System system = unitsText->empty() ? (fx == units::kip ? units::System::US : units::System::SI)
+                                                      : units::parseSystem(*unitsText);
+      Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(xs.data(), static_cast<Eigen::Index>(xs.size())) * fx;
+      Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(ys.data(), static_cast<Eigen::Index>(ys.size())) * fy;
+      auto bare = [](const std::string& column) { return column.substr(0, column.rfind('_')); };  // unit goes on the axis
+      writeCorrelationFigure(*figure, x, y, bare(*xName), bare(*yName), system, *sigma == "n",
+                             parseFigureSize(*size, *dpi));
+      std::cout << "wrote " << *figure << "\n";
+    }
     if (!json->empty()) {
       nlohmann::json j;
       j["n"] = fit.n();

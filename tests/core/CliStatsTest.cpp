@@ -109,3 +109,50 @@ TEST_F(CliStats, BadInputIsExit2) {
 }
 
 }  // namespace
+
+namespace {
+
+//! Width and height from a PNG's IHDR chunk (bytes 16-23, big-endian).
+[[maybe_unused]] std::pair<int, int> pngSize(const std::string& bytes) {
+  if (bytes.size() < 24 || bytes.compare(1, 3, "PNG") != 0) return {0, 0};
+  auto be = [&](std::size_t at) {
+    int v = 0;
+    for (std::size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  return {be(16), be(20)};
+}
+
+// Figs. 3.50-3.52: the fit and the +-sigma lines drawn by the GUI's CorrelationView, off-screen.
+TEST_F(CliStats, FigureIsWrittenInTheRequestedSizeAndFormat) {
+  const fs::path png = m_dir / "fig.png", svg = m_dir / "fig.svg";
+  const CliResult r = cli("stats " + kTable34 + " --x wave_analysis_kip --y R_d_kip --exclude 12 --figure \"" +
+                          png.string() + "\" --size 640x480");
+#ifdef DM_CLI_HAS_FIGURES
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(pngSize(slurp(png)), std::make_pair(640, 480));
+  const CliResult s = cli("stats " + kTable34 + " --x wave_analysis_kip --y R_d_kip --figure \"" + svg.string() + "\"");
+  ASSERT_EQ(s.exitCode, 0) << s.err;
+  const std::string text = slurp(svg);
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("<path"), std::string::npos);
+#else
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("without figures"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(png));
+#endif
+  // Not a force column, a bad size, an unknown format: exit 2, nothing written.
+  const fs::path bad = m_dir / "bad.png";
+  EXPECT_EQ(cli("stats " + kTable34 + " --x data_set --y R_d_kip --figure \"" + bad.string() + "\"").exitCode, 2);
+  EXPECT_EQ(cli("stats " + kTable34 + " --x wave_analysis_kip --y R_d_kip --figure \"" + bad.string() +
+                "\" --size 10x")
+                .exitCode,
+            2);
+  EXPECT_EQ(
+      cli("stats " + kTable34 + " --x wave_analysis_kip --y R_d_kip --figure \"" + (m_dir / "x.gif").string() + "\"")
+          .exitCode,
+      2);
+  EXPECT_FALSE(fs::exists(bad));
+}
+
+}  // namespace

@@ -1,0 +1,13 @@
+// deltamatch-cli built without the widgets (DM_BUILD_GUI=OFF): no figure output.
+
+#include "../CliCommands.h"
+#include "../CliFigures.h"
+
+namespace dm::cli {
+
+void writeCorrelationFigure(const std::string& path, const Eigen::VectorXd&, const Eigen::VectorXd&, const std::string&,
+                            const std::string&, units::System, bool, const FigureSize&) {
+  throw InputError("cannot write " + path + ": this deltamatch-cli was built without figures (DM_BUILD_GUI=OFF)");
+}
+
+}  // namespace dm::cli
