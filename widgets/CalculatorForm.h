@@ -39,7 +39,7 @@ class CalculatorForm : public QWidget {
 
   //! Builds the form for calculator \p name with \p description shown above the inputs.
   CalculatorForm(const QString& name, const QString& description, std::vector<CalculatorField> fields,
-                 Compute compute, QWidget* parent = nullptr);
+                 Compute calculation, QWidget* parent = nullptr);
   ~CalculatorForm() override;
 
   //! The calculator id ("frequencies").
@@ -99,7 +99,8 @@ class CalculatorForm : public QWidget {
   struct Input;
   struct Result;
 
-  [[nodiscard]] Input* input(const QString& key) const;
+  [[nodiscard]] Input* input(const QString& key);
+  [[nodiscard]] const Input* input(const QString& key) const;
   [[nodiscard]] QString text(const Input& in) const;
   void setText(Input& in, const QString& text);
   void readInputs();

@@ -2,9 +2,7 @@
 
 namespace dm {
 
-double DisplayQuantity::factor(units::System system) const {
-  return system == units::System::US ? usFactor : siFactor;
-}
+double DisplayQuantity::factor(units::System system) const { return system == units::System::US ? usFactor : siFactor; }
 
 QString DisplayQuantity::label(units::System system) const {
   QString text = QString::fromLatin1(system == units::System::US ? usLabel : siLabel);

@@ -11,10 +11,10 @@ namespace dm {
 //! A display unit per unit system. The engine works in SI; values are converted only when they are shown
 //! or read (SI value = display value x factor). The labels are those of `deltamatch-cli calc`.
 struct DisplayQuantity {
-  double siFactor = 1.0;      //!< SI value of one display unit in the SI system (1e-3 for mm)
-  const char* siLabel = "";   //!< label in the SI system ("mm")
-  double usFactor = 1.0;      //!< SI value of one display unit in the US customary system (0.0254 for in)
-  const char* usLabel = "";   //!< label in the US customary system ("in")
+  double siFactor = 1.0;     //!< SI value of one display unit in the SI system (1e-3 for mm)
+  const char* siLabel = "";  //!< label in the SI system ("mm")
+  double usFactor = 1.0;     //!< SI value of one display unit in the US customary system (0.0254 for in)
+  const char* usLabel = "";  //!< label in the US customary system ("in")
 
   //! SI value of one display unit in \p system.
   [[nodiscard]] double factor(units::System system) const;
