@@ -36,8 +36,21 @@ echo "== headless run on $record"
 "$cli" info "$record" --json "$out/info.json"
 "$cli" delta "$record" --out "$out/delta.csv"
 "$cli" match "$record" --method thesis --json "$out/match-thesis.json"
-"$cli" match "$record" --method auto --json "$out/match-auto.json"
-QT_QPA_PLATFORM=offscreen "$build/app/deltamatch" "$record" --screenshot "$out/workstation.png" --size 1600x1000
+loadtest="$root/data/loadtests/f60_field.csv"
+if [ "$record" = "$root/data/f60_mixed.csv" ]; then
+  "$cli" match "$record" --method auto --load-test "$loadtest" --json "$out/match-auto.json"
+  QT_QPA_PLATFORM=offscreen "$build/app/deltamatch" "$record" --match auto --load-test "$loadtest" \
+    --screenshot "$out/workstation.png" --size 1600x1000
+else
+  "$cli" match "$record" --method auto --json "$out/match-auto.json"
+  QT_QPA_PLATFORM=offscreen "$build/app/deltamatch" "$record" --match auto --screenshot "$out/workstation.png" \
+    --size 1600x1000
+fi
+echo "== the thesis's Table 3.4 regression (Table 3.6 'Analysis', Fig. 3.50 style)"
+"$cli" stats data/thesis/table_3_4.csv --x wave_analysis_kip --y R_d_kip --exclude 12 \
+  --json "$out/table36-analysis.json" --figure "$out/table36-analysis.png"
+echo "== the Chapter III study on the 21 synthetic twins (data/twins)"
+"$cli" batch data/twins/set*.csv --jobs "$(nproc)" --json "$out/twins-batch.json"
 echo
 echo "outputs written to $out:"
 ls -1 "$out" | sed 's/^/  /'

@@ -28,6 +28,17 @@ if(DM_BUILD_GUI)
   endif()
 endif()
 
+if(DM_BUILD_GUI)
+  # The GUI end to end, off-screen: open a record, match it on the worker, correlate with a load test,
+  # and grab the window once the result is shown (exit 0 only if the screenshot was written).
+  add_test(NAME gui_match_screenshot
+           COMMAND deltamatch ${PROJECT_SOURCE_DIR}/data/f60_mixed.csv --match thesis
+                   --load-test ${PROJECT_SOURCE_DIR}/data/loadtests/f60_field.csv
+                   --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_match_screenshot.png --size 1400x900)
+  set_tests_properties(gui_match_screenshot PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                       TIMEOUT 120)
+endif()
+
 if(DM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

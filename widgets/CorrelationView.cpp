@@ -31,9 +31,9 @@ QString number(double v, int digits) { return QString::number(v, 'f', digits); }
 
 CorrelationView::CorrelationView(QWidget* parent) : PlotView(parent) {}
 
-void CorrelationView::setData(const Eigen::Ref<const Eigen::VectorXd>& x_N, const Eigen::Ref<const Eigen::VectorXd>& y_N,
-                              const QString& xName, const QString& yName, units::System system,
-                              LinearRegression::Denominator denominator) {
+void CorrelationView::setData(const Eigen::Ref<const Eigen::VectorXd>& x_N,
+                              const Eigen::Ref<const Eigen::VectorXd>& y_N, const QString& xName, const QString& yName,
+                              units::System system, LinearRegression::Denominator denominator) {
   m_fit.emplace(x_N, y_N, denominator);  // throws std::invalid_argument for unusable data
   const LinearRegression& f = *m_fit;
   const bool us = system == units::System::US;

@@ -29,7 +29,10 @@ bool MatchRunner::start(const BlowSignals& blow, const MatchRequest& request) {
       const QString text = QString::fromStdString(message);
       if (self)
         QMetaObject::invokeMethod(
-            self.data(), [self, fraction, text] { if (self) Q_EMIT self->progressChanged(fraction, text); },
+            self.data(),
+            [self, fraction, text] {
+              if (self) Q_EMIT self->progressChanged(fraction, text);
+            },
             Qt::QueuedConnection);
     };
     std::shared_ptr<const MatchReport> report;

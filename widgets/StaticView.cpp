@@ -79,8 +79,8 @@ void StaticView::redraw() {
   double maxDisplacement = 0.0;
   if (m_loadTest) maxDisplacement = std::max(maxDisplacement, m_loadTest->displacement_m.maxCoeff());
   if (m_correlation)
-    maxDisplacement = std::max({maxDisplacement, m_correlation->maxDynamicDisplacement_m,
-                                m_correlation->upperDisplacement_m});
+    maxDisplacement =
+        std::max({maxDisplacement, m_correlation->maxDynamicDisplacement_m, m_correlation->upperDisplacement_m});
   if (m_predicted) {
     const Eigen::MatrixX2d c = m_predicted->curve();
     const double last = c(c.rows() - 1, 1);
@@ -93,10 +93,10 @@ void StaticView::redraw() {
     disp(c.rows()) = end;
     setCurve(kPredicted, QStringLiteral("predicted static test (App. A2)"),
              new EigenSeriesData(std::move(load), std::move(disp), toForce, toLength), QPen(kPredictedColor, 2.0));
-    setVerticalMarker(kRo,
-                      m_predicted->ultimate_N / force,
-                      QStringLiteral("R_o = %1 %2").arg(QString::number(m_predicted->ultimate_N / force, 'f', 0), forceName),
-                      kPredictedColor, false, Qt::AlignBottom | Qt::AlignLeft);
+    setVerticalMarker(
+        kRo, m_predicted->ultimate_N / force,
+        QStringLiteral("R_o = %1 %2").arg(QString::number(m_predicted->ultimate_N / force, 'f', 0), forceName),
+        kPredictedColor, false, Qt::AlignBottom | Qt::AlignLeft);
   }
   if (m_loadTest)
     setCurve(kLoadTest, QStringLiteral("field load test"),

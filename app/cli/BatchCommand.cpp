@@ -96,8 +96,8 @@ void registerBatch(CLI::App& app) {
         req.method = parseMatchMethod(*method);
         req.elements = *elements;
         req.optimizer.threads = 1;  // one core per run: --jobs decides the parallelism
-        if (i > begin && !samePile(inputs[static_cast<std::size_t>(i)].blow.pile,
-                                   inputs[static_cast<std::size_t>(i - 1)].blow.pile))
+        if (i > begin &&
+            !samePile(inputs[static_cast<std::size_t>(i)].blow.pile, inputs[static_cast<std::size_t>(i - 1)].blow.pile))
           previous.reset();
         req.start = previous;
         try {

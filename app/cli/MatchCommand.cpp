@@ -1,5 +1,6 @@
 // deltamatch-cli match RECORD [--method auto|thesis] [--elements N] [--json OUT] [--load-test FILE]
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -60,7 +61,7 @@ void registerMatch(CLI::App& app) {
     if (test) {
       corr = correlateWithLoadTest(rep, blow, *test);
       std::printf("  max d_A %.2f mm; R_d %s; (3.4) bounds %.2f .. %.2f mm\n", corr->maxDynamicDisplacement_m * 1e3,
-                  corr->rd_N ? (std::to_string(static_cast<long>(*corr->rd_N / 1e3 + 0.5)) + " kN").c_str()
+                  corr->rd_N ? (std::to_string(std::lround(*corr->rd_N / 1e3)) + " kN").c_str()
                              : "outside the load test",
                   corr->lowerDisplacement_m * 1e3, corr->upperDisplacement_m * 1e3);
     }

@@ -134,7 +134,9 @@ void registerStats(CLI::App& app) {
                                                       : units::parseSystem(*unitsText);
       Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(xs.data(), static_cast<Eigen::Index>(xs.size())) * fx;
       Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(ys.data(), static_cast<Eigen::Index>(ys.size())) * fy;
-      auto bare = [](const std::string& column) { return column.substr(0, column.rfind('_')); };  // unit goes on the axis
+      auto bare = [](const std::string& column) {
+        return column.substr(0, column.rfind('_'));
+      };  // unit goes on the axis
       writeCorrelationFigure(*figure, x, y, bare(*xName), bare(*yName), system, *sigma == "n",
                              parseFigureSize(*size, *dpi));
       std::cout << "wrote " << *figure << "\n";

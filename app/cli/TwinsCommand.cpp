@@ -23,9 +23,7 @@ struct TwinsOptions {
   std::string out = "data/twins";
 };
 
-std::string fileStem(const std::string& dataSet) {
-  return dataSet.size() < 2 ? "set0" + dataSet : "set" + dataSet;
-}
+std::string fileStem(const std::string& dataSet) { return dataSet.size() < 2 ? "set0" + dataSet : "set" + dataSet; }
 
 std::string fixed(double v, int digits) {
   char buf[64];
@@ -60,10 +58,9 @@ void registerTwins(CLI::App& app) {
       r.truth.writeFile(opts->out + "/" + stem + ".truth.json");
       table << spec.dataSet << ',' << spec.pileName << ',' << spec.hammer << ',' << fixed(spec.length_m / units::ft, 1)
             << ',' << fixed(spec.area_m2 / units::in2, 2) << ',' << fixed(r.truth.capacity_N() / units::kip, 1) << ','
-            << fixed(r.truth.precompression_N / units::kip, 1) << ','
-            << fixed(r.truth.toeUltimate_N / units::kip, 1) << ',' << fixed(spec.maxDamping_N / units::kip, 1) << ','
-            << fixed(r.truth.maxDamping_N / units::kip, 1) << ',' << fixed(b.dampingScale, 3) << ','
-            << fixed(b.model.hammer.impactVelocity_mps / units::ft, 2) << ','
+            << fixed(r.truth.precompression_N / units::kip, 1) << ',' << fixed(r.truth.toeUltimate_N / units::kip, 1)
+            << ',' << fixed(spec.maxDamping_N / units::kip, 1) << ',' << fixed(r.truth.maxDamping_N / units::kip, 1)
+            << ',' << fixed(b.dampingScale, 3) << ',' << fixed(b.model.hammer.impactVelocity_mps / units::ft, 2) << ','
             << fixed(r.truth.finalTopDisplacement_m / units::inch, 3) << '\n';
       std::cout << stem << ": " << spec.pileName << ", R_o " << fixed(r.truth.capacity_N() / units::kip, 1)
                 << " kip, max D " << fixed(r.truth.maxDamping_N / units::kip, 1) << " kip (table "

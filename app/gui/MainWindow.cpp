@@ -16,6 +16,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 
+#include "AnalysisController.h"
 #include "delta/DeltaCurves.h"
 #include "record/RecordError.h"
 #include "record/RecordReader.h"
@@ -78,6 +79,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
 
   createActions();
+  m_analysis = new AnalysisController(this);
   statusBar()->showMessage(QStringLiteral("Open a deltamatch-record file with File \u2192 Open."));
 }
 
@@ -190,6 +192,7 @@ void MainWindow::showBlow() {
       m_record.name.empty() ? QFileInfo(m_path).completeBaseName() : QString::fromStdString(m_record.name);
   setWindowTitle(QStringLiteral("DeltaMatch \u2014 %1").arg(name));
   m_delta->setGuideDepths(quarterPoints(m_blow.pile));
+  m_analysis->setBlow(m_blow);
   m_exportAction->setEnabled(true);
   statusBar()->clearMessage();
   m_summary->setText(QStringLiteral("Blow %1   L = %2 m   Z = %3 kN\u00B7s/m   2L/c = %4 ms   t_m = %5 ms   "

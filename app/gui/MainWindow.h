@@ -15,12 +15,13 @@ class QLabel;
 
 namespace dm {
 
+class AnalysisController;
 class DeltaView;
 class TraceView;
 
 //! Thin main window: File (Open, Export figure, Quit) and View actions around a TraceView and a
-//! DeltaView. Dragging the impact marker re-conditions the record with that impact time; dragging
-//! t_m recomputes the Delta curve with that t_m.
+//! DeltaView; the Analysis and Tools menus belong to the AnalysisController. Dragging the impact
+//! marker re-conditions the record with that impact time; dragging t_m recomputes the Delta curve.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -38,6 +39,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] TraceView* traceView() const { return m_trace; }
   //! The Measured Delta view.
   [[nodiscard]] DeltaView* deltaView() const { return m_delta; }
+  //! Matching, the static view and the field calculators (Analysis and Tools menus).
+  [[nodiscard]] AnalysisController* analysis() const { return m_analysis; }
 
  private:
   void createActions();
@@ -58,6 +61,7 @@ class MainWindow : public QMainWindow {
 
   TraceView* m_trace = nullptr;
   DeltaView* m_delta = nullptr;
+  AnalysisController* m_analysis = nullptr;
   QLabel* m_summary = nullptr;
   QLabel* m_readout = nullptr;
   QAction* m_rawForceAction = nullptr;

@@ -1,4 +1,5 @@
-// deltamatch: the DeltaMatch GUI. `deltamatch [FILE] [--screenshot FILE.png] [--size WxH]`.
+// deltamatch: the DeltaMatch GUI.
+// `deltamatch [FILE] [--screenshot FILE.png] [--size WxH] [--match auto|thesis] [--load-test FILE]`.
 
 #include <cstdio>
 
@@ -11,7 +12,9 @@
 #include <QStringList>
 #include <QTimer>
 
+#include "AnalysisController.h"
 #include "MainWindow.h"
+#include "widgets/MatchRunner.h"
 
 namespace {
 
@@ -59,8 +62,16 @@ int main(int argc, char* argv[]) {
       QStringLiteral("FILE.png"));
   const QCommandLineOption sizeOption(QStringLiteral("size"), QStringLiteral("Window size (default 1600x1000)."),
                                       QStringLiteral("WxH"), QStringLiteral("1600x1000"));
+  const QCommandLineOption matchOption(QStringLiteral("match"),
+                                       QStringLiteral("Match the opened record (auto or thesis) right away."),
+                                       QStringLiteral("METHOD"));
+  const QCommandLineOption loadTestOption(QStringLiteral("load-test"),
+                                          QStringLiteral("Field static load test to correlate with (R_d)."),
+                                          QStringLiteral("FILE"));
   parser.addOption(screenshotOption);
   parser.addOption(sizeOption);
+  parser.addOption(matchOption);
+  parser.addOption(loadTestOption);
   parser.process(app);
 
   const QSize size = parseSize(parser.value(sizeOption));
@@ -74,8 +85,21 @@ int main(int argc, char* argv[]) {
     return 2;
   }
 
+  const QString method = parser.value(matchOption);
+  if (parser.isSet(matchOption) && method != QStringLiteral("auto") && method != QStringLiteral("thesis")) {
+    printError(QStringLiteral("--match wants auto or thesis, got '%1'").arg(method));
+    return 2;
+  }
+
   dm::MainWindow window;
   window.resize(size);
+  if (parser.isSet(loadTestOption)) {
+    QString error;
+    if (!window.analysis()->loadLoadTest(parser.value(loadTestOption), &error)) {
+      printError(error);
+      return 2;
+    }
+  }
 
   if (parser.isSet(screenshotOption)) {
     // Scripted: no dialogs; a record that cannot be opened is an error on stderr.
@@ -89,14 +113,28 @@ int main(int argc, char* argv[]) {
     window.show();
     const QString path = parser.value(screenshotOption);
     // Let pending layout requests (plots, legends, status bar) run before grabbing.
-    QTimer::singleShot(200, &window, [&window, path] {
-      QApplication::processEvents();
-      QApplication::exit(saveScreenshot(window, path) ? 0 : 1);
-    });
+    auto grabLater = [&window, path] {
+      QTimer::singleShot(200, &window, [&window, path] {
+        QApplication::processEvents();
+        QApplication::exit(saveScreenshot(window, path) ? 0 : 1);
+      });
+    };
+    if (parser.isSet(matchOption)) {
+      // Grab once the match has been shown (or has failed: the status bar then says why).
+      QObject::connect(window.analysis(), &dm::AnalysisController::matchShown, &window, grabLater);
+      QObject::connect(window.analysis()->runner(), &dm::MatchRunner::failed, &window, grabLater);
+      if (!window.analysis()->startMatch(method)) {
+        printError(QStringLiteral("--match needs an opened record"));
+        return 2;
+      }
+    } else {
+      grabLater();
+    }
     return QApplication::exec();
   }
 
   window.show();
   if (!files.isEmpty()) window.openRecord(files.front());
+  if (parser.isSet(matchOption)) window.analysis()->startMatch(method);
   return QApplication::exec();
 }

@@ -29,12 +29,12 @@ struct SynthSoil {
   //! Relative skin damping per depth band. Empty: the skin damping follows the ultimate. Used by the
   //! thesis twins, whose damping is placed by Table 4.1 independently of the shear.
   std::vector<ShaftLayer> dampingLayers;
-  double skinQuake_m = 0.0025;     //!< q on every skin element
-  double skinDamping_Nspm = 0.0;   //!< total skin damping, spread like the ultimate
-  double toeUltimate_N = 0.0;      //!< S_{n,0}
-  double toeQuake_m = 0.0025;      //!< q_n
-  double toeDamping_Nspm = 0.0;    //!< d_n, acts in compression only (C.6)
-  void validate() const;           //!< throws std::invalid_argument
+  double skinQuake_m = 0.0025;    //!< q on every skin element
+  double skinDamping_Nspm = 0.0;  //!< total skin damping, spread like the ultimate
+  double toeUltimate_N = 0.0;     //!< S_{n,0}
+  double toeQuake_m = 0.0025;     //!< q_n
+  double toeDamping_Nspm = 0.0;   //!< d_n, acts in compression only (C.6)
+  void validate() const;          //!< throws std::invalid_argument
 };
 
 //! Per-element soil of the generator's pile: element k (0-based) spans [k dx, (k+1) dx] below the gauges.

@@ -62,7 +62,8 @@ std::vector<TwinSpec> ThesisTwins::readSpecs(const std::string& thesisDir, const
     for (int r = 0; r < t31.rowCount(); ++r) {
       const std::string preset = hammerPreset(t31.cell(r, cHammer));
       if (!t31.cell(r, cHammer).empty()) {
-        if (preset.empty()) throw RecordError(t31.sourceName(), t31.lineOf(r), "unknown hammer '" + t31.cell(r, cHammer) + "'");
+        if (preset.empty())
+          throw RecordError(t31.sourceName(), t31.lineOf(r), "unknown hammer '" + t31.cell(r, cHammer) + "'");
         current = preset;
       }
       hammerOf[t31.cell(r, cSet)] = current;
@@ -80,8 +81,7 @@ std::vector<TwinSpec> ThesisTwins::readSpecs(const std::string& thesisDir, const
     TwinSpec s;
     s.dataSet = shear.cell(r, sSet);
     const auto missing = [&](const CsvTable& t) {
-      return RecordError(shear.sourceName(), shear.lineOf(r),
-                         "data set " + s.dataSet + " is not in " + t.sourceName());
+      return RecordError(shear.sourceName(), shear.lineOf(r), "data set " + s.dataSet + " is not in " + t.sourceName());
     };
     const auto i31 = rows31.find(s.dataSet);
     const auto i33 = rows33.find(s.dataSet);
@@ -130,7 +130,8 @@ SynthModel ThesisTwins::model(const TwinSpec& spec, double impactVelocity_mps, d
   m.blow = "set " + spec.dataSet;
   m.seed = 3000 + static_cast<std::uint64_t>(std::stoi(spec.dataSet));
   m.units = units::System::US;
-  m.pile = PileModel::uniform(spec.length_m, spec.area_m2, kModulus_Pa, kModulus_Pa / (kWaveSpeed_mps * kWaveSpeed_mps));
+  m.pile =
+      PileModel::uniform(spec.length_m, spec.area_m2, kModulus_Pa, kModulus_Pa / (kWaveSpeed_mps * kWaveSpeed_mps));
   m.elements = 300;
   m.hammer = HammerParams::preset(spec.hammer);
   m.hammer.impactVelocity_mps = impactVelocity_mps;
@@ -173,8 +174,8 @@ TwinBuild ThesisTwins::build(const TwinSpec& spec) {
     b.model = model(spec, velocity, scale);
     b.result = RecordGenerator(b.model).generate();
     const double maxD = b.result.truth.maxDamping_N;
-    const bool dampingOk = spec.maxDamping_N <= 0.0 || maxD <= 0.0 ||
-                           std::abs(maxD - spec.maxDamping_N) <= 0.02 * spec.maxDamping_N;
+    const bool dampingOk =
+        spec.maxDamping_N <= 0.0 || maxD <= 0.0 || std::abs(maxD - spec.maxDamping_N) <= 0.02 * spec.maxDamping_N;
     const bool setOk = b.result.truth.finalTopDisplacement_m >= minimumSet_m || velocity >= maximumVelocity_mps;
     if (dampingOk && setOk) break;
     if (!dampingOk) scale *= spec.maxDamping_N / maxD;  // max D is close to linear in the dampings

@@ -15,16 +15,16 @@ namespace dm {
 
 //! What the thesis tables say about one data set, in SI.
 struct TwinSpec {
-  std::string dataSet;        //!< "3", "5", ... (Table 3.3 first column)
-  std::string pileName;       //!< Table 3.1
-  std::string hammer;         //!< HammerParams::preset id ("delmag-d12" or "link-belt-440")
-  double length_m = 0.0;      //!< Table 3.1 length, taken as the length below the gauges
-  double area_m2 = 0.0;       //!< Table 3.1 steel area
-  double shear_N = 0.0;       //!< S_o, Table 3.3
-  double precompression_N = 0.0;  //!< S_p, Table 3.3
-  double maxDamping_N = 0.0;      //!< max D, Table 3.3 (the target of the damping scale)
-  double skinQuake_m = 0.0;       //!< q_5 of Table 2.1 (the generator has one skin quake)
-  double toeQuake_m = 0.0;        //!< q_10 of Table 2.1
+  std::string dataSet;                    //!< "3", "5", ... (Table 3.3 first column)
+  std::string pileName;                   //!< Table 3.1
+  std::string hammer;                     //!< HammerParams::preset id ("delmag-d12" or "link-belt-440")
+  double length_m = 0.0;                  //!< Table 3.1 length, taken as the length below the gauges
+  double area_m2 = 0.0;                   //!< Table 3.1 steel area
+  double shear_N = 0.0;                   //!< S_o, Table 3.3
+  double precompression_N = 0.0;          //!< S_p, Table 3.3
+  double maxDamping_N = 0.0;              //!< max D, Table 3.3 (the target of the damping scale)
+  double skinQuake_m = 0.0;               //!< q_5 of Table 2.1 (the generator has one skin quake)
+  double toeQuake_m = 0.0;                //!< q_10 of Table 2.1
   std::array<double, 10> shearWeights{};  //!< relative S_{i,0} of elements 1..10 (10 = toe), sum 1
   std::array<double, 10> dampingZ{};      //!< d_i/(EA/c), Table 4.1
   std::string shearBasis;                 //!< where the shear split comes from (Ch. III text or a choice)

@@ -144,8 +144,7 @@ TEST_F(CliStats, FigureIsWrittenInTheRequestedSizeAndFormat) {
   // Not a force column, a bad size, an unknown format: exit 2, nothing written.
   const fs::path bad = m_dir / "bad.png";
   EXPECT_EQ(cli("stats " + kTable34 + " --x data_set --y R_d_kip --figure \"" + bad.string() + "\"").exitCode, 2);
-  EXPECT_EQ(cli("stats " + kTable34 + " --x wave_analysis_kip --y R_d_kip --figure \"" + bad.string() +
-                "\" --size 10x")
+  EXPECT_EQ(cli("stats " + kTable34 + " --x wave_analysis_kip --y R_d_kip --figure \"" + bad.string() + "\" --size 10x")
                 .exitCode,
             2);
   EXPECT_EQ(

@@ -51,10 +51,10 @@ TEST(ThesisTwins, SpecsAreTheTwentyOneSetsOfTables31To41) {
     EXPECT_EQ(s.shearWeights[0], 0.0) << "element 1 never carries resistance (thesis)";
     EXPECT_FALSE(s.shearBasis.empty());
   }
-  EXPECT_NEAR(specs[0].length_m / dm::units::ft, 82.0, 1e-9);                  // 531-76
-  EXPECT_NEAR(specs[0].toeQuake_m / dm::units::inch, 0.09, 1e-12);             // Table 2.1
-  EXPECT_NEAR(specs[6].dampingZ[9], 0.394, 1e-12);                             // set 10, Table 4.1
-  EXPECT_NEAR(specs[6].shearWeights[9], 57.3 / 157.4, 2e-3);                   // Table A3.2 col. 7
+  EXPECT_NEAR(specs[0].length_m / dm::units::ft, 82.0, 1e-9);       // 531-76
+  EXPECT_NEAR(specs[0].toeQuake_m / dm::units::inch, 0.09, 1e-12);  // Table 2.1
+  EXPECT_NEAR(specs[6].dampingZ[9], 0.394, 1e-12);                  // set 10, Table 4.1
+  EXPECT_NEAR(specs[6].shearWeights[9], 57.3 / 157.4, 2e-3);        // Table A3.2 col. 7
   EXPECT_EQ(specs[0].hammer, "delmag-d12");
   EXPECT_EQ(specs[1].hammer, "link-belt-440");
 }
@@ -86,7 +86,8 @@ TEST(ThesisTwins, BadShearSplitNamesFileAndLine) {
   const auto path = dm::test::tempRoot() / "twins_bad_split.csv";
   {
     std::ofstream f(path);
-    f << "data_set,pile_name,e1,e2,e3,e4,e5,e6,e7,e8,e9,e10,basis\n3,x,0,0,0,0,0,0,0,0,0,1,ok\n99,x,0,0,0,0,0,0,0,0,0,1,no\n";
+    f << "data_set,pile_name,e1,e2,e3,e4,e5,e6,e7,e8,e9,e10,basis\n3,x,0,0,0,0,0,0,0,0,0,1,ok\n99,x,0,0,0,0,0,0,0,0,0,"
+         "1,no\n";
   }
   try {
     (void)dm::ThesisTwins::readSpecs(dm::test::sourcePath("data/thesis"), path.string());
@@ -104,7 +105,8 @@ TEST_F(ThesisTwinsCli, BundledTwinsAreWhatTheGeneratorMakes) {
                      dm::test::sourcePath("data/twins/shear_split.csv") + "\" --out \"" + m_dir.string() + "\"");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   for (const auto& s : bundledSpecs()) {
-    for (const std::string& f : {stem(s.dataSet) + ".csv", stem(s.dataSet) + ".truth.json", "models/" + stem(s.dataSet) + ".json"})
+    for (const std::string& f :
+         {stem(s.dataSet) + ".csv", stem(s.dataSet) + ".truth.json", "models/" + stem(s.dataSet) + ".json"})
       EXPECT_TRUE(dm::test::slurp(m_dir / f) == dm::test::slurp(dm::test::sourcePath("data/twins/" + f)))
           << f << ": run data/twins/generate.sh";
   }
@@ -125,16 +127,18 @@ TEST_F(ThesisTwinsCli, BatchOverTheTwinsReproducesTheChapterIIIRegression) {
   int inRange = 0;
   std::printf("set  pile          R_o true  R_o pred  error    range (kip)      max D true/pred\n");
   for (std::size_t i = 0; i < specs.size(); ++i) {
-    const json t = json::parse(dm::test::slurp(dm::test::sourcePath("data/twins/" + stem(specs[i].dataSet) + ".truth.json")));
+    const json t =
+        json::parse(dm::test::slurp(dm::test::sourcePath("data/twins/" + stem(specs[i].dataSet) + ".truth.json")));
     const double x = t.at("capacity_N").get<double>();
     const double y = rows[i].at("capacity_N").get<double>();
-    const double lo = rows[i].at("capacity_range_N")[0].get<double>(), hi = rows[i].at("capacity_range_N")[1].get<double>();
+    const double lo = rows[i].at("capacity_range_N")[0].get<double>(),
+                 hi = rows[i].at("capacity_range_N")[1].get<double>();
     truth(static_cast<Eigen::Index>(i)) = x / dm::units::kip;
     predicted(static_cast<Eigen::Index>(i)) = y / dm::units::kip;
     inRange += (lo <= x && x <= hi) ? 1 : 0;
     std::printf("%-4s %-12s  %8.1f  %8.1f  %+6.1f%%  [%6.1f, %6.1f]  %6.1f / %6.1f\n", specs[i].dataSet.c_str(),
-                specs[i].pileName.c_str(), x / dm::units::kip, y / dm::units::kip, 100.0 * (y - x) / x, lo / dm::units::kip,
-                hi / dm::units::kip, t.at("max_damping_N").get<double>() / dm::units::kip,
+                specs[i].pileName.c_str(), x / dm::units::kip, y / dm::units::kip, 100.0 * (y - x) / x,
+                lo / dm::units::kip, hi / dm::units::kip, t.at("max_damping_N").get<double>() / dm::units::kip,
                 rows[i].at("max_damping_N").get<double>() / dm::units::kip);
   }
   const dm::LinearRegression fit(truth, predicted);

@@ -22,7 +22,8 @@ int countColour(const QImage& image, QColor c) {
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) {
       const QColor p = image.pixelColor(x, y);
-      if (std::abs(p.red() - c.red()) < 12 && std::abs(p.green() - c.green()) < 12 && std::abs(p.blue() - c.blue()) < 12)
+      if (std::abs(p.red() - c.red()) < 12 && std::abs(p.green() - c.green()) < 12 &&
+          std::abs(p.blue() - c.blue()) < 12)
         ++n;
     }
   return n;
@@ -44,7 +45,8 @@ TEST(CorrelationView, DrawsTheFitAndBandLinesOfThreeSix) {
   const QwtPlotCurve* fit = view.curve(dm::CorrelationView::kFit);
   const QwtPlotCurve* upper = view.curve(dm::CorrelationView::kUpper);
   const QwtPlotCurve* lower = view.curve(dm::CorrelationView::kLower);
-  ASSERT_TRUE(fit && upper && lower && view.curve(dm::CorrelationView::kEqual) && view.curve(dm::CorrelationView::kPoints));
+  ASSERT_TRUE(fit && upper && lower && view.curve(dm::CorrelationView::kEqual) &&
+              view.curve(dm::CorrelationView::kPoints));
   const double bKip = f.intercept() / dm::units::kip;
   EXPECT_NEAR(fit->sample(0).y(), bKip, 1e-9);
   const QPointF end = fit->sample(1);

@@ -30,8 +30,8 @@ void ensureApplication() {
 }
 
 void exportOrThrow(QwtPlot* plot, const std::string& path, const FigureSize& size) {
-  const auto status = FigureExporter::renderTo(plot, QString::fromStdString(path), QSize(size.width_px, size.height_px),
-                                               size.dpi);
+  const auto status =
+      FigureExporter::renderTo(plot, QString::fromStdString(path), QSize(size.width_px, size.height_px), size.dpi);
   if (status != FigureExporter::Status::Ok)
     throw InputError("cannot write " + path + ": " + FigureExporter::statusText(status).toStdString());
 }

@@ -1,7 +1,7 @@
 // deltamatch-cli built without the widgets (DM_BUILD_GUI=OFF): no figure output.
 
-#include "../CliCommands.h"
 #include "../CliFigures.h"
+#include "../CliCommands.h"
 
 namespace dm::cli {
 
