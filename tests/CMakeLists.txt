@@ -30,10 +30,11 @@ endif()
 
 if(DM_BUILD_GUI)
   # The GUI end to end, off-screen: open a record, match it on the worker, correlate with a load test,
-  # and grab the window once the result is shown (exit 0 only if the screenshot was written).
+  # export the PDF report and grab the window once the result is shown (exit 0 only if both were written).
   add_test(NAME gui_match_screenshot
            COMMAND deltamatch ${PROJECT_SOURCE_DIR}/data/f60_mixed.csv --match thesis
                    --load-test ${PROJECT_SOURCE_DIR}/data/loadtests/f60_field.csv
+                   --export-report ${CMAKE_CURRENT_BINARY_DIR}/gui_match_report.pdf
                    --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_match_screenshot.png --size 1400x900)
   set_tests_properties(gui_match_screenshot PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                        TIMEOUT 120)

@@ -13,8 +13,9 @@ void registerMatch(CLI::App& app);     // match RECORD [--method auto|thesis] [-
 void registerBatch(CLI::App& app);     // batch RECORD... [--jobs K] [--method ..] [--elements N] --json OUT
 void registerStats(
     CLI::App& app);  // stats TABLE.csv --x COLUMN --y COLUMN [--exclude ROWS] [--sigma n-2|n] [--json OUT]
-void registerTwins(CLI::App& app);  // twins [--thesis DIR] [--shear SPLIT.csv] [--out DIR]
-void registerCalc(CLI::App& app);   // calc <calculator> ... (field calculators, thesis Ch. IV and App. B)
+void registerTwins(CLI::App& app);   // twins [--thesis DIR] [--shear SPLIT.csv] [--out DIR]
+void registerReport(CLI::App& app);  // report RECORD... --out DIR [--format ..] [--method ..] [--units ..]
+void registerCalc(CLI::App& app);    // calc <calculator> ... (field calculators, thesis Ch. IV and App. B)
 
 //! Thrown by commands for bad user input that is not a RecordError (exit code 2).
 struct InputError : std::runtime_error {

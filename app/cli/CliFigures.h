@@ -18,6 +18,9 @@ struct FigureSize {
   int dpi = 96;
 };
 
+//! Creates the QApplication the views need (off-screen when there is no display); no-op without the GUI build.
+void ensureFigureApplication();
+
 //! Parses "WxH" (e.g. "1200x800"); throws InputError.
 FigureSize parseFigureSize(const std::string& text, int dpi);
 

@@ -60,10 +60,10 @@ void registerMatch(CLI::App& app) {
     std::optional<CorrelationResult> corr;
     if (test) {
       corr = correlateWithLoadTest(rep, blow, *test);
-      std::printf("  max d_A %.2f mm; R_d %s; (3.4) bounds %.2f .. %.2f mm\n", corr->maxDynamicDisplacement_m * 1e3,
-                  corr->rd_N ? (std::to_string(std::lround(*corr->rd_N / 1e3)) + " kN").c_str()
-                             : "outside the load test",
-                  corr->lowerDisplacement_m * 1e3, corr->upperDisplacement_m * 1e3);
+      std::printf(
+          "  max d_A %.2f mm; R_d %s; (3.4) bounds %.2f .. %.2f mm\n", corr->maxDynamicDisplacement_m * 1e3,
+          corr->rd_N ? (std::to_string(std::lround(*corr->rd_N / 1e3)) + " kN").c_str() : "outside the load test",
+          corr->lowerDisplacement_m * 1e3, corr->upperDisplacement_m * 1e3);
     }
     if (!json->empty()) {
       nlohmann::json j = matchReportToJson(rep, blow);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   dm::cli::registerStats(app);
   dm::cli::registerCalc(app);
   dm::cli::registerTwins(app);
+  dm::cli::registerReport(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,6 +2,10 @@
 
 #include <exception>
 
+#include <QDate>
+#include <QInputDialog>
+#include <QMenu>
+
 #include <QAction>
 #include <QDockWidget>
 #include <QFileDialog>
@@ -13,15 +17,20 @@
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
 #include "record/RecordError.h"
+#include "report/BlowReportData.h"
 #include "statics/FieldLoadTestReader.h"
 #include "units/Units.h"
 #include "widgets/CalculatorsDialog.h"
+#include "widgets/FigureExporter.h"
 #include "widgets/MatchRunner.h"
+#include "widgets/ReportDocument.h"
+#include "widgets/StandardFigures.h"
 #include "widgets/StaticView.h"
 
 namespace dm {
 
-AnalysisController::AnalysisController(QMainWindow* window) : QObject(window), m_window(window) {
+AnalysisController::AnalysisController(QMainWindow* window, QMenu* fileMenu, QAction* before)
+    : QObject(window), m_window(window) {
   m_runner = new MatchRunner(this);
   m_static = new StaticView;
   m_dock = new QDockWidget(QStringLiteral("Static load test"), window);
@@ -42,6 +51,13 @@ AnalysisController::AnalysisController(QMainWindow* window) : QObject(window), m
   QAction* loadTest = analysis->addAction(QStringLiteral("Open field &load test\u2026"));
   connect(loadTest, &QAction::triggered, this, &AnalysisController::openLoadTestWithDialog);
   analysis->addAction(m_dock->toggleViewAction());
+
+  m_exportFigure = new QAction(QStringLiteral("Export &standard figure\u2026"), this);
+  connect(m_exportFigure, &QAction::triggered, this, &AnalysisController::exportFigureWithDialog);
+  m_exportReport = new QAction(QStringLiteral("Export &report (PDF)\u2026"), this);
+  connect(m_exportReport, &QAction::triggered, this, &AnalysisController::exportReportWithDialog);
+  fileMenu->insertAction(before, m_exportFigure);
+  fileMenu->insertAction(before, m_exportReport);
 
   QMenu* tools = window->menuBar()->addMenu(QStringLiteral("&Tools"));
   QAction* calculators = tools->addAction(QStringLiteral("Field &calculators\u2026"));
@@ -64,9 +80,14 @@ AnalysisController::AnalysisController(QMainWindow* window) : QObject(window), m
 
 AnalysisController::~AnalysisController() = default;
 
-void AnalysisController::setBlow(const BlowSignals& blow) {
+void AnalysisController::setBlow(const Record& record, const QString& path, const ConditioningParams& conditioning,
+                                 const BlowSignals& blow) {
+  m_record = record;
+  m_path = path;
+  m_conditioning = conditioning;
   m_blow = blow;
   m_report.reset();
+  m_reportData.reset();
   m_static->clear();
   if (m_loadTest) m_static->setLoadTest(*m_loadTest);
   updateActions();
@@ -77,6 +98,7 @@ bool AnalysisController::startMatch(const QString& method) {
   MatchRequest request;
   request.method = parseMatchMethod(method.toStdString());
   if (!m_runner->start(*m_blow, request)) return false;
+  m_request = request;
   m_window->statusBar()->showMessage(QStringLiteral("Matching (%1)\u2026 Esc cancels.").arg(method));
   updateActions();
   return true;
@@ -84,9 +106,11 @@ bool AnalysisController::startMatch(const QString& method) {
 
 void AnalysisController::showReport(const MatchReport& report) {
   m_report = std::make_shared<const MatchReport>(report);
+  m_reportData.reset();
   const Solution& s = report.solution;
   if (s.shearTotal() > 0.0) m_static->setPredicted(report.staticCurve);
   QString rd;
+  updateActions();
   if (m_loadTest && m_blow && s.shearTotal() > 0.0) {
     try {
       const CorrelationResult c = correlateWithLoadTest(report, *m_blow, *m_loadTest);
@@ -123,6 +147,7 @@ bool AnalysisController::loadLoadTest(const QString& path, QString* error) {
   }
   m_static->setLoadTest(*m_loadTest);
   if (m_report) showReport(*m_report);  // R_d for the solution already shown
+  updateActions();
   return true;
 }
 
@@ -145,8 +170,95 @@ void AnalysisController::showCalculators() {
   m_calculators->raise();
 }
 
+const BlowReportData* AnalysisController::reportData(QString* error) {
+  if (!m_report || !m_blow) {
+    if (error) *error = QStringLiteral("match the blow first (Analysis \u2192 Match blow)");
+    return nullptr;
+  }
+  if (!m_reportData) {
+    try {
+      m_reportData = std::make_shared<const BlowReportData>(
+          completeBlowReport(m_record, m_path.toStdString(), m_conditioning, *m_blow, m_request, *m_report, m_loadTest,
+                             QDate::currentDate().toString(Qt::ISODate).toStdString()));
+    } catch (const std::exception& e) {
+      if (error) *error = QString::fromStdString(e.what());
+      return nullptr;
+    }
+  }
+  return m_reportData.get();
+}
+
+bool AnalysisController::exportReport(const QString& path, QString* error) {
+  const BlowReportData* d = reportData(error);
+  if (!d) return false;
+  ReportDocument doc({d});
+  const auto status = doc.renderPdf(path);
+  if (status != ReportDocument::Status::Ok) {
+    if (error) *error = path + QStringLiteral(": ") + ReportDocument::statusText(status);
+    return false;
+  }
+  return true;
+}
+
+bool AnalysisController::exportFigure(const QString& key, const QString& path, QString* error) {
+  const BlowReportData* d = reportData(error);
+  if (!d) return false;
+  for (const StandardFigureInfo& info : standardFigures()) {
+    if (QString::fromLatin1(info.key) != key) continue;
+    QString why;
+    auto fig = makeStandardFigure(info.id, {d}, units::System::SI, &why);
+    if (!fig) {
+      if (error) *error = QString::fromUtf8(info.title) + QStringLiteral(": ") + why;
+      return false;
+    }
+    const auto status = FigureExporter::renderTo(fig.get(), path, QSizeF(160.0, 100.0), 300);
+    if (status != FigureExporter::Status::Ok) {
+      if (error) *error = path + QStringLiteral(": ") + FigureExporter::statusText(status);
+      return false;
+    }
+    return true;
+  }
+  if (error) *error = QStringLiteral("no standard figure '%1'").arg(key);
+  return false;
+}
+
+void AnalysisController::exportFigureWithDialog() {
+  QStringList titles;
+  QStringList keys;
+  for (const StandardFigureInfo& info : standardFigures()) {
+    titles << QString::fromUtf8(info.title);
+    keys << QString::fromLatin1(info.key);
+  }
+  bool ok = false;
+  const QString which = QInputDialog::getItem(m_window, QStringLiteral("Export standard figure"),
+                                              QStringLiteral("Figure:"), titles, 1, false, &ok);
+  if (!ok) return;
+  const QString key = keys.value(titles.indexOf(which));
+  const QString path = QFileDialog::getSaveFileName(m_window, QStringLiteral("Export standard figure"), key + ".png",
+                                                    QStringLiteral("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (exportFigure(key, path, &error))
+    m_window->statusBar()->showMessage(QStringLiteral("Exported %1").arg(path), 5000);
+  else
+    QMessageBox::warning(m_window, QStringLiteral("Export failed"), error);
+}
+
+void AnalysisController::exportReportWithDialog() {
+  const QString path = QFileDialog::getSaveFileName(m_window, QStringLiteral("Export report"),
+                                                    QStringLiteral("report.pdf"), QStringLiteral("PDF (*.pdf)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (exportReport(path, &error))
+    m_window->statusBar()->showMessage(QStringLiteral("Exported %1").arg(path), 5000);
+  else
+    QMessageBox::warning(m_window, QStringLiteral("Export failed"), error);
+}
+
 void AnalysisController::updateActions() {
   const bool running = m_runner->isRunning();
+  m_exportFigure->setEnabled(m_report != nullptr && !running);
+  m_exportReport->setEnabled(m_report != nullptr && !running);
   m_matchAuto->setEnabled(m_blow.has_value() && !running);
   m_matchThesis->setEnabled(m_blow.has_value() && !running);
   m_cancel->setEnabled(running);

@@ -9,37 +9,49 @@
 #include <QObject>
 #include <QString>
 
+#include "match/BlowMatcher.h"
 #include "record/BlowSignals.h"
+#include "record/Conditioning.h"
+#include "record/Record.h"
 #include "statics/LoadTestCurve.h"
 
 class QAction;
 class QDockWidget;
 class QMainWindow;
+class QMenu;
 
 namespace dm {
 
 class CalculatorsDialog;
 class MatchRunner;
 class StaticView;
-struct MatchReport;
+struct BlowReportData;
 
 //! Owns the match runner and the static dock; MainWindow hands it the current blow.
 class AnalysisController : public QObject {
   Q_OBJECT
 
  public:
-  //! Adds the Analysis and Tools menus and the static dock to \p window.
-  explicit AnalysisController(QMainWindow* window);
+  //! Adds the Analysis and Tools menus and the static dock to \p window, and Export standard figure and
+  //! Export report to \p fileMenu before \p before.
+  AnalysisController(QMainWindow* window, QMenu* fileMenu, QAction* before);
   ~AnalysisController() override;
 
-  //! The blow the next match uses; clears the shown solution (it belonged to the previous blow).
-  void setBlow(const BlowSignals& blow);
+  //! The blow the next match uses (with its record, path and conditioning, for reports); clears the
+  //! shown solution (it belonged to the previous blow).
+  void setBlow(const Record& record, const QString& path, const ConditioningParams& conditioning,
+               const BlowSignals& blow);
   //! Starts matching the current blow with "auto" or "thesis". Returns false when there is no blow or
   //! a match is running.
   bool startMatch(const QString& method);
   //! Reads a field load test (deltamatch-loadtest CSV). Returns false and fills \p error (file, line,
   //! reason) when it cannot be read; the current test is then kept.
   bool loadLoadTest(const QString& path, QString* error);
+  //! Writes the PDF report of the shown match. Returns false and fills \p error without a dialog.
+  bool exportReport(const QString& path, QString* error);
+  //! Writes standard figure \p key (StandardFigureInfo::key) of the shown match (160 x 100 mm, 300 dpi;
+  //! format by suffix). Returns false and fills \p error without a dialog.
+  bool exportFigure(const QString& key, const QString& path, QString* error);
   //! The static view in the dock.
   [[nodiscard]] StaticView* staticView() const { return m_static; }
   //! The match runner (for scripted runs and tests).
@@ -54,6 +66,10 @@ class AnalysisController : public QObject {
   void updateActions();
   void openLoadTestWithDialog();
   void showCalculators();
+  void exportFigureWithDialog();
+  void exportReportWithDialog();
+  //! The report data of the shown match (computed on first use), or nullptr with \p error set.
+  const BlowReportData* reportData(QString* error);
 
   QMainWindow* m_window;
   MatchRunner* m_runner = nullptr;
@@ -63,6 +79,13 @@ class AnalysisController : public QObject {
   QAction* m_matchAuto = nullptr;
   QAction* m_matchThesis = nullptr;
   QAction* m_cancel = nullptr;
+  QAction* m_exportFigure = nullptr;
+  QAction* m_exportReport = nullptr;
+  Record m_record;
+  QString m_path;
+  ConditioningParams m_conditioning;
+  MatchRequest m_request;
+  std::shared_ptr<const BlowReportData> m_reportData;
   std::optional<BlowSignals> m_blow;
   std::optional<LoadTestCurve> m_loadTest;
   std::shared_ptr<const MatchReport> m_report;

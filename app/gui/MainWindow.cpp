@@ -79,7 +79,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   });
 
   createActions();
-  m_analysis = new AnalysisController(this);
   statusBar()->showMessage(QStringLiteral("Open a deltamatch-record file with File \u2192 Open."));
 }
 
@@ -92,7 +91,7 @@ void MainWindow::createActions() {
   m_exportAction = file->addAction(QStringLiteral("&Export figure\u2026"));
   m_exportAction->setEnabled(false);
   connect(m_exportAction, &QAction::triggered, this, &MainWindow::exportWithDialog);
-  file->addSeparator();
+  QAction* separator = file->addSeparator();
   QAction* quit = file->addAction(QStringLiteral("&Quit"));
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
@@ -111,6 +110,8 @@ void MainWindow::createActions() {
     m_trace->rescale();
     m_delta->rescale();
   });
+  // Analysis and Tools follow View; the report exports go into File above Quit.
+  m_analysis = new AnalysisController(this, file, separator);
 }
 
 bool MainWindow::loadRecord(const QString& path, QString* error) {
@@ -192,7 +193,7 @@ void MainWindow::showBlow() {
       m_record.name.empty() ? QFileInfo(m_path).completeBaseName() : QString::fromStdString(m_record.name);
   setWindowTitle(QStringLiteral("DeltaMatch \u2014 %1").arg(name));
   m_delta->setGuideDepths(quarterPoints(m_blow.pile));
-  m_analysis->setBlow(m_blow);
+  m_analysis->setBlow(m_record, m_path, m_params, m_blow);
   m_exportAction->setEnabled(true);
   statusBar()->clearMessage();
   m_summary->setText(QStringLiteral("Blow %1   L = %2 m   Z = %3 kN\u00B7s/m   2L/c = %4 ms   t_m = %5 ms   "

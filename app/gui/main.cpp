@@ -70,8 +70,12 @@ int main(int argc, char* argv[]) {
                                           QStringLiteral("FILE"));
   parser.addOption(screenshotOption);
   parser.addOption(sizeOption);
+  const QCommandLineOption reportOption(QStringLiteral("export-report"),
+                                        QStringLiteral("With --match: write the PDF report of the match."),
+                                        QStringLiteral("FILE.pdf"));
   parser.addOption(matchOption);
   parser.addOption(loadTestOption);
+  parser.addOption(reportOption);
   parser.process(app);
 
   const QSize size = parseSize(parser.value(sizeOption));
@@ -121,7 +125,16 @@ int main(int argc, char* argv[]) {
     };
     if (parser.isSet(matchOption)) {
       // Grab once the match has been shown (or has failed: the status bar then says why).
-      QObject::connect(window.analysis(), &dm::AnalysisController::matchShown, &window, grabLater);
+      const QString report = parser.value(reportOption);
+      QObject::connect(window.analysis(), &dm::AnalysisController::matchShown, &window, [&window, report, grabLater] {
+        QString error;
+        if (!report.isEmpty() && !window.analysis()->exportReport(report, &error)) {
+          printError(error);
+          QApplication::exit(1);
+          return;
+        }
+        grabLater();
+      });
       QObject::connect(window.analysis()->runner(), &dm::MatchRunner::failed, &window, grabLater);
       if (!window.analysis()->startMatch(method)) {
         printError(QStringLiteral("--match needs an opened record"));

@@ -84,6 +84,14 @@ class Routine {
 
   int analyses() const { return m_analyses; }
   std::string log() const { return m_log.str(); }
+  //! The initial prediction's curves, the windows and the cycle history into \p res.
+  void record(ThesisResult& res) {
+    res.t = m_t;
+    res.measuredDelta = m_delta;
+    res.reducedDelta = m_reduced;
+    res.windows = m_w;
+    res.cycles = std::move(m_cycles);
+  }
 
  private:
   bool cancelled() const { return m_progress && m_progress->cancelled(); }
@@ -145,6 +153,7 @@ class Routine {
       const double uStar = s < tm ? uA(s) : m_q1;
       red(k) = delta(k) - 2.0 * m_maxD * vA(s) / vmax - m_shear * std::min(uStar / m_q1, 1.0);
     }
+    m_reduced = red;
     successiveDifferences(red, tr.soil);
     // Safeguard (not in the thesis): when t_m is late against 2L/c the reduced curve keeps reflection
     // effects (the thesis notes the scheme "will not apply" then); the distribution keeps its shape but
@@ -437,10 +446,10 @@ class Routine {
     return s;
   }
 
-  void post(const Trial& tr, int distribution, int cycle) const {
-    if (!m_progress || !m_progress->snapshot) return;
-    ThesisSnapshot snap{distribution, cycle, tr.soil, m_t, tr.errorDelta, tr.quality};
-    m_progress->post(snap);
+  void post(const Trial& tr, int distribution, int cycle) {
+    m_cycles.push_back(ThesisSnapshot{distribution, cycle, tr.soil, m_t, tr.errorDelta, tr.quality});
+    if (!m_progress) return;
+    m_progress->post(m_cycles.back());
     m_progress->notify(std::min(1.0, (distribution - 1 + cycle / static_cast<double>(m_p.maxCycles)) / 4.0),
                        "thesis routine");
   }
@@ -452,7 +461,8 @@ class Routine {
   int m_n;
   double m_lc = 0.0, m_z = 0.0, m_q1 = 0.0, m_shear = 0.0, m_maxD = 0.0, m_vToe = 0.0;
   int m_smooth = 1;
-  Eigen::VectorXd m_t, m_delta;
+  Eigen::VectorXd m_t, m_delta, m_reduced;
+  std::vector<ThesisSnapshot> m_cycles;
   Trial m_initial;
   int m_analyses = 0;
   std::ostringstream m_log;
@@ -469,6 +479,7 @@ ThesisResult ThesisRoutine::run(const Progress* progress) const {
   ThesisResult res = r.run();
   res.analyses = r.analyses();
   res.log = r.log();
+  r.record(res);
   if (progress && progress->cancelled()) res.cancelled = true;
   return res;
 }

@@ -5,7 +5,9 @@
 //! (A3.74, A3.75) with the shear/damping exchange (A3.76), three damping distributions (A3.77-A3.81)
 //! and their least-squares combination (A3.82-A3.87).
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -34,11 +36,16 @@ struct ThesisSnapshot {
 
 struct ThesisResult {
   Solution solution;  //!< method "thesis"
-  Solution distributions[3];
-  double combination[3] = {1.0, 0.0, 0.0};  //!< a_1, a_2, a_3 after (A3.87)
+  std::array<Solution, 3> distributions;
+  std::array<double, 3> combination{1.0, 0.0, 0.0};  //!< a_1, a_2, a_3 after (A3.87)
   int analyses = 0;
   bool cancelled = false;
   std::string log;  //!< what each step decided, for the report
+  //! The initial prediction's curves on the matching-window samples t (Fig. A3.7): the Measured Delta
+  //! curve as processed (smoothed, early part zeroed, App. A3.7) and the Reduced Delta curve (A3.65).
+  Eigen::VectorXd t, measuredDelta, reducedDelta;
+  MatchWindows windows;                //!< t_m, t_i and t_f used by the routine
+  std::vector<ThesisSnapshot> cycles;  //!< every lumped-mass analysis in order (Fig. A3.8)
 };
 
 class ThesisRoutine {

@@ -29,6 +29,12 @@ void ensureApplication() {
   static QApplication app(argc, argv);
 }
 
+}  // namespace
+
+void ensureFigureApplication() { ensureApplication(); }
+
+namespace {
+
 void exportOrThrow(QwtPlot* plot, const std::string& path, const FigureSize& size) {
   const auto status =
       FigureExporter::renderTo(plot, QString::fromStdString(path), QSize(size.width_px, size.height_px), size.dpi);

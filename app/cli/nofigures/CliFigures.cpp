@@ -5,6 +5,8 @@
 
 namespace dm::cli {
 
+void ensureFigureApplication() {}
+
 void writeCorrelationFigure(const std::string& path, const Eigen::VectorXd&, const Eigen::VectorXd&, const std::string&,
                             const std::string&, units::System, bool, const FigureSize&) {
   throw InputError("cannot write " + path + ": this deltamatch-cli was built without figures (DM_BUILD_GUI=OFF)");

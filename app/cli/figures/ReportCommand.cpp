@@ -1,0 +1,151 @@
+// deltamatch-cli report RECORD... --out DIR [--format png,svg,pdf] [--method auto|thesis] [--elements N]
+//                    [--size WxH] [--dpi N] [--units si|us] [--load-test FILE] [--date YYYY-MM-DD]
+// Every standard figure in every format plus report.pdf, rendered off-screen by the GUI's views.
+// All input is read, conditioned and matched before anything is written; a failed write removes what
+// this run wrote, so an error never leaves a partial report.
+
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <QApplication>
+#include <QString>
+
+#include "../CliCommands.h"
+#include "../CliFigures.h"
+#include "record/RecordReader.h"
+#include "report/BlowReportData.h"
+#include "statics/FieldLoadTestReader.h"
+#include "widgets/FigureExporter.h"
+#include "widgets/ReportDocument.h"
+#include "widgets/StandardFigures.h"
+
+namespace dm::cli {
+
+namespace {
+
+struct ReportOptions {
+  std::vector<std::string> records;
+  std::string out;
+  std::string formats = "png,svg,pdf";
+  std::string method = "auto";
+  int elements = 10;
+  std::string size = "1200x800";
+  int dpi = 150;
+  std::string units = "si";
+  std::string loadTest;
+  std::string date;
+};
+
+std::vector<std::string> splitFormats(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream s(list);
+  std::string item;
+  while (std::getline(s, item, ',')) {
+    if (item.empty()) continue;
+    if (item != "png" && item != "svg" && item != "pdf")
+      throw InputError("--format: expected a list of png, svg, pdf, got '" + item + "'");
+    out.push_back(item);
+  }
+  if (out.empty()) throw InputError("--format: no format given");
+  return out;
+}
+
+std::string today() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&now, &tm);
+  char buf[16];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d", &tm);
+  return buf;
+}
+
+}  // namespace
+
+void registerReport(CLI::App& app) {
+  auto o = std::make_shared<ReportOptions>();
+  CLI::App* cmd = app.add_subcommand("report", "Standard figures and a PDF report of one or more blows");
+  cmd->add_option("RECORD", o->records, "deltamatch-record CSV files (several: one project, in blow order)")
+      ->required();
+  cmd->add_option("--out", o->out, "output folder (created)")->required();
+  cmd->add_option("--format", o->formats, "figure formats, comma-separated: png,svg,pdf (default all)");
+  cmd->add_option("--method", o->method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
+  cmd->add_option("--elements", o->elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
+  cmd->add_option("--size", o->size, "figure size WxH in pixels (default 1200x800)");
+  cmd->add_option("--dpi", o->dpi, "figure resolution (default 150)");
+  cmd->add_option("--units", o->units, "si (default) or us")->check(CLI::IsMember({"si", "us"}));
+  cmd->add_option("--load-test", o->loadTest, "field static load test for R_d (deltamatch-loadtest CSV)");
+  cmd->add_option("--date", o->date, "date in the captions (default: today, UTC)");
+  cmd->callback([o] {
+    const std::vector<std::string> formats = splitFormats(o->formats);
+    const FigureSize size = parseFigureSize(o->size, o->dpi);
+    const units::System system = units::parseSystem(o->units);
+    std::optional<LoadTestCurve> test;
+    if (!o->loadTest.empty()) test = FieldLoadTestReader().readFile(o->loadTest);
+    std::vector<Record> records;
+    for (const std::string& p : o->records) records.push_back(RecordReader().readFile(p));
+    MatchRequest request;
+    request.method = parseMatchMethod(o->method);
+    request.elements = o->elements;
+    const std::string date = o->date.empty() ? today() : o->date;
+    std::vector<BlowReportData> data;
+    data.reserve(records.size());
+    for (std::size_t i = 0; i < records.size(); ++i)
+      data.push_back(prepareBlowReport(records[i], o->records[i], request, test, date));
+
+    ensureFigureApplication();
+    std::vector<const BlowReportData*> all;
+    for (const auto& d : data) all.push_back(&d);
+    namespace fs = std::filesystem;
+    fs::create_directories(o->out);
+    std::vector<std::string> written;
+    auto fail = [&](const std::string& what) {
+      for (const auto& w : written) fs::remove(w);
+      throw InputError(what);
+    };
+    auto write = [&](PlotView* plot, const std::string& stem) {
+      for (const std::string& ext : formats) {
+        const std::string path = (fs::path(o->out) / (stem + "." + ext)).string();
+        const auto status = FigureExporter::renderTo(plot, QString::fromStdString(path),
+                                                     QSize(size.width_px, size.height_px), size.dpi);
+        if (status != FigureExporter::Status::Ok)
+          fail("cannot write " + path + ": " + FigureExporter::statusText(status).toStdString());
+        written.push_back(path);
+      }
+    };
+    const bool several = data.size() > 1;
+    for (const StandardFigureInfo& info : standardFigures()) {
+      const bool project = info.id == StandardFigure::CapacityByBlow || info.id == StandardFigure::Regression;
+      if (project) {
+        QString why;
+        auto fig = makeStandardFigure(info.id, all, system, &why);
+        if (!fig) {
+          std::cerr << "skipped " << info.key << ": " << why.toStdString() << "\n";
+          continue;
+        }
+        write(fig.get(), info.key);
+        continue;
+      }
+      for (const auto& d : data) {
+        auto fig = makeStandardFigure(info.id, {&d}, system);
+        const std::string prefix = several ? fs::path(d.recordPath).stem().string() + "_" : std::string();
+        write(fig.get(), prefix + info.key);
+      }
+    }
+    ReportDocument doc(all, system);
+    const std::string pdf = (fs::path(o->out) / "report.pdf").string();
+    const auto status = doc.renderPdf(QString::fromStdString(pdf));
+    if (status != ReportDocument::Status::Ok)
+      fail("cannot write " + pdf + ": " + ReportDocument::statusText(status).toStdString());
+    written.push_back(pdf);
+    for (const auto& w : written) std::cout << w << "\n";
+    std::cout << "report: " << doc.pageCount() << " pages, " << written.size() << " files\n";
+  });
+}
+
+}  // namespace dm::cli

@@ -1,0 +1,66 @@
+#include "match/SolutionSignals.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace dm {
+
+namespace {
+//! Row \p mass of \p rows (solver steps) sampled at the forward model's times.
+Eigen::VectorXd sampleRow(const ForwardModel& m, const Eigen::MatrixXd& rows, int mass, double dt) {
+  Eigen::VectorXd out(m.time().size());
+  for (Eigen::Index k = 0; k < out.size(); ++k) out(k) = m.historyAt(rows, mass, m.time()(k), dt);
+  return out;
+}
+}  // namespace
+
+SolutionSignals simulateSolution(const BlowSignals& blow, const Solution& solution, const ForwardModelParams& params) {
+  if (solution.soil.size() != params.elements)
+    throw std::invalid_argument("simulateSolution: the solution has " + std::to_string(solution.soil.size()) +
+                                " elements, the forward model " + std::to_string(params.elements));
+  const ForwardModel model(blow, params);
+  const SolverResult r = model.simulate(model.soilModel(solution.soil));
+  const double dt = r.t.size() > 1 ? r.t(1) - r.t(0) : 0.0;
+  SolutionSignals s;
+  s.t = model.time();
+  s.measuredForce_N = model.measuredForce();
+  s.computedForce_N = model.computedForce(r);
+  s.measuredZv_N = blow.impedance_Nspm * model.measuredVelocity();
+  const int masses = static_cast<int>(r.u.rows());
+  s.topDisplacement_m = sampleRow(model, r.u, 0, dt);
+  // The mass nearest L/2: the pile mesh is uniform in soil elements and subdivisions.
+  s.middleDisplacement_m = sampleRow(model, r.u, std::clamp(masses / 2, 0, masses - 1), dt);
+  s.toeDisplacement_m = sampleRow(model, r.u, masses - 1, dt);
+  s.toeVelocity_mps = sampleRow(model, r.v, masses - 1, dt);
+
+  const int n = params.elements;
+  const int sub = model.subdivisions();
+  s.elementDepth_m.resize(n);
+  s.maxStatic_N = Eigen::VectorXd::Zero(n);
+  s.maxDamping_N = Eigen::VectorXd::Zero(n);
+  s.maxCompression_N = Eigen::VectorXd::Zero(n);
+  s.maxTension_N = Eigen::VectorXd::Zero(n);
+  for (int e = 0; e < n; ++e) {
+    s.elementDepth_m(e) = model.elementDepth(e);
+    // Sum the element's pile masses at each step, then take the maximum (a time history per element).
+    Eigen::VectorXd st = Eigen::VectorXd::Zero(r.staticSoil.cols()), d = st;
+    for (int k = e * sub; k < std::min((e + 1) * sub, masses); ++k) {
+      st += r.staticSoil.row(k).transpose();
+      d += r.dampingSoil.row(k).transpose();
+    }
+    s.maxStatic_N(e) = st.size() ? st.maxCoeff() : 0.0;
+    s.maxDamping_N(e) = d.size() ? d.cwiseAbs().maxCoeff() : 0.0;
+    // Spring below the element's last mass (the toe element: the last spring above the toe mass).
+    const int spring = std::min((e + 1) * sub - 1, static_cast<int>(r.springForce.rows()) - 1);
+    if (spring >= 0) {
+      s.maxCompression_N(e) = std::max(0.0, r.springForce.row(spring).maxCoeff());
+      s.maxTension_N(e) = std::min(0.0, r.springForce.row(spring).minCoeff());
+    }
+  }
+  s.windows = model.windowsFor(r);
+  s.quality = model.quality(r);
+  return s;
+}
+
+}  // namespace dm

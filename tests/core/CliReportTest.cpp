@@ -1,0 +1,65 @@
+// deltamatch-cli report: every standard figure in every format plus report.pdf on a bundled record,
+// exit 0 and the files listed on stdout; a broken record exits 2 and writes nothing.
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "CliTestFixture.h"
+#include "TestHelpers.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+class CliReport : public dm::test::CliTestFixture {};
+
+TEST_F(CliReport, BundledRecordGivesEveryFigureAndTheReport) {
+  const fs::path out = m_dir / "report";
+  const auto r = cli("report \"" + dm::test::sourcePath("data/f60_mixed.csv") + "\" --out \"" + out.string() +
+                     "\" --method thesis --load-test \"" + dm::test::sourcePath("data/loadtests/f60_field.csv") +
+                     "\" --size 800x500 --dpi 96 --date 2026-01-01");
+#ifdef DM_CLI_HAS_FIGURES
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  // The single-blow figures of StandardFigures.h, each as png, svg and pdf; regression needs three blows.
+  const std::set<std::string> keys{"record",      "force_match",   "delta_curves", "error_delta",     "static",
+                                   "pile_forces", "displacements", "resistance",   "capacity_by_blow"};
+  std::set<std::string> listed;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind(out.string(), 0) == 0) listed.insert(line);
+  for (const auto& k : keys)
+    for (const char* ext : {".png", ".svg", ".pdf"}) {
+      const fs::path f = out / (k + ext);
+      EXPECT_TRUE(fs::exists(f) && fs::file_size(f) > 500) << f;
+      EXPECT_EQ(listed.count(f.string()), 1U) << f << " not listed";
+    }
+  EXPECT_TRUE(fs::exists(out / "report.pdf"));
+  EXPECT_EQ(listed.count((out / "report.pdf").string()), 1U);
+  EXPECT_NE(r.err.find("skipped regression"), std::string::npos) << r.err;
+  EXPECT_EQ(listed.size(), 3 * keys.size() + 1);
+#else
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("without figures"), std::string::npos) << r.err;
+#endif
+}
+
+TEST_F(CliReport, BrokenRecordExitsTwoAndWritesNothing) {
+  const fs::path out = m_dir / "broken";
+  const auto r =
+      cli("report \"" + dm::test::sourcePath("data/f60_mixed.csv") + "\" \"" +
+          dm::test::sourcePath("tests/data/bad/record/ragged_row.csv") + "\" --out \"" + out.string() + "\"");
+  EXPECT_EQ(r.exitCode, 2) << r.err;
+#ifdef DM_CLI_HAS_FIGURES
+  EXPECT_NE(r.err.find("ragged_row.csv:"), std::string::npos) << r.err;
+#endif
+  EXPECT_FALSE(fs::exists(out)) << "nothing may be written";
+  const auto bad = cli("report \"" + dm::test::sourcePath("data/f60_mixed.csv") + "\" --out \"" + out.string() +
+                       "\" --format png,gif");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace

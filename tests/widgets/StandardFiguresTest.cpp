@@ -1,0 +1,231 @@
+// The report figures and the PDF report (issue: report figures): every standard figure renders to PNG
+// (requested size, visible content, every curve's pen colour present), SVG (well-formed XML with paths)
+// and PDF (one page); the report PDF has the expected page count and its text has the capacity; three
+// figures are compared with committed golden PNGs.
+
+#include <gtest/gtest.h>
+#include <qwt_plot_curve.h>
+#include <QFile>
+#include <QHash>
+#include <QImage>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QXmlStreamReader>
+
+#include "ImageCompare.h"
+#include "record/RecordReader.h"
+#include "report/BlowReportData.h"
+#include "statics/FieldLoadTestReader.h"
+#include "widgets/FigureExporter.h"
+#include "widgets/ReportDocument.h"
+#include "widgets/StandardFigures.h"
+
+namespace {
+
+QString source(const char* rel) { return QStringLiteral(DM_SOURCE_DIR "/") + QString::fromLatin1(rel); }
+
+//! f60_mixed matched by the thesis routine (deterministic), with the bundled field load test.
+const dm::BlowReportData& f60() {
+  static const dm::BlowReportData d = [] {
+    dm::MatchRequest req;
+    req.method = dm::MatchMethod::Thesis;
+    const auto test = dm::FieldLoadTestReader().readFile(source("data/loadtests/f60_field.csv").toStdString());
+    return dm::prepareBlowReport(dm::RecordReader().readFile(source("data/f60_mixed.csv").toStdString()),
+                                 "data/f60_mixed.csv", req, test, "2026-01-01");
+  }();
+  return d;
+}
+
+//! Three "blows" for the project figures: the f60 result with S_p and R_d shifted.
+const std::vector<dm::BlowReportData>& project() {
+  static const std::vector<dm::BlowReportData> p = [] {
+    std::vector<dm::BlowReportData> v(3, f60());
+    for (int k = 0; k < 3; ++k) {
+      v[static_cast<std::size_t>(k)].match.solution.precompression_N += 100e3 * k;
+      v[static_cast<std::size_t>(k)].correlation->rd_N = *f60().correlation->rd_N + 90e3 * k + (k == 1 ? 20e3 : 0.0);
+    }
+    return v;
+  }();
+  return p;
+}
+
+std::vector<const dm::BlowReportData*> projectPointers() {
+  std::vector<const dm::BlowReportData*> v;
+  for (const auto& d : project()) v.push_back(&d);
+  return v;
+}
+
+double foregroundFraction(const QImage& image) {
+  QHash<QRgb, int> counts;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) ++counts[image.pixel(x, y)];
+  int background = 0;
+  for (auto it = counts.constBegin(); it != counts.constEnd(); ++it) background = std::max(background, it.value());
+  const double total = static_cast<double>(image.width()) * image.height();
+  return (total - background) / total;
+}
+
+int pixelsNear(const QImage& image, const QColor& c, int tol = 30) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor p = image.pixelColor(x, y);
+      if (std::abs(p.red() - c.red()) <= tol && std::abs(p.green() - c.green()) <= tol &&
+          std::abs(p.blue() - c.blue()) <= tol)
+        ++n;
+    }
+  return n;
+}
+
+int pdfPages(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly)) return -1;
+  // Page objects are "/Type /Page"; the page tree is "/Type /Pages".
+  const QByteArray bytes = f.readAll();
+  return static_cast<int>(bytes.count("/Type /Page") - bytes.count("/Type /Pages"));
+}
+
+QString run(const QString& program, const QStringList& args) {
+  QProcess p;
+  p.start(program, args);
+  if (!p.waitForFinished(60000) || p.exitCode() != 0) return {};
+  return QString::fromUtf8(p.readAllStandardOutput());
+}
+
+TEST(StandardFigures, EveryFigureRendersToPngSvgAndPdf) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const auto blows = projectPointers();
+  ASSERT_EQ(dm::standardFigures().size(), 10U);
+  for (const auto& info : dm::standardFigures()) {
+    SCOPED_TRACE(info.key);
+    QString why;
+    auto fig = dm::makeStandardFigure(info.id, blows, dm::units::System::SI, &why);
+    ASSERT_TRUE(fig) << why.toStdString();
+    const QString base = dir.filePath(QString::fromLatin1(info.key));
+    ASSERT_EQ(dm::FigureExporter::renderTo(fig.get(), base + ".png", QSize(1000, 700), 96),
+              dm::FigureExporter::Status::Ok);
+    const QImage png(base + ".png");
+    EXPECT_EQ(png.size(), QSize(1000, 700));
+    EXPECT_GE(foregroundFraction(png), 0.02);
+    int curves = 0;
+    for (const QString& id : fig->curveIds()) {
+      const QwtPlotCurve* c = fig->curve(id);
+      if (c->dataSize() == 0) continue;
+      ++curves;
+      EXPECT_GE(pixelsNear(png, c->pen().color()), 15) << "curve " << id.toStdString() << " not visible";
+    }
+    EXPECT_GE(curves, 1);
+    EXPECT_FALSE(fig->footer().text().isEmpty()) << "caption block";
+
+    ASSERT_EQ(dm::FigureExporter::renderTo(fig.get(), base + ".svg", QSize(1000, 700), 96),
+              dm::FigureExporter::Status::Ok);
+    QFile svg(base + ".svg");
+    ASSERT_TRUE(svg.open(QIODevice::ReadOnly));
+    QXmlStreamReader xml(&svg);
+    int paths = 0;
+    while (!xml.atEnd())
+      if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("path")) ++paths;
+    EXPECT_FALSE(xml.hasError()) << xml.errorString().toStdString();
+    EXPECT_GT(paths, 0);
+
+    ASSERT_EQ(dm::FigureExporter::renderTo(fig.get(), base + ".pdf", QSize(1000, 700), 96),
+              dm::FigureExporter::Status::Ok);
+    EXPECT_EQ(pdfPages(base + ".pdf"), 1);
+  }
+}
+
+TEST(StandardFigures, RegressionNeedsThreeBlowsWithRd) {
+  QString why;
+  EXPECT_EQ(dm::makeStandardFigure(dm::StandardFigure::Regression, {&f60()}, dm::units::System::SI, &why), nullptr);
+  EXPECT_TRUE(why.contains(QStringLiteral("three"))) << why.toStdString();
+  EXPECT_THROW((void)dm::makeStandardFigure(dm::StandardFigure::Record, {}, dm::units::System::SI),
+               std::invalid_argument);
+}
+
+TEST(StandardFigures, UsUnitsOnTheAxes) {
+  auto fig = dm::makeStandardFigure(dm::StandardFigure::ForceMatch, {&f60()}, dm::units::System::US);
+  EXPECT_TRUE(fig->axisTitle(QwtPlot::yLeft).text().contains(QStringLiteral("kip")));
+  // The computed force curve is the engine's array in kip.
+  const QwtPlotCurve* c = fig->curve(QStringLiteral("computed"));
+  ASSERT_TRUE(c);
+  EXPECT_NEAR(c->sample(10).y(), f60().signals.computedForce_N(10) / dm::units::kip, 1e-9);
+  auto res = dm::makeStandardFigure(dm::StandardFigure::Resistance, {&f60()}, dm::units::System::US);
+  EXPECT_TRUE(res->axisTitle(QwtPlot::yLeft).text().contains(QStringLiteral("ft")));
+}
+
+TEST(ReportDocument, PdfHasTheExpectedPagesAndTheCapacity) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("report.pdf"));
+  dm::ReportDocument doc({&f60()}, dm::units::System::SI);
+  ASSERT_EQ(doc.renderPdf(path), dm::ReportDocument::Status::Ok);
+  // Text pages plus 8 single-blow figures, two per page (capacity by blow and regression need a project).
+  EXPECT_GE(doc.pageCount(), 1 + 4);
+  EXPECT_EQ(pdfPages(path), doc.pageCount());
+  const QString info = run(QStringLiteral("pdfinfo"), {path});
+  ASSERT_FALSE(info.isEmpty()) << "pdfinfo (poppler-utils) is needed";
+  EXPECT_TRUE(info.contains(QRegularExpression(QStringLiteral("Pages:\\s+%1\\b").arg(doc.pageCount()))))
+      << info.toStdString();
+  const QString text = run(QStringLiteral("pdftotext"), {path, QStringLiteral("-")});
+  const QString capacity = QStringLiteral("%1 kN").arg(f60().match.solution.capacity() / dm::units::kN, 0, 'f', 1);
+  EXPECT_TRUE(text.contains(capacity)) << "capacity " << capacity.toStdString() << " not in the report text";
+  EXPECT_TRUE(text.contains(QStringLiteral("R_d")));
+  EXPECT_TRUE(text.contains(QStringLiteral("Phase III")));
+  // US report: the capacity in kip.
+  dm::ReportDocument us({&f60()}, dm::units::System::US);
+  ASSERT_EQ(us.renderPdf(path), dm::ReportDocument::Status::Ok);
+  const QString usText = run(QStringLiteral("pdftotext"), {path, QStringLiteral("-")});
+  EXPECT_TRUE(
+      usText.contains(QStringLiteral("%1 kip").arg(f60().match.solution.capacity() / dm::units::kip, 0, 'f', 1)));
+  // A project report has a section per blow and the two project figures.
+  const auto blows = projectPointers();
+  dm::ReportDocument projectDoc(blows, dm::units::System::SI);
+  ASSERT_EQ(projectDoc.renderPdf(path), dm::ReportDocument::Status::Ok);
+  EXPECT_EQ(pdfPages(path), projectDoc.pageCount());
+  EXPECT_GT(projectDoc.pageCount(), doc.pageCount());
+  // Errors: nothing to report, unwritable path.
+  dm::ReportDocument empty({});
+  EXPECT_EQ(empty.renderPdf(path), dm::ReportDocument::Status::NoBlows);
+  EXPECT_EQ(doc.renderPdf(QStringLiteral("/nonexistent-dir/x.pdf")), dm::ReportDocument::Status::WriteFailed);
+}
+
+// Golden images at a fixed size and resolution (800 x 500 px, 96 dpi). The thesis routine is
+// deterministic; the date in the caption is fixed.
+TEST(StandardFigures, GoldenImages) {
+  QTemporaryDir dir;
+  dir.setAutoRemove(false);  // keeps actual/diff images of a failure
+  for (const auto id : {dm::StandardFigure::Record, dm::StandardFigure::DeltaCurves, dm::StandardFigure::Resistance}) {
+    const auto& info = dm::standardFigureInfo(id);
+    SCOPED_TRACE(info.key);
+    auto fig = dm::makeStandardFigure(id, {&f60()}, dm::units::System::SI);
+    const QString png = dir.filePath(QString::fromLatin1(info.key) + ".png");
+    ASSERT_EQ(dm::FigureExporter::renderTo(fig.get(), png, QSize(800, 500), 96), dm::FigureExporter::Status::Ok);
+    const auto r = dm::test::compareToGolden(QImage(png), source("tests/data/golden/") + info.key + ".png", dir.path());
+    std::printf("golden %s: %s\n", info.key, qPrintable(r.message));
+    EXPECT_TRUE(r.ok) << r.message.toStdString();
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The golden comparison itself: a changed figure fails, with a count and a diff image.
+TEST(ImageCompare, DetectsAChangedFigureAndWritesADiff) {
+  if (qEnvironmentVariableIsSet("DM_UPDATE_GOLDEN")) GTEST_SKIP() << "updating golden images";
+  QTemporaryDir dir;
+  auto fig = dm::makeStandardFigure(dm::StandardFigure::Record, {&f60()}, dm::units::System::SI);
+  const QString png = dir.filePath(QStringLiteral("record.png"));
+  ASSERT_EQ(dm::FigureExporter::renderTo(fig.get(), png, QSize(800, 500), 96), dm::FigureExporter::Status::Ok);
+  QImage changed(png);
+  for (int y = 100; y < 160; ++y)
+    for (int x = 100; x < 200; ++x) changed.setPixel(x, y, qRgb(0, 0, 0));  // 6000 px = 1.5 %
+  const auto r = dm::test::compareToGolden(changed, source("tests/data/golden/record.png"), dir.path());
+  EXPECT_FALSE(r.ok);
+  EXPECT_GE(r.mismatches, 5000);
+  EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("record-diff.png")))) << r.message.toStdString();
+  EXPECT_TRUE(r.message.contains(QStringLiteral("pixels differ")));
+}
+
+}  // namespace

@@ -1,0 +1,299 @@
+#include "widgets/ReportDocument.h"
+
+#include <cmath>
+#include <memory>
+#include <utility>
+
+#include <qwt_plot_renderer.h>
+#include <QAbstractTextDocumentLayout>
+#include <QPageLayout>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QSaveFile>
+#include <QTextDocument>
+
+#include "widgets/StandardFigures.h"
+
+namespace dm {
+
+namespace {
+
+constexpr int kDpi = 300;
+
+//! Quantity formatting in the report's unit system.
+struct Fmt {
+  explicit Fmt(units::System s) : us(s == units::System::US) {}
+  bool us;
+  [[nodiscard]] QString force(double n, int digits = 1) const {
+    return std::isfinite(n) ? QStringLiteral("%1 %2")
+                                  .arg(n / (us ? units::kip : units::kN), 0, 'f', digits)
+                                  .arg(us ? QStringLiteral("kip") : QStringLiteral("kN"))
+                            : QStringLiteral("\u2014");
+  }
+  [[nodiscard]] QString length(double m, int digits = 2) const {
+    return QStringLiteral("%1 %2")
+        .arg(m / (us ? units::ft : 1.0), 0, 'f', digits)
+        .arg(us ? QStringLiteral("ft") : QStringLiteral("m"));
+  }
+  [[nodiscard]] QString small(double m, int digits = 2) const {
+    return QStringLiteral("%1 %2")
+        .arg(m / (us ? units::inch : 1e-3), 0, 'f', us ? digits + 1 : digits)
+        .arg(us ? QStringLiteral("in") : QStringLiteral("mm"));
+  }
+  [[nodiscard]] QString damping(double nspm) const {
+    return QStringLiteral("%1 %2")
+        .arg(nspm / (us ? units::kipPerFtPerS : units::kN), 0, 'f', 2)
+        .arg(us ? QStringLiteral("kip\u00b7s/ft") : QStringLiteral("kN\u00b7s/m"));
+  }
+  [[nodiscard]] QString area(double m2) const {
+    return us ? QStringLiteral("%1 in\u00b2").arg(m2 / units::in2, 0, 'f', 2)
+              : QStringLiteral("%1 cm\u00b2").arg(m2 * 1e4, 0, 'f', 1);
+  }
+  [[nodiscard]] QString modulus(double pa) const {
+    return us ? QStringLiteral("%1 ksi").arg(pa / units::ksi, 0, 'f', 0)
+              : QStringLiteral("%1 GPa").arg(pa / 1e9, 0, 'f', 1);
+  }
+  [[nodiscard]] QString speed(double mps) const {
+    return us ? QStringLiteral("%1 ft/s").arg(mps / units::ft, 0, 'f', 0)
+              : QStringLiteral("%1 m/s").arg(mps, 0, 'f', 0);
+  }
+  [[nodiscard]] static QString ms(double s, int digits = 2) {
+    return QStringLiteral("%1 ms").arg(s / units::ms, 0, 'f', digits);
+  }
+};
+
+QString row(const QString& a, const QString& b) {
+  return QStringLiteral("<tr><td>%1</td><td align=\"right\">%2</td></tr>").arg(a, b);
+}
+QString table(const QString& rows) {
+  return QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\" width=\"100%\">") + rows +
+         QStringLiteral("</table>");
+}
+QString esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
+
+QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
+  const Solution& s = d.match.solution;
+  const BlowSignals& b = d.blow;
+  QString h;
+  h += first ? QString() : QStringLiteral("<p style=\"page-break-before: always\"></p>");
+  h += QStringLiteral(
+           "<h1>DeltaMatch report</h1><p><b>%1</b> &mdash; blow %2<br/>record %3<br/>analysed %4 with "
+           "DeltaMatch 0.1.0 (Rausche 1970)</p>")
+           .arg(esc(d.record.name.empty() ? d.recordPath : d.record.name), esc(d.record.blow), esc(d.recordPath),
+                esc(d.date));
+
+  h += QStringLiteral("<h2>Pile and record</h2>");
+  QString pr;
+  pr += row(QStringLiteral("length below the gauges L"), f.length(b.pile.length()));
+  const auto& seg = b.pile.segments();
+  pr += row(QStringLiteral("segments"), QString::number(seg.size()));
+  if (!seg.empty()) {
+    pr += row(QStringLiteral("area A (top)"), f.area(seg.front().area_m2));
+    pr += row(QStringLiteral("modulus E (top)"), f.modulus(seg.front().modulus_Pa));
+    pr += row(QStringLiteral("wave speed c (top)"), f.speed(seg.front().waveSpeed()));
+  }
+  pr += row(QStringLiteral("impedance EA/c"), f.damping(b.impedance_Nspm));
+  pr += row(QStringLiteral("2L/c"), Fmt::ms(b.twoLoverC()));
+  pr += row(QStringLiteral("channels (force, motion)"),
+            QStringLiteral("%1, %2").arg(d.record.force_N.size()).arg(d.record.motion.size()));
+  pr += row(QStringLiteral("samples, sampling rate"),
+            QStringLiteral("%1, %2 kHz").arg(d.record.sampleCount()).arg(d.record.samplingRate() / 1e3, 0, 'f', 1));
+  h += table(pr);
+
+  h += QStringLiteral("<h2>Conditioning</h2>");
+  QString co;
+  co += row(QStringLiteral("impact (record time axis)"), Fmt::ms(b.impactTime_s, 3));
+  co += row(QStringLiteral("precompression S_p (App. B)"), f.force(b.precompression_N));
+  co += row(QStringLiteral("t_m, time of maximum velocity"), Fmt::ms(b.tMaxVelocity_s, 3));
+  co += row(QStringLiteral("force/velocity shift"), Fmt::ms(b.timeShift_s, 3));
+  h += table(co);
+
+  h += QStringLiteral("<h2>Method and settings</h2>");
+  QString me;
+  me += row(QStringLiteral("method"), QString::fromLatin1(toString(d.match.method)));
+  me += row(QStringLiteral("soil elements N"), QString::number(d.request.elements));
+  if (d.match.method == MatchMethod::Auto) {
+    me += row(QStringLiteral("optimizer"),
+              QStringLiteral("bounded Levenberg\u2013Marquardt, %1 restarts, %2 iterations per start")
+                  .arg(d.request.optimizer.restarts)
+                  .arg(d.request.optimizer.maxIterations));
+    me += row(QStringLiteral("capacity range tolerance"),
+              QStringLiteral("%1 % RMS misfit").arg(100.0 * d.request.optimizer.rangeTolerance, 0, 'f', 0));
+  }
+  me += row(QStringLiteral("thesis routine"), QStringLiteral("at most %1 cycles per damping distribution, quake cap %2")
+                                                  .arg(d.request.thesis.maxCycles)
+                                                  .arg(f.small(d.request.thesis.quakeCap_m)));
+  me += row(QStringLiteral("stopped"), esc(d.match.status));
+  me += row(QStringLiteral("iterations, run time"),
+            QStringLiteral("%1, %2 s").arg(d.match.iterations).arg(d.match.runtime_s, 0, 'f', 2));
+  h += table(me);
+
+  h += QStringLiteral("<h2>Result</h2>");
+  QString re;
+  re += row(QStringLiteral("<b>capacity R_o = S_o + S_p</b>"), QStringLiteral("<b>%1</b>").arg(f.force(s.capacity())));
+  re += row(QStringLiteral("capacity range"),
+            QStringLiteral("%1 \u2013 %2").arg(f.force(s.capacityRange_N[0]), f.force(s.capacityRange_N[1])));
+  re += row(QStringLiteral("precompression S_p"), f.force(s.precompression_N));
+  // The ranges are those of the dynamic shear (S_p excluded), like toe_range_N in the match JSON.
+  re += row(QStringLiteral("toe shear S_n,0"),
+            QStringLiteral("%1 (range %2 \u2013 %3)")
+                .arg(f.force(s.toe()), f.force(s.toeRange_N[0]), f.force(s.toeRange_N[1])));
+  re += row(QStringLiteral("shaft shear"),
+            QStringLiteral("%1 (range %2 \u2013 %3)")
+                .arg(f.force(s.shaft()), f.force(s.shaftRange_N[0]), f.force(s.shaftRange_N[1])));
+  re += row(QStringLiteral("toe / shaft capacity (with their S_p shares)"),
+            QStringLiteral("%1 / %2").arg(f.force(s.toeCapacity()), f.force(s.shaftCapacity())));
+  re += row(QStringLiteral("max D (sum of the element maxima)"), f.force(s.maxDamping_N));
+  re += row(QStringLiteral("match quality"), QString::number(s.quality.quality, 'f', 4));
+  re += row(QStringLiteral("E1 / CR1, E2 / CR2, E3 / CR3 (A3.74)"),
+            QStringLiteral("%1 / %2, %3 / %4, %5 / %6")
+                .arg(f.force(s.quality.e1), f.force(s.quality.cr1), f.force(s.quality.e2), f.force(s.quality.cr2),
+                     f.force(s.quality.e3), f.force(s.quality.cr3)));
+  h += table(re);
+
+  h += QStringLiteral("<h2>Resistance per element</h2>");
+  QString el = QStringLiteral(
+      "<tr><th>element</th><th>depth</th><th>S0</th><th>quake</th><th>damping d</th>"
+      "<th>max S</th><th>max D</th><th>max compression</th><th>max tension</th></tr>");
+  const SolutionSignals& sg = d.signals;
+  for (int e = 0; e < s.soil.size(); ++e)
+    el += QStringLiteral(
+              "<tr><td>%1</td><td align=\"right\">%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
+              "<td align=\"right\">%5</td><td align=\"right\">%6</td><td align=\"right\">%7</td>"
+              "<td align=\"right\">%8</td><td align=\"right\">%9</td></tr>")
+              .arg(e + 1)
+              .arg(f.length(sg.elementDepth_m(e)), f.force(s.soil.ultimate_N(e)), f.small(s.soil.quake_m(e)),
+                   f.damping(s.soil.damping_Nspm(e)), f.force(sg.maxStatic_N(e)), f.force(sg.maxDamping_N(e)),
+                   f.force(sg.maxCompression_N(e)), f.force(sg.maxTension_N(e)));
+  h += QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"2\" width=\"100%\">") + el +
+       QStringLiteral("</table>");
+
+  h += QStringLiteral("<h2>Simplified methods (App. D) and Case</h2>");
+  QString ph;
+  const PhaseSummary& p = d.match.phases;
+  ph += row(QStringLiteral("Phase I (D.1)"), f.force(p.phaseI_N));
+  ph += row(QStringLiteral("Phase II (D.3)"), f.force(p.phaseII_N));
+  ph += row(QStringLiteral("Phase IIA (D.13)"), f.force(p.phaseIIA_N));
+  ph += row(QStringLiteral("Phase III shear S_o (D.24)"), f.force(p.phaseIII_shear_N));
+  ph += row(QStringLiteral("Phase III max damping (D.25)"), f.force(p.phaseIII_maxDamping_N));
+  ph += row(QStringLiteral("Case RSP (J_c = %1)").arg(d.request.caseDamping, 0, 'f', 2), f.force(p.caseRsp_N));
+  h += table(ph);
+
+  h += QStringLiteral("<h2>Correlation with a static load test (Ch. III.1)</h2>");
+  if (d.correlation) {
+    const CorrelationResult& c = *d.correlation;
+    QString cr;
+    cr += row(QStringLiteral("max dynamic top displacement max d_A"), f.small(c.maxDynamicDisplacement_m));
+    cr += row(QStringLiteral("R_d (load test at max d_A)"),
+              c.rd_N ? f.force(*c.rd_N) : QStringLiteral("outside the test"));
+    cr += row(QStringLiteral("(3.4) bounds on max d_A"),
+              QStringLiteral("%1 \u2013 %2 (%3)")
+                  .arg(f.small(c.lowerDisplacement_m), f.small(c.upperDisplacement_m),
+                       c.withinBounds() ? QStringLiteral("inside") : QStringLiteral("outside")));
+    cr += row(QStringLiteral("load test at the bounds"),
+              QStringLiteral("%1 \u2013 %2")
+                  .arg(c.rdLower_N ? f.force(*c.rdLower_N) : QStringLiteral("\u2014"),
+                       c.rdUpper_N ? f.force(*c.rdUpper_N) : QStringLiteral("\u2014")));
+    h += table(cr);
+  } else {
+    h += QStringLiteral("<p>No field load test was given.</p>");
+  }
+  return h;
+}
+
+}  // namespace
+
+ReportDocument::ReportDocument(std::vector<const BlowReportData*> blows, units::System system)
+    : m_blows(std::move(blows)), m_system(system) {}
+
+QString ReportDocument::html() const {
+  const Fmt f(m_system);
+  QString h = QStringLiteral("<html><body>");
+  bool first = true;
+  for (const BlowReportData* d : m_blows) {
+    if (!d) continue;
+    h += blowHtml(*d, f, first);
+    first = false;
+  }
+  return h + QStringLiteral("</body></html>");
+}
+
+ReportDocument::Status ReportDocument::renderPdf(const QString& path) {
+  m_pages = 0;
+  if (m_blows.empty() || !m_blows.front()) return Status::NoBlows;
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) return Status::WriteFailed;
+  int pages = 0;
+  {
+    QPdfWriter pdf(&file);
+    pdf.setResolution(kDpi);
+    pdf.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(18, 18, 18, 18),
+                                  QPageLayout::Millimeter));
+    pdf.setTitle(QStringLiteral("DeltaMatch report"));
+    pdf.setCreator(QStringLiteral("DeltaMatch 0.1.0"));
+    QPainter painter(&pdf);
+    const QRectF page(0, 0, pdf.width(), pdf.height());
+
+    // Text: laid out for the PDF's resolution and cut into pages.
+    QTextDocument doc;
+    doc.documentLayout()->setPaintDevice(&pdf);
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setPointSizeF(9.0);
+    doc.setDefaultFont(font);
+    doc.setDefaultStyleSheet(
+        QStringLiteral("h1 { font-size: 16pt; } h2 { font-size: 11pt; margin-top: 10px; } "
+                       "th { background-color: #e8e8e8; }"));
+    doc.setHtml(html());
+    doc.setPageSize(page.size());
+    const int textPages = doc.pageCount();
+    for (int i = 0; i < textPages; ++i) {
+      if (pages > 0) pdf.newPage();
+      painter.save();
+      painter.translate(0, -i * page.height());
+      doc.drawContents(&painter, QRectF(0, i * page.height(), page.width(), page.height()));
+      painter.restore();
+      ++pages;
+    }
+
+    // Figures: two per page, vector (QwtPlotRenderer on the PDF painter).
+    QwtPlotRenderer renderer;
+    renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
+    renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasBackground, true);
+    renderer.setLayoutFlag(QwtPlotRenderer::FrameWithScales, true);
+    std::vector<std::unique_ptr<PlotView>> figures;
+    for (const StandardFigureInfo& info : standardFigures()) {
+      if (info.id == StandardFigure::CapacityByBlow && m_blows.size() < 2) continue;  // one point says nothing
+      auto fig = makeStandardFigure(info.id, m_blows, m_system);
+      if (fig) figures.push_back(std::move(fig));
+    }
+    const double gap = 0.04 * page.height();
+    const double h = 0.5 * (page.height() - gap);
+    for (std::size_t i = 0; i < figures.size(); ++i) {
+      if (i % 2 == 0) {
+        pdf.newPage();
+        ++pages;
+      }
+      const QRectF rect(0, (i % 2 == 0) ? 0.0 : h + gap, page.width(), h);
+      renderer.render(figures[i].get(), &painter, rect);
+    }
+    painter.end();
+  }
+  if (!file.commit()) return Status::WriteFailed;
+  m_pages = pages;
+  return Status::Ok;
+}
+
+QString ReportDocument::statusText(Status status) {
+  switch (status) {
+    case Status::Ok:
+      return QStringLiteral("ok");
+    case Status::NoBlows:
+      return QStringLiteral("no blows to report");
+    case Status::WriteFailed:
+      return QStringLiteral("the file could not be written");
+  }
+  return QStringLiteral("unknown status");
+}
+
+}  // namespace dm

@@ -1,0 +1,42 @@
+#pragma once
+//! \file ReportDocument.h
+//! The multi-page PDF report of one blow or of several blows, written with Qt's own printing
+//! (QPdfWriter, QTextDocument) and the Qwt renderer, without dialogs.
+
+#include <vector>
+
+#include <QString>
+
+#include "report/BlowReportData.h"
+#include "units/Units.h"
+
+namespace dm {
+
+//! Builds and renders the report: per blow a text part (title block, pile and record, conditioning,
+//! method and settings, the result table with E1-E3, the per-element table, Phase and Case results and
+//! the load-test correlation) and then the standard figures, two per page, drawn as vectors.
+class ReportDocument {
+ public:
+  //! Outcome of renderPdf().
+  enum class Status { Ok, NoBlows, WriteFailed };
+
+  //! \p blows must stay alive while the document is used.
+  explicit ReportDocument(std::vector<const BlowReportData*> blows, units::System system = units::System::SI);
+
+  //! The text part as HTML (what the PDF shows before the figures).
+  [[nodiscard]] QString html() const;
+  //! Writes the PDF (A4, 300 dpi) atomically through QSaveFile. The figures that do not apply are
+  //! listed in the text instead.
+  Status renderPdf(const QString& path);
+  //! Pages of the last renderPdf(): text pages plus figure pages.
+  [[nodiscard]] int pageCount() const { return m_pages; }
+  //! Short English description of a status.
+  [[nodiscard]] static QString statusText(Status status);
+
+ private:
+  std::vector<const BlowReportData*> m_blows;
+  units::System m_system;
+  int m_pages = 0;
+};
+
+}  // namespace dm
