@@ -55,11 +55,12 @@ struct Units {
   }
 };
 
-QString caption(const BlowReportData& d) {
+QString caption(const BlowReportData& d, const Units& u) {
   const QString pile = QString::fromStdString(d.record.name.empty() ? d.recordPath : d.record.name);
-  return QStringLiteral("%1 \u2014 blow %2 \u2014 L = %3 m \u2014 method %4 \u2014 %5")
+  return QStringLiteral("%1 \u2014 blow %2 \u2014 L = %3 %4 \u2014 method %5 \u2014 %6")
       .arg(pile, QString::fromStdString(d.record.blow))
-      .arg(d.blow.pile.length(), 0, 'f', 2)
+      .arg(d.blow.pile.length() / u.depth, 0, 'f', 2)
+      .arg(u.depthName)
       .arg(QString::fromLatin1(toString(d.match.method)), QString::fromStdString(d.date));
 }
 
@@ -324,7 +325,7 @@ std::unique_ptr<PlotView> makeStandardFigure(StandardFigure id, const std::vecto
   const BlowReportData& d = *blows.front();
   const Units u(system);
   std::unique_ptr<PlotView> p;
-  QString footer = caption(d);
+  QString footer = caption(d, u);
   switch (id) {
     case StandardFigure::Record:
       p = recordFigure(d, u);
