@@ -1,26 +1,19 @@
 // Atomic output files for the CLI: a crash or a full disk never leaves a half-written result.
 
-#include <filesystem>
-#include <fstream>
+#include <exception>
+#include <ostream>
 
 #include "CliCommands.h"
+#include "common/AtomicFile.h"
 
 namespace dm::cli {
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".part";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw InputError("cannot write " + path);
-    f << text;
-    f.flush();
-    if (!f) {
-      f.close();
-      std::filesystem::remove(tmp);
-      throw InputError("error while writing " + path);
-    }
+  try {
+    dm::writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+  } catch (const std::exception& e) {
+    throw InputError("cannot write " + path + ": " + e.what());  // exit 2: usually a bad --out path
   }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace dm::cli

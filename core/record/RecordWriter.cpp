@@ -1,5 +1,7 @@
 #include "record/RecordWriter.h"
 
+#include "common/AtomicFile.h"
+
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -85,26 +87,7 @@ void RecordWriter::write(const Record& record, std::ostream& out) const {
 }
 
 void RecordWriter::writeFile(const Record& record, const std::string& path) const {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::random_device rd;
-  // Same directory as the target, so that the rename cannot cross file systems.
-  fs::path temp = target;
-  temp += ".tmp" + std::to_string(rd());
-  try {
-    {
-      std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-      if (!out) throw std::runtime_error("cannot create '" + temp.string() + "'");
-      write(record, out);
-      out.close();
-      if (!out) throw std::runtime_error("cannot write '" + temp.string() + "'");
-    }
-    fs::rename(temp, target);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(temp, ec);
-    throw;
-  }
+  writeFileAtomically(path, [&](std::ostream& out) { write(record, out); });
 }
 
 }  // namespace dm

@@ -1,0 +1,12 @@
+#include "project/Project.h"
+
+namespace dm {
+
+ConditioningParams ProjectBlow::conditioning() const {
+  ConditioningParams p;
+  p.impactTime_s = impactTime_s;
+  p.precompression_N = precompression_N;
+  return p;
+}
+
+}  // namespace dm

@@ -1,0 +1,245 @@
+#include "project/ProjectFile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "common/AtomicFile.h"
+#include "record/RecordError.h"
+#include "record/RecordReader.h"
+#include "record/RecordWriter.h"
+
+namespace dm {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+constexpr const char* kFormat = "deltamatch-project";
+
+//! Reads one project's JSON with the file name for messages; semantic errors name the JSON location.
+class Parser {
+ public:
+  Parser(std::string source, std::string folder) : m_source(std::move(source)), m_folder(std::move(folder)) {}
+
+  Project parse(const std::string& text) {
+    if (text.size() > ProjectFile::kMaxBytes)
+      fail(0, "the file is larger than " + std::to_string(ProjectFile::kMaxBytes >> 20) + " MB");
+    json j;
+    int depth = 0;
+    try {
+      j = json::parse(text, [&](int, json::parse_event_t event, json&) {
+        if (event == json::parse_event_t::object_start || event == json::parse_event_t::array_start) {
+          if (++depth > ProjectFile::kMaxDepth)
+            fail(0, "JSON nested deeper than " + std::to_string(ProjectFile::kMaxDepth) + " levels");
+        } else if (event == json::parse_event_t::object_end || event == json::parse_event_t::array_end) {
+          --depth;
+        }
+        return true;
+      });
+    } catch (const json::parse_error& e) {
+      const auto upto = std::min<std::size_t>(e.byte, text.size());
+      const int line =
+          1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
+      fail(line, std::string("not valid JSON: ") + e.what());
+    }
+    if (!j.is_object()) fail(0, "not a DeltaMatch project (the top level is not a JSON object)");
+    if (!j.contains("format") || j["format"] != kFormat)
+      fail(0, "not a DeltaMatch project (\"format\" is not \"deltamatch-project\")");
+    if (!j.contains("version") || !j["version"].is_number_integer()) fail(0, "\"version\": expected an integer");
+    const int version = j["version"].get<int>();
+    if (version > Project::kVersion)
+      fail(0, "written by a newer DeltaMatch (project version " + std::to_string(version) +
+                  "; this build reads up to " + std::to_string(Project::kVersion) + ")");
+    if (version < 1) fail(0, "\"version\": " + std::to_string(version) + " is not a project version");
+
+    Project p;
+    allowOnly(j, "", {"format", "version", "name", "units", "notes", "load_test", "blows"});
+    p.name = optString(j, "name", "");
+    p.notes = optString(j, "notes", "");
+    const std::string units = optString(j, "units", "si");
+    if (units != "si" && units != "us") fail(0, "\"units\": expected \"si\" or \"us\", got \"" + units + "\"");
+    p.units = units == "us" ? units::System::US : units::System::SI;
+    if (j.contains("load_test") && !j["load_test"].is_null()) {
+      if (!j["load_test"].is_string()) fail(0, "\"load_test\": expected a path or null");
+      p.loadTestPath = resolve(j["load_test"].get<std::string>());
+    }
+    if (!j.contains("blows") || !j["blows"].is_array()) fail(0, "\"blows\": expected an array");
+    if (j["blows"].size() > ProjectFile::kMaxBlows)
+      fail(0, "more than " + std::to_string(ProjectFile::kMaxBlows) + " blows");
+    for (std::size_t i = 0; i < j["blows"].size(); ++i)
+      p.blows.push_back(blow(j["blows"][i], "blows[" + std::to_string(i) + "]"));
+    return p;
+  }
+
+ private:
+  [[noreturn]] void fail(int line, const std::string& reason) const { throw RecordError(m_source, line, reason); }
+
+  void allowOnly(const json& o, const std::string& where, std::initializer_list<const char*> keys) const {
+    for (auto it = o.begin(); it != o.end(); ++it)
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return it.key() == k; }))
+        fail(0, (where.empty() ? std::string() : where + ": ") + "unknown key \"" + it.key() + "\"");
+  }
+
+  std::string optString(const json& o, const char* key, const std::string& def, const std::string& where = "") const {
+    if (!o.contains(key) || o[key].is_null()) return def;
+    if (!o[key].is_string()) fail(0, (where.empty() ? std::string() : where + ".") + key + ": expected a string");
+    return o[key].get<std::string>();
+  }
+
+  std::optional<double> optNumber(const json& o, const char* key, const std::string& where) const {
+    if (!o.contains(key) || o[key].is_null()) return std::nullopt;
+    if (!o[key].is_number() || !std::isfinite(o[key].get<double>()))
+      fail(0, where + "." + key + ": expected a finite number or null");
+    return o[key].get<double>();
+  }
+
+  //! Relative paths stay relative to the project folder; nothing else is interpreted.
+  std::string resolve(const std::string& stored) const {
+    if (stored.empty()) fail(0, "empty path");
+    const fs::path p(stored);
+    if (p.is_absolute()) return p.lexically_normal().string();
+    return (fs::path(m_folder) / p).lexically_normal().string();
+  }
+
+  Eigen::VectorXd numbers(const json& o, const char* key, const std::string& where) const {
+    if (!o.contains(key) || !o[key].is_array()) fail(0, where + "." + key + ": expected an array of numbers");
+    Eigen::VectorXd v(static_cast<Eigen::Index>(o[key].size()));
+    for (std::size_t k = 0; k < o[key].size(); ++k) {
+      const json& x = o[key][k];
+      if (!x.is_number() || !std::isfinite(x.get<double>()) || x.get<double>() < 0.0)
+        fail(0, where + "." + key + "[" + std::to_string(k) + "]: expected a finite number >= 0");
+      v(static_cast<Eigen::Index>(k)) = x.get<double>();
+    }
+    return v;
+  }
+
+  ProjectBlow blow(const json& b, const std::string& where) const {
+    if (!b.is_object()) fail(0, where + ": expected an object");
+    allowOnly(b, where, {"record", "embedded_record", "markers", "notes", "solutions"});
+    ProjectBlow out;
+    if (!b.contains("record") || !b["record"].is_string()) fail(0, where + ".record: expected a path");
+    out.recordPath = resolve(b["record"].get<std::string>());
+    const std::string embedded = optString(b, "embedded_record", "", where);
+    std::error_code ec;
+    if (fs::is_regular_file(out.recordPath, ec)) {
+      out.record = RecordReader().readFile(out.recordPath);  // a broken referenced file is an error, not a fallback
+    } else if (!embedded.empty()) {
+      std::istringstream in(embedded);
+      out.record = RecordReader().read(in, m_source + " (" + where + ".embedded_record)");
+      out.fromEmbeddedCopy = true;
+    } else {
+      fail(0, where + ".record: '" + out.recordPath + "' not found and no embedded copy");
+    }
+    out.notes = optString(b, "notes", "", where);
+    if (b.contains("markers") && !b["markers"].is_null()) {
+      const json& m = b["markers"];
+      if (!m.is_object()) fail(0, where + ".markers: expected an object");
+      allowOnly(m, where + ".markers", {"impact_time_s", "precompression_N"});
+      out.impactTime_s = optNumber(m, "impact_time_s", where + ".markers");
+      out.precompression_N = optNumber(m, "precompression_N", where + ".markers");
+    }
+    if (b.contains("solutions")) {
+      if (!b["solutions"].is_array()) fail(0, where + ".solutions: expected an array");
+      for (std::size_t k = 0; k < b["solutions"].size(); ++k) {
+        const std::string w = where + ".solutions[" + std::to_string(k) + "]";
+        const json& s = b["solutions"][k];
+        if (!s.is_object()) fail(0, w + ": expected an object");
+        allowOnly(s, w, {"name", "method", "S0_N", "quake_m", "damping_Nspm"});
+        ProjectSolution sol;
+        sol.name = optString(s, "name", "solution " + std::to_string(k + 1), w);
+        sol.method = optString(s, "method", "inspection", w);
+        sol.soil.ultimate_N = numbers(s, "S0_N", w);
+        sol.soil.quake_m = numbers(s, "quake_m", w);
+        sol.soil.damping_Nspm = numbers(s, "damping_Nspm", w);
+        if (sol.soil.quake_m.size() != sol.soil.ultimate_N.size() ||
+            sol.soil.damping_Nspm.size() != sol.soil.ultimate_N.size() || sol.soil.ultimate_N.size() < 2)
+          fail(0, w + ": S0_N, quake_m and damping_Nspm need the same length (>= 2)");
+        out.solutions.push_back(std::move(sol));
+      }
+    }
+    return out;
+  }
+
+  std::string m_source;
+  std::string m_folder;
+};
+
+json solutionJson(const ProjectSolution& s) {
+  auto arr = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  return {{"name", s.name},
+          {"method", s.method},
+          {"S0_N", arr(s.soil.ultimate_N)},
+          {"quake_m", arr(s.soil.quake_m)},
+          {"damping_Nspm", arr(s.soil.damping_Nspm)}};
+}
+
+//! A path as stored: relative to \p folder (also with ".."), so that a project folder can move together
+//! with its records; absolute only when no relative path exists (another root).
+std::string storedPath(const std::string& path, const fs::path& folder) {
+  const fs::path abs = fs::absolute(path).lexically_normal();
+  const fs::path rel = abs.lexically_relative(folder);
+  return rel.empty() ? abs.generic_string() : rel.generic_string();
+}
+
+}  // namespace
+
+Project ProjectFile::read(std::istream& in, const std::string& sourceName, const std::string& folder) {
+  std::string text;
+  char buffer[1 << 16];
+  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxBytes) break;
+  }
+  return Parser(sourceName, folder).parse(text);
+}
+
+Project ProjectFile::read(const std::string& path) {
+  std::error_code ec;
+  const auto size = fs::file_size(path, ec);
+  if (ec) throw RecordError(path, 0, "cannot open the project file");
+  if (size > kMaxBytes)
+    throw RecordError(path, 0, "the file is larger than " + std::to_string(kMaxBytes >> 20) + " MB");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RecordError(path, 0, "cannot open the project file");
+  return read(in, path, fs::absolute(path).parent_path().string());
+}
+
+void ProjectFile::write(const Project& project, const std::string& path, bool embedRecords) {
+  const fs::path folder = fs::absolute(path).parent_path().lexically_normal();
+  json j;
+  j["format"] = kFormat;
+  j["version"] = Project::kVersion;
+  j["name"] = project.name;
+  j["units"] = project.units == units::System::US ? "us" : "si";
+  j["notes"] = project.notes;
+  j["load_test"] = project.loadTestPath ? json(storedPath(*project.loadTestPath, folder)) : json(nullptr);
+  json blows = json::array();
+  for (const ProjectBlow& b : project.blows) {
+    json solutions = json::array();
+    for (const auto& s : b.solutions) solutions.push_back(solutionJson(s));
+    json jb{{"record", storedPath(b.recordPath, folder)},
+            {"markers",
+             {{"impact_time_s", b.impactTime_s ? json(*b.impactTime_s) : json(nullptr)},
+              {"precompression_N", b.precompression_N ? json(*b.precompression_N) : json(nullptr)}}},
+            {"notes", b.notes},
+            {"solutions", solutions}};
+    if (embedRecords) {
+      std::ostringstream embedded;
+      RecordWriter(b.record.sourceUnits).write(b.record, embedded);
+      jb["embedded_record"] = embedded.str();
+    }
+    blows.push_back(std::move(jb));
+  }
+  j["blows"] = blows;
+  const std::string text = j.dump(2) + "\n";
+  writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
+}  // namespace dm

@@ -1,0 +1,33 @@
+#pragma once
+//! \file ProjectFile.h
+//! The project file: JSON, `"format": "deltamatch-project"`, `"version": 1` (schema in data/README.md).
+//! Data only: nothing in it is executed. Paths are stored relative to the project's folder where
+//! possible and resolved against it on reading.
+
+#include <cstddef>
+#include <istream>
+#include <string>
+
+#include "project/Project.h"
+
+namespace dm {
+
+class ProjectFile {
+ public:
+  static constexpr std::size_t kMaxBytes = 256u << 20;  //!< larger files are refused
+  static constexpr int kMaxDepth = 32;                  //!< deeper JSON nesting is refused
+  static constexpr std::size_t kMaxBlows = 10000;
+
+  //! Reads \p path. Throws dm::RecordError naming the file, the line (for JSON syntax errors) and the
+  //! problem: not a project, a newer version, missing or mistyped keys, a record that can be read
+  //! neither from its path nor from the embedded copy, limits exceeded.
+  [[nodiscard]] static Project read(const std::string& path);
+  //! Same from a stream; relative paths are resolved against \p folder.
+  [[nodiscard]] static Project read(std::istream& in, const std::string& sourceName, const std::string& folder);
+  //! Writes \p project to \p path atomically (the old file stays intact on any failure). Record and load
+  //! test paths are written relative to the project's folder; with \p embedRecords each record is also
+  //! embedded (used when the referenced file is missing). Throws std::runtime_error.
+  static void write(const Project& project, const std::string& path, bool embedRecords = true);
+};
+
+}  // namespace dm
