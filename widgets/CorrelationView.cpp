@@ -42,6 +42,8 @@ void CorrelationView::setData(const Eigen::Ref<const Eigen::VectorXd>& x_N,
   const SeriesMap toDisplay{1.0 / unit, 0.0};
   setAxisQuantities(xName, unitName, yName, unitName);
 
+  m_unitName = unitName;
+  m_unit = unit;
   QwtPlotCurve* points = setCurve(kPoints, QStringLiteral("data (n = %1)").arg(f.n()),
                                   new EigenSeriesData(Eigen::VectorXd(x_N), Eigen::VectorXd(y_N), toDisplay, toDisplay),
                                   QPen(kPointColor, 1.0));
@@ -57,17 +59,10 @@ void CorrelationView::setData(const Eigen::Ref<const Eigen::VectorXd>& x_N,
     const Eigen::Vector2d ys(b, m * hi + b);
     setCurve(id, title, new EigenSeriesData(Eigen::VectorXd(xs), Eigen::VectorXd(ys), toDisplay, toDisplay), pen);
   };
-  const double bDisplay = f.intercept() / unit;
-  const double sbDisplay = f.sigmaIntercept() / unit;
-  line(kFit,
-       QStringLiteral("fit (3.5): y = %1 x %2 %3 %4, r = %5")
-           .arg(number(f.slope(), 3), bDisplay < 0 ? QStringLiteral("\u2212") : QStringLiteral("+"),
-                number(std::abs(bDisplay), 1), unitName, number(f.r(), 3)),
-       f.slope(), f.intercept(), QPen(kFitColor, 2.0));
-  line(kUpper,
-       QStringLiteral("\u00b1\u03c3 (3.6): \u03c3_m = %1, \u03c3_b = %2 %3")
-           .arg(number(f.sigmaSlope(), 3), number(sbDisplay, 1), unitName),
-       f.slope() + f.sigmaSlope(), f.intercept() + f.sigmaIntercept(), QPen(kBandColor, 1.2, Qt::DashLine));
+  // Short legend entries (the numbers are in statisticsText()), so the legend keeps to one or two rows.
+  line(kFit, QStringLiteral("fit y = m x + b (3.5)"), f.slope(), f.intercept(), QPen(kFitColor, 2.0));
+  line(kUpper, QStringLiteral("\u00b1\u03c3 lines (3.6)"), f.slope() + f.sigmaSlope(),
+       f.intercept() + f.sigmaIntercept(), QPen(kBandColor, 1.2, Qt::DashLine));
   line(kLower, QString(), f.slope() - f.sigmaSlope(), f.intercept() - f.sigmaIntercept(),
        QPen(kBandColor, 1.2, Qt::DashLine));
   if (QwtPlotCurve* lower = curve(kLower)) lower->setItemAttribute(QwtPlotItem::Legend, false);
@@ -79,6 +74,17 @@ void CorrelationView::setData(const Eigen::Ref<const Eigen::VectorXd>& x_N,
   setAxisScale(QwtPlot::yLeft, 0.0, hi / unit);
   replot();
   zoomer()->setZoomBase(false);
+}
+
+QString CorrelationView::statisticsText() const {
+  if (!m_fit) return {};
+  const LinearRegression& f = *m_fit;
+  const double b = f.intercept() / m_unit;
+  return QStringLiteral("m = %1 \u00b1 %2, b = %3 \u00b1 %4 %5, r = %6, n = %7")
+      .arg(number(f.slope(), 3), number(f.sigmaSlope(), 3),
+           (b < 0 ? QStringLiteral("\u2212") : QString()) + number(std::abs(b), 1),
+           number(f.sigmaIntercept() / m_unit, 1), m_unitName, number(f.r(), 3))
+      .arg(f.n());
 }
 
 }  // namespace dm

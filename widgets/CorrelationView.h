@@ -17,7 +17,8 @@ namespace dm {
 
 //! Scatter of (x_i, y_i) forces with the line y = m x + b (3.5), the band lines
 //! y = (m + sigma_m) x + (b + sigma_b) and y = (m - sigma_m) x + (b - sigma_b) (3.6) and the 45-degree
-//! line y = x. The legend and title give m, b, r and n. Forces in kN (SI) or kip (US).
+//! line y = x. statisticsText() gives m, b, their sigmas, r and n (for the title). Forces in kN (SI) or
+//! kip (US).
 class CorrelationView : public PlotView {
   Q_OBJECT
 
@@ -40,9 +41,13 @@ class CorrelationView : public PlotView {
                LinearRegression::Denominator denominator = LinearRegression::Denominator::NMinus2);
   //! The fit of the data shown, empty before setData().
   [[nodiscard]] const std::optional<LinearRegression>& fit() const { return m_fit; }
+  //! "m = 0.949 +- 0.078, b = -11.8 +- 11.8 kip, r = 0.944, n = 20" for a title; empty before setData().
+  [[nodiscard]] QString statisticsText() const;
 
  private:
   std::optional<LinearRegression> m_fit;
+  QString m_unitName;
+  double m_unit = 1.0;
 };
 
 }  // namespace dm

@@ -377,9 +377,13 @@ std::unique_ptr<PlotView> makeStandardFigure(StandardFigure id, const std::vecto
       break;
     }
   }
+  // The regression's numbers go into the caption line, whose smaller font keeps them on the figure.
+  if (const auto* corr = dynamic_cast<const CorrelationView*>(p.get()))
+    footer = corr->statisticsText() + QStringLiteral("\n") + footer;
   style(*p, QString::fromUtf8(standardFigureInfo(id).title), footer);
   p->updateLegend();  // drops the entries of curves hidden from the legend after they were attached
   if (id != StandardFigure::Regression && id != StandardFigure::CapacityByBlow) p->rescale();
+  p->replot();  // updates the scales of figures with fixed axes before they are rendered
   return p;
 }
 

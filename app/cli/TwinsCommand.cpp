@@ -1,5 +1,6 @@
 // twins --thesis DIR --shear SPLIT.csv --out DIR: the synthetic twins of the thesis's Ch. III data sets
-// (core/synth/ThesisTwins). Writes models/setNN.json, setNN.csv, setNN.truth.json and twins.csv.
+// (core/synth/ThesisTwins). Writes models/setNN.json, setNN.csv, setNN.truth.json, twins.csv and the
+// project twins.dmproj.
 
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "CliCommands.h"
+#include "project/ProjectFile.h"
 #include "record/RecordWriter.h"
 #include "synth/RecordGenerator.h"
 #include "synth/ThesisTwins.h"
@@ -41,6 +43,10 @@ void registerTwins(CLI::App& app) {
   cmd->callback([opts]() {
     const std::vector<TwinSpec> specs = ThesisTwins::readSpecs(opts->thesis, opts->shear);
     std::filesystem::create_directories(std::filesystem::path(opts->out) / "models");
+    Project project;
+    project.name = "Thesis Ch. III twins";
+    project.units = units::System::US;
+    project.notes = "Synthetic twins of the thesis's data sets 3 and 5-24 (data/twins/README.md).";
     std::ostringstream table;
     table << "# The thesis twins (data/twins/README.md): generator truth next to the Table 3.3 values.\n"
              "# Written by deltamatch-cli twins; do not edit.\n"
@@ -56,6 +62,11 @@ void registerTwins(CLI::App& app) {
       const SynthResult r = RecordGenerator(SynthModel::fromFile(modelPath)).generate();
       RecordWriter(r.record.sourceUnits).writeFile(r.record, opts->out + "/" + stem + ".csv");
       r.truth.writeFile(opts->out + "/" + stem + ".truth.json");
+      ProjectBlow blow;
+      blow.recordPath = opts->out + "/" + stem + ".csv";
+      blow.record = r.record;
+      blow.notes = "data set " + spec.dataSet + ", " + spec.pileName + ": " + spec.shearBasis;
+      project.blows.push_back(std::move(blow));
       table << spec.dataSet << ',' << spec.pileName << ',' << spec.hammer << ',' << fixed(spec.length_m / units::ft, 1)
             << ',' << fixed(spec.area_m2 / units::in2, 2) << ',' << fixed(r.truth.capacity_N() / units::kip, 1) << ','
             << fixed(r.truth.precompression_N / units::kip, 1) << ',' << fixed(r.truth.toeUltimate_N / units::kip, 1)
@@ -67,6 +78,8 @@ void registerTwins(CLI::App& app) {
                 << fixed(spec.maxDamping_N / units::kip, 1) << ")\n";
     }
     writeFileAtomically(opts->out + "/twins.csv", table.str());
+    // The records sit next to the project, so it does not embed copies.
+    ProjectFile::write(project, opts->out + "/twins.dmproj", false);
   });
 }
 

@@ -10,6 +10,8 @@
 
 #include "CliTestFixture.h"
 #include "TestHelpers.h"
+#include "project/ProjectFile.h"
+#include "record/RecordReader.h"
 
 namespace {
 
@@ -43,6 +45,38 @@ TEST_F(CliReport, BundledRecordGivesEveryFigureAndTheReport) {
 #else
   EXPECT_EQ(r.exitCode, 2);
   EXPECT_NE(r.err.find("without figures"), std::string::npos) << r.err;
+#endif
+}
+
+// A project (.dmproj) brings its blows, markers, units and load test; with three blows that have R_d
+// the regression figure (Figs. 3.50-3.52) is drawn too.
+TEST_F(CliReport, ProjectGivesPerBlowFiguresAndTheProjectFigures) {
+  dm::Project p;
+  p.name = "three blows";
+  p.units = dm::units::System::US;
+  p.loadTestPath = dm::test::sourcePath("data/loadtests/f60_field.csv");
+  for (const char* rec : {"data/f60_mixed.csv", "data/f60_mixed_us.csv", "data/f60_mixed.csv"}) {
+    dm::ProjectBlow b;
+    b.recordPath = dm::test::sourcePath(rec);
+    b.record = dm::RecordReader().readFile(b.recordPath);
+    p.blows.push_back(b);
+  }
+  p.blows[2].precompression_N = 150e3;  // a marker override: another S_p, so another R_o
+  const fs::path proj = m_dir / "three.dmproj";
+  dm::ProjectFile::write(p, proj.string(), false);
+  const fs::path out = m_dir / "project";
+  const auto r = cli("report \"" + proj.string() + "\" --out \"" + out.string() +
+                     "\" --method thesis --format png --size 640x400 --date 2026-01-01");
+#ifdef DM_CLI_HAS_FIGURES
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(fs::exists(out / "regression.png")) << r.out << r.err;
+  EXPECT_TRUE(fs::exists(out / "capacity_by_blow.png"));
+  EXPECT_TRUE(fs::exists(out / "01_f60_mixed_force_match.png"));
+  EXPECT_TRUE(fs::exists(out / "02_f60_mixed_us_static.png"));
+  EXPECT_TRUE(fs::exists(out / "03_f60_mixed_force_match.png"));
+  EXPECT_TRUE(fs::exists(out / "report.pdf"));
+#else
+  EXPECT_EQ(r.exitCode, 2);
 #endif
 }
 

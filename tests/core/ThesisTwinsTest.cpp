@@ -111,6 +111,9 @@ TEST_F(ThesisTwinsCli, BundledTwinsAreWhatTheGeneratorMakes) {
           << f << ": run data/twins/generate.sh";
   }
   EXPECT_TRUE(dm::test::slurp(m_dir / "twins.csv") == dm::test::slurp(dm::test::sourcePath("data/twins/twins.csv")));
+  // The demonstration project lists the 21 records, relative to its folder, so it matches too.
+  EXPECT_TRUE(dm::test::slurp(m_dir / "twins.dmproj") ==
+              dm::test::slurp(dm::test::sourcePath("data/twins/twins.dmproj")));
 }
 
 TEST_F(ThesisTwinsCli, BatchOverTheTwinsReproducesTheChapterIIIRegression) {

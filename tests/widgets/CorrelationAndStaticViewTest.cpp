@@ -55,7 +55,9 @@ TEST(CorrelationView, DrawsTheFitAndBandLinesOfThreeSix) {
   EXPECT_NEAR(lower->sample(1).y(), (f.slope() - f.sigmaSlope()) * end.x() + bKip - f.sigmaIntercept() / dm::units::kip,
               1e-9);
   EXPECT_NEAR(f.slope(), 0.9, 0.05);
-  EXPECT_TRUE(fit->title().text().contains(QStringLiteral("r = ")));
+  EXPECT_TRUE(view.statisticsText().contains(QStringLiteral("r = %1").arg(f.r(), 0, 'f', 3)))
+      << view.statisticsText().toStdString();
+  EXPECT_TRUE(view.statisticsText().contains(QStringLiteral("n = 6")));
   EXPECT_EQ(view.curve(dm::CorrelationView::kPoints)->dataSize(), 6U);
   // Too few points: the engine's error comes through.
   EXPECT_THROW(view.setData(x.head(2), y.head(2), QStringLiteral("x"), QStringLiteral("y")), std::invalid_argument);

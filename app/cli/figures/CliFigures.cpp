@@ -51,9 +51,10 @@ void writeCorrelationFigure(const std::string& path, const Eigen::VectorXd& x_N,
     throw InputError("cannot write " + path + ": the figure format follows the suffix: .png, .svg or .pdf");
   ensureApplication();
   CorrelationView view;
-  view.setTitle(QStringLiteral("%1 against %2").arg(QString::fromStdString(yName), QString::fromStdString(xName)));
   view.setData(x_N, y_N, QString::fromStdString(xName), QString::fromStdString(yName), system,
                sigmaN ? LinearRegression::Denominator::N : LinearRegression::Denominator::NMinus2);
+  view.setTitle(QStringLiteral("%1 against %2\n%3")
+                    .arg(QString::fromStdString(yName), QString::fromStdString(xName), view.statisticsText()));
   exportOrThrow(&view, path, size);
 }
 

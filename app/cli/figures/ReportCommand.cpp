@@ -1,10 +1,11 @@
-// deltamatch-cli report RECORD... --out DIR [--format png,svg,pdf] [--method auto|thesis] [--elements N]
+// deltamatch-cli report RECORD...|PROJECT.dmproj --out DIR [--format png,svg,pdf] [--method auto|thesis] [--elements N]
 //                    [--size WxH] [--dpi N] [--units si|us] [--load-test FILE] [--date YYYY-MM-DD]
 // Every standard figure in every format plus report.pdf, rendered off-screen by the GUI's views.
 // All input is read, conditioned and matched before anything is written; a failed write removes what
 // this run wrote, so an error never leaves a partial report.
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +19,7 @@
 
 #include "../CliCommands.h"
 #include "../CliFigures.h"
+#include "project/ProjectFile.h"
 #include "record/RecordReader.h"
 #include "report/BlowReportData.h"
 #include "statics/FieldLoadTestReader.h"
@@ -37,7 +39,7 @@ struct ReportOptions {
   int elements = 10;
   std::string size = "1200x800";
   int dpi = 150;
-  std::string units = "si";
+  std::string units;
   std::string loadTest;
   std::string date;
 };
@@ -78,25 +80,44 @@ void registerReport(CLI::App& app) {
   cmd->add_option("--elements", o->elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
   cmd->add_option("--size", o->size, "figure size WxH in pixels (default 1200x800)");
   cmd->add_option("--dpi", o->dpi, "figure resolution (default 150)");
-  cmd->add_option("--units", o->units, "si (default) or us")->check(CLI::IsMember({"si", "us"}));
+  cmd->add_option("--units", o->units, "si (default; a project: its units) or us")->check(CLI::IsMember({"si", "us"}));
   cmd->add_option("--load-test", o->loadTest, "field static load test for R_d (deltamatch-loadtest CSV)");
   cmd->add_option("--date", o->date, "date in the captions (default: today, UTC)");
   cmd->callback([o] {
     const std::vector<std::string> formats = splitFormats(o->formats);
     const FigureSize size = parseFigureSize(o->size, o->dpi);
-    const units::System system = units::parseSystem(o->units);
+    // A project brings its blows (with their markers), units and load test; options override them.
+    const bool isProject = o->records.size() == 1 && std::filesystem::path(o->records[0]).extension() == ".dmproj";
+    std::optional<Project> project;
+    if (isProject) project = ProjectFile::read(o->records[0]);
+    units::System system = project ? project->units : units::System::SI;
+    if (!o->units.empty()) system = units::parseSystem(o->units);
     std::optional<LoadTestCurve> test;
-    if (!o->loadTest.empty()) test = FieldLoadTestReader().readFile(o->loadTest);
-    std::vector<Record> records;
-    for (const std::string& p : o->records) records.push_back(RecordReader().readFile(p));
+    if (!o->loadTest.empty())
+      test = FieldLoadTestReader().readFile(o->loadTest);
+    else if (project && project->loadTestPath)
+      test = FieldLoadTestReader().readFile(*project->loadTestPath);
     MatchRequest request;
     request.method = parseMatchMethod(o->method);
     request.elements = o->elements;
     const std::string date = o->date.empty() ? today() : o->date;
     std::vector<BlowReportData> data;
-    data.reserve(records.size());
-    for (std::size_t i = 0; i < records.size(); ++i)
-      data.push_back(prepareBlowReport(records[i], o->records[i], request, test, date));
+    if (project) {
+      data.reserve(project->blows.size());
+      for (const ProjectBlow& b : project->blows) {
+        const ConditioningParams cp = b.conditioning();
+        const BlowSignals blow = condition(b.record, cp);
+        data.push_back(
+            completeBlowReport(b.record, b.recordPath, cp, blow, request, matchBlow(blow, request), test, date));
+      }
+      if (data.empty()) throw InputError(o->records[0] + ": the project has no blows");
+    } else {
+      std::vector<Record> records;
+      for (const std::string& p : o->records) records.push_back(RecordReader().readFile(p));
+      data.reserve(records.size());
+      for (std::size_t i = 0; i < records.size(); ++i)
+        data.push_back(prepareBlowReport(records[i], o->records[i], request, test, date));
+    }
 
     ensureFigureApplication();
     std::vector<const BlowReportData*> all;
@@ -120,8 +141,8 @@ void registerReport(CLI::App& app) {
     };
     const bool several = data.size() > 1;
     for (const StandardFigureInfo& info : standardFigures()) {
-      const bool project = info.id == StandardFigure::CapacityByBlow || info.id == StandardFigure::Regression;
-      if (project) {
+      const bool projectFigure = info.id == StandardFigure::CapacityByBlow || info.id == StandardFigure::Regression;
+      if (projectFigure) {
         QString why;
         auto fig = makeStandardFigure(info.id, all, system, &why);
         if (!fig) {
@@ -131,9 +152,13 @@ void registerReport(CLI::App& app) {
         write(fig.get(), info.key);
         continue;
       }
-      for (const auto& d : data) {
-        auto fig = makeStandardFigure(info.id, {&d}, system);
-        const std::string prefix = several ? fs::path(d.recordPath).stem().string() + "_" : std::string();
+      for (std::size_t i = 0; i < data.size(); ++i) {
+        auto fig = makeStandardFigure(info.id, {&data[i]}, system);
+        // Several blows: "NN_<record>_" keeps the files apart even when two blows share a record.
+        char number[24];
+        std::snprintf(number, sizeof number, "%02zu_", i + 1);
+        const std::string prefix =
+            several ? number + fs::path(data[i].recordPath).stem().string() + "_" : std::string();
         write(fig.get(), prefix + info.key);
       }
     }
