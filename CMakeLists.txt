@@ -14,6 +14,7 @@ option(DM_BUILD_GUI "Build the Qt/Qwt widgets and the GUI" ON)
 option(DM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(DM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(DM_BUILD_FUZZ "Build the libFuzzer harnesses (clang only; instruments the whole build)" OFF)
 
 # Common warning set, applied per target through this interface library.
 add_library(dm_warnings INTERFACE)
@@ -26,6 +27,13 @@ endif()
 if(DM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(DM_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DM_BUILD_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -42,6 +50,10 @@ if(DM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+if(DM_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 message(STATUS "DeltaMatch ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, Eigen ${Eigen3_VERSION}, "
-               "GUI ${DM_BUILD_GUI}, tests ${DM_BUILD_TESTS}, bench ${DM_BUILD_BENCH}, werror ${DM_WERROR}")
+               "GUI ${DM_BUILD_GUI}, tests ${DM_BUILD_TESTS}, bench ${DM_BUILD_BENCH}, werror ${DM_WERROR}, "
+               "sanitize ${DM_SANITIZE}, fuzz ${DM_BUILD_FUZZ}")

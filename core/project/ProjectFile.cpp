@@ -29,6 +29,18 @@ class Parser {
   Parser(std::string source, std::string folder) : m_source(std::move(source)), m_folder(std::move(folder)) {}
 
   Project parse(const std::string& text) {
+    try {
+      return parseJson(text);
+    } catch (const json::exception& e) {
+      // Values that are valid JSON but not representable (1e400, integers beyond 64 bits).
+      fail(0, std::string("invalid JSON value: ") + e.what());
+    }
+  }
+
+ private:
+  Project parseJson(const std::string& text) {
+    if (text.compare(0, 2, "\xFF\xFE") == 0 || text.compare(0, 2, "\xFE\xFF") == 0)
+      fail(1, "the file is UTF-16, not UTF-8 text: save it as UTF-8");
     if (text.size() > ProjectFile::kMaxBytes)
       fail(0, "the file is larger than " + std::to_string(ProjectFile::kMaxBytes >> 20) + " MB");
     json j;
@@ -78,7 +90,6 @@ class Parser {
     return p;
   }
 
- private:
   [[noreturn]] void fail(int line, const std::string& reason) const { throw RecordError(m_source, line, reason); }
 
   void allowOnly(const json& o, const std::string& where, std::initializer_list<const char*> keys) const {

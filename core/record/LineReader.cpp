@@ -31,6 +31,11 @@ bool LineReader::next(std::string& line) {
   ++m_line;
   if (!line.empty() && line.back() == '\r') line.pop_back();
   if (m_line == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
+  // Text files from instruments and spreadsheets are sometimes UTF-16: say so instead of failing later
+  // on the first field (a UTF-16 BOM, or the NUL bytes of ASCII text in UTF-16).
+  if (m_line == 1 && (line.compare(0, 2, "\xFF\xFE") == 0 || line.compare(0, 2, "\xFE\xFF") == 0 ||
+                      line.find('\0') != std::string::npos))
+    throw RecordError(m_source, 1, "the file is UTF-16 (or binary), not UTF-8 text: save it as UTF-8 or ASCII");
   return true;
 }
 

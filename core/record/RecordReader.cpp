@@ -226,6 +226,9 @@ Record RecordReader::read(std::istream& in, const std::string& src) const {
   CsvTokenizer tokenizer(',');
   std::vector<std::string> cells;
   if (!tokenizer.split(raw, cells)) throw RecordError(src, headerLine, "malformed column header line");
+  // A spreadsheet export with ';' as the list separator: one cell holding the whole header.
+  if (cells.size() == 1 && cells.front().find(';') != std::string::npos)
+    throw RecordError(src, headerLine, "the column header uses ';' between columns; this format uses ','");
   if (!cells.empty() && CsvTokenizer::parseNumber(cells.front())) {
     throw RecordError(src, headerLine,
                       "missing column header line (e.g. 't_s,force1_kN,accel1_mps2'): found data instead");

@@ -98,6 +98,9 @@ LoadTestCurve FieldLoadTestReader::read(std::istream& in, const std::string& src
   CsvTokenizer tokenizer(',');
   std::vector<std::string> cells;
   if (!tokenizer.split(raw, cells)) throw RecordError(src, headerLine, "malformed column header line");
+  // A spreadsheet export with ';' as the list separator: one cell holding the whole header.
+  if (cells.size() == 1 && cells.front().find(';') != std::string::npos)
+    throw RecordError(src, headerLine, "the column header uses ';' between columns; this format uses ','");
   static const std::vector<UnitDef> loadUnits = {
       {"kN", units::kN, false}, {"kip", units::kip, true}, {"N", 1.0, false}};
   static const std::vector<UnitDef> dispUnits = {{"mm", 1.0e-3, false}, {"in", units::inch, true}, {"m", 1.0, false}};
