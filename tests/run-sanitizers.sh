@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# The sanitizer and fuzzing job of .ci/run: builds the engine, the CLI and the core tests with clang,
+# AddressSanitizer and UndefinedBehaviorSanitizer (and libFuzzer coverage), runs the core tests, then
+# runs every fuzz harness for DM_FUZZ_SECONDS (default 60) on its seed corpus.
+# Usage: tests/run-sanitizers.sh   (after .ci/install-deps.sh; DM_SAN_BUILD_DIR picks the build folder)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+build=${DM_SAN_BUILD_DIR:-$root/build-san}
+jobs=${DM_JOBS:-$(nproc)}
+echo "== sanitizer build ($build): clang, ASan + UBSan, libFuzzer harnesses"
+CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDM_WERROR=ON \
+  -DDM_SANITIZE=ON -DDM_BUILD_FUZZ=ON -DDM_BUILD_GUI=OFF -DDM_BUILD_BENCH=OFF -DDM_BUILD_TESTS=ON >/dev/null
+cmake --build "$build" -j "$jobs"
+echo "== core and CLI tests under ASan + UBSan"
+(cd "$build" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest -L core --output-on-failure -j "$jobs" --timeout 900)
+echo "== fuzz smoke (${DM_FUZZ_SECONDS:-60} s per harness)"
+tests/fuzz/run-fuzzers.sh "${DM_FUZZ_SECONDS:-60}" "$build"
