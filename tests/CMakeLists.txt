@@ -38,6 +38,19 @@ if(DM_BUILD_GUI)
                    --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_match_screenshot.png --size 1400x900)
   set_tests_properties(gui_match_screenshot PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                        TIMEOUT 120)
+  # Projects through the GUI: match and save a project, then reopen it (the record, markers and the
+  # solution come back from the file).
+  add_test(NAME gui_project_save
+           COMMAND deltamatch ${PROJECT_SOURCE_DIR}/data/f60_mixed.csv --match thesis
+                   --save-project ${CMAKE_CURRENT_BINARY_DIR}/gui_project.dmproj
+                   --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_project_save.png)
+  add_test(NAME gui_project_open
+           COMMAND deltamatch ${CMAKE_CURRENT_BINARY_DIR}/gui_project.dmproj
+                   --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_project_open.png)
+  set_tests_properties(gui_project_save PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                       TIMEOUT 120 FIXTURES_SETUP gui_project)
+  set_tests_properties(gui_project_open PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                       TIMEOUT 120 FIXTURES_REQUIRED gui_project)
 endif()
 
 if(DM_BUILD_BENCH)

@@ -69,7 +69,15 @@ AnalysisController::AnalysisController(QMainWindow* window, QMenu* fileMenu, QAc
   });
   connect(m_runner, &MatchRunner::finished, this, [this] {
     updateActions();
-    if (m_runner->lastReport()) showReport(*m_runner->lastReport());
+    const auto& report = m_runner->lastReport();
+    if (!report) return;
+    if (report->cancelled) {
+      // A cancelled run keeps what was shown before: its partial result is not a solution.
+      m_window->statusBar()->showMessage(m_report ? QStringLiteral("Match cancelled; the previous result is kept.")
+                                                  : QStringLiteral("Match cancelled."));
+      return;
+    }
+    showReport(*report);
   });
   connect(m_runner, &MatchRunner::failed, this, [this](const QString& message) {
     updateActions();
@@ -145,6 +153,7 @@ bool AnalysisController::loadLoadTest(const QString& path, QString* error) {
     if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
     return false;
   }
+  m_loadTestPath = path;
   m_static->setLoadTest(*m_loadTest);
   if (m_report) showReport(*m_report);  // R_d for the solution already shown
   updateActions();

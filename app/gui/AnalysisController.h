@@ -52,6 +52,11 @@ class AnalysisController : public QObject {
   //! Writes standard figure \p key (StandardFigureInfo::key) of the shown match (160 x 100 mm, 300 dpi;
   //! format by suffix). Returns false and fills \p error without a dialog.
   bool exportFigure(const QString& key, const QString& path, QString* error);
+  //! The match shown (nullptr before the first one) and the request that produced it.
+  [[nodiscard]] const std::shared_ptr<const MatchReport>& shownReport() const { return m_report; }
+  [[nodiscard]] const MatchRequest& lastRequest() const { return m_request; }
+  //! Path of the field load test read last (empty when none).
+  [[nodiscard]] const QString& loadTestPath() const { return m_loadTestPath; }
   //! The static view in the dock.
   [[nodiscard]] StaticView* staticView() const { return m_static; }
   //! The match runner (for scripted runs and tests).
@@ -88,6 +93,7 @@ class AnalysisController : public QObject {
   std::shared_ptr<const BlowReportData> m_reportData;
   std::optional<BlowSignals> m_blow;
   std::optional<LoadTestCurve> m_loadTest;
+  QString m_loadTestPath;
   std::shared_ptr<const MatchReport> m_report;
 };
 

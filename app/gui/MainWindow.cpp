@@ -17,6 +17,7 @@
 #include <QStatusBar>
 
 #include "AnalysisController.h"
+#include "ProjectController.h"
 #include "delta/DeltaCurves.h"
 #include "record/RecordError.h"
 #include "record/RecordReader.h"
@@ -110,17 +111,29 @@ void MainWindow::createActions() {
     m_trace->rescale();
     m_delta->rescale();
   });
-  // Analysis and Tools follow View; the report exports go into File above Quit.
+  // Analysis and Tools follow View; the project and report actions go into File above Quit.
+  m_projects = new ProjectController(this, file, separator);
   m_analysis = new AnalysisController(this, file, separator);
 }
 
 bool MainWindow::loadRecord(const QString& path, QString* error) {
   Record record;
-  BlowSignals blow;
-  MeasuredDelta delta;
-  const ConditioningParams params;  // a new record starts from automatic impact and S_p
   try {
     record = RecordReader().readFile(path.toStdString());
+  } catch (const RecordError& e) {
+    if (error) *error = recordErrorText(e);
+    return false;
+  } catch (const std::exception& e) {
+    if (error) *error = QStringLiteral("File: %1\nReason: %2").arg(path, QString::fromStdString(e.what()));
+    return false;
+  }
+  return showRecord(std::move(record), path, ConditioningParams{}, error);  // automatic impact and S_p
+}
+
+bool MainWindow::showRecord(Record record, const QString& path, const ConditioningParams& params, QString* error) {
+  BlowSignals blow;
+  MeasuredDelta delta;
+  try {
     blow = condition(record, params);
     delta = measuredDelta(blow);
   } catch (const RecordError& e) {
@@ -161,13 +174,19 @@ bool MainWindow::showSignals(const BlowSignals& blow, MeasuredDelta delta, QStri
 
 void MainWindow::openRecord(const QString& path) {
   QString error;
+  if (path.endsWith(QStringLiteral(".dmproj"), Qt::CaseInsensitive)) {
+    if (!m_projects->openProject(path, &error, true)) showError(QStringLiteral("Cannot open project"), error);
+    return;
+  }
   if (!loadRecord(path, &error)) showError(QStringLiteral("Cannot open record"), error);
 }
 
 void MainWindow::openWithDialog() {
   const QString dir = m_path.isEmpty() ? QString() : QFileInfo(m_path).absolutePath();
-  const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Open record"), dir,
-                                                    QStringLiteral("deltamatch records (*.csv);;All files (*)"));
+  const QString path = QFileDialog::getOpenFileName(
+      this, QStringLiteral("Open record or project"), dir,
+      QStringLiteral(
+          "Records and projects (*.csv *.dmproj);;deltamatch records (*.csv);;projects (*.dmproj);;All files (*)"));
   if (!path.isEmpty()) openRecord(path);
 }
 
@@ -226,6 +245,7 @@ void MainWindow::recondition(const ConditioningParams& params) {
       m_blow = std::move(blow);
       m_params = params;
       showBlow();
+      Q_EMIT blowEdited();
       return;
     }
   } catch (const std::exception& e) {

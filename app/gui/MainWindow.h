@@ -16,6 +16,7 @@ class QLabel;
 namespace dm {
 
 class AnalysisController;
+class ProjectController;
 class DeltaView;
 class TraceView;
 
@@ -32,8 +33,20 @@ class MainWindow : public QMainWindow {
   //! Reads and conditions \p path and shows it. Returns false and fills \p error (file, line, reason)
   //! without any dialog when the record cannot be read or conditioned; the window is left unchanged.
   bool loadRecord(const QString& path, QString* error);
-  //! loadRecord(), reporting a failure in a message box.
+  //! Shows \p record (read from \p path) conditioned with \p params. Returns false and fills \p error
+  //! when it cannot be conditioned; the window is left unchanged.
+  bool showRecord(Record record, const QString& path, const ConditioningParams& params, QString* error);
+  //! Opens a record, or a project (.dmproj) through the ProjectController; a failure is reported in a
+  //! message box.
   void openRecord(const QString& path);
+
+  //! The record shown, its path and its conditioning (markers); hasRecord() false before the first one.
+  [[nodiscard]] bool hasRecord() const { return m_hasRecord; }
+  [[nodiscard]] const Record& record() const { return m_record; }
+  [[nodiscard]] const QString& recordPath() const { return m_path; }
+  [[nodiscard]] const ConditioningParams& conditioning() const { return m_params; }
+  //! Projects: open, save, autosave and recovery (File menu).
+  [[nodiscard]] ProjectController* projects() const { return m_projects; }
 
   //! The force / Z v view.
   [[nodiscard]] TraceView* traceView() const { return m_trace; }
@@ -41,6 +54,10 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] DeltaView* deltaView() const { return m_delta; }
   //! Matching, the static view and the field calculators (Analysis and Tools menus).
   [[nodiscard]] AnalysisController* analysis() const { return m_analysis; }
+
+ Q_SIGNALS:
+  //! The user changed the blow (a marker moved): the project has unsaved changes.
+  void blowEdited();
 
  private:
   void createActions();
@@ -62,6 +79,7 @@ class MainWindow : public QMainWindow {
   TraceView* m_trace = nullptr;
   DeltaView* m_delta = nullptr;
   AnalysisController* m_analysis = nullptr;
+  ProjectController* m_projects = nullptr;
   QLabel* m_summary = nullptr;
   QLabel* m_readout = nullptr;
   QAction* m_rawForceAction = nullptr;

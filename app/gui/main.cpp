@@ -1,5 +1,6 @@
 // deltamatch: the DeltaMatch GUI.
-// `deltamatch [FILE] [--screenshot FILE.png] [--size WxH] [--match auto|thesis] [--load-test FILE]`.
+// `deltamatch [FILE|PROJECT.dmproj] [--screenshot FILE.png] [--size WxH] [--match auto|thesis]
+//             [--load-test FILE] [--export-report FILE.pdf] [--save-project FILE.dmproj]`.
 
 #include <cstdio>
 
@@ -14,6 +15,7 @@
 
 #include "AnalysisController.h"
 #include "MainWindow.h"
+#include "ProjectController.h"
 #include "widgets/MatchRunner.h"
 
 namespace {
@@ -73,9 +75,13 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption reportOption(QStringLiteral("export-report"),
                                         QStringLiteral("With --match: write the PDF report of the match."),
                                         QStringLiteral("FILE.pdf"));
+  const QCommandLineOption saveOption(QStringLiteral("save-project"),
+                                      QStringLiteral("With --screenshot: save the project (after --match) to FILE."),
+                                      QStringLiteral("FILE.dmproj"));
   parser.addOption(matchOption);
   parser.addOption(loadTestOption);
   parser.addOption(reportOption);
+  parser.addOption(saveOption);
   parser.process(app);
 
   const QSize size = parseSize(parser.value(sizeOption));
@@ -109,7 +115,9 @@ int main(int argc, char* argv[]) {
     // Scripted: no dialogs; a record that cannot be opened is an error on stderr.
     if (!files.isEmpty()) {
       QString error;
-      if (!window.loadRecord(files.front(), &error)) {
+      const bool project = files.front().endsWith(QStringLiteral(".dmproj"), Qt::CaseInsensitive);
+      if (!(project ? window.projects()->openProject(files.front(), &error, false)
+                    : window.loadRecord(files.front(), &error))) {
         printError(error);
         return 1;
       }
@@ -117,9 +125,16 @@ int main(int argc, char* argv[]) {
     window.show();
     const QString path = parser.value(screenshotOption);
     // Let pending layout requests (plots, legends, status bar) run before grabbing.
-    auto grabLater = [&window, path] {
-      QTimer::singleShot(200, &window, [&window, path] {
+    const QString saveTo = parser.value(saveOption);
+    auto grabLater = [&window, path, saveTo] {
+      QTimer::singleShot(200, &window, [&window, path, saveTo] {
         QApplication::processEvents();
+        QString error;
+        if (!saveTo.isEmpty() && !window.projects()->saveProject(saveTo, &error)) {
+          printError(error);
+          QApplication::exit(1);
+          return;
+        }
         QApplication::exit(saveScreenshot(window, path) ? 0 : 1);
       });
     };
