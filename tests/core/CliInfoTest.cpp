@@ -122,6 +122,8 @@ TEST_F(CliInfo, BadRecordsExitTwoNamingFileAndLine) {
   int files = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.path().extension() != ".csv") continue;
+    // Documented successful parses (UTF-8 BOM, CRLF; tests/data/bad/record/README.md).
+    if (e.path().filename().string().find("_ok.") != std::string::npos) continue;
     const std::string path = e.path().string();
     SCOPED_TRACE(path);
     std::string expected;
