@@ -6,7 +6,6 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <regex>
 #include <stdexcept>
 
 #include "record/CsvTokenizer.h"
@@ -16,6 +15,13 @@
 namespace dm {
 
 namespace {
+
+//! A name for a message: long or binary garbage is cut, so that an error stays one readable line.
+std::string clip(const std::string& text) {
+  std::string out;
+  for (char ch : text.substr(0, 60)) out += (static_cast<unsigned char>(ch) < 32) ? '?' : ch;
+  return text.size() > 60 ? out + "..." : out;
+}
 
 constexpr const char* kMagic = "# deltamatch-record";
 
@@ -56,18 +62,23 @@ Column parseColumn(const std::string& name, const std::string& src, int line) {
       c.factor = units::ms;
       return c;
     }
-    throw RecordError(src, line, "unknown unit '" + unit + "' in time column '" + name + "' (expected s or ms)");
-  }
-  static const std::regex pattern("^(force|accel|velocity)([0-9]+)_(.*)$");
-  std::smatch m;
-  if (!std::regex_match(name, m, pattern)) {
     throw RecordError(src, line,
-                      "unknown column '" + name +
+                      "unknown unit '" + clip(unit) + "' in time column '" + clip(name) + "' (expected s or ms)");
+  }
+  // <kind><digits>_<unit>, parsed by hand: std::regex recurses per character and overflowed the stack
+  // on a fuzzed 35 kB column name (regression file tests/data/bad/record/fuzz_long_column_name.csv).
+  std::string kind;
+  for (const char* k : {"force", "accel", "velocity"})
+    if (name.rfind(k, 0) == 0) kind = k;
+  std::size_t pos = kind.size();
+  while (pos < name.size() && name[pos] >= '0' && name[pos] <= '9') ++pos;
+  if (kind.empty() || pos == kind.size() || pos >= name.size() || name[pos] != '_') {
+    throw RecordError(src, line,
+                      "unknown column '" + clip(name) +
                           "' (expected t_s or t_ms, forceK_<N|kN|kip>, accelK_<mps2|g> or velocityK_<mps|ftps>)");
   }
-  const std::string kind = m[1].str();
-  const std::string unit = m[3].str();
-  const std::string digits = m[2].str();
+  const std::string digits = name.substr(kind.size(), pos - kind.size());
+  const std::string unit = name.substr(pos + 1);
   c.channel = digits.size() == 1 ? digits[0] - '0' : 0;
   if (c.channel < 1 || c.channel > 4)
     throw RecordError(src, line, "channel number " + digits + " in column '" + name + "' is outside 1..4");
@@ -96,7 +107,8 @@ Column parseColumn(const std::string& name, const std::string& src, int line) {
       return c;
     }
   }
-  throw RecordError(src, line, "unknown unit '" + unit + "' in column '" + name + "' (expected " + def.expected + ")");
+  throw RecordError(src, line,
+                    "unknown unit '" + clip(unit) + "' in column '" + clip(name) + "' (expected " + def.expected + ")");
 }
 
 //! One pile quantity given by one of several alternative keys.
