@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # README command (b): install what is missing, build everything with warnings as errors, check
-# formatting and lint, and run every test (core, CLI, widgets offscreen). CI runs exactly this.
+# formatting and lint, run every test (core, CLI, widgets offscreen), then the sanitizer and fuzzing
+# job (tests/run-sanitizers.sh: clang ASan + UBSan build, core and CLI tests, 60 s per fuzz harness).
+# CI runs exactly this. DM_SKIP_SANITIZERS=1 skips the last job (a developer's quick run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
@@ -31,3 +33,8 @@ if grep -rlE '#include *<Q[A-Za-z]' core; then echo "core/ includes Qt headers" 
 echo "== tests"
 cd "$build"
 QT_QPA_PLATFORM=offscreen ctest --output-on-failure -j "$jobs" --timeout 600
+cd "$root"
+
+if [ "${DM_SKIP_SANITIZERS:-0}" != "1" ]; then
+  bash tests/run-sanitizers.sh
+fi

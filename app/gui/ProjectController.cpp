@@ -57,7 +57,11 @@ ProjectController::ProjectController(MainWindow* window, QMenu* fileMenu, QActio
   connect(m_window, &MainWindow::blowEdited, this, &ProjectController::markModified);
 }
 
-ProjectController::~ProjectController() = default;
+ProjectController::~ProjectController() {
+  // A normal close with nothing unsaved leaves no recovery file behind; unsaved work keeps its last
+  // autosave, so that the next start can offer it.
+  if (!m_modified) ProjectAutosave((m_path.isEmpty() ? untitledPath() : m_path).toStdString()).discard();
+}
 
 QString ProjectController::recoveryPath() const {
   return QString::fromStdString(
@@ -154,6 +158,35 @@ bool ProjectController::saveProject(const QString& path, QString* error) {
   }
   m_path = path;
   m_modified = false;
+  return true;
+}
+
+bool ProjectController::offerUntitledRecovery() {
+  const ProjectAutosave autosave(untitledPath().toStdString());
+  if (!autosave.recoveryAvailable()) return false;
+  const auto answer = QMessageBox::question(
+      m_window, QStringLiteral("Recover unsaved work"),
+      QStringLiteral("DeltaMatch did not close normally. Restore the unsaved session from %1?")
+          .arg(QFileInfo(QString::fromStdString(autosave.recoveryPath())).lastModified().toString()));
+  if (answer != QMessageBox::Yes) {
+    autosave.discard();
+    return false;
+  }
+  QString error;
+  try {
+    const auto p = autosave.recover();
+    if (!p || p->blows.empty()) return false;
+    const ProjectBlow& b = p->blows.front();
+    if (!m_window->showRecord(b.record, QString::fromStdString(b.recordPath), b.conditioning(), &error)) {
+      QMessageBox::warning(m_window, QStringLiteral("Cannot recover"), error);
+      return false;
+    }
+    m_project = *p;
+  } catch (const std::exception& e) {
+    QMessageBox::warning(m_window, QStringLiteral("Cannot recover"), QString::fromStdString(e.what()));
+    return false;
+  }
+  m_modified = true;  // recovered work is unsaved until the user saves it
   return true;
 }
 

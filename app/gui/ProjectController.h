@@ -35,6 +35,9 @@ class ProjectController : public QObject {
   //! Saves the current state (the shown blow replaces the project's first blow, with its markers, the
   //! shown match as a solution and the load test) to \p path. Returns false and fills \p error.
   bool saveProject(const QString& path, QString* error);
+  //! At start without a file: when an autosave of an untitled session exists (a crash), asks whether to
+  //! restore it. Returns true when it was restored.
+  bool offerUntitledRecovery();
   //! Writes the recovery file now (also done by the timer while there are unsaved changes).
   bool autosave(QString* error);
   //! The project file being edited (empty: none yet).

@@ -162,7 +162,10 @@ int main(int argc, char* argv[]) {
   }
 
   window.show();
-  if (!files.isEmpty()) window.openRecord(files.front());
+  if (!files.isEmpty())
+    window.openRecord(files.front());
+  else
+    window.projects()->offerUntitledRecovery();
   if (parser.isSet(matchOption)) window.analysis()->startMatch(method);
   return QApplication::exec();
 }
