@@ -82,6 +82,7 @@ Project ProjectController::currentProject() const {
   b.fromEmbeddedCopy = false;
   b.impactTime_s = m_window->conditioning().impactTime_s;
   b.precompression_N = m_window->conditioning().precompression_N;
+  b.timeShift_s = m_window->conditioning().timeShift_s;
   if (const auto& report = m_window->analysis()->shownReport()) {
     ProjectSolution s;
     s.method = toString(report->method);

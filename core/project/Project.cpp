@@ -6,6 +6,7 @@ ConditioningParams ProjectBlow::conditioning() const {
   ConditioningParams p;
   p.impactTime_s = impactTime_s;
   p.precompression_N = precompression_N;
+  p.timeShift_s = timeShift_s;
   return p;
 }
 

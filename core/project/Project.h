@@ -28,6 +28,7 @@ struct ProjectBlow {
   bool fromEmbeddedCopy = false;           //!< recordPath could not be read; the embedded copy is used
   std::optional<double> impactTime_s;      //!< marker override on the record's own time axis
   std::optional<double> precompression_N;  //!< S_p override
+  double timeShift_s = 0.0;                //!< force/velocity shift (ConditioningParams::timeShift_s), since v2
   std::vector<ProjectSolution> solutions;
   std::string notes;
   //! Conditioning parameters with the marker overrides.
@@ -36,7 +37,9 @@ struct ProjectBlow {
 
 //! The whole project.
 struct Project {
-  static constexpr int kVersion = 1;  //!< schema version written by this build
+  //! Schema version written by this build. 1: the first schema. 2: markers.time_shift_s (the
+  //! force/velocity shift); version 1 files are migrated on reading (ProjectFile).
+  static constexpr int kVersion = 2;
   std::string name;
   units::System units = units::System::SI;
   std::string notes;

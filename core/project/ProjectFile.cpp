@@ -59,7 +59,10 @@ class Parser {
       const auto upto = std::min<std::size_t>(e.byte, text.size());
       const int line =
           1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(upto), '\n'));
-      fail(line, std::string("not valid JSON: ") + e.what());
+      std::string what = e.what();
+      const auto lastRead = what.find("; last read");  // the echoed input can be huge
+      if (lastRead != std::string::npos) what.erase(lastRead);
+      fail(line, "not valid JSON: " + what);
     }
     if (!j.is_object()) fail(0, "not a DeltaMatch project (the top level is not a JSON object)");
     if (!j.contains("format") || j["format"] != kFormat)
@@ -70,6 +73,7 @@ class Parser {
       fail(0, "written by a newer DeltaMatch (project version " + std::to_string(version) +
                   "; this build reads up to " + std::to_string(Project::kVersion) + ")");
     if (version < 1) fail(0, "\"version\": " + std::to_string(version) + " is not a project version");
+    migrate(j, version);
 
     Project p;
     allowOnly(j, "", {"format", "version", "name", "units", "notes", "load_test", "blows"});
@@ -91,6 +95,14 @@ class Parser {
   }
 
   [[noreturn]] void fail(int line, const std::string& reason) const { throw RecordError(m_source, line, reason); }
+
+  //! Brings an older schema up to Project::kVersion, one version step at a time.
+  static void migrate(json& j, int version) {
+    if (version < 2 && j.contains("blows") && j["blows"].is_array())  // v1 -> v2: the time shift marker
+      for (json& b : j["blows"])
+        if (b.is_object() && b.contains("markers") && b["markers"].is_object()) b["markers"]["time_shift_s"] = 0.0;
+    j["version"] = Project::kVersion;
+  }
 
   void allowOnly(const json& o, const std::string& where, std::initializer_list<const char*> keys) const {
     for (auto it = o.begin(); it != o.end(); ++it)
@@ -152,9 +164,10 @@ class Parser {
     if (b.contains("markers") && !b["markers"].is_null()) {
       const json& m = b["markers"];
       if (!m.is_object()) fail(0, where + ".markers: expected an object");
-      allowOnly(m, where + ".markers", {"impact_time_s", "precompression_N"});
+      allowOnly(m, where + ".markers", {"impact_time_s", "precompression_N", "time_shift_s"});
       out.impactTime_s = optNumber(m, "impact_time_s", where + ".markers");
       out.precompression_N = optNumber(m, "precompression_N", where + ".markers");
+      out.timeShift_s = optNumber(m, "time_shift_s", where + ".markers").value_or(0.0);
     }
     if (b.contains("solutions")) {
       if (!b["solutions"].is_array()) fail(0, where + ".solutions: expected an array");
@@ -238,7 +251,8 @@ void ProjectFile::write(const Project& project, const std::string& path, bool em
     json jb{{"record", storedPath(b.recordPath, folder)},
             {"markers",
              {{"impact_time_s", b.impactTime_s ? json(*b.impactTime_s) : json(nullptr)},
-              {"precompression_N", b.precompression_N ? json(*b.precompression_N) : json(nullptr)}}},
+              {"precompression_N", b.precompression_N ? json(*b.precompression_N) : json(nullptr)},
+              {"time_shift_s", b.timeShift_s}}},
             {"notes", b.notes},
             {"solutions", solutions}};
     if (embedRecords) {

@@ -1,6 +1,7 @@
 #pragma once
 //! \file ProjectFile.h
-//! The project file: JSON, `"format": "deltamatch-project"`, `"version": 1` (schema in data/README.md).
+//! The project file: JSON, `"format": "deltamatch-project"`, `"version": 2` (schema in README.md);
+//! older versions are migrated on reading.
 //! Data only: nothing in it is executed. Paths are stored relative to the project's folder where
 //! possible and resolved against it on reading.
 

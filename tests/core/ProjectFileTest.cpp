@@ -163,3 +163,34 @@ TEST_F(ProjectFileTest, FailedSaveLeavesNothingBehind) {
 }
 
 }  // namespace
+
+namespace {
+
+// Schema migration from version 1 (tests/data/projects/v1_steel10.dmproj, written by the first schema):
+// it reads into the current Project (time shift 0), and saving writes the current version, which reads
+// back identically.
+class ProjectMigration : public dm::test::CliTestFixture {};
+
+TEST_F(ProjectMigration, VersionOneReadsAndSavesAsTheCurrentVersion) {
+  const dm::Project p = dm::ProjectFile::read(dm::test::sourcePath("tests/data/projects/v1_steel10.dmproj"));
+  ASSERT_EQ(p.blows.size(), 1U);
+  EXPECT_EQ(p.name, "steel10 (schema version 1)");
+  EXPECT_DOUBLE_EQ(*p.blows[0].impactTime_s, 0.00502);
+  EXPECT_DOUBLE_EQ(*p.blows[0].precompression_N, 60000.0);
+  EXPECT_EQ(p.blows[0].timeShift_s, 0.0);
+  EXPECT_FALSE(p.blows[0].fromEmbeddedCopy);
+  ASSERT_EQ(p.blows[0].solutions.size(), 1U);
+  EXPECT_DOUBLE_EQ(p.blows[0].solutions[0].soil.ultimate_N(9), 1.4e6);
+  const fs::path out = m_dir / "migrated.dmproj";
+  dm::ProjectFile::write(p, out.string());
+  const std::string text = slurp(out);
+  EXPECT_NE(text.find("\"version\": " + std::to_string(dm::Project::kVersion)), std::string::npos);
+  EXPECT_NE(text.find("\"time_shift_s\""), std::string::npos);
+  dm::Project q = dm::ProjectFile::read(out.string());
+  q.blows[0].timeShift_s = 0.25e-3;  // the marker the new version adds survives a round trip
+  dm::ProjectFile::write(q, out.string());
+  EXPECT_DOUBLE_EQ(dm::ProjectFile::read(out.string()).blows[0].timeShift_s, 0.25e-3);
+  EXPECT_DOUBLE_EQ(dm::ProjectFile::read(out.string()).blows[0].conditioning().timeShift_s, 0.25e-3);
+}
+
+}  // namespace
