@@ -14,6 +14,7 @@ void registerBatch(CLI::App& app);     // batch RECORD... [--jobs K] [--method .
 void registerStats(
     CLI::App& app);  // stats TABLE.csv --x COLUMN --y COLUMN [--exclude ROWS] [--sigma n-2|n] [--json OUT]
 void registerTwins(CLI::App& app);   // twins [--thesis DIR] [--shear SPLIT.csv] [--out DIR]
+void registerImport(CLI::App& app);  // import FILE --spec MAPPING.json --out RECORD.csv
 void registerReport(CLI::App& app);  // report RECORD... --out DIR [--format ..] [--method ..] [--units ..]
 void registerCalc(CLI::App& app);    // calc <calculator> ... (field calculators, thesis Ch. IV and App. B)
 

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   dm::cli::registerCalc(app);
   dm::cli::registerTwins(app);
   dm::cli::registerReport(app);
+  dm::cli::registerImport(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
