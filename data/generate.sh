@@ -7,16 +7,7 @@ set -eu
 
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(dirname "$here")
-cli=${1:-}
-if [ -z "$cli" ]; then
-  for candidate in "$root"/build/app/deltamatch-cli "$root"/build*/app/deltamatch-cli; do
-    if [ -x "$candidate" ]; then cli=$candidate; break; fi
-  done
-fi
-if [ -z "$cli" ] || [ ! -x "$cli" ]; then
-  echo "generate.sh: deltamatch-cli not found; pass its path as the first argument" >&2
-  exit 2
-fi
+. "$here/find-cli.sh" "${1:-}"
 
 cd "$root"
 run() {
