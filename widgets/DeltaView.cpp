@@ -2,36 +2,47 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
+#include <iterator>
 #include <stdexcept>
 #include <utility>
 
+#include <qwt_plot_curve.h>
+#include <qwt_plot_textlabel.h>
+#include <qwt_plot_zoneitem.h>
 #include <qwt_text.h>
+#include <QBrush>
 #include <QColor>
 #include <QFont>
 
-#include "units/Units.h"
 #include "widgets/EigenSeriesData.h"
+#include "widgets/ViewUnits.h"
 
 namespace dm {
 
 const QString DeltaView::kTMax = QStringLiteral("t_m");
 const QString DeltaView::kTMaxPlus2L = QStringLiteral("t_m+2L/c");
 const QString DeltaView::kGuidePrefix = QStringLiteral("t_i:");
+const QString DeltaView::kOverlayPrefix = QStringLiteral("R:");
 
 namespace {
 
 constexpr double kMsPerS = 1.0 / units::ms;
-constexpr double kNToKn = 1.0 / units::kN;
 // Time axis shown until a blow arrives: a typical record length.
 constexpr double kEmptyStart_ms = 0.0;
 constexpr double kEmptyEnd_ms = 40.0;
 const QColor kDeltaColor(20, 20, 20);
 const QColor kForceColor(0, 80, 190);
 const QColor kFreeColor(0, 150, 140);
+const QColor kReducedColor(120, 50, 160);
+const QColor kErrorColor(200, 30, 30);
 const QColor kTMaxColor(0, 130, 60);
 const QColor kTwoLColor(170, 90, 0);
 const QColor kGuideColor(120, 120, 120);
+// E1, E2, E3 window tints (light, so curves stay readable on top).
+const QColor kZoneColors[3] = {QColor(70, 130, 220), QColor(240, 150, 30), QColor(40, 170, 90)};
+// Distinct from the F (blue), F_free (teal), Delta (black), Reduced (purple) and Error (red) curves.
+const QColor kOverlayColors[] = {QColor(230, 120, 0), QColor(200, 60, 150), QColor(150, 100, 40), QColor(90, 90, 30),
+                                 QColor(0, 140, 60)};
 
 std::shared_ptr<const Eigen::VectorXd> share(Eigen::VectorXd& v) {
   return std::make_shared<const Eigen::VectorXd>(std::move(v));
@@ -51,10 +62,14 @@ std::optional<double> travelTimeTo(const PileModel& pile, double depth_m) {
   return tt;
 }
 
+void checkSizes(const Eigen::VectorXd& t, const Eigen::VectorXd& y, const char* what) {
+  if (t.size() != y.size()) throw std::invalid_argument(std::string("DeltaView: t and ") + what + " differ in size");
+}
+
 }  // namespace
 
 DeltaView::DeltaView(QWidget* parent) : PlotView(parent) {
-  QwtText title(QStringLiteral("Measured Delta curve"));
+  QwtText title(QStringLiteral("Delta curves"));
   QFont font = title.font();
   font.setPointSizeF(font.pointSizeF() > 0 ? font.pointSizeF() * 1.1 : 10.0);
   font.setBold(true);
@@ -62,7 +77,26 @@ DeltaView::DeltaView(QWidget* parent) : PlotView(parent) {
   setTitle(title);
   setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("\u0394, F"), QStringLiteral("kN"));
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
+  for (int k = 0; k < 3; ++k) {
+    auto* z = new QwtPlotZoneItem;  // owned by the plot
+    z->setOrientation(Qt::Vertical);
+    QColor fill = kZoneColors[k];
+    fill.setAlpha(40);
+    z->setBrush(QBrush(fill));
+    z->setPen(QPen(kZoneColors[k], 0.0, Qt::NoPen));
+    z->setItemAttribute(QwtPlotItem::AutoScale, false);
+    z->setVisible(false);
+    z->attach(this);
+    m_zones[k] = z;
+  }
+  m_windowText = new QwtPlotTextLabel;
+  m_windowText->setZ(40.0);  // above markers
+  m_windowText->setMargin(6);
+  m_windowText->setVisible(false);
+  m_windowText->attach(this);
 }
+
+DeltaView::~DeltaView() = default;
 
 void DeltaView::setDelta(MeasuredDelta delta, const BlowSignals& blow) {
   const Eigen::Index n = delta.t.size();
@@ -71,14 +105,9 @@ void DeltaView::setDelta(MeasuredDelta delta, const BlowSignals& blow) {
   if (!std::isfinite(blow.tMaxVelocity_s) || !std::isfinite(blow.travelTime_s))
     throw std::invalid_argument("DeltaView::setDelta: t_m and L/c must be finite");
   const auto t = share(delta.t);
-  const EigenSeriesData::LinearMap ms{kMsPerS, 0.0};
-  const EigenSeriesData::LinearMap kn{kNToKn, 0.0};
-  setCurve(QStringLiteral("F"), QStringLiteral("F"), new EigenSeriesData(t, share(delta.force), ms, kn),
-           QPen(kForceColor, 1.0));
-  setCurve(QStringLiteral("Ffree"), QStringLiteral("F_free (A3.18)"),
-           new EigenSeriesData(t, share(delta.freeForce), ms, kn), QPen(kFreeColor, 1.0, Qt::DashLine));
-  setCurve(QStringLiteral("Delta"), QStringLiteral("\u0394 = F \u2212 F_free"),
-           new EigenSeriesData(t, share(delta.delta), ms, kn), QPen(kDeltaColor, 2.0));
+  m_force = {t, share(delta.force)};
+  m_free = {t, share(delta.freeForce)};
+  m_delta = {t, share(delta.delta)};
 
   m_blowInfo = BlowSignals{};
   m_blowInfo.pile = blow.pile;
@@ -91,6 +120,7 @@ void DeltaView::setDelta(MeasuredDelta delta, const BlowSignals& blow) {
                     Qt::AlignTop | Qt::AlignRight);
   setVerticalMarker(kTMaxPlus2L, (blow.tMaxVelocity_s + blow.twoLoverC()) * kMsPerS, QStringLiteral("t_m + 2L/c"),
                     kTwoLColor, false, Qt::AlignTop | Qt::AlignRight);
+  rebuildCurves();
   updateGuides();
   rescale();
 }
@@ -98,6 +128,13 @@ void DeltaView::setDelta(MeasuredDelta delta, const BlowSignals& blow) {
 void DeltaView::clear() {
   for (const QString& id : curveIds()) removeCurve(id);
   clearMarkers();
+  m_force = m_free = m_delta = Series{};
+  m_reduced.reset();
+  m_error.reset();
+  m_overlays.clear();
+  m_windows.reset();
+  for (QwtPlotZoneItem* z : m_zones) z->setVisible(false);
+  m_windowText->setVisible(false);
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
   m_hasBlow = false;
   replot();
@@ -128,21 +165,198 @@ std::optional<double> DeltaView::markerTime(const QString& id) const {
   return *x / kMsPerS;
 }
 
+void DeltaView::setReducedDelta(Eigen::VectorXd t_s, Eigen::VectorXd reduced_N) {
+  checkSizes(t_s, reduced_N, "reduced");
+  m_reduced = Series{share(t_s), share(reduced_N)};
+  rebuildCurves();
+  replot();
+}
+
+void DeltaView::setErrorDelta(Eigen::VectorXd t_s, Eigen::VectorXd error_N) {
+  checkSizes(t_s, error_N, "error");
+  m_error = Series{share(t_s), share(error_N)};
+  rebuildCurves();
+  replot();
+}
+
+void DeltaView::clearDerivedCurves() {
+  m_reduced.reset();
+  m_error.reset();
+  removeCurve(QStringLiteral("Reduced"));
+  removeCurve(QStringLiteral("Error"));
+  replot();
+}
+
+void DeltaView::setMatchWindows(const MatchWindows& windows, const MatchQuality& quality) {
+  m_windows = windows;
+  m_quality = quality;
+  const double bounds[3][2] = {
+      {windows.e1Begin(), windows.e1End()}, {windows.e2Begin(), windows.e2End()}, {windows.e3Begin(), windows.e3End()}};
+  for (int k = 0; k < 3; ++k) {
+    m_zones[k]->setInterval(bounds[k][0] * kMsPerS, bounds[k][1] * kMsPerS);
+    m_zones[k]->setVisible(true);
+  }
+  updateWindowText();
+  replot();
+}
+
+void DeltaView::clearMatchWindows() {
+  m_windows.reset();
+  for (QwtPlotZoneItem* z : m_zones) z->setVisible(false);
+  m_windowText->setVisible(false);
+  replot();
+}
+
+void DeltaView::setSolutionSignals(const SolutionSignals& signals) {
+  setErrorDelta(signals.t, signals.measuredForce_N - signals.computedForce_N);
+  setMatchWindows(signals.windows, signals.quality);
+  setGuideDepths(std::vector<double>(signals.elementDepth_m.data(),
+                                     signals.elementDepth_m.data() + signals.elementDepth_m.size()));
+}
+
+std::optional<std::pair<double, double>> DeltaView::windowInterval(int k) const {
+  if (!m_windows || k < 1 || k > 3) return std::nullopt;
+  const QwtInterval i = m_zones[k - 1]->interval();
+  return std::make_pair(i.minValue() / kMsPerS, i.maxValue() / kMsPerS);
+}
+
+QString DeltaView::windowsText() const {
+  if (!m_windows) return {};
+  const ViewUnits u(m_system);
+  const double e[3] = {m_quality.e1, m_quality.e2, m_quality.e3};
+  const double cr[3] = {m_quality.cr1, m_quality.cr2, m_quality.cr3};
+  QStringList lines;
+  for (int k = 0; k < 3; ++k)
+    lines << QStringLiteral("E%1 = %2, CR%1 = %3 %4")
+                 .arg(k + 1)
+                 .arg(u.forceText(e[k]), u.forceText(cr[k]))
+                 .arg(std::fabs(e[k]) <= cr[k] ? QStringLiteral("(met)") : QStringLiteral("(not met)"));
+  return lines.join(QLatin1Char('\n'));
+}
+
+ResistanceDelta DeltaView::elementResistanceDelta(const ForwardModel& model, const SoilParameters& soil, int element) {
+  if (soil.size() != model.elements()) throw std::invalid_argument("elementResistanceDelta: soil has the wrong size");
+  if (element < 0 || element >= soil.size()) throw std::invalid_argument("elementResistanceDelta: no such element");
+  SoilParameters one = SoilParameters::zeros(soil.size());
+  one.ultimate_N(element) = soil.ultimate_N(element);
+  one.quake_m(element) = soil.quake_m(element);
+  one.damping_Nspm(element) = soil.damping_Nspm(element);
+  // The pile mesh puts part of the lowest skin element on the toe mass, with the toe's quake: keep a valid one.
+  const int toe = soil.size() - 1;
+  if (element == toe - 1) one.quake_m(toe) = soil.quake_m(toe) > 0.0 ? soil.quake_m(toe) : soil.quake_m(element);
+  const BlowSignals& b = model.blow();
+  // The solver's clock starts at analysisStart() (<= 0) on the blow axis.
+  const Eigen::VectorXd inputTime = b.t.array() - model.analysisStart();
+  ResistanceDelta r = simulatedResistanceDelta(model.solver(), inputTime, b.acceleration, model.soilModel(one));
+  r.t.array() += model.analysisStart();
+  return r;
+}
+
+void DeltaView::setResistanceDeltaOverlay(int element, Eigen::VectorXd t_s, Eigen::VectorXd delta_N) {
+  checkSizes(t_s, delta_N, "resistance delta");
+  if (element < 0) throw std::invalid_argument("DeltaView: negative element");
+  m_overlays[element] = Series{share(t_s), share(delta_N)};
+  rebuildCurves();
+  replot();
+}
+
+void DeltaView::showResistanceDeltas(const ForwardModel& model, const SoilParameters& soil,
+                                     const std::vector<int>& elements) {
+  std::map<int, Series> overlays;
+  for (const int e : elements) {
+    ResistanceDelta r = elementResistanceDelta(model, soil, e);
+    overlays[e] = Series{share(r.t), share(r.delta)};
+  }
+  clearResistanceDeltaOverlays();
+  m_overlays = std::move(overlays);
+  rebuildCurves();
+  replot();
+}
+
+void DeltaView::clearResistanceDeltaOverlays() {
+  for (const auto& [e, s] : m_overlays) removeCurve(kOverlayPrefix + QString::number(e));
+  m_overlays.clear();
+  replot();
+}
+
+std::vector<int> DeltaView::overlayElements() const {
+  std::vector<int> out;
+  for (const auto& [e, s] : m_overlays) out.push_back(e);
+  return out;
+}
+
+void DeltaView::setUnitSystem(units::System system) {
+  if (system == m_system) return;
+  m_system = system;
+  rebuildCurves();
+  updateWindowText();
+  rescale();
+}
+
+void DeltaView::rebuildCurves() {
+  const ViewUnits u(m_system);
+  setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("\u0394, F"), u.forceName);
+  const SeriesMap ms = ViewUnits::msMap();
+  const SeriesMap f = u.forceMap();
+  auto draw = [&](const QString& id, const QString& title, const Series& s, const QPen& pen) {
+    if (s.t && s.y) setCurve(id, title, new EigenSeriesData(s.t, s.y, ms, f), pen);
+  };
+  draw(QStringLiteral("F"), QStringLiteral("F"), m_force, QPen(kForceColor, 1.0));
+  draw(QStringLiteral("Ffree"), QStringLiteral("F_free (A3.18)"), m_free, QPen(kFreeColor, 1.0, Qt::DashLine));
+  draw(QStringLiteral("Delta"), QStringLiteral("\u0394 = F \u2212 F_free"), m_delta, QPen(kDeltaColor, 2.0));
+  if (m_reduced)
+    draw(QStringLiteral("Reduced"), QStringLiteral("Reduced \u0394 (A3.65)"), *m_reduced,
+         QPen(kReducedColor, 1.5, Qt::DashDotLine));
+  if (m_error)
+    draw(QStringLiteral("Error"), QStringLiteral("Error \u0394 = F measured \u2212 F computed"), *m_error,
+         QPen(kErrorColor, 1.5));
+  std::size_t k = 0;
+  for (const auto& [e, s] : m_overlays)
+    draw(kOverlayPrefix + QString::number(e), QStringLiteral("Resistance \u0394, element %1").arg(e + 1), s,
+         QPen(kOverlayColors[k++ % std::size(kOverlayColors)], 1.2, Qt::DotLine));
+}
+
 void DeltaView::updateGuides() {
   for (const QString& id : markerIds())
     if (id.startsWith(kGuidePrefix)) removeMarker(id);
   if (!m_showGuides || !m_hasBlow) return;
   int k = 0;
-  for (const double x : m_guideDepths) {
-    const std::optional<double> ti = guideTime(x);
+  for (std::size_t i = 0; i < m_guideDepths.size(); ++i) {
+    const std::optional<double> ti = guideTime(m_guideDepths[i]);
     if (!ti) continue;
-    // Guides can be a millimetre apart: labels run along the line, at the bottom, clear of the
+    // Guides can be a millimetre apart: the element numbers sit at the bottom, clear of the
     // t_m / 2L/c labels at the top.
     const QString id = kGuidePrefix + QString::number(k++);
-    setVerticalMarker(id, *ti * kMsPerS, QStringLiteral("x = %1 m").arg(x, 0, 'f', 1), kGuideColor, false,
-                      Qt::AlignBottom | Qt::AlignRight);
-    setMarkerLabelOrientation(id, Qt::Vertical);
+    setVerticalMarker(id, *ti * kMsPerS, QString::number(i + 1), kGuideColor, false, Qt::AlignBottom | Qt::AlignRight);
   }
+}
+
+void DeltaView::updateWindowText() {
+  if (!m_windows) return;
+  const ViewUnits u(m_system);
+  const double e[3] = {m_quality.e1, m_quality.e2, m_quality.e3};
+  const double cr[3] = {m_quality.cr1, m_quality.cr2, m_quality.cr3};
+  const char* spans[3] = {"t<sub>2</sub>\u2013t<sub>n\u22121</sub>", "t<sub>n\u22121</sub>\u2013t<sub>n</sub>",
+                          "t<sub>n</sub>\u2013t<sub>f</sub>"};
+  QString html = QStringLiteral("<table cellspacing='0' cellpadding='1'>");
+  for (int k = 0; k < 3; ++k) {
+    const bool met = std::fabs(e[k]) <= cr[k];
+    html += QStringLiteral(
+                "<tr><td><span style='color:%1'>\u25a0</span> E%2 (%3)</td><td align='right'>&nbsp;%4</td>"
+                "<td>&nbsp;|&nbsp;CR%2 = %5</td><td style='color:%6'>&nbsp;%7</td></tr>")
+                .arg(kZoneColors[k].name())
+                .arg(k + 1)
+                .arg(QString::fromUtf8(spans[k]), u.forceText(e[k]), u.forceText(cr[k]),
+                     met ? QStringLiteral("#008000") : QStringLiteral("#c00000"),
+                     met ? QStringLiteral("\u2713") : QStringLiteral("\u2717"));
+  }
+  html += QStringLiteral("</table>");
+  QwtText text(html, QwtText::RichText);
+  text.setRenderFlags(Qt::AlignRight | Qt::AlignBottom);
+  text.setBackgroundBrush(QBrush(QColor(255, 255, 255, 220)));
+  text.setBorderPen(QPen(QColor(160, 160, 160)));
+  m_windowText->setText(text);
+  m_windowText->setVisible(true);
 }
 
 }  // namespace dm

@@ -3,8 +3,13 @@
 
 #include <gtest/gtest.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_zoneitem.h>
 
+#include "AnalysisViewData.h"
 #include "SyntheticBlow.h"
+#include "match/SolutionSignals.h"
+#include "match/ThesisRoutine.h"
+#include "units/Units.h"
 #include "widgets/DeltaView.h"
 
 namespace {
@@ -72,6 +77,103 @@ TEST(DeltaView, RejectsArraysOfDifferentSize) {
   DeltaView view;
   EXPECT_THROW(view.setDelta(d, blow), std::invalid_argument);
   EXPECT_TRUE(view.curveIds().isEmpty());
+}
+
+TEST(DeltaView, EWindowsAreShadedWithTheEnginesBoundsAndValues) {
+  const auto& blow = dm::test::toledoBlow();
+  const dm::SolutionSignals s =
+      dm::simulateSolution(blow, dm::test::toledoAutoMatch().solution, dm::test::tenElements());
+  DeltaView view;
+  view.setDelta(dm::measuredDelta(blow), blow);
+  EXPECT_FALSE(view.windowInterval(1).has_value());
+  view.setSolutionSignals(s);
+  const dm::MatchWindows& w = s.windows;
+  const double bounds[3][2] = {{w.e1Begin(), w.e1End()}, {w.e2Begin(), w.e2End()}, {w.e3Begin(), w.e3End()}};
+  for (int k = 1; k <= 3; ++k) {
+    const auto iv = view.windowInterval(k);
+    ASSERT_TRUE(iv.has_value()) << k;
+    EXPECT_NEAR(iv->first, bounds[k - 1][0], 1e-12) << k;
+    EXPECT_NEAR(iv->second, bounds[k - 1][1], 1e-12) << k;
+  }
+  EXPECT_FALSE(view.windowInterval(4).has_value());
+  int zones = 0;
+  for (const QwtPlotItem* item : view.itemList(QwtPlotItem::Rtti_PlotZone))
+    if (item->isVisible()) ++zones;
+  EXPECT_EQ(zones, 3);
+  // E1-E3 and CR1-CR3 of the engine, in kN.
+  const QString text = view.windowsText();
+  EXPECT_TRUE(text.contains(QStringLiteral("E1 = %1 kN").arg(s.quality.e1 / 1e3, 0, 'f', 1))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("CR3 = %1 kN").arg(s.quality.cr3 / 1e3, 0, 'f', 1))) << text.toStdString();
+  // Error Delta = measured - computed.
+  const QwtPlotCurve* err = view.curve("Error");
+  ASSERT_NE(err, nullptr);
+  const auto k = static_cast<size_t>(s.t.size() / 2);
+  EXPECT_NEAR(err->data()->sample(k).y(), (s.measuredForce_N(k) - s.computedForce_N(k)) / 1e3, 1e-9);
+  // Element guides t_i = t_m + 2 x_i / c, labelled 1..10.
+  view.setShowGuides(true);
+  int guides = 0;
+  for (const QString& id : view.markerIds())
+    if (id.startsWith(DeltaView::kGuidePrefix)) ++guides;
+  EXPECT_EQ(guides, 10);
+  const double c = blow.pile.length() / blow.travelTime_s;
+  EXPECT_NEAR(view.markerTime(DeltaView::kGuidePrefix + "9").value(),
+              blow.tMaxVelocity_s + 2.0 * s.elementDepth_m(9) / c, 1e-9);
+  view.clearMatchWindows();
+  EXPECT_FALSE(view.windowInterval(2).has_value());
+}
+
+TEST(DeltaView, ReducedDeltaAndResistanceDeltaOverlays) {
+  const auto& blow = dm::test::toledoBlow();
+  const dm::ForwardModel model(blow, dm::test::tenElements());
+  const dm::ThesisResult tr = dm::ThesisRoutine(model).run();
+  DeltaView view;
+  view.setDelta(dm::measuredDelta(blow), blow);
+  view.setReducedDelta(tr.t, tr.reducedDelta);
+  const QwtPlotCurve* red = view.curve("Reduced");
+  ASSERT_NE(red, nullptr);
+  const auto k = static_cast<size_t>(tr.t.size() * 2 / 3);
+  EXPECT_NEAR(red->data()->sample(k).x(), tr.t(static_cast<Eigen::Index>(k)) * 1e3, 1e-9);
+  EXPECT_NEAR(red->data()->sample(k).y(), tr.reducedDelta(static_cast<Eigen::Index>(k)) / 1e3, 1e-9);
+  EXPECT_THROW(view.setReducedDelta(tr.t, tr.reducedDelta.head(3)), std::invalid_argument);
+
+  // The Resistance Delta of element 8 alone starts 2 x_8 / c after the wave passes the gauges (Ch. II.4).
+  dm::SoilParameters soil = dm::test::toledoAutoMatch().solution.soil;
+  soil.ultimate_N(8) = std::max(soil.ultimate_N(8), 30e3);
+  soil.quake_m(8) = 2.5e-3;
+  view.showResistanceDeltas(model, soil, {8, 4});
+  EXPECT_EQ(view.overlayElements(), (std::vector<int>{4, 8}));
+  const QwtPlotCurve* r8 = view.curve(DeltaView::kOverlayPrefix + "8");
+  ASSERT_NE(r8, nullptr);
+  EXPECT_TRUE(r8->title().text().contains("element 9"));
+  const dm::ResistanceDelta rd = DeltaView::elementResistanceDelta(model, soil, 8);
+  const double arrival = 2.0 * model.elementDepth(7) / (blow.pile.length() / blow.travelTime_s);
+  double early = 0.0, late = 0.0;
+  for (Eigen::Index i = 0; i < rd.t.size(); ++i) {
+    if (rd.t(i) < 0.8 * arrival) early = std::max(early, std::fabs(rd.delta(i)));
+    if (rd.t(i) > arrival) late = std::max(late, std::fabs(rd.delta(i)));
+  }
+  EXPECT_LT(early, 0.02 * late);
+  EXPECT_GT(late, 5e3);
+  ASSERT_EQ(r8->dataSize(), static_cast<size_t>(rd.t.size()));
+  EXPECT_NEAR(r8->data()->sample(static_cast<size_t>(rd.t.size() / 2)).y(), rd.delta(rd.t.size() / 2) / 1e3, 1e-9);
+  EXPECT_THROW((void)DeltaView::elementResistanceDelta(model, soil, 10), std::invalid_argument);
+  view.clearResistanceDeltaOverlays();
+  EXPECT_TRUE(view.overlayElements().empty());
+  EXPECT_EQ(view.curve(DeltaView::kOverlayPrefix + "8"), nullptr);
+}
+
+TEST(DeltaView, UsUnitsShowKipByTheExactFactor) {
+  const dm::BlowSignals blow = dm::test::syntheticBlow();
+  DeltaView view;
+  view.setDelta(handMadeDelta(blow), blow);
+  const auto k = static_cast<size_t>(116);
+  view.setUnitSystem(dm::units::System::US);
+  EXPECT_TRUE(view.axisTitle(QwtPlot::yLeft).text().contains("kip"));
+  EXPECT_NEAR(view.curve("Delta")->data()->sample(k).y(), 600.0 * dm::units::kN / dm::units::kip, 1e-9);
+  EXPECT_NEAR(view.curve("Delta")->data()->sample(k).x(), 0.8, 1e-9);  // time stays in ms
+  view.setUnitSystem(dm::units::System::SI);
+  EXPECT_TRUE(view.axisTitle(QwtPlot::yLeft).text().contains("kN"));
+  EXPECT_NEAR(view.curve("Delta")->data()->sample(k).y(), 600.0, 1e-9);
 }
 
 }  // namespace

@@ -1,0 +1,79 @@
+#include "match/InspectionModel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace dm {
+
+void InspectionModelParams::validate() const { forward.validate(); }
+
+namespace {
+void checkSoil(const SoilParameters& soil, int elements) {
+  if (soil.size() != elements)
+    throw std::invalid_argument("inspection: the soil has " + std::to_string(soil.size()) +
+                                " elements, the forward model " + std::to_string(elements));
+  soil.validate();
+}
+
+void checkPrecompression(double sp) {
+  if (!std::isfinite(sp) || sp < 0.0) throw std::invalid_argument("inspection: S_p must be finite and >= 0");
+}
+
+const ForwardModelParams& validated(const InspectionModelParams& p) {
+  p.validate();
+  return p.forward;
+}
+}  // namespace
+
+InspectionModel::InspectionModel(const BlowSignals& blow, const SoilParameters& soil, double precompression_N,
+                                 InspectionModelParams params)
+    : m_forward(blow, validated(params)) {
+  checkSoil(soil, m_forward.elements());
+  checkPrecompression(precompression_N);
+  m_soil = soil;
+  m_precompression = precompression_N;
+  rerun();
+}
+
+void InspectionModel::setSoil(const SoilParameters& soil) {
+  checkSoil(soil, m_forward.elements());
+  m_soil = soil;
+  rerun();
+}
+
+void InspectionModel::setPrecompression(double precompression_N) {
+  checkPrecompression(precompression_N);
+  m_precompression = precompression_N;
+}
+
+void InspectionModel::rerun() {
+  m_forward.simulate(m_forward.soilModel(m_soil), m_result);
+  m_computed = m_forward.computedForce(m_result);
+  m_windows = m_forward.windowsFor(m_result);
+  m_quality = evaluateMatch(m_forward.time(), m_forward.measuredForce(), m_computed, m_windows);
+
+  // Pile masses of each soil element as ForwardModel::pileMeshParameters spreads them: the lowest skin
+  // element reaches down to the mass above the toe, and the toe mass carries the toe's damper only.
+  const int n = m_forward.elements();
+  const int sub = m_forward.subdivisions();
+  const int masses = static_cast<int>(m_result.dampingSoil.rows());
+  m_maxDamping = Eigen::VectorXd::Zero(n);
+  if (masses != n * sub || m_result.dampingSoil.cols() == 0) return;
+  Eigen::VectorXd sum(m_result.dampingSoil.cols());
+  for (int e = 0; e < n; ++e) {
+    int begin = e * sub;
+    int end = begin + sub;
+    if (e == n - 2) end = masses - 1;
+    if (e == n - 1) {
+      begin = masses - 1;
+      end = masses;
+    }
+    sum.setZero();
+    for (int k = begin; k < end; ++k) sum += m_result.dampingSoil.row(k).transpose();
+    m_maxDamping(e) = sum.cwiseAbs().maxCoeff();
+  }
+}
+
+}  // namespace dm

@@ -1,0 +1,20 @@
+#include "widgets/ViewUnits.h"
+
+namespace dm {
+
+ViewUnits::ViewUnits(units::System s)
+    : system(s),
+      force(s == units::System::US ? units::kip : units::kN),
+      small(s == units::System::US ? units::inch : 1.0e-3),
+      depth(s == units::System::US ? units::ft : 1.0),
+      velocity(s == units::System::US ? units::ft : 1.0),
+      forceName(s == units::System::US ? QStringLiteral("kip") : QStringLiteral("kN")),
+      smallName(s == units::System::US ? QStringLiteral("in") : QStringLiteral("mm")),
+      depthName(s == units::System::US ? QStringLiteral("ft") : QStringLiteral("m")),
+      velocityName(s == units::System::US ? QStringLiteral("ft/s") : QStringLiteral("m/s")) {}
+
+QString ViewUnits::forceText(double n, int digits) const {
+  return QStringLiteral("%1 %2").arg(n / force, 0, 'f', digits).arg(forceName);
+}
+
+}  // namespace dm
