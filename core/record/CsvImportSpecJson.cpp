@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <vector>
 
 #include "record/RecordError.h"
 #include "units/Units.h"
@@ -111,22 +112,38 @@ CsvImportSpec importSpecFromJson(const json& j, const std::string& sourceName) {
   s.samplingRate_Hz = p.number(j, "sampling_Hz", "");
   if (!j.contains("pile") || !j["pile"].is_object()) p.fail("pile: expected an object");
   const json& pile = j["pile"];
-  p.allowOnly(pile, "pile: ",
-              {"length_m", "length_ft", "area_m2", "area_in2", "modulus_Pa", "modulus_ksi", "density_kgpm3",
-               "wave_speed_mps", "wave_speed_ftps"});
-  const double length = p.quantity(pile, "pile: ", {{"length_m", 1.0}, {"length_ft", units::ft}});
-  const double area = p.quantity(pile, "pile: ", {{"area_m2", 1.0}, {"area_in2", units::in2}});
-  const double modulus = p.quantity(pile, "pile: ", {{"modulus_Pa", 1.0}, {"modulus_ksi", units::ksi}});
-  double density = 0.0;
-  if (pile.contains("density_kgpm3")) {
-    density = p.quantity(pile, "pile: ", {{"density_kgpm3", 1.0}});
+  // One uniform pile, or "segments": [{the same keys}, ...] top first for a spliced or non-uniform pile.
+  const auto segment = [&p](const json& o, const std::string& where) {
+    p.allowOnly(o, where,
+                {"length_m", "length_ft", "area_m2", "area_in2", "modulus_Pa", "modulus_ksi", "density_kgpm3",
+                 "wave_speed_mps", "wave_speed_ftps"});
+    const double length = p.quantity(o, where, {{"length_m", 1.0}, {"length_ft", units::ft}});
+    const double area = p.quantity(o, where, {{"area_m2", 1.0}, {"area_in2", units::in2}});
+    const double modulus = p.quantity(o, where, {{"modulus_Pa", 1.0}, {"modulus_ksi", units::ksi}});
+    double density = 0.0;
+    if (o.contains("density_kgpm3")) {
+      density = p.quantity(o, where, {{"density_kgpm3", 1.0}});
+    } else {
+      const double c = p.quantity(o, where, {{"wave_speed_mps", 1.0}, {"wave_speed_ftps", units::ft}});
+      if (!(c > 0.0)) p.fail(where + "the wave speed must be > 0");
+      density = modulus / (c * c);
+    }
+    return PileSegment{length, area, modulus, density};
+  };
+  std::vector<PileSegment> segments;
+  if (pile.contains("segments")) {
+    p.allowOnly(pile, "pile: ", {"segments"});
+    if (!pile["segments"].is_array() || pile["segments"].empty()) p.fail("pile: segments: expected a non-empty array");
+    for (std::size_t i = 0; i < pile["segments"].size(); ++i) {
+      const std::string where = "pile: segments[" + std::to_string(i) + "]: ";
+      if (!pile["segments"][i].is_object()) p.fail(where + "expected an object");
+      segments.push_back(segment(pile["segments"][i], where));
+    }
   } else {
-    const double c = p.quantity(pile, "pile: ", {{"wave_speed_mps", 1.0}, {"wave_speed_ftps", units::ft}});
-    if (!(c > 0.0)) p.fail("pile: the wave speed must be > 0");
-    density = modulus / (c * c);
+    segments.push_back(segment(pile, "pile: "));
   }
   try {
-    s.pile = PileModel::uniform(length, area, modulus, density);
+    s.pile = PileModel(std::move(segments));
   } catch (const std::invalid_argument& e) {
     p.fail(std::string("pile: ") + e.what());
   }
@@ -161,18 +178,26 @@ json importSpecToJson(const CsvImportSpec& spec) {
   json cols = json::array();
   for (const ColumnMapping& c : spec.columns)
     cols.push_back({{"column", c.column}, {"role", names.at(c.role)}, {"unit", c.unit}, {"scale", c.scale}});
-  const PileSegment& seg = spec.pile.segments().front();
+  const auto segment = [](const PileSegment& seg) {
+    return json{{"length_m", seg.length_m},
+                {"area_m2", seg.area_m2},
+                {"modulus_Pa", seg.modulus_Pa},
+                {"density_kgpm3", seg.density_kgpm3}};
+  };
+  json pile = json::object();
+  if (spec.pile.segments().size() == 1) {
+    pile = segment(spec.pile.segments().front());
+  } else {
+    pile["segments"] = json::array();
+    for (const PileSegment& seg : spec.pile.segments()) pile["segments"].push_back(segment(seg));
+  }
   json j{{"delimiter", std::string(1, spec.delimiter)},
          {"decimal", std::string(1, spec.decimalSeparator)},
          {"skip_lines", spec.skipLines},
          {"header", spec.hasHeaderRow},
          {"columns", cols},
          {"sampling_Hz", spec.samplingRate_Hz ? json(*spec.samplingRate_Hz) : json(nullptr)},
-         {"pile",
-          {{"length_m", seg.length_m},
-           {"area_m2", seg.area_m2},
-           {"modulus_Pa", seg.modulus_Pa},
-           {"density_kgpm3", seg.density_kgpm3}}},
+         {"pile", pile},
          {"name", spec.name},
          {"blow", spec.blow}};
   return j;
