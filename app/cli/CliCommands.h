@@ -16,7 +16,9 @@ void registerStats(
 void registerTwins(CLI::App& app);   // twins [--thesis DIR] [--shear SPLIT.csv] [--out DIR]
 void registerImport(CLI::App& app);  // import FILE --spec MAPPING.json --out RECORD.csv
 void registerReport(CLI::App& app);  // report RECORD... --out DIR [--format ..] [--method ..] [--units ..]
-void registerCalc(CLI::App& app);    // calc <calculator> ... (field calculators, thesis Ch. IV and App. B)
+void registerCalc(CLI::App& app);
+void registerDiagnose(CLI::App& app);  // diagnose RECORD [--json OUT] [--elements N] [--units si|us]    // calc
+                                       // <calculator> ... (field calculators, thesis Ch. IV and App. B)
 
 //! Thrown by commands for bad user input that is not a RecordError (exit code 2).
 struct InputError : std::runtime_error {

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   dm::cli::registerTwins(app);
   dm::cli::registerReport(app);
   dm::cli::registerImport(app);
+  dm::cli::registerDiagnose(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -111,6 +111,10 @@ SoilParameters ForwardModel::pileMeshParameters(const SoilParameters& soil) cons
       fine.damping_Nspm(j) = soil.damping_Nspm(e) / count;
     }
   }
+  // A toe without resistance may have quake 0, but its mass still carries the skin share: that spring
+  // then yields at the skin element's quake (a quake of 0 with S0 > 0 is no valid law).
+  if (n >= 2 && fine.quake_m(masses - 1) <= 0.0 && fine.ultimate_N(masses - 1) > 0.0)
+    fine.quake_m(masses - 1) = soil.quake_m(n - 2);
   return fine;
 }
 
@@ -132,19 +136,19 @@ void ForwardModel::simulate(const SoilModel& soil, SolverResult& reuse) const {
   m_solver.run(m_inputTime, m_blow.acceleration, soil, reuse);
 }
 
-Eigen::VectorXd ForwardModel::simulateForce(const SoilModel& soil) const {
+Eigen::VectorXd ForwardModel::simulateForce(const SoilModel& soil, double lag_s) const {
   thread_local SolverResult scratch;  // reused buffers; simulateForce may run on several threads
   m_forceOnlySolver.run(m_inputTime, m_blow.acceleration, soil, scratch);
-  return computedForce(scratch);
+  return computedForce(scratch, lag_s);
 }
 
-Eigen::VectorXd ForwardModel::computedForce(const SolverResult& r) const {
+Eigen::VectorXd ForwardModel::computedForce(const SolverResult& r, double lag_s) const {
   Eigen::VectorXd f(m_time.size());
   const double dt = r.dt;
   const int last = r.steps() - 1;
   for (Eigen::Index k = 0; k < m_time.size(); ++k) {
     // The solver grid is uniform: index directly instead of searching.
-    const double s = std::clamp((m_time(k) - m_start) / dt, 0.0, static_cast<double>(last));
+    const double s = std::clamp((m_time(k) - lag_s - m_start) / dt, 0.0, static_cast<double>(last));
     const int j = std::min(static_cast<int>(s), std::max(last - 1, 0));
     const double w = s - j;
     f(k) = last > 0 ? (1.0 - w) * r.topForce(j) + w * r.topForce(j + 1) : r.topForce(0);
@@ -186,8 +190,8 @@ MatchWindows ForwardModel::windowsFor(const SolverResult& r) const {
   return w;
 }
 
-MatchQuality ForwardModel::quality(const SolverResult& r) const {
-  return evaluateMatch(m_time, m_force, computedForce(r), windowsFor(r));
+MatchQuality ForwardModel::quality(const SolverResult& r, double lag_s) const {
+  return evaluateMatch(m_time, m_force, computedForce(r, lag_s), windowsFor(r));
 }
 
 }  // namespace dm

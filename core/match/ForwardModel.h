@@ -69,14 +69,20 @@ class ForwardModel {
   //! Histories are on the pile mesh (elements() * subdivisions() masses).
   [[nodiscard]] SolverResult simulate(const SoilModel& soil, const Progress* progress = nullptr) const;
   //! Top force only, on time(): the fast path for optimizers (no element histories are stored).
-  [[nodiscard]] Eigen::VectorXd simulateForce(const SoilModel& soil) const;
+  [[nodiscard]] Eigen::VectorXd simulateForce(const SoilModel& soil) const { return simulateForce(soil, 0.0); }
+  //! As above, for a measured force that lags the true force by \p lag_s: the computed force at t - lag.
+  [[nodiscard]] Eigen::VectorXd simulateForce(const SoilModel& soil, double lag_s) const;
   void simulate(const SoilModel& soil, SolverResult& reuse) const;
   //! Computed top force interpolated to time().
-  [[nodiscard]] Eigen::VectorXd computedForce(const SolverResult& result) const;
+  [[nodiscard]] Eigen::VectorXd computedForce(const SolverResult& result) const { return computedForce(result, 0.0); }
+  //! Computed top force at time() - \p lag_s (signal_lag: the measured force lags by lag_s).
+  [[nodiscard]] Eigen::VectorXd computedForce(const SolverResult& result, double lag_s) const;
   //! Windows with t_f = min(t_m + 4L/c, t_{n,0} + L/c), t_{n,0} the toe's zero velocity (A3.75).
   [[nodiscard]] MatchWindows windowsFor(const SolverResult& result) const;
   //! MatchQuality of a simulation, with the (A3.75) windows.
-  [[nodiscard]] MatchQuality quality(const SolverResult& result) const;
+  [[nodiscard]] MatchQuality quality(const SolverResult& result) const { return quality(result, 0.0); }
+  //! MatchQuality with the computed force taken at t - \p lag_s.
+  [[nodiscard]] MatchQuality quality(const SolverResult& result, double lag_s) const;
 
  private:
   BlowSignals m_blow;

@@ -54,8 +54,16 @@ struct Target {
 class Problem {
  public:
   Problem(const ForwardModel& model, const SoilParameterization& par, const OptimizerParams& p,
-          const Progress* progress, Clock::time_point deadline)
-      : m_model(model), m_par(par), m_p(p), m_progress(progress), m_deadline(deadline) {
+          const ModelExtension* extension, const Progress* progress, Clock::time_point deadline)
+      : m_model(model), m_par(par), m_p(p), m_ext(extension), m_progress(progress), m_deadline(deadline) {
+    m_lower = par.lower();
+    m_upper = par.upper();
+    if (m_ext) {  // theta = [soil unknowns, extension unknowns]
+      m_lower.conservativeResize(par.size() + m_ext->size());
+      m_upper.conservativeResize(par.size() + m_ext->size());
+      m_lower.tail(m_ext->size()) = m_ext->lower();
+      m_upper.tail(m_ext->size()) = m_ext->upper();
+    }
     m_k = static_cast<int>(model.time().size());
     m_scale = 1.0 / (model.maxMeasuredForce() * std::sqrt(static_cast<double>(m_k)));
     // Residual weights: the part after t_m + 2L/c, where the toe reflection returns and shear separates
@@ -73,12 +81,20 @@ class Problem {
   bool cancelled() const { return m_progress && m_progress->cancelled(); }
   int runs() const { return m_runs.load(); }
   int threads() const { return m_threads; }
+  const Eigen::VectorXd& lower() const { return m_lower; }
+  const Eigen::VectorXd& upper() const { return m_upper; }
+  SoilParameters soil(const Eigen::VectorXd& th) const { return m_par.toSoil(th.head(m_par.size())); }
+  Eigen::VectorXd computedForce(const Eigen::VectorXd& th) const {
+    const SoilParameters soil = this->soil(th);
+    if (m_ext) return m_ext->simulateForce(soil, th.tail(m_ext->size()));
+    return m_model.simulateForce(m_model.soilModel(soil));
+  }
 
   // Residual vector: normalized force misfit, smoothness rows and the optional target row.
   void residual(const Eigen::VectorXd& th, const Target& target, Eigen::VectorXd& r) const {
     r.resize(rows());
-    const SoilParameters soil = m_par.toSoil(th);
-    const Eigen::VectorXd fc = m_model.simulateForce(m_model.soilModel(soil));
+    const SoilParameters soil = this->soil(th);
+    const Eigen::VectorXd fc = computedForce(th);
     ++m_runs;
     r.head(m_k) = (m_model.measuredForce() - fc).cwiseProduct(m_weight) * m_scale;
     const double w = m_p.smoothness;
@@ -100,11 +116,13 @@ class Problem {
   const ForwardModel& m_model;
   const SoilParameterization& m_par;
   const OptimizerParams& m_p;
+  const ModelExtension* m_ext;
   const Progress* m_progress;
   Clock::time_point m_deadline;
   int m_k = 0;
   double m_scale = 1.0;
   Eigen::VectorXd m_weight;
+  Eigen::VectorXd m_lower, m_upper;
   mutable std::atomic<int> m_runs{0};
   int m_threads = 1;
 };
@@ -121,10 +139,10 @@ struct FitResult {
 
 // Bounded Levenberg-Marquardt: variables at a bound whose gradient pushes outwards are frozen for the step,
 // the step is projected onto the box, and the damping adapts (Nielsen's update).
-FitResult levenbergMarquardt(Problem& prob, const SoilParameterization& par, Eigen::VectorXd theta,
-                             const Target& target, int maxIterations, const Progress* progress, int start) {
-  const Eigen::VectorXd& lo = par.lower();
-  const Eigen::VectorXd& hi = par.upper();
+FitResult levenbergMarquardt(Problem& prob, Eigen::VectorXd theta, const Target& target, int maxIterations,
+                             const Progress* progress, int start) {
+  const Eigen::VectorXd& lo = prob.lower();
+  const Eigen::VectorXd& hi = prob.upper();
   theta = theta.cwiseMax(lo).cwiseMin(hi);
   const int p = static_cast<int>(theta.size());
   Eigen::VectorXd r, rTrial;
@@ -203,7 +221,7 @@ FitResult levenbergMarquardt(Problem& prob, const SoilParameterization& par, Eig
         lambda = std::max(lambda / 3.0, 1e-7);
         accepted = true;
         if (progress && progress->snapshot) {
-          OptimizerSnapshot snap{par.toSoil(theta), out.misfit, it + 1, start};
+          OptimizerSnapshot snap{prob.soil(theta), out.misfit, it + 1, start};
           progress->post(snap);
         }
         if (gain < 1e-6) {
@@ -249,7 +267,7 @@ std::array<double, 2> profile(Problem& prob, const SoilParameterization& par, co
   const Eigen::VectorXd a = quantityGradient(par, p, kind);
   std::vector<int> freeIdx;
   for (int k = 0; k < p; ++k)
-    if (best.theta(k) > par.lower()(k) + 1e-9 && best.theta(k) < par.upper()(k) - 1e-9) freeIdx.push_back(k);
+    if (best.theta(k) > prob.lower()(k) + 1e-9 && best.theta(k) < prob.upper()(k) - 1e-9) freeIdx.push_back(k);
   const int f = static_cast<int>(freeIdx.size());
   if (f == 0) return range;
   Eigen::MatrixXd Jf(J.rows(), f);
@@ -275,7 +293,7 @@ std::array<double, 2> profile(Problem& prob, const SoilParameterization& par, co
     Eigen::VectorXd th = best.theta;
     for (int c = 0; c < f; ++c) th(freeIdx[c]) += sign * trialDq * hinvA(c) / sigma2;
     const FitResult fr =
-        levenbergMarquardt(prob, par, th, Target{kind, bestValue + sign * trialDq}, iterations, nullptr, -1);
+        levenbergMarquardt(prob, th, Target{kind, bestValue + sign * trialDq}, iterations, nullptr, -1);
     if (fr.stopped) return range;
     double width = trialDq;
     const double rise = fr.misfit * fr.misfit - m0 * m0;
@@ -288,11 +306,22 @@ std::array<double, 2> profile(Problem& prob, const SoilParameterization& par, co
 
 }  // namespace
 
-Optimizer::Optimizer(const ForwardModel& model, OptimizerParams params) : m_model(model), m_params(params) {
+Optimizer::Optimizer(const ForwardModel& model, OptimizerParams params, const ModelExtension* extension)
+    : m_model(model), m_params(params), m_extension(extension) {
   m_params.validate();
 }
 
 OptimizerResult Optimizer::run(const SoilParameters& start, const Progress* progress) const {
+  if (m_extension) throw std::invalid_argument("the optimizer has an extension: give its start values");
+  return run(start, Eigen::VectorXd(), progress);
+}
+
+OptimizerResult Optimizer::run(const SoilParameters& start, const Eigen::VectorXd& extensionStart,
+                               const Progress* progress) const {
+  const int extra = m_extension ? m_extension->size() : 0;
+  if (extensionStart.size() != extra)
+    throw std::invalid_argument("the extension start has " + std::to_string(extensionStart.size()) +
+                                " values, the extension " + std::to_string(extra));
   const auto t0 = Clock::now();
   const auto deadline =
       t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(m_params.timeLimit_s));
@@ -301,13 +330,15 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Progress* prog
   start.validate();
   const SoilParameterization par(n, m_model.maxMeasuredForce(), m_model.blow().impedance_Nspm,
                                  m_params.parameterization);
-  Problem prob(m_model, par, m_params, progress, deadline);
+  Problem prob(m_model, par, m_params, m_extension, progress, deadline);
 
   OptimizerResult res;
   // Start points: the given one, then seeded perturbations (redistribute shear, rescale damping and quakes).
   std::mt19937_64 rng(m_params.seed);
   std::uniform_real_distribution<double> u(0.6, 1.5);
-  const Eigen::VectorXd theta0 = par.fromSoil(start);
+  Eigen::VectorXd theta0(par.size() + extra);
+  theta0.head(par.size()) = par.fromSoil(start);
+  if (extra) theta0.tail(extra) = extensionStart.cwiseMax(prob.lower().tail(extra)).cwiseMin(prob.upper().tail(extra));
   FitResult best;
   best.cost = std::numeric_limits<double>::infinity();
   std::vector<FitResult> fits;
@@ -315,7 +346,7 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Progress* prog
     Eigen::VectorXd th = theta0;
     if (s > 0)
       for (int k = 0; k < th.size(); ++k) th(k) *= u(rng);
-    const FitResult fr = levenbergMarquardt(prob, par, th, Target{}, m_params.maxIterations, progress, s);
+    const FitResult fr = levenbergMarquardt(prob, th, Target{}, m_params.maxIterations, progress, s);
     res.iterations += fr.iterations;
     fits.push_back(fr);
     if (fr.cost < best.cost) best = fr;
@@ -327,7 +358,8 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Progress* prog
   Solution& sol = res.solution;
   sol.name = "automatic";
   sol.method = "auto";
-  sol.soil = par.toSoil(best.theta);
+  sol.soil = prob.soil(best.theta);
+  if (extra) res.extension = best.theta.tail(extra);
   sol.precompression_N = m_model.blow().precompression_N;
   res.rmsMisfit = best.misfit;
 
@@ -339,7 +371,7 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Progress* prog
   std::array<double, 2> shaft{sol.shaft(), sol.shaft()};
   for (const FitResult& fr : fits) {
     if (fr.misfit > threshold) continue;
-    const SoilParameters s = par.toSoil(fr.theta);
+    const SoilParameters s = prob.soil(fr.theta);
     const double t = s.totalUltimate();
     const double tt = s.ultimate_N(n - 1);
     total = {std::min(total[0], t), std::max(total[1], t)};
@@ -360,8 +392,9 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Progress* prog
   sol.shaftRange_N = shaft;
 
   // Final analysis with histories for the reported quality and damping.
-  const SolverResult final = m_model.simulate(m_model.soilModel(sol.soil));
-  sol.quality = m_model.quality(final);
+  const SolverResult final =
+      m_extension ? m_extension->simulate(sol.soil, res.extension) : m_model.simulate(m_model.soilModel(sol.soil));
+  sol.quality = m_extension ? m_extension->quality(final, res.extension) : m_model.quality(final);
   double maxD = 0.0;
   for (Eigen::Index i = 0; i < final.dampingSoil.rows(); ++i) maxD += final.dampingSoil.row(i).cwiseAbs().maxCoeff();
   sol.maxDamping_N = maxD;

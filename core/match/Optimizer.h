@@ -7,6 +7,7 @@
 
 #include "common/Progress.h"
 #include "match/ForwardModel.h"
+#include "match/ModelExtension.h"
 #include "match/SoilParameterization.h"
 #include "match/Solution.h"
 
@@ -47,17 +48,23 @@ struct OptimizerResult {
   double rmsMisfit = 0.0;
   int forwardRuns = 0;
   int iterations = 0;
+  Eigen::VectorXd extension;  //!< fitted extra unknowns (ModelExtension units); empty without one
 };
 
 class Optimizer {
  public:
-  Optimizer(const ForwardModel& model, OptimizerParams params = {});
+  //! \p extension (optional, not owned, must outlive the optimizer) adds unknowns to the fit.
+  Optimizer(const ForwardModel& model, OptimizerParams params = {}, const ModelExtension* extension = nullptr);
   //! Fits from \p start (e.g. the thesis routine's result or the previous blow's solution).
   [[nodiscard]] OptimizerResult run(const SoilParameters& start, const Progress* progress = nullptr) const;
+  //! Fits soil and the extension's unknowns from (\p start, \p extensionStart).
+  [[nodiscard]] OptimizerResult run(const SoilParameters& start, const Eigen::VectorXd& extensionStart,
+                                    const Progress* progress = nullptr) const;
 
  private:
   const ForwardModel& m_model;
   OptimizerParams m_params;
+  const ModelExtension* m_extension = nullptr;
 };
 
 }  // namespace dm

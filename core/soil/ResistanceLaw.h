@@ -22,6 +22,13 @@ class ResistanceLaw {
   //! Force for pile displacement \p u (m, down positive) and velocity \p v (m/s) at time \p t,
   //! given the committed history; must not change the state.
   [[nodiscard]] virtual SoilForce trial(double u, double v, double t) const = 0;
+  //! d(damping force)/dv at (u, v) given the committed history. The solver takes this part of the force
+  //! implicitly, as it does for the standard law's dashpot, so strong dampers do not slow its iteration.
+  [[nodiscard]] virtual double dampingTangent(double u, double v) const {
+    (void)u;
+    (void)v;
+    return 0.0;
+  }
   //! Accept the step that ended at (u, v, t).
   virtual void commit(double u, double v, double t) = 0;
   //! Ultimate static resistance, N (for reporting and static analysis).

@@ -206,6 +206,8 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
             rs(i) = sf.staticForce;
             rd(i) = sf.dampingForce;
             r = sf.total();
+            g = gen->dampingTangent(uPrev, vPrev) * 0.5 * dt;
+            if (g != 0.0) inv = 1.0 / (diag(i) + g);
           }
           double rhs = -r + g * a(i);
           double kSum = 0.0;

@@ -355,9 +355,22 @@ SynthResult RecordGenerator::generate() const {
   Gaussian noise(m.seed);
   const double sdF = m.record.forceNoise * maxAbs(hist.force_N);
   const double sdA = m.record.accelNoise * maxAbs(hist.acceleration_mps2);
+  // Signal lag: the force channels record the gauge force tau late (linear interpolation between samples).
+  double lag = 0.0;
+  for (const auto& e : m.effects) lag += e->forceLag_s();
+  Eigen::VectorXd recordedForce = hist.force_N;
+  if (lag != 0.0) {
+    for (long j = 0; j < nSamples; ++j) {
+      const double s =
+          std::clamp(static_cast<double>(j) - lag * m.record.sampling_Hz, 0.0, static_cast<double>(nSamples - 1));
+      const auto i = std::min(static_cast<long>(s), nSamples - 2);
+      const double w = s - static_cast<double>(i);
+      recordedForce(j) = (1.0 - w) * hist.force_N(i) + w * hist.force_N(i + 1);
+    }
+  }
   for (std::size_t c = 0; c < 2; ++c) {
     Eigen::VectorXd ch(nSamples);
-    for (long j = 0; j < nSamples; ++j) ch(j) = m.record.forceGains[c] * hist.force_N(j) + sdF * noise.next();
+    for (long j = 0; j < nSamples; ++j) ch(j) = m.record.forceGains[c] * recordedForce(j) + sdF * noise.next();
     rec.force_N.push_back(ch);
   }
   for (std::size_t c = 0; c < 2; ++c) {

@@ -14,8 +14,8 @@ namespace dm {
 
 //! A named modification of the synthetic blow: it may change the pile below the gauges (a splice,
 //! damage) and decorate or replace the soil law of any element (unloading quake, toe gap, damping
-//! drop...). The generator applies effects in list order. No effect is implemented yet, so the
-//! factory rejects every name; later issues add classes and register them in makeSynthEffect().
+//! drop...) and delay the recorded force (signal lag). The generator applies effects in list order;
+//! makeSynthEffect() builds the catalogue effects of core/diagnose (SynthModelEffect).
 class SynthEffect {
  public:
   virtual ~SynthEffect() = default;
@@ -30,12 +30,15 @@ class SynthEffect {
     (void)toe;
     return law;
   }
+  //! Delay of the recorded force channel behind the true force, s (signal lag); 0 by default.
+  [[nodiscard]] virtual double forceLag_s() const { return 0.0; }
   //! The effect's entry for the truth file.
   [[nodiscard]] virtual nlohmann::json toJson() const = 0;
 };
 
-//! Builds the effect described by \p spec ({"name": ..., parameters}). Throws std::invalid_argument
-//! with the list of known effects when the name is unknown.
+//! Builds the effect described by \p spec ({"name": ..., one number per parameter, e.g. {"name":
+//! "damping_drop", "r": 0.3}}). Throws std::invalid_argument naming the problem (unknown name with the
+//! list of known effects, a missing, extra or out-of-range parameter).
 std::unique_ptr<SynthEffect> makeSynthEffect(const nlohmann::json& spec);
 
 }  // namespace dm

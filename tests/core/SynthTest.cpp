@@ -296,8 +296,14 @@ TEST(Synth, BadModelsAreRejectedWithTheReason) {
   twoUnits["hammer"]["impact_velocity_mps"] = 3.0;
   EXPECT_NE(message(twoUnits).find("hammer"), std::string::npos);
   json effect = baseModel();
+  effect["effects"] = json::array({"toe_gapp"});
+  EXPECT_NE(message(effect).find("unknown effect 'toe_gapp' (known: signal_lag"), std::string::npos) << message(effect);
   effect["effects"] = json::array({"toe_gap"});
-  EXPECT_NE(message(effect).find("unknown effect 'toe_gap'"), std::string::npos) << message(effect);
+  EXPECT_NE(message(effect).find("effect 'toe_gap' needs its parameter(s)"), std::string::npos) << message(effect);
+  effect["effects"] = json::array({json{{"name", "toe_gap"}, {"gap", 0.002}}});
+  EXPECT_NE(message(effect).find("missing number \"g\" (m)"), std::string::npos) << message(effect);
+  effect["effects"] = json::array({json{{"name", "damping_drop"}, {"r", 1.5}}});
+  EXPECT_NE(message(effect).find("damping_drop: r = 1.5 is outside [0, 0.95]"), std::string::npos) << message(effect);
   json noHammer = baseModel();
   noHammer.erase("hammer");
   EXPECT_NE(message(noHammer).find("missing \"hammer\""), std::string::npos);

@@ -1,0 +1,394 @@
+#include "diagnose/Diagnoser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <future>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "diagnose/EffectExtension.h"
+#include "match/BlowMatcher.h"
+#include "match/Optimizer.h"
+
+namespace dm {
+
+void DiagnoseParams::validate() const {
+  if (elements < 3 || elements > 100) throw std::invalid_argument("diagnose: elements must be in [3, 100]");
+  if (maxRounds < 1 || maxRounds > 5) throw std::invalid_argument("diagnose: maxRounds must be in [1, 5]");
+  if (!std::isfinite(minScore)) throw std::invalid_argument("diagnose: minScore must be finite");
+  if (!(minImprovement >= 0.0) || minImprovement >= 1.0)
+    throw std::invalid_argument("diagnose: minImprovement must be in [0, 1)");
+  if (fitIterations < 1 || fitIterations > 500)
+    throw std::invalid_argument("diagnose: fitIterations must be in [1, 500]");
+  if (scanPoints < 2 || scanPoints > 20) throw std::invalid_argument("diagnose: scanPoints must be in [2, 20]");
+  if (starts < 1 || starts > 10) throw std::invalid_argument("diagnose: starts must be in [1, 10]");
+  if (finalIterations < 1 || finalIterations > 500)
+    throw std::invalid_argument("diagnose: finalIterations must be in [1, 500]");
+  if (finalRestarts < 0 || finalRestarts > 20)
+    throw std::invalid_argument("diagnose: finalRestarts must be in [0, 20]");
+  if (startIterations < 1 || startIterations > 100)
+    throw std::invalid_argument("diagnose: startIterations must be in [1, 100]");
+  if (threads < 0 || threads > 64) throw std::invalid_argument("diagnose: threads must be in [0, 64]");
+  windows.validate();
+}
+
+namespace {
+
+double rss(const Eigen::VectorXd& measured, const Eigen::VectorXd& computed) {
+  return (measured - computed).squaredNorm();
+}
+
+// Correlation length of a residual in samples: 1 + 2 sum of its autocorrelation up to the first zero.
+double correlationLength(const Eigen::VectorXd& r) {
+  const Eigen::VectorXd c = r.array() - r.mean();
+  const double c0 = c.squaredNorm();
+  if (!(c0 > 0.0)) return 1.0;
+  double sum = 1.0;
+  for (Eigen::Index lag = 1; lag < c.size() / 2; ++lag) {
+    const double rho = c.head(c.size() - lag).dot(c.tail(c.size() - lag)) / c0;
+    if (rho <= 0.0) break;
+    sum += 2.0 * rho;
+  }
+  return sum;
+}
+
+// Robust standard deviation of F - Z v before impact, where both are noise: the Error Delta noise.
+double preImpactNoise(const BlowSignals& blow) {
+  std::vector<double> d;
+  for (Eigen::Index i = 0; i < blow.t.size() && blow.t(i) < -0.2e-3; ++i)
+    d.push_back(blow.force(i) - blow.impedance_Nspm * blow.velocity(i));
+  if (d.size() < 10) return 0.0;
+  auto median = [](std::vector<double> x) {
+    std::nth_element(x.begin(), x.begin() + static_cast<long>(x.size() / 2), x.end());
+    return x[x.size() / 2];
+  };
+  const double m = median(d);
+  for (double& x : d) x = std::fabs(x - m);
+  return 1.4826 * median(d);
+}
+
+struct Fit {
+  Solution solution;
+  ModelEffects effects;
+  Eigen::VectorXd force;
+  double rss = 0.0;
+};
+
+// Refits soil and the effects \p kinds from \p soil and the values \p start (one per kind, in order).
+Fit refit(const ForwardModel& model, const std::vector<EffectKind>& kinds, const SoilParameters& soil,
+          const ModelEffects& start, int iterations, const Progress* progress) {
+  const EffectExtension ext(model, kinds);
+  OptimizerParams op;
+  op.maxIterations = iterations;
+  op.restarts = 0;
+  op.computeRanges = false;
+  op.threads = 1;  // the candidates run in parallel instead
+  Optimizer opt(model, op, &ext);
+  Progress cancelOnly;
+  if (progress) cancelOnly.isCancelled = progress->isCancelled;
+  const OptimizerResult r = opt.run(soil, ext.unknowns(start), &cancelOnly);
+  Fit f;
+  f.solution = r.solution;
+  f.effects = ext.effects(r.extension);
+  f.force = ext.simulateForce(r.solution.soil, r.extension);
+  f.rss = rss(model.measuredForce(), f.force);
+  return f;
+}
+
+// Start values of the new effect: the neutral point and a grid over its bounds, ranked by the misfit with
+// the current soil; for impedance_change also the depths where the base model disagrees before 2L/c
+// (a section change reflects at 2x/c, which the base model can only partly absorb with soil).
+std::vector<ModelEffect> scanStarts(const ForwardModel& model, const SoilParameters& soil, const ModelEffects& current,
+                                    EffectKind kind, int points, const std::vector<DisagreementWindow>& windows,
+                                    int keep) {
+  const EffectInfo& info = effectInfo(kind);
+  Eigen::VectorXd lo, hi;
+  const double L = model.blow().pile.length();
+  info.bounds(L, lo, hi);
+  const auto p = static_cast<int>(info.parameters.size());
+  if (p == 0) return {ModelEffect{kind, {}}};
+  std::vector<std::vector<double>> grids;
+  int total = 1;
+  for (const EffectParameter& par : info.parameters) {
+    std::vector<double> g = par.scan;
+    if (g.empty())
+      for (int k = 0; k < points; ++k) g.push_back((k + 0.5) / points);  // interior: bounds are rarely the answer
+    total *= static_cast<int>(g.size());
+    grids.push_back(g);
+  }
+  std::vector<ModelEffect> trials;
+  ModelEffect neutral{kind, {}};
+  for (const EffectParameter& par : info.parameters)
+    neutral.values.push_back(par.neutral * (par.depthFraction ? L : 1.0));
+  trials.push_back(neutral);
+  for (int idx = 0; idx < total; ++idx) {
+    ModelEffect e{kind, {}};
+    int rest = idx;
+    for (int j = 0; j < p; ++j) {
+      const auto& grid = grids[static_cast<std::size_t>(j)];
+      const auto size = static_cast<int>(grid.size());
+      const double f = grid[static_cast<std::size_t>(rest % size)];
+      rest /= size;
+      e.values.push_back(lo(j) + f * (hi(j) - lo(j)));
+    }
+    trials.push_back(e);
+  }
+  std::vector<ModelEffect> seeds;
+  if (kind == EffectKind::ImpedanceChange)
+    for (const DisagreementWindow& w : windows) {
+      if (w.region != WindowRegion::Skin) continue;
+      const double x = std::clamp(w.depth_m, lo(0), hi(0));
+      for (double ratio : {0.7, 1.4}) seeds.push_back({kind, {x, ratio}});
+    }
+  std::vector<std::pair<double, std::size_t>> ranked;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    ModelEffects trial = current;
+    trial.add(trials[i]);
+    ranked.emplace_back(rss(model.measuredForce(), EffectExtension::simulateForce(model, soil, trial)), i);
+  }
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<ModelEffect> out;
+  for (std::size_t i = 0; i < ranked.size() && static_cast<int>(out.size()) < keep; ++i)
+    out.push_back(trials[ranked[i].second]);
+  out.insert(out.end(), seeds.begin(), seeds.end());
+  return out;
+}
+
+// Refits from each start for a few iterations, then the best one to the full budget.
+Fit multiStartRefit(const ForwardModel& model, const std::vector<EffectKind>& kinds, const Fit& current,
+                    const std::vector<ModelEffect>& starts, int shortIterations, int iterations,
+                    const Progress* progress) {
+  if (starts.size() == 1) {
+    ModelEffects start = current.effects;
+    start.add(starts.front());
+    return refit(model, kinds, current.solution.soil, start, iterations, progress);
+  }
+  Fit best;
+  best.rss = std::numeric_limits<double>::infinity();
+  for (const ModelEffect& s : starts) {
+    ModelEffects start = current.effects;
+    start.add(s);
+    Fit f = refit(model, kinds, current.solution.soil, start, shortIterations, progress);
+    if (f.rss < best.rss) best = std::move(f);
+  }
+  return refit(model, kinds, best.solution.soil, best.effects, iterations, progress);
+}
+
+std::string percent(double x) {
+  std::ostringstream s;
+  s.precision(0);
+  s << std::fixed << 100.0 * x << " %";
+  return s.str();
+}
+
+std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
+  std::ostringstream s;
+  s.precision(3);
+  if (d.windows.empty()) {
+    s << "The smoothed Error Delta curve stays within its noise level (" << d.noiseLevel_N / 1000.0
+      << " kN) everywhere. ";
+  } else {
+    const DisagreementWindow& w = d.windows.front();
+    s << "The smoothed Error Delta curve exceeds its noise level (" << d.noiseLevel_N / 1000.0 << " kN) in "
+      << d.windows.size() << " window(s); the largest is " << w.from_s * 1e3 << "-" << w.to_s * 1e3 << " ms ("
+      << w.meaning << "), mean error " << w.meanError_N / 1000.0 << " kN. ";
+  }
+  if (d.chosen.empty()) {
+    const CandidateResult* best =
+        d.rounds.empty() || d.rounds.front().candidates.empty() ? nullptr : &d.rounds.front().candidates.front();
+    s << "No effect of the catalogue improves the match significantly";
+    if (best)
+      s << " (best: " << toString(best->effect.kind) << ", removing " << percent(best->roundImprovement)
+        << " of the gap with a BIC gain of " << best->score << "; needed " << p.minScore << " and "
+        << percent(p.minImprovement) << ")";
+    s << ": the thesis's model suffices for this blow.";
+    return s.str();
+  }
+  for (const DiagnosisRound& r : d.rounds) {
+    if (r.chosen < 0) continue;
+    const CandidateResult& c = r.candidates[static_cast<std::size_t>(r.chosen)];
+    const EffectInfo& info = effectInfo(c.effect.kind);
+    s << "Adding " << info.name;
+    if (!info.parameters.empty()) {
+      s << " (";
+      for (std::size_t k = 0; k < info.parameters.size(); ++k)
+        s << (k ? ", " : "") << info.parameters[k].name << " = " << c.effect.values[k]
+          << (info.parameters[k].unit.empty() ? "" : " " + info.parameters[k].unit);
+      s << "; plausible: ";
+      for (std::size_t k = 0; k < info.parameters.size(); ++k) s << (k ? "; " : "") << info.parameters[k].plausible;
+      s << ")";
+    }
+    s << " removes " << percent(c.roundImprovement) << " of the remaining gap (BIC gain " << c.score
+      << "). Why: " << info.description << "; it shows " << info.windowHint
+      << ". Check in the field: " << info.fieldCheck << ". ";
+  }
+  s << "Match quality " << d.baselineQuality() << " -> " << d.finalQuality() << " (gap reduced by "
+    << percent(d.gapReduction()) << ").";
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<EffectKind> defaultCandidates() {
+  std::vector<EffectKind> out;
+  for (const EffectInfo& e : effectCatalogue())
+    if (e.kind != EffectKind::SmithDamping) out.push_back(e.kind);
+  return out;
+}
+
+Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const Progress* progress) {
+  params.validate();
+  Diagnosis d;
+  auto cancelled = [&] { return progress && progress->cancelled(); };
+  if (progress) progress->notify(0.0, "fitting the base model");
+
+  // 1. The base model, method auto.
+  MatchRequest req;
+  req.method = MatchMethod::Auto;
+  req.elements = params.elements;
+  req.optimizer.computeRanges = false;
+  Progress cancelOnly;
+  if (progress) cancelOnly.isCancelled = progress->isCancelled;
+  const MatchReport base = matchBlow(blow, req, &cancelOnly);
+  ForwardModelParams fp;
+  fp.elements = params.elements;
+  const ForwardModel model(blow, fp);
+  d.baseline = base.solution;
+  {
+    // Polish the base fit with the budget every candidate gets, so that a candidate's improvement is
+    // what its effect adds and not what more iterations of the base model would give as well.
+    const Fit polished = refit(model, {}, d.baseline.soil, ModelEffects{}, params.fitIterations, progress);
+    const Eigen::VectorXd f0 = model.simulateForce(model.soilModel(d.baseline.soil));
+    if (polished.rss < rss(model.measuredForce(), f0)) {
+      d.baseline.soil = polished.solution.soil;
+      d.baseline.quality = polished.solution.quality;
+      d.baseline.maxDamping_N = polished.solution.maxDamping_N;
+    }
+  }
+  d.t = model.time();
+  d.measuredForce = model.measuredForce();
+  d.baselineForce = model.simulateForce(model.soilModel(d.baseline.soil));
+  d.final = d.baseline;
+  d.finalForce = d.baselineForce;
+  if (base.cancelled || cancelled()) {
+    d.status = DiagnosisStatus::Cancelled;
+    d.explanation = "cancelled while fitting the base model";
+    return d;
+  }
+
+  // 2. Where the base model disagrees.
+  d.windows = locateDisagreement(d.t, d.measuredForce, d.baselineForce, model.windows(), blow.pile.length(),
+                                 preImpactNoise(blow), params.windows, &d.noiseLevel_N);
+  const double kEff = static_cast<double>(d.t.size()) / correlationLength(d.measuredForce - d.baselineForce);
+  d.effectiveSamples = kEff;
+
+  // 3.-5. Screen, choose, refit; repeat while an effect stays significant.
+  const std::vector<EffectKind> pool = params.candidates.empty() ? defaultCandidates() : params.candidates;
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = params.threads > 0 ? params.threads : static_cast<int>(hw);
+  Fit current{d.baseline, ModelEffects{}, d.baselineForce, rss(d.measuredForce, d.baselineForce)};
+  std::vector<EffectKind> chosenKinds;
+  for (int round = 0; round < params.maxRounds && !cancelled(); ++round) {
+    std::vector<EffectKind> todo;
+    for (EffectKind k : pool)
+      if (std::find(chosenKinds.begin(), chosenKinds.end(), k) == chosenKinds.end()) todo.push_back(k);
+    if (todo.empty()) break;
+    std::vector<Fit> fits(todo.size());
+    std::vector<bool> done(todo.size(), false);
+    auto work = [&](std::size_t first, std::size_t stride) {
+      for (std::size_t i = first; i < todo.size(); i += stride) {
+        if (cancelled()) return;
+        std::vector<EffectKind> kinds = chosenKinds;
+        kinds.push_back(todo[i]);
+        const std::vector<ModelEffect> starts = scanStarts(model, current.solution.soil, current.effects, todo[i],
+                                                           params.scanPoints, d.windows, params.starts);
+        fits[i] =
+            multiStartRefit(model, kinds, current, starts, params.startIterations, params.fitIterations, progress);
+        done[i] = true;
+      }
+    };
+    const auto nt = static_cast<std::size_t>(std::min<int>(threads, static_cast<int>(todo.size())));
+    std::vector<std::future<void>> workers;
+    for (std::size_t w = 1; w < nt; ++w) workers.push_back(std::async(std::launch::async, work, w, nt));
+    work(0, nt);
+    for (auto& f : workers) f.get();
+    if (cancelled()) break;
+
+    DiagnosisRound r;
+    for (std::size_t i = 0; i < todo.size(); ++i) {
+      if (!done[i]) continue;
+      CandidateResult c;
+      c.effect = fits[i].effects.effects().back();
+      c.solution = fits[i].solution;
+      c.quality = fits[i].solution.quality;
+      c.matchQuality = c.quality.quality;
+      c.improvement = d.baselineQuality() > 0.0 ? 1.0 - c.matchQuality / d.baselineQuality() : 0.0;
+      const double q0 = current.solution.quality.quality;
+      c.roundImprovement = q0 > 0.0 ? 1.0 - c.matchQuality / q0 : 0.0;
+      const double extra = std::max<double>(1.0, static_cast<double>(effectInfo(c.effect.kind).parameters.size()));
+      c.score = kEff * std::log(current.rss / std::max(fits[i].rss, 1e-300)) - extra * std::log(kEff);
+      c.material = c.effect.material(blow.pile.length());
+      c.significant = c.score > params.minScore && c.roundImprovement >= params.minImprovement && c.material;
+      r.candidates.push_back(c);
+    }
+    std::sort(r.candidates.begin(), r.candidates.end(),
+              [](const CandidateResult& a, const CandidateResult& b) { return a.score > b.score; });
+    // The winner: the best-scoring significant candidate.
+    for (std::size_t i = 0; i < r.candidates.size() && r.chosen < 0; ++i)
+      if (r.candidates[i].significant) r.chosen = static_cast<int>(i);
+    if (r.chosen >= 0) {
+      const EffectKind k = r.candidates[static_cast<std::size_t>(r.chosen)].effect.kind;
+      for (std::size_t i = 0; i < todo.size(); ++i)
+        if (todo[i] == k) current = fits[i];
+      chosenKinds.push_back(k);
+    }
+    d.rounds.push_back(r);
+    if (progress) progress->notify(static_cast<double>(round + 1) / params.maxRounds, "screened the candidates");
+    if (r.chosen < 0) break;
+  }
+  if (cancelled()) d.status = DiagnosisStatus::Cancelled;
+
+  // 5. Refit with the chosen effects in the model, with the budget of the base fit (restarts included).
+  if (!chosenKinds.empty() && !cancelled()) {
+    const EffectExtension ext(model, chosenKinds);
+    OptimizerParams op;
+    op.computeRanges = false;
+    op.maxIterations = params.finalIterations;
+    op.restarts = params.finalRestarts;
+    const OptimizerResult r =
+        Optimizer(model, op, &ext).run(current.solution.soil, ext.unknowns(current.effects), &cancelOnly);
+    const Eigen::VectorXd force = ext.simulateForce(r.solution.soil, r.extension);
+    const double fitRss = rss(d.measuredForce, force);
+    if (fitRss < current.rss && r.status != OptimizerStatus::Cancelled) {
+      current.solution = r.solution;
+      current.effects = ext.effects(r.extension);
+      current.force = force;
+      current.rss = fitRss;
+    }
+  }
+  d.chosen = current.effects;
+  d.final = current.solution;
+  d.finalForce = current.force;
+  for (const DisagreementWindow& w : d.windows) {
+    WindowResidual wr{w, 0.0, 0.0};
+    int count = 0;
+    for (Eigen::Index i = 0; i < d.t.size(); ++i) {
+      if (d.t(i) < w.from_s || d.t(i) > w.to_s) continue;
+      wr.meanAbsBefore_N += std::fabs(d.measuredForce(i) - d.baselineForce(i));
+      wr.meanAbsAfter_N += std::fabs(d.measuredForce(i) - d.finalForce(i));
+      ++count;
+    }
+    if (count > 0) {
+      wr.meanAbsBefore_N /= count;
+      wr.meanAbsAfter_N /= count;
+    }
+    d.windowResiduals.push_back(wr);
+  }
+  d.explanation = explain(d, params);
+  if (progress) progress->notify(1.0, "diagnosis finished");
+  return d;
+}
+
+}  // namespace dm

@@ -1,0 +1,48 @@
+#pragma once
+//! \file Diagnoser.h
+//! The discrepancy workflow ("doctor"): fit the thesis's model, locate where it disagrees with the
+//! measurement, screen the catalogue's effects by refitting each, keep the one whose improvement is
+//! significant (a BIC gain), refit, and repeat (at most maxRounds).
+
+#include <vector>
+
+#include "common/Progress.h"
+#include "diagnose/Diagnosis.h"
+#include "diagnose/DisagreementWindow.h"
+#include "record/BlowSignals.h"
+
+namespace dm {
+
+//! Options of diagnose(). validate() throws std::invalid_argument.
+struct DiagnoseParams {
+  int elements = 10;  //!< soil elements of the base model (the thesis's N)
+  int maxRounds = 3;
+  //! A candidate is significant when its BIC gain exceeds minScore ("strong evidence", Kass and Raftery)
+  //! and it removes at least minImprovement of the round's gap (MQ).
+  double minScore = 10.0;
+  double minImprovement = 0.2;
+  //! Effects screened; empty: defaultCandidates(). smith_damping is not screened by default: it is a
+  //! different damping law with the same unknowns, not an effect added to the thesis's model, and on
+  //! records without a hidden effect it removes 20-30 % of the N = 10 discretization gap, so its BIC gain
+  //! cannot be told from model resolution. Users screen it by naming it (CLI --candidates).
+  std::vector<EffectKind> candidates;
+  int fitIterations = 25;    //!< LM iterations per candidate refit
+  int scanPoints = 5;        //!< start values per parameter scanned before a refit
+  int starts = 3;            //!< best scanned start values refitted briefly (multi-start)
+  int startIterations = 6;   //!< LM iterations of each brief refit
+  int finalIterations = 40;  //!< LM iterations of the final refit with the chosen effects
+  int finalRestarts = 0;     //!< its seeded restarts
+  int threads = 0;           //!< candidates refitted in parallel; 0 = hardware concurrency
+  DisagreementParams windows;
+  void validate() const;
+};
+
+//! The catalogue without smith_damping (see DiagnoseParams::candidates).
+std::vector<EffectKind> defaultCandidates();
+
+//! Runs the workflow on one conditioned blow. Progress: fraction and message; cancellation stops at the next
+//! candidate (the status then says Cancelled and the best so far is kept). Throws std::invalid_argument for
+//! unusable input (as matchBlow).
+Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params = {}, const Progress* progress = nullptr);
+
+}  // namespace dm

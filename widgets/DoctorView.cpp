@@ -1,0 +1,361 @@
+#include "widgets/DoctorView.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include <qwt_plot_curve.h>
+#include <qwt_text.h>
+#include <QFont>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSplitter>
+#include <QStringList>
+#include <QTableView>
+#include <QTextBrowser>
+#include <QVBoxLayout>
+
+#include "widgets/CandidateTableModel.h"
+#include "widgets/DiagnoseRunner.h"
+#include "widgets/EigenSeriesData.h"
+#include "widgets/GapSummaryTable.h"
+#include "widgets/PlotView.h"
+#include "widgets/ViewUnits.h"
+#include "widgets/WindowZoneItem.h"
+
+namespace dm {
+
+namespace {
+
+const QColor kMeasured(20, 20, 20);
+const QColor kBaseline(200, 30, 30);
+const QColor kFinal(0, 80, 190);
+const QColor kThreshold(120, 120, 120);
+const QColor kTMax(0, 130, 60);
+const QColor kTwoL(170, 90, 0);
+constexpr int kProgressSteps = 1000;
+
+using Shared = std::shared_ptr<const Eigen::VectorXd>;
+
+//! A member array of the shared diagnosis, sharing its ownership (no copy).
+Shared member(const std::shared_ptr<const Diagnosis>& d, const Eigen::VectorXd Diagnosis::*field) {
+  return Shared(d, &((*d).*field));
+}
+
+//! Tint of a window by what it means on the pile.
+QColor regionColor(WindowRegion region) {
+  switch (region) {
+    case WindowRegion::Signals:
+      return {130, 60, 170};
+    case WindowRegion::Skin:
+      return {40, 110, 220};
+    case WindowRegion::Toe:
+      return {235, 140, 20};
+    case WindowRegion::Unloading:
+      return {30, 160, 90};
+  }
+  return {120, 120, 120};
+}
+
+void setBoldTitle(PlotView& p, const QString& title) {
+  QwtText t(title);
+  QFont font = t.font();
+  font.setBold(true);
+  t.setFont(font);
+  p.setTitle(t);
+}
+
+QGroupBox* group(const QString& title, QWidget* content, QWidget* parent) {
+  auto* box = new QGroupBox(title, parent);
+  auto* layout = new QVBoxLayout(box);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(content);
+  return box;
+}
+
+}  // namespace
+
+DoctorView::DoctorView(QWidget* parent) : QWidget(parent) {
+  m_overlay = new PlotView(this);
+  m_residual = new PlotView(this);
+  setBoldTitle(*m_overlay, tr("Measured and computed top force"));
+  setBoldTitle(*m_residual, tr("Residual: measured \u2212 computed force"));
+
+  m_candidates = new CandidateTableModel(this);
+  m_candidateView = new QTableView(this);
+  m_candidateView->setModel(m_candidates);
+  m_candidateView->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_candidateView->setSelectionMode(QAbstractItemView::SingleSelection);
+  m_candidateView->setWordWrap(false);
+  m_candidateView->verticalHeader()->setVisible(false);
+  m_candidateView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  m_candidateView->horizontalHeader()->setSectionResizeMode(CandidateTableModel::kParameters, QHeaderView::Stretch);
+  m_summary = new GapSummaryTable(this);
+  m_explanation = new QTextBrowser(this);
+  m_explanation->setOpenLinks(false);
+  m_headline = new QLabel(this);
+  m_headline->setWordWrap(true);
+  m_headline->setTextFormat(Qt::RichText);
+
+  m_runner = new DiagnoseRunner(this);
+  m_diagnoseButton = new QPushButton(tr("Diagnose"), this);
+  m_diagnoseButton->setToolTip(
+      tr("Fit the base model, locate where it disagrees with the measurement and screen the effect catalogue"));
+  m_cancelButton = new QPushButton(tr("Cancel"), this);
+  m_progress = new QProgressBar(this);
+  m_progress->setRange(0, kProgressSteps);
+  m_progress->setValue(0);
+  m_progress->setFormat(tr("not running"));
+  m_progress->setTextVisible(true);
+
+  auto* controls = new QHBoxLayout;
+  controls->addWidget(m_diagnoseButton);
+  controls->addWidget(m_progress, 1);
+  controls->addWidget(m_cancelButton);
+
+  auto* plots = new QSplitter(Qt::Vertical, this);
+  plots->addWidget(m_overlay);
+  plots->addWidget(m_residual);
+  plots->setStretchFactor(0, 3);
+  plots->setStretchFactor(1, 2);
+
+  auto* tables = new QSplitter(Qt::Vertical, this);
+  tables->addWidget(group(tr("Gap before and after"), m_summary, tables));
+  tables->addWidget(group(tr("Candidate effects, ranked by score"), m_candidateView, tables));
+  tables->addWidget(group(tr("Explanation"), m_explanation, tables));
+  tables->setStretchFactor(0, 3);
+  tables->setStretchFactor(1, 4);
+  tables->setStretchFactor(2, 2);
+
+  auto* side = new QWidget(this);
+  auto* sideLayout = new QVBoxLayout(side);
+  sideLayout->setContentsMargins(0, 0, 0, 0);
+  sideLayout->addLayout(controls);
+  sideLayout->addWidget(m_headline);
+  sideLayout->addWidget(tables, 1);
+
+  auto* main = new QSplitter(Qt::Horizontal, this);
+  main->addWidget(plots);
+  main->addWidget(side);
+  main->setStretchFactor(0, 1);
+  main->setStretchFactor(1, 1);
+  // The tables need about 800 px to show their columns unclipped; the plots take the rest.
+  main->setSizes({800, 800});
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(main);
+
+  connect(m_diagnoseButton, &QPushButton::clicked, this, [this] { startDiagnosis(); });
+  connect(m_cancelButton, &QPushButton::clicked, this, &DoctorView::cancelDiagnosis);
+  connect(m_runner, &DiagnoseRunner::progressChanged, this, [this](double fraction, const QString& message) {
+    m_progress->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * kProgressSteps)));
+    m_progress->setFormat(message.isEmpty() ? QStringLiteral("%p%") : message + QStringLiteral(" (%p%)"));
+  });
+  connect(m_runner, &DiagnoseRunner::finished, this, &DoctorView::onFinished);
+  connect(m_runner, &DiagnoseRunner::failed, this, [this](const QString& message) {
+    m_runState = tr("Diagnosis failed: %1").arg(message);
+    m_progress->setValue(0);
+    m_progress->setFormat(tr("failed"));
+    updateHeadline();
+    updateButtons();
+  });
+  rebuildPlots();
+  updateHeadline();
+  updateButtons();
+}
+
+DoctorView::~DoctorView() = default;
+
+void DoctorView::setBlow(const BlowSignals& blow) {
+  if (m_runner->isRunning()) m_runner->cancel();
+  m_blow = blow;
+  m_hasBlow = true;
+  ++m_blowSerial;
+  m_runState.clear();
+  m_progress->setValue(0);
+  m_progress->setFormat(tr("not running"));
+  setDiagnosis(nullptr);
+}
+
+void DoctorView::setDiagnosis(std::shared_ptr<const Diagnosis> diagnosis) {
+  m_diagnosis = std::move(diagnosis);
+  m_candidates->setDiagnosis(m_diagnosis);
+  m_summary->setDiagnosis(m_diagnosis);
+  m_explanation->setPlainText(m_diagnosis ? QString::fromStdString(m_diagnosis->explanation) : QString());
+  // The chosen rows are the interesting ones: show the first of them.
+  for (int row = 0; row < m_candidates->rowCount(); ++row)
+    if (m_candidates->isChosen(row)) {
+      m_candidateView->scrollTo(m_candidates->index(row, 0));
+      break;
+    }
+  rebuildPlots();
+  updateHeadline();
+  updateButtons();
+  if (m_diagnosis) Q_EMIT diagnosisShown();
+}
+
+void DoctorView::clear() { setDiagnosis(nullptr); }
+
+bool DoctorView::startDiagnosis() {
+  if (!m_hasBlow || m_runner->isRunning()) return false;
+  if (!m_runner->start(m_blow, m_params)) return false;
+  m_runSerial = m_blowSerial;
+  m_runState = tr("Diagnosing\u2026 each candidate effect is added to the model and refitted.");
+  m_progress->setValue(0);
+  m_progress->setFormat(tr("starting (%p%)"));
+  updateHeadline();
+  updateButtons();
+  return true;
+}
+
+void DoctorView::cancelDiagnosis() {
+  if (!m_runner->isRunning()) return;
+  m_runner->cancel();
+  m_runState = tr("Cancelling\u2026");
+  updateHeadline();
+  updateButtons();
+}
+
+void DoctorView::onFinished() {
+  const std::shared_ptr<const Diagnosis>& run = m_runner->lastRunDiagnosis();
+  updateButtons();
+  if (m_runSerial != m_blowSerial || !run) return;  // a run on a blow no longer shown
+  if (run->status == DiagnosisStatus::Completed) {
+    m_runState.clear();
+    m_progress->setValue(kProgressSteps);
+    m_progress->setFormat(tr("finished"));
+    setDiagnosis(run);
+    return;
+  }
+  m_progress->setFormat(tr("cancelled"));
+  if (m_diagnosis) {
+    m_runState = tr("Cancelled: the previous diagnosis is kept.");
+    updateHeadline();
+  } else {
+    // Nothing shown yet: the partial result (at least the base model's fit) is better than nothing.
+    m_runState = tr("Cancelled: partial result (%1 round(s) screened).").arg(run->rounds.size());
+    setDiagnosis(run);
+  }
+}
+
+void DoctorView::setUnitSystem(units::System system) {
+  if (system == m_system) return;
+  m_system = system;
+  m_candidates->setUnitSystem(system);
+  m_summary->setUnitSystem(system);
+  rebuildPlots();
+}
+
+std::vector<WindowZoneItem*> DoctorView::windowZones(const PlotView* plot) {
+  std::vector<WindowZoneItem*> out;
+  if (!plot) return out;
+  for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotZone))
+    if (auto* z = dynamic_cast<WindowZoneItem*>(item)) out.push_back(z);
+  return out;
+}
+
+void DoctorView::rebuildPlots() {
+  const ViewUnits u(m_system);
+  m_overlay->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("F"), u.forceName);
+  m_residual->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("residual"), u.forceName);
+  for (PlotView* p : {m_overlay, m_residual}) {
+    for (const QString& id : p->curveIds()) p->removeCurve(id);
+    p->clearMarkers();
+    for (WindowZoneItem* z : windowZones(p)) delete z;  // detaches itself
+  }
+  if (!m_diagnosis || m_diagnosis->t.size() == 0) {
+    for (PlotView* p : {m_overlay, m_residual}) p->replot();
+    return;
+  }
+  const std::shared_ptr<const Diagnosis>& d = m_diagnosis;
+  const SeriesMap ms = ViewUnits::msMap();
+  const SeriesMap f = u.forceMap();
+  const Shared t = member(d, &Diagnosis::t);
+  // Names only: the legends stay one line; the fitted values are in the headline and the table.
+  QStringList names;
+  for (const ModelEffect& e : d->chosen.effects()) names << QString::fromLatin1(toString(e.kind));
+  const QString effects =
+      names.isEmpty() ? tr("no effect added") : tr("with %1").arg(names.join(QStringLiteral(" + ")));
+  m_overlay->setCurve(QStringLiteral("measured"), tr("F measured"),
+                      new EigenSeriesData(t, member(d, &Diagnosis::measuredForce), ms, f), QPen(kMeasured, 2.0));
+  m_overlay->setCurve(
+      QStringLiteral("baseline"), tr("F computed, base model (MQ %1)").arg(d->baselineQuality(), 0, 'f', 4),
+      new EigenSeriesData(t, member(d, &Diagnosis::baselineForce), ms, f), QPen(kBaseline, 1.4, Qt::DashLine));
+  m_overlay->setCurve(QStringLiteral("final"),
+                      tr("F computed, %1 (MQ %2)").arg(effects).arg(d->finalQuality(), 0, 'f', 4),
+                      new EigenSeriesData(t, member(d, &Diagnosis::finalForce), ms, f), QPen(kFinal, 1.4));
+  if (d->measuredForce.size() == d->t.size() && d->baselineForce.size() == d->t.size() &&
+      d->finalForce.size() == d->t.size()) {
+    m_residual->setCurve(QStringLiteral("before"), tr("before (base model)"),
+                         new EigenSeriesData(d->t, d->measuredForce - d->baselineForce, ms, f),
+                         QPen(kBaseline, 1.4, Qt::DashLine));
+    m_residual->setCurve(QStringLiteral("after"), tr("after (%1)").arg(effects),
+                         new EigenSeriesData(d->t, d->measuredForce - d->finalForce, ms, f), QPen(kFinal, 1.4));
+  }
+  m_residual->setHorizontalMarker(QStringLiteral("zero"), 0.0, QString(), kThreshold);
+  if (d->noiseLevel_N > 0.0) {
+    // The threshold applies to the smoothed Error Delta curve; the raw residual may cross it in noise.
+    m_residual->setHorizontalMarker(QStringLiteral("+threshold"), d->noiseLevel_N / u.force,
+                                    tr("+threshold %1").arg(u.forceText(d->noiseLevel_N)), kThreshold,
+                                    Qt::AlignTop | Qt::AlignRight);
+    m_residual->setHorizontalMarker(QStringLiteral("-threshold"), -d->noiseLevel_N / u.force, tr("\u2212threshold"),
+                                    kThreshold, Qt::AlignBottom | Qt::AlignRight);
+  }
+  if (m_hasBlow) {
+    for (PlotView* p : {m_overlay, m_residual}) {
+      p->setVerticalMarker(QStringLiteral("t_m"), m_blow.tMaxVelocity_s / units::ms, QStringLiteral("t_m"), kTMax,
+                           false, Qt::AlignBottom | Qt::AlignRight);
+      p->setVerticalMarker(QStringLiteral("t_m+2L/c"), (m_blow.tMaxVelocity_s + m_blow.twoLoverC()) / units::ms,
+                           QStringLiteral("t_m + 2L/c"), kTwoL, false, Qt::AlignBottom | Qt::AlignRight);
+    }
+  }
+  for (std::size_t w = 0; w < d->windows.size(); ++w) {
+    const DisagreementWindow& win = d->windows[w];
+    const QString tag = QStringLiteral("W%1").arg(w + 1);
+    for (PlotView* p : {m_overlay, m_residual}) {
+      auto* z = new WindowZoneItem(tag, windowCaption(win, m_system), regionColor(win.region));
+      z->setInterval(win.from_s / units::ms, win.to_s / units::ms);
+      z->setTitle(QString::fromStdString(win.meaning));
+      z->attach(p);
+    }
+  }
+  m_overlay->rescale();
+  m_residual->rescale();
+}
+
+void DoctorView::updateHeadline() {
+  QString html;
+  if (m_diagnosis) {
+    const Diagnosis& d = *m_diagnosis;
+    const ViewUnits u(m_system);
+    if (d.chosen.empty())
+      html =
+          tr("<b>No effect is significant:</b> the base model suffices (MQ %1).").arg(d.baselineQuality(), 0, 'f', 4);
+    else
+      html = tr("<b>Added: %1</b><br>MQ %2 \u2192 %3, gap reduced by %4 %; capacity %5 \u2192 %6.")
+                 .arg(CandidateTableModel::effectsText(d.chosen, m_system).toHtmlEscaped())
+                 .arg(d.baselineQuality(), 0, 'f', 4)
+                 .arg(d.finalQuality(), 0, 'f', 4)
+                 .arg(100.0 * d.gapReduction(), 0, 'f', 0)
+                 .arg(u.forceText(d.baseline.capacity(), 0), u.forceText(d.final.capacity(), 0));
+    if (d.status == DiagnosisStatus::Cancelled)
+      html += tr("<br><i>The run was cancelled; the screening is incomplete.</i>");
+  } else if (m_runState.isEmpty()) {
+    html = m_hasBlow ? tr("Press <b>Diagnose</b> to find where the best match disagrees with the measurement.")
+                     : tr("No blow to diagnose.");
+  }
+  if (!m_runState.isEmpty()) html += (html.isEmpty() ? QString() : QStringLiteral("<br>")) + m_runState.toHtmlEscaped();
+  m_headline->setText(html);
+}
+
+void DoctorView::updateButtons() {
+  const bool running = m_runner->isRunning();
+  m_diagnoseButton->setEnabled(m_hasBlow && !running);
+  m_cancelButton->setEnabled(running);
+}
+
+}  // namespace dm
