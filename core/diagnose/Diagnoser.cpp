@@ -183,6 +183,20 @@ std::string percent(double x) {
   return s.str();
 }
 
+// A parameter value in the unit an engineer reads it in: lags in ms, gaps in mm.
+std::string readable(double value, const EffectParameter& p) {
+  std::ostringstream s;
+  s.precision(3);
+  if (p.unit == "s") {
+    s << value * 1e3 << " ms";
+  } else if (p.unit == "m" && std::fabs(value) < 0.1) {
+    s << value * 1e3 << " mm";
+  } else {
+    s << value << (p.unit.empty() ? "" : " " + p.unit);
+  }
+  return s.str();
+}
+
 std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
   std::ostringstream s;
   s.precision(3);
@@ -214,8 +228,7 @@ std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
     if (!info.parameters.empty()) {
       s << " (";
       for (std::size_t k = 0; k < info.parameters.size(); ++k)
-        s << (k ? ", " : "") << info.parameters[k].name << " = " << c.effect.values[k]
-          << (info.parameters[k].unit.empty() ? "" : " " + info.parameters[k].unit);
+        s << (k ? ", " : "") << info.parameters[k].name << " = " << readable(c.effect.values[k], info.parameters[k]);
       s << "; plausible: ";
       for (std::size_t k = 0; k < info.parameters.size(); ++k) s << (k ? "; " : "") << info.parameters[k].plausible;
       s << ")";
