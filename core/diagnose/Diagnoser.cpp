@@ -9,13 +9,14 @@
 #include <thread>
 
 #include "diagnose/EffectExtension.h"
-#include "match/BlowMatcher.h"
 #include "match/Optimizer.h"
+#include "match/ThesisRoutine.h"
 
 namespace dm {
 
 void DiagnoseParams::validate() const {
   if (elements < 3 || elements > 100) throw std::invalid_argument("diagnose: elements must be in [3, 100]");
+  if (pileMasses < 10 || pileMasses > 400) throw std::invalid_argument("diagnose: pileMasses must be in [10, 400]");
   if (maxRounds < 1 || maxRounds > 5) throw std::invalid_argument("diagnose: maxRounds must be in [1, 5]");
   if (!std::isfinite(minScore)) throw std::invalid_argument("diagnose: minScore must be finite");
   if (!(minImprovement >= 0.0) || minImprovement >= 1.0)
@@ -257,17 +258,18 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
   auto cancelled = [&] { return progress && progress->cancelled(); };
   if (progress) progress->notify(0.0, "fitting the base model");
 
-  // 1. The base model, method auto.
-  MatchRequest req;
-  req.method = MatchMethod::Auto;
-  req.elements = params.elements;
-  req.optimizer.computeRanges = false;
-  Progress cancelOnly;
-  if (progress) cancelOnly.isCancelled = progress->isCancelled;
-  const MatchReport base = matchBlow(blow, req, &cancelOnly);
+  // 1. The base model, method auto: the thesis routine's prediction, then the optimizer (as matchBlow),
+  // on the doctor's finer pile mesh.
   ForwardModelParams fp;
   fp.elements = params.elements;
+  fp.minPileMasses = params.pileMasses;
   const ForwardModel model(blow, fp);
+  Progress cancelOnly;
+  if (progress) cancelOnly.isCancelled = progress->isCancelled;
+  const ThesisResult prediction = ThesisRoutine(model, ThesisRoutineParams{}).run(&cancelOnly);
+  OptimizerParams baseParams;
+  baseParams.computeRanges = false;
+  const OptimizerResult base = Optimizer(model, baseParams).run(prediction.solution.soil, &cancelOnly);
   d.baseline = base.solution;
   {
     // Polish the base fit with the budget every candidate gets, so that a candidate's improvement is
@@ -285,7 +287,7 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
   d.baselineForce = model.simulateForce(model.soilModel(d.baseline.soil));
   d.final = d.baseline;
   d.finalForce = d.baselineForce;
-  if (base.cancelled || cancelled()) {
+  if (prediction.cancelled || base.status == OptimizerStatus::Cancelled || cancelled()) {
     d.status = DiagnosisStatus::Cancelled;
     d.explanation = "cancelled while fitting the base model";
     return d;

@@ -16,6 +16,11 @@ namespace dm {
 //! Options of diagnose(). validate() throws std::invalid_argument.
 struct DiagnoseParams {
   int elements = 10;  //!< soil elements of the base model (the thesis's N)
+  //! Lumped pile masses at least (ForwardModelParams::minPileMasses), 1.5 x matching's 40: the effects act
+  //! where and when each mass yields, drops or closes its gap, and on 40 masses that timing is coarse enough
+  //! to bias the refit (damping_drop on data/doctor/drop_conc20: capacity +10 % on 40 masses, -2 % on 60).
+  //! The cost grows with the square of the masses (the time step shrinks with them).
+  int pileMasses = 60;
   int maxRounds = 3;
   //! A candidate is significant when its BIC gain exceeds minScore ("strong evidence", Kass and Raftery)
   //! and it removes at least minImprovement of the round's gap (MQ).

@@ -169,9 +169,10 @@ TEST(DoctorRecovery, HiddenEffectSetMeetsTheIssueCriteria) {
   }
 }
 
-// Issue #6 asks for "no larger than before" on every correct diagnosis. It fails on drop_conc20
-// (+2.6 % before, +10.2 % after: the fitted r is 23 % high and the shear takes up the difference), so
-// this part of the acceptance is open; the test stays here, disabled, until the doctor meets it.
+// Issue #6 asks for "no larger than before" on every correct diagnosis. It fails on two records whose
+// capacity the hidden effect hardly biased: drop_conc16 (-4.0 % before, +4.6 % after) and lag_hp25 (-0.3 %,
+// +1.3 %), within the N = 10 model's own scatter of a few per cent on records without any effect. This part
+// of the acceptance is open; the test stays here, disabled, until the doctor meets it.
 TEST(DoctorRecovery, DISABLED_CapacityErrorIsNotLargerAfterEachCorrectDiagnosis) {
   for (const Row* r : hidden()) {
     if (!r->named()) continue;
