@@ -64,6 +64,7 @@ void registerDiagnose(CLI::App& app) {
     const BlowSignals blow = condition(rec);
     DiagnoseParams p;
     p.elements = *elements;
+    p.units = sys;
     if (*candidates == "all") {
       for (const EffectInfo& e : effectCatalogue()) p.candidates.push_back(e.kind);
     } else if (!candidates->empty()) {

@@ -11,6 +11,7 @@
 #include "diagnose/EffectExtension.h"
 #include "match/Optimizer.h"
 #include "match/ThesisRoutine.h"
+#include "units/Units.h"
 
 namespace dm {
 
@@ -79,11 +80,11 @@ struct Fit {
 
 // Refits soil and the effects \p kinds from \p soil and the values \p start (one per kind, in order).
 Fit refit(const ForwardModel& model, const std::vector<EffectKind>& kinds, const SoilParameters& soil,
-          const ModelEffects& start, int iterations, const Progress* progress) {
+          const ModelEffects& start, int iterations, const Progress* progress, int restarts = 0) {
   const EffectExtension ext(model, kinds);
   OptimizerParams op;
   op.maxIterations = iterations;
-  op.restarts = 0;
+  op.restarts = restarts;
   op.computeRanges = false;
   op.threads = 1;  // the candidates run in parallel instead
   Optimizer opt(model, op, &ext);
@@ -184,31 +185,23 @@ std::string percent(double x) {
   return s.str();
 }
 
-// A parameter value in the unit an engineer reads it in: lags in ms, gaps in mm.
-std::string readable(double value, const EffectParameter& p) {
-  std::ostringstream s;
-  s.precision(3);
-  if (p.unit == "s") {
-    s << value * 1e3 << " ms";
-  } else if (p.unit == "m" && std::fabs(value) < 0.1) {
-    s << value * 1e3 << " mm";
-  } else {
-    s << value << (p.unit.empty() ? "" : " " + p.unit);
-  }
-  return s.str();
-}
-
 std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
   std::ostringstream s;
   s.precision(3);
+  const bool us = p.units == units::System::US;
+  auto force = [us](double f_N) {
+    std::ostringstream o;
+    o.precision(3);
+    o << (us ? f_N / units::kip : f_N / 1000.0) << (us ? " kip" : " kN");
+    return o.str();
+  };
   if (d.windows.empty()) {
-    s << "The smoothed Error Delta curve stays within its noise level (" << d.noiseLevel_N / 1000.0
-      << " kN) everywhere. ";
+    s << "The smoothed Error Delta curve stays within its noise level (" << force(d.noiseLevel_N) << ") everywhere. ";
   } else {
     const DisagreementWindow& w = d.windows.front();
-    s << "The smoothed Error Delta curve exceeds its noise level (" << d.noiseLevel_N / 1000.0 << " kN) in "
+    s << "The smoothed Error Delta curve exceeds its noise level (" << force(d.noiseLevel_N) << ") in "
       << d.windows.size() << " window(s); the largest is " << w.from_s * 1e3 << "-" << w.to_s * 1e3 << " ms ("
-      << w.meaning << "), mean error " << w.meanError_N / 1000.0 << " kN. ";
+      << w.meaning << "), mean error " << force(w.meanError_N) << ". ";
   }
   if (d.chosen.empty()) {
     const CandidateResult* best =
@@ -229,7 +222,8 @@ std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
     if (!info.parameters.empty()) {
       s << " (";
       for (std::size_t k = 0; k < info.parameters.size(); ++k)
-        s << (k ? ", " : "") << info.parameters[k].name << " = " << readable(c.effect.values[k], info.parameters[k]);
+        s << (k ? ", " : "") << info.parameters[k].name << " = "
+          << formatEffectValue(c.effect.values[k], info.parameters[k]);
       s << "; plausible: ";
       for (std::size_t k = 0; k < info.parameters.size(); ++k) s << (k ? "; " : "") << info.parameters[k].plausible;
       s << ")";
@@ -365,23 +359,11 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
   }
   if (cancelled()) d.status = DiagnosisStatus::Cancelled;
 
-  // 5. Refit with the chosen effects in the model, with the budget of the base fit (restarts included).
+  // 5. Refit with the chosen effects in the model, with a longer budget than the screening.
   if (!chosenKinds.empty() && !cancelled()) {
-    const EffectExtension ext(model, chosenKinds);
-    OptimizerParams op;
-    op.computeRanges = false;
-    op.maxIterations = params.finalIterations;
-    op.restarts = params.finalRestarts;
-    const OptimizerResult r =
-        Optimizer(model, op, &ext).run(current.solution.soil, ext.unknowns(current.effects), &cancelOnly);
-    const Eigen::VectorXd force = ext.simulateForce(r.solution.soil, r.extension);
-    const double fitRss = rss(d.measuredForce, force);
-    if (fitRss < current.rss && r.status != OptimizerStatus::Cancelled) {
-      current.solution = r.solution;
-      current.effects = ext.effects(r.extension);
-      current.force = force;
-      current.rss = fitRss;
-    }
+    Fit final = refit(model, chosenKinds, current.solution.soil, current.effects, params.finalIterations, progress,
+                      params.finalRestarts);
+    if (final.rss < current.rss && !cancelled()) current = std::move(final);
   }
   d.chosen = current.effects;
   d.final = current.solution;

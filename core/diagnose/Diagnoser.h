@@ -10,6 +10,7 @@
 #include "diagnose/Diagnosis.h"
 #include "diagnose/DisagreementWindow.h"
 #include "record/BlowSignals.h"
+#include "units/Units.h"
 
 namespace dm {
 
@@ -39,6 +40,7 @@ struct DiagnoseParams {
   int finalRestarts = 0;     //!< its seeded restarts
   int threads = 0;           //!< candidates refitted in parallel; 0 = hardware concurrency
   DisagreementParams windows;
+  units::System units = units::System::SI;  //!< units of the forces in the explanation
   void validate() const;
 };
 

@@ -21,6 +21,19 @@ void EffectInfo::bounds(double length_m, Eigen::VectorXd& lower, Eigen::VectorXd
   }
 }
 
+std::string formatEffectValue(double value, const EffectParameter& p) {
+  std::ostringstream s;
+  s.precision(3);
+  if (p.unit == "s") {
+    s << value * 1e3 << " ms";
+  } else if (p.unit == "m" && std::fabs(value) < 0.1) {
+    s << value * 1e3 << " mm";
+  } else {
+    s << value << (p.unit.empty() ? "" : " " + p.unit);
+  }
+  return s.str();
+}
+
 const std::vector<EffectInfo>& effectCatalogue() {
   static const std::vector<EffectInfo> catalogue = {
       {EffectKind::SignalLag,
@@ -283,8 +296,8 @@ std::string ModelEffects::describe() const {
     const EffectInfo& info = effectInfo(m_effects[k].kind);
     s << (k ? " + " : "") << info.name << "(";
     for (std::size_t j = 0; j < info.parameters.size(); ++j)
-      s << (j ? ", " : "") << info.parameters[j].name << " = " << m_effects[k].values.at(j)
-        << (info.parameters[j].unit.empty() ? "" : " ") << info.parameters[j].unit;
+      s << (j ? ", " : "") << info.parameters[j].name << " = "
+        << formatEffectValue(m_effects[k].values.at(j), info.parameters[j]);
     s << ")";
   }
   return s.str();

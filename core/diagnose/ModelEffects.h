@@ -57,6 +57,9 @@ struct EffectInfo {
   void bounds(double length_m, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
 };
 
+//! \p value of parameter \p p with its unit as an engineer reads it: lags in ms, gaps in mm, else SI.
+std::string formatEffectValue(double value, const EffectParameter& p);
+
 //! Every effect in catalogue order.
 const std::vector<EffectInfo>& effectCatalogue();
 //! Catalogue entry of \p kind.
