@@ -29,6 +29,17 @@ if(DM_BUILD_GUI)
 endif()
 
 if(DM_BUILD_GUI)
+  # The main window driven in-process (offscreen): projects, blow navigator, match all, solutions, units.
+  file(GLOB DM_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
+  if(DM_GUI_TEST_SOURCES)
+    add_executable(dm_gui_tests ${DM_GUI_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/widgets/QtTestEnvironment.cpp)
+    target_include_directories(dm_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_link_libraries(dm_gui_tests PRIVATE dm_gui GTest::gtest_main dm_warnings)
+    target_compile_definitions(dm_gui_tests PRIVATE ${DM_SOURCE_DIR_DEFINE})
+    gtest_discover_tests(dm_gui_tests DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  endif()
+
   # The GUI end to end, off-screen: open a record, match it on the worker, correlate with a load test,
   # export the PDF report and grab the window once the result is shown (exit 0 only if both were written).
   add_test(NAME gui_match_screenshot

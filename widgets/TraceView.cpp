@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 #include <qwt_text.h>
 #include <QColor>
@@ -10,6 +11,7 @@
 
 #include "units/Units.h"
 #include "widgets/EigenSeriesData.h"
+#include "widgets/ViewUnits.h"
 
 namespace dm {
 
@@ -22,7 +24,6 @@ const QString TraceView::kPrecompression = QStringLiteral("S_p");
 namespace {
 
 constexpr double kMsPerS = 1.0 / units::ms;
-constexpr double kNToKn = 1.0 / units::kN;
 // Time axis shown until a blow arrives: a typical record length.
 constexpr double kEmptyStart_ms = -5.0;
 constexpr double kEmptyEnd_ms = 40.0;
@@ -47,7 +48,8 @@ TraceView::TraceView(QWidget* parent) : PlotView(parent) {
   font.setBold(true);
   title.setFont(font);
   setTitle(title);
-  setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("F, Z\u00B7v"), QStringLiteral("kN"));
+  setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("F, Z\u00B7v"),
+                    ViewUnits(m_system).forceName);
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
 
   connect(this, &PlotView::markerMoved, this, [this](const QString& id, double x) {
@@ -66,18 +68,17 @@ void TraceView::setBlow(const BlowSignals& blow) {
   auto t = std::make_shared<const Eigen::VectorXd>(blow.t);
   auto force = std::make_shared<const Eigen::VectorXd>(blow.force);
   auto velocity = std::make_shared<const Eigen::VectorXd>(blow.velocity);
-  // Build both series first: a size mismatch throws before the view changes.
-  auto forceData = std::make_unique<EigenSeriesData>(t, force, SeriesMap{kMsPerS, 0.0}, SeriesMap{kNToKn, 0.0});
-  auto zvData = std::make_unique<EigenSeriesData>(t, velocity, SeriesMap{kMsPerS, 0.0},
-                                                  SeriesMap{blow.impedance_Nspm * kNToKn, 0.0});
+  if (force->size() != t->size() || velocity->size() != t->size())
+    throw std::invalid_argument("TraceView::setBlow: t has " + std::to_string(t->size()) + " samples, F " +
+                                std::to_string(force->size()) + " and v " + std::to_string(velocity->size()));
   m_t = t;
   m_force = force;
+  m_velocity = velocity;
+  m_impedance_Nspm = blow.impedance_Nspm;
   m_precompression_N = blow.precompression_N;
   m_travelTime_s = blow.travelTime_s;
   m_hasBlow = true;
-
-  setCurve(kForceCurve, QStringLiteral("F"), forceData.release(), QPen(kForceColor, 1.6));
-  setCurve(kZvCurve, QStringLiteral("Z\u00B7v"), zvData.release(), QPen(kZvColor, 1.6));
+  drawCurves();
 
   // Labels of markers that sit close together go to different corners (impact and t_m are often
   // less than a millisecond apart).
@@ -95,6 +96,7 @@ void TraceView::clear() {
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
   m_t.reset();
   m_force.reset();
+  m_velocity.reset();
   m_hasBlow = false;
   replot();
 }
@@ -122,14 +124,39 @@ void TraceView::updateDerivedMarkers(double tMax_ms) {
                     Qt::AlignTop | Qt::AlignRight);
 }
 
+void TraceView::setUnitSystem(units::System system) {
+  if (system == m_system) return;
+  m_system = system;
+  setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("F, Z\u00B7v"),
+                    ViewUnits(m_system).forceName);
+  if (!m_hasBlow) {
+    replot();
+    return;
+  }
+  drawCurves();
+  updateRawForce();
+  rescale();
+}
+
+void TraceView::drawCurves() {
+  const double toDisplay = 1.0 / ViewUnits(m_system).force;
+  setCurve(kForceCurve, QStringLiteral("F"), new EigenSeriesData(m_t, m_force, {kMsPerS, 0.0}, {toDisplay, 0.0}),
+           QPen(kForceColor, 1.6));
+  setCurve(kZvCurve, QStringLiteral("Z\u00B7v"),
+           new EigenSeriesData(m_t, m_velocity, {kMsPerS, 0.0}, {m_impedance_Nspm * toDisplay, 0.0}),
+           QPen(kZvColor, 1.6));
+}
+
 void TraceView::updateRawForce() {
   if (m_showRawForce) {
+    const ViewUnits u(m_system);
+    const double toDisplay = 1.0 / u.force;
     // Raw force = dynamic force + S_p (App. B), shifted at sample time instead of copied.
     setCurve(kRawForceCurve, QStringLiteral("F + S_p (measured)"),
-             new EigenSeriesData(m_t, m_force, {kMsPerS, 0.0}, {kNToKn, m_precompression_N * kNToKn}),
+             new EigenSeriesData(m_t, m_force, {kMsPerS, 0.0}, {toDisplay, m_precompression_N * toDisplay}),
              QPen(kRawForceColor, 1.0, Qt::DashLine));
-    setHorizontalMarker(kPrecompression, m_precompression_N * kNToKn,
-                        QStringLiteral("S_p = %1 kN").arg(m_precompression_N * kNToKn, 0, 'f', 1), kRawForceColor,
+    setHorizontalMarker(kPrecompression, m_precompression_N * toDisplay,
+                        QStringLiteral("S_p = %1").arg(u.forceText(m_precompression_N)), kRawForceColor,
                         Qt::AlignBottom | Qt::AlignLeft);
   } else {
     removeCurve(kRawForceCurve);

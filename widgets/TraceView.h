@@ -9,11 +9,12 @@
 #include <QString>
 
 #include "record/BlowSignals.h"
+#include "units/Units.h"
 #include "widgets/PlotView.h"
 
 namespace dm {
 
-//! Shows the conditioned signals of one blow: F (dynamic, S_p removed) and Z v in kN against t in ms.
+//! Shows the conditioned signals of one blow: F (dynamic, S_p removed) and Z v in kN (or kip) against t in ms.
 //! The impact and t_m markers can be dragged; the t_m + 2L/c and t_m + 4L/c markers follow t_m.
 //! With showRawForce() the measured force F + S_p is drawn too, with a level marker at S_p.
 class TraceView : public PlotView {
@@ -44,6 +45,11 @@ class TraceView : public PlotView {
   //! Time of a vertical marker in seconds (blow time axis, 0 at impact); empty for unknown names.
   [[nodiscard]] std::optional<double> markerTime(const QString& name) const;
 
+  //! Shows forces in kN (SI) or kip (US); time stays in ms.
+  void setUnitSystem(units::System system);
+  //! The current unit system.
+  [[nodiscard]] units::System unitSystem() const { return m_system; }
+
  Q_SIGNALS:
   //! The user dropped the impact marker at t (s, current blow axis).
   void impactMoved(double t_s);
@@ -53,13 +59,17 @@ class TraceView : public PlotView {
  private:
   void updateDerivedMarkers(double tMax_ms);
   void updateRawForce();
+  void drawCurves();
 
   std::shared_ptr<const Eigen::VectorXd> m_t;
   std::shared_ptr<const Eigen::VectorXd> m_force;
+  std::shared_ptr<const Eigen::VectorXd> m_velocity;
+  double m_impedance_Nspm = 0.0;
   double m_precompression_N = 0.0;
   double m_travelTime_s = 0.0;
   bool m_hasBlow = false;
   bool m_showRawForce = false;
+  units::System m_system = units::System::SI;
 };
 
 }  // namespace dm

@@ -1,6 +1,7 @@
 #include "AnalysisController.h"
 
 #include <exception>
+#include <stdexcept>
 
 #include <QDate>
 #include <QInputDialog>
@@ -13,6 +14,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTabWidget>
 
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
@@ -21,22 +23,33 @@
 #include "statics/FieldLoadTestReader.h"
 #include "units/Units.h"
 #include "widgets/CalculatorsDialog.h"
+#include "widgets/DoctorView.h"
 #include "widgets/FigureExporter.h"
 #include "widgets/MatchRunner.h"
 #include "widgets/ReportDocument.h"
+#include "widgets/RunMonitorView.h"
 #include "widgets/StandardFigures.h"
 #include "widgets/StaticView.h"
 
 namespace dm {
 
-AnalysisController::AnalysisController(QMainWindow* window, QMenu* fileMenu, QAction* before)
-    : QObject(window), m_window(window) {
+AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QMenu* fileMenu, QAction* before)
+    : QObject(window), m_window(window), m_tabs(tabs) {
   m_runner = new MatchRunner(this);
   m_static = new StaticView;
   m_dock = new QDockWidget(QStringLiteral("Static load test"), window);
   m_dock->setObjectName(QStringLiteral("staticDock"));
   m_dock->setWidget(m_static);
   window->addDockWidget(Qt::RightDockWidgetArea, m_dock);
+  m_monitor = new RunMonitorView;
+  m_monitor->attach(m_runner);
+  tabs->addTab(m_monitor, QStringLiteral("Run monitor"));
+  m_doctor = new DoctorView;
+  m_doctorDock = new QDockWidget(QStringLiteral("Diagnose"), window);
+  m_doctorDock->setObjectName(QStringLiteral("doctorDock"));
+  m_doctorDock->setWidget(m_doctor);
+  window->addDockWidget(Qt::RightDockWidgetArea, m_doctorDock);
+  m_doctorDock->hide();  // wide: shown on demand (Analysis \u2192 Diagnose)
 
   QMenu* analysis = window->menuBar()->addMenu(QStringLiteral("&Analysis"));
   m_matchAuto = analysis->addAction(QStringLiteral("Match blow (&auto)"));
@@ -47,6 +60,12 @@ AnalysisController::AnalysisController(QMainWindow* window, QMenu* fileMenu, QAc
   m_cancel = analysis->addAction(QStringLiteral("&Cancel match"));
   m_cancel->setShortcut(QKeySequence(Qt::Key_Escape));
   connect(m_cancel, &QAction::triggered, m_runner, &MatchRunner::cancel);
+  m_diagnose = analysis->addAction(QStringLiteral("&Diagnose (model doctor)"));
+  connect(m_diagnose, &QAction::triggered, this, [this] {
+    m_doctorDock->show();
+    m_doctorDock->raise();
+    m_doctor->startDiagnosis();  // it runs on its own worker
+  });
   analysis->addSeparator();
   QAction* loadTest = analysis->addAction(QStringLiteral("Open field &load test\u2026"));
   connect(loadTest, &QAction::triggered, this, &AnalysisController::openLoadTestWithDialog);
@@ -69,7 +88,8 @@ AnalysisController::AnalysisController(QMainWindow* window, QMenu* fileMenu, QAc
   });
   connect(m_runner, &MatchRunner::finished, this, [this] {
     updateActions();
-    const auto& report = m_runner->lastReport();
+    // The run that just ended: lastReport() would be the previous complete run after a cancel.
+    const auto& report = m_runner->lastRunReport();
     if (!report) return;
     if (report->cancelled) {
       // A cancelled run keeps what was shown before: its partial result is not a solution.
@@ -77,6 +97,7 @@ AnalysisController::AnalysisController(QMainWindow* window, QMenu* fileMenu, QAc
                                                   : QStringLiteral("Match cancelled."));
       return;
     }
+    m_monitor->setProgress(1.0, QStringLiteral("finished"));
     showReport(*report);
   });
   connect(m_runner, &MatchRunner::failed, this, [this](const QString& message) {
@@ -88,12 +109,19 @@ AnalysisController::AnalysisController(QMainWindow* window, QMenu* fileMenu, QAc
 
 AnalysisController::~AnalysisController() = default;
 
+void AnalysisController::setUnitSystem(units::System system) {
+  m_static->setUnitSystem(system);
+  m_monitor->setUnitSystem(system);
+  m_doctor->setUnitSystem(system);
+}
+
 void AnalysisController::setBlow(const Record& record, const QString& path, const ConditioningParams& conditioning,
                                  const BlowSignals& blow) {
   m_record = record;
   m_path = path;
   m_conditioning = conditioning;
   m_blow = blow;
+  m_doctor->setBlow(blow);
   m_report.reset();
   m_reportData.reset();
   m_static->clear();
@@ -102,13 +130,39 @@ void AnalysisController::setBlow(const Record& record, const QString& path, cons
 }
 
 bool AnalysisController::startMatch(const QString& method) {
-  if (!m_blow || m_runner->isRunning()) return false;
   MatchRequest request;
-  request.method = parseMatchMethod(method.toStdString());
+  try {
+    request.method = parseMatchMethod(method.toStdString());
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  return startMatch(request);
+}
+
+bool AnalysisController::startMatch(const MatchRequest& request) {
+  if (!m_blow || m_runner->isRunning()) return false;
+  try {
+    request.validate();
+  } catch (const std::invalid_argument& e) {
+    m_window->statusBar()->showMessage(QStringLiteral("Cannot match: %1").arg(e.what()));
+    return false;
+  }
+  try {
+    ForwardModelParams fp;
+    fp.elements = request.elements;
+    m_monitor->setBlow(*m_blow, fp);
+  } catch (const std::invalid_argument& e) {
+    m_window->statusBar()->showMessage(QStringLiteral("Cannot match: %1").arg(e.what()));
+    return false;
+  }
   if (!m_runner->start(*m_blow, request)) return false;
+  m_tabs->setCurrentWidget(m_monitor);
   m_request = request;
-  m_window->statusBar()->showMessage(QStringLiteral("Matching (%1)\u2026 Esc cancels.").arg(method));
+  m_window->statusBar()->showMessage(QStringLiteral("Matching (%1%2)\u2026 Esc cancels.")
+                                         .arg(QString::fromLatin1(toString(request.method)),
+                                              request.start ? QStringLiteral(", warm start") : QString()));
   updateActions();
+  Q_EMIT matchStarted();
   return true;
 }
 
@@ -270,6 +324,7 @@ void AnalysisController::updateActions() {
   m_exportReport->setEnabled(m_report != nullptr && !running);
   m_matchAuto->setEnabled(m_blow.has_value() && !running);
   m_matchThesis->setEnabled(m_blow.has_value() && !running);
+  m_diagnose->setEnabled(m_blow.has_value());
   m_cancel->setEnabled(running);
 }
 

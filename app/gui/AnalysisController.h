@@ -14,16 +14,20 @@
 #include "record/Conditioning.h"
 #include "record/Record.h"
 #include "statics/LoadTestCurve.h"
+#include "units/Units.h"
 
 class QAction;
 class QDockWidget;
 class QMainWindow;
 class QMenu;
+class QTabWidget;
 
 namespace dm {
 
 class CalculatorsDialog;
+class DoctorView;
 class MatchRunner;
+class RunMonitorView;
 class StaticView;
 struct BlowReportData;
 
@@ -32,9 +36,9 @@ class AnalysisController : public QObject {
   Q_OBJECT
 
  public:
-  //! Adds the Analysis and Tools menus and the static dock to \p window, and Export standard figure and
-  //! Export report to \p fileMenu before \p before.
-  AnalysisController(QMainWindow* window, QMenu* fileMenu, QAction* before);
+  //! Adds the Analysis and Tools menus and the static dock to \p window, the run monitor as a tab of
+  //! \p tabs, and Export standard figure and Export report to \p fileMenu before \p before.
+  AnalysisController(QMainWindow* window, QTabWidget* tabs, QMenu* fileMenu, QAction* before);
   ~AnalysisController() override;
 
   //! The blow the next match uses (with its record, path and conditioning, for reports); clears the
@@ -44,6 +48,9 @@ class AnalysisController : public QObject {
   //! Starts matching the current blow with "auto" or "thesis". Returns false when there is no blow or
   //! a match is running.
   bool startMatch(const QString& method);
+  //! Starts matching the current blow with \p request (e.g. with a warm start). Returns false when there
+  //! is no blow, a match is running or the request is invalid.
+  bool startMatch(const MatchRequest& request);
   //! Reads a field load test (deltamatch-loadtest CSV). Returns false and fills \p error (file, line,
   //! reason) when it cannot be read; the current test is then kept.
   bool loadLoadTest(const QString& path, QString* error);
@@ -59,10 +66,21 @@ class AnalysisController : public QObject {
   [[nodiscard]] const QString& loadTestPath() const { return m_loadTestPath; }
   //! The static view in the dock.
   [[nodiscard]] StaticView* staticView() const { return m_static; }
+  //! The dock holding the static view.
+  [[nodiscard]] QDockWidget* staticDock() const { return m_dock; }
   //! The match runner (for scripted runs and tests).
   [[nodiscard]] MatchRunner* runner() const { return m_runner; }
+  //! The live plots of the running match (snapshots, progress, Cancel), brought to the front at each start.
+  [[nodiscard]] RunMonitorView* runMonitor() const { return m_monitor; }
+  //! The model doctor (Analysis \u2192 Diagnose) of the current blow and its dock.
+  [[nodiscard]] DoctorView* doctor() const { return m_doctor; }
+  [[nodiscard]] QDockWidget* doctorDock() const { return m_doctorDock; }
+  //! Unit system of the static view, the run monitor and the doctor.
+  void setUnitSystem(units::System system);
 
  Q_SIGNALS:
+  //! A match started on the worker.
+  void matchStarted();
   //! A match finished and its results are shown.
   void matchShown();
 
@@ -80,10 +98,15 @@ class AnalysisController : public QObject {
   MatchRunner* m_runner = nullptr;
   StaticView* m_static = nullptr;
   QDockWidget* m_dock = nullptr;
+  RunMonitorView* m_monitor = nullptr;
+  QTabWidget* m_tabs = nullptr;
+  DoctorView* m_doctor = nullptr;
+  QDockWidget* m_doctorDock = nullptr;
   CalculatorsDialog* m_calculators = nullptr;
   QAction* m_matchAuto = nullptr;
   QAction* m_matchThesis = nullptr;
   QAction* m_cancel = nullptr;
+  QAction* m_diagnose = nullptr;
   QAction* m_exportFigure = nullptr;
   QAction* m_exportReport = nullptr;
   Record m_record;

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include <QAction>
+#include <QActionGroup>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
@@ -15,15 +17,25 @@
 #include <QMessageBox>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 
 #include "AnalysisController.h"
+#include "BlowController.h"
+#include "InspectionController.h"
 #include "ProjectController.h"
+#include "SolutionsController.h"
 #include "delta/DeltaCurves.h"
 #include "record/RecordError.h"
 #include "record/RecordReader.h"
 #include "units/Units.h"
 #include "widgets/DeltaView.h"
 #include "widgets/FigureExporter.h"
+#include "widgets/MatchView.h"
+#include "widgets/RecentFiles.h"
+#include "widgets/ResistanceEditor.h"
+#include "widgets/RunMonitorView.h"
+#include "widgets/SolutionsPanel.h"
+#include "widgets/StaticView.h"
 #include "widgets/TraceView.h"
 
 namespace dm {
@@ -54,7 +66,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   splitter->addWidget(m_trace);
   splitter->addWidget(m_delta);
   splitter->setChildrenCollapsible(false);
-  setCentralWidget(splitter);
+  m_tabs = new QTabWidget;
+  m_tabs->setObjectName(QStringLiteral("viewTabs"));
+  m_tabs->addTab(splitter, QStringLiteral("Traces && Delta"));
+  setCentralWidget(m_tabs);
 
   m_summary = new QLabel;
   m_readout = new QLabel;
@@ -89,6 +104,8 @@ void MainWindow::createActions() {
   QAction* open = file->addAction(QStringLiteral("&Open\u2026"));
   open->setShortcut(QKeySequence::Open);
   connect(open, &QAction::triggered, this, &MainWindow::openWithDialog);
+  m_recent = new RecentFiles(file->addMenu(QStringLiteral("Open &recent")), this);
+  connect(m_recent, &RecentFiles::openRequested, this, &MainWindow::openRecord);
   m_exportAction = file->addAction(QStringLiteral("&Export figure\u2026"));
   m_exportAction->setEnabled(false);
   connect(m_exportAction, &QAction::triggered, this, &MainWindow::exportWithDialog);
@@ -97,6 +114,7 @@ void MainWindow::createActions() {
   quit->setShortcut(QKeySequence::Quit);
   connect(quit, &QAction::triggered, this, &QWidget::close);
 
+  QMenu* edit = menuBar()->addMenu(QStringLiteral("&Edit"));
   QMenu* view = menuBar()->addMenu(QStringLiteral("&View"));
   m_rawForceAction = view->addAction(QStringLiteral("Measured force and S_p"));
   m_rawForceAction->setCheckable(true);
@@ -104,6 +122,18 @@ void MainWindow::createActions() {
   m_guidesAction = view->addAction(QStringLiteral("t_i guides at L/4, L/2, 3L/4"));
   m_guidesAction->setCheckable(true);
   connect(m_guidesAction, &QAction::toggled, m_delta, &DeltaView::setShowGuides);
+  view->addSeparator();
+  QMenu* unitsMenu = view->addMenu(QStringLiteral("&Units"));
+  m_unitActions = new QActionGroup(this);
+  for (const auto& [system, text] : {std::pair{units::System::SI, QStringLiteral("&SI (kN, m, mm)")},
+                                     std::pair{units::System::US, QStringLiteral("&US customary (kip, ft, in)")}}) {
+    QAction* a = unitsMenu->addAction(text);
+    a->setCheckable(true);
+    a->setChecked(system == m_units);
+    a->setData(static_cast<int>(system));
+    m_unitActions->addAction(a);
+    connect(a, &QAction::triggered, this, [this, system = system] { setUnitSystem(system); });
+  }
   view->addSeparator();
   QAction* reset = view->addAction(QStringLiteral("Reset zoom"));
   reset->setShortcut(QKeySequence(QStringLiteral("Ctrl+0")));
@@ -113,7 +143,44 @@ void MainWindow::createActions() {
   });
   // Analysis and Tools follow View; the project and report actions go into File above Quit.
   m_projects = new ProjectController(this, file, separator);
-  m_analysis = new AnalysisController(this, file, separator);
+  m_analysis = new AnalysisController(this, m_tabs, file, separator);
+  m_solutions = new SolutionsController(this, m_projects, m_analysis);
+  m_blows = new BlowController(this, m_projects, m_analysis, m_solutions);
+  m_inspection = new InspectionController(this, m_solutions, m_tabs, edit);
+  connect(m_projects, &ProjectController::fileUsed, m_recent, &RecentFiles::add);
+  connect(this, &MainWindow::blowEdited, m_inspection, &InspectionController::refresh);
+  view->addSeparator();
+  view->addAction(m_solutions->solutionsDock()->toggleViewAction());
+  view->addAction(m_solutions->resultsDock()->toggleViewAction());
+  // Docks in one column on the right, so that the views (the resistance editor above all) get the width:
+  // solutions with the blow navigator and the capacity chart behind them, results with the static view.
+  addDockWidget(Qt::RightDockWidgetArea, m_blows->navigatorDock());
+  addDockWidget(Qt::RightDockWidgetArea, m_blows->chartDock());
+  tabifyDockWidget(m_solutions->solutionsDock(), m_blows->navigatorDock());
+  tabifyDockWidget(m_blows->navigatorDock(), m_blows->chartDock());
+  m_solutions->solutionsDock()->raise();
+  tabifyDockWidget(m_solutions->resultsDock(), m_analysis->staticDock());
+  m_solutions->resultsDock()->raise();
+  resizeDocks({m_solutions->solutionsDock()}, {430}, Qt::Horizontal);
+
+  // Every view follows View \u2192 Units at once.
+  connect(this, &MainWindow::unitsChanged, m_trace, &TraceView::setUnitSystem);
+  connect(this, &MainWindow::unitsChanged, m_delta, &DeltaView::setUnitSystem);
+  connect(this, &MainWindow::unitsChanged, m_analysis, &AnalysisController::setUnitSystem);
+  connect(this, &MainWindow::unitsChanged, m_solutions, &SolutionsController::setUnitSystem);
+  connect(this, &MainWindow::unitsChanged, m_blows, &BlowController::setUnitSystem);
+  connect(this, &MainWindow::unitsChanged, m_inspection, &InspectionController::setUnitSystem);
+}
+
+bool MainWindow::raiseView(const QString& name) {
+  QWidget* tab = name == QStringLiteral("traces")    ? m_tabs->widget(0)
+                 : name == QStringLiteral("match")   ? static_cast<QWidget*>(m_inspection->matchView())
+                 : name == QStringLiteral("editor")  ? static_cast<QWidget*>(m_inspection->editor())
+                 : name == QStringLiteral("monitor") ? static_cast<QWidget*>(m_analysis->runMonitor())
+                                                     : nullptr;
+  if (!tab) return false;
+  m_tabs->setCurrentWidget(tab);
+  return true;
 }
 
 bool MainWindow::loadRecord(const QString& path, QString* error) {
@@ -127,7 +194,23 @@ bool MainWindow::loadRecord(const QString& path, QString* error) {
     if (error) *error = QStringLiteral("File: %1\nReason: %2").arg(path, QString::fromStdString(e.what()));
     return false;
   }
-  return showRecord(std::move(record), path, ConditioningParams{}, error);  // automatic impact and S_p
+  if (!showRecord(std::move(record), path, ConditioningParams{}, error)) return false;  // automatic impact and S_p
+  m_projects->startFromShownRecord();
+  m_recent->add(path);
+  return true;
+}
+
+bool MainWindow::openFile(const QString& path, QString* error) {
+  if (path.endsWith(QStringLiteral(".dmproj"), Qt::CaseInsensitive)) return m_projects->openProject(path, error, false);
+  return loadRecord(path, error);
+}
+
+void MainWindow::setUnitSystem(units::System system) {
+  for (QAction* a : m_unitActions->actions()) a->setChecked(a->data().toInt() == static_cast<int>(system));
+  if (system == m_units) return;
+  m_units = system;
+  Q_EMIT unitsChanged(system);
+  if (m_hasRecord) updateSummary();
 }
 
 bool MainWindow::showRecord(Record record, const QString& path, const ConditioningParams& params, QString* error) {
@@ -208,22 +291,26 @@ void MainWindow::exportWithDialog() {
 }
 
 void MainWindow::showBlow() {
-  const QString name =
-      m_record.name.empty() ? QFileInfo(m_path).completeBaseName() : QString::fromStdString(m_record.name);
-  setWindowTitle(QStringLiteral("DeltaMatch \u2014 %1").arg(name));
   m_delta->setGuideDepths(quarterPoints(m_blow.pile));
   m_analysis->setBlow(m_record, m_path, m_params, m_blow);
   m_exportAction->setEnabled(true);
   statusBar()->clearMessage();
-  m_summary->setText(QStringLiteral("Blow %1   L = %2 m   Z = %3 kN\u00B7s/m   2L/c = %4 ms   t_m = %5 ms   "
-                                    "S_p = %6 kN   %7 samples")
-                         .arg(QString::fromStdString(m_record.blow))
-                         .arg(m_blow.pile.length(), 0, 'f', 2)
-                         .arg(m_blow.impedance_Nspm / units::kN, 0, 'f', 1)
-                         .arg(m_blow.twoLoverC() / units::ms, 0, 'f', 2)
-                         .arg(m_blow.tMaxVelocity_s / units::ms, 0, 'f', 2)
-                         .arg(m_blow.precompression_N / units::kN, 0, 'f', 1)
-                         .arg(m_blow.size()));
+  updateSummary();
+}
+
+void MainWindow::updateSummary() {
+  const bool us = m_units == units::System::US;
+  m_summary->setText(
+      QStringLiteral("Blow %1   L = %2 %8   Z = %3 %9\u00B7s/%8   2L/c = %4 ms   t_m = %5 ms   "
+                     "S_p = %6 %9   %7 samples")
+          .arg(QString::fromStdString(m_record.blow))
+          .arg(m_blow.pile.length() / (us ? units::ft : 1.0), 0, 'f', 2)
+          .arg(m_blow.impedance_Nspm / (us ? units::kipPerFtPerS : units::kN), 0, 'f', 1)
+          .arg(m_blow.twoLoverC() / units::ms, 0, 'f', 2)
+          .arg(m_blow.tMaxVelocity_s / units::ms, 0, 'f', 2)
+          .arg(m_blow.precompression_N / (us ? units::kip : units::kN), 0, 'f', 1)
+          .arg(m_blow.size())
+          .arg(us ? QStringLiteral("ft") : QStringLiteral("m"), us ? QStringLiteral("kip") : QStringLiteral("kN")));
 }
 
 void MainWindow::updateDelta() {

@@ -1,6 +1,7 @@
 #include "ProjectController.h"
 
 #include <exception>
+#include <utility>
 
 #include <QAction>
 #include <QDateTime>
@@ -17,7 +18,10 @@
 #include "MainWindow.h"
 #include "project/ProjectAutosave.h"
 #include "project/ProjectFile.h"
+#include "record/Conditioning.h"
 #include "record/RecordError.h"
+#include "widgets/ImportBatch.h"
+#include "widgets/ImportWizard.h"
 
 namespace dm {
 
@@ -41,6 +45,10 @@ ProjectController::ProjectController(MainWindow* window, QMenu* fileMenu, QActio
   auto* saveAs = new QAction(QStringLiteral("Save project &as\u2026"), this);
   saveAs->setShortcut(QKeySequence::SaveAs);
   connect(saveAs, &QAction::triggered, this, [this] { saveWithDialog(true); });
+  auto* import = new QAction(QStringLiteral("&Import CSV/ASCII\u2026"), this);
+  import->setShortcut(QKeySequence(QStringLiteral("Ctrl+I")));
+  connect(import, &QAction::triggered, this, &ProjectController::importWithDialog);
+  fileMenu->insertAction(before, import);
   fileMenu->insertAction(before, open);
   fileMenu->insertAction(before, save);
   fileMenu->insertAction(before, saveAs);
@@ -54,7 +62,15 @@ ProjectController::ProjectController(MainWindow* window, QMenu* fileMenu, QActio
       m_window->statusBar()->showMessage(QStringLiteral("Autosave failed: %1").arg(error), 10000);
   });
   m_timer->start();
-  connect(m_window, &MainWindow::blowEdited, this, &ProjectController::markModified);
+  connect(m_window, &MainWindow::blowEdited, this, [this] {
+    syncMarkers();
+    markModified();
+  });
+  connect(m_window, &MainWindow::unitsChanged, this, [this](units::System s) {
+    if (m_project.units == s) return;
+    m_project.units = s;
+    markModified();
+  });
 }
 
 ProjectController::~ProjectController() {
@@ -69,35 +85,95 @@ QString ProjectController::recoveryPath() const {
 }
 
 void ProjectController::markModified() {
-  if (m_window->hasRecord()) m_modified = true;
+  if (m_current >= 0) m_modified = true;
 }
 
-Project ProjectController::currentProject() const {
-  Project p = m_project;
-  if (p.name.empty()) p.name = QFileInfo(m_window->recordPath()).completeBaseName().toStdString();
-  ProjectBlow b;
-  if (!p.blows.empty()) b = p.blows.front();  // notes and earlier solutions stay
-  b.recordPath = m_window->recordPath().toStdString();
-  b.record = m_window->record();
-  b.fromEmbeddedCopy = false;
+void ProjectController::syncMarkers() {
+  if (m_current < 0 || !m_window->hasRecord()) return;
+  ProjectBlow& b = m_project.blows[static_cast<std::size_t>(m_current)];
   b.impactTime_s = m_window->conditioning().impactTime_s;
   b.precompression_N = m_window->conditioning().precompression_N;
   b.timeShift_s = m_window->conditioning().timeShift_s;
-  if (const auto& report = m_window->analysis()->shownReport()) {
-    ProjectSolution s;
-    s.method = toString(report->method);
-    s.name = s.method;
-    s.soil = report->solution.soil;
-    std::erase_if(b.solutions, [&](const ProjectSolution& old) { return old.name == s.name; });
-    b.solutions.push_back(s);
+}
+
+void ProjectController::startFromShownRecord() {
+  Project p;
+  p.name = QFileInfo(m_window->recordPath()).completeBaseName().toStdString();
+  p.units = m_window->unitSystem();
+  ProjectBlow b;
+  b.recordPath = m_window->recordPath().toStdString();
+  b.record = m_window->record();
+  p.blows.push_back(std::move(b));
+  m_project = std::move(p);
+  m_path.clear();
+  m_current = 0;
+  m_modified = false;
+  syncMarkers();
+  updateTitle();
+  Q_EMIT projectReset();
+  Q_EMIT currentBlowChanged(0);
+}
+
+bool ProjectController::showBlow(int index, QString* error) {
+  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) {
+    if (error) *error = QStringLiteral("no blow %1 in the project").arg(index + 1);
+    return false;
   }
-  if (p.blows.empty())
-    p.blows.push_back(b);
-  else
-    p.blows.front() = b;
+  if (index == m_current) return true;
+  const ProjectBlow& b = m_project.blows[static_cast<std::size_t>(index)];
+  if (!m_window->showRecord(b.record, QString::fromStdString(b.recordPath), b.conditioning(), error)) return false;
+  m_current = index;
+  updateTitle();
+  Q_EMIT currentBlowChanged(index);
+  return true;
+}
+
+void ProjectController::setSolutions(int index, std::vector<ProjectSolution> solutions, bool userEdit) {
+  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) return;
+  m_project.blows[static_cast<std::size_t>(index)].solutions = std::move(solutions);
+  if (userEdit) markModified();
+  Q_EMIT solutionsChanged(index);
+}
+
+Project ProjectController::savedProject() const {
+  Project p = m_project;
+  if (p.name.empty()) p.name = QFileInfo(m_window->recordPath()).completeBaseName().toStdString();
+  p.units = m_window->unitSystem();
   if (!m_window->analysis()->loadTestPath().isEmpty())
     p.loadTestPath = m_window->analysis()->loadTestPath().toStdString();
   return p;
+}
+
+bool ProjectController::adopt(Project p, const QString& path, bool modified, QString* error) {
+  if (p.blows.empty()) {
+    if (error) *error = path + QStringLiteral(": the project has no blows");
+    return false;
+  }
+  const ProjectBlow& b = p.blows.front();
+  if (!m_window->showRecord(b.record, QString::fromStdString(b.recordPath), b.conditioning(), error)) return false;
+  if (p.loadTestPath) {
+    QString ltError;
+    if (!m_window->analysis()->loadLoadTest(QString::fromStdString(*p.loadTestPath), &ltError))
+      m_window->statusBar()->showMessage(QStringLiteral("Load test not loaded: %1").arg(ltError), 10000);
+  }
+  const units::System system = p.units;
+  m_project = std::move(p);
+  m_path = path;
+  m_current = 0;
+  m_modified = modified;
+  m_window->setUnitSystem(system);
+  updateTitle();
+  Q_EMIT projectReset();
+  Q_EMIT currentBlowChanged(0);
+  return true;
+}
+
+void ProjectController::updateTitle() {
+  QString name = m_path.isEmpty() ? QString::fromStdString(m_project.name) : QFileInfo(m_path).completeBaseName();
+  if (m_path.isEmpty() && m_window->hasRecord() && !m_window->record().name.empty())
+    name = QString::fromStdString(m_window->record().name);
+  m_window->setWindowTitle(name.isEmpty() ? QStringLiteral("DeltaMatch")
+                                          : QStringLiteral("DeltaMatch \u2014 %1").arg(name));
 }
 
 bool ProjectController::openProject(const QString& path, QString* error, bool offerRecovery) {
@@ -124,31 +200,18 @@ bool ProjectController::openProject(const QString& path, QString* error, bool of
     if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
     return false;
   }
-  if (p.blows.empty()) {
-    if (error) *error = path + QStringLiteral(": the project has no blows");
-    return false;
-  }
-  const ProjectBlow& b = p.blows.front();
-  if (!m_window->showRecord(b.record, QString::fromStdString(b.recordPath), b.conditioning(), error)) return false;
-  if (p.loadTestPath) {
-    QString ltError;
-    if (!m_window->analysis()->loadLoadTest(QString::fromStdString(*p.loadTestPath), &ltError))
-      m_window->statusBar()->showMessage(QStringLiteral("Load test not loaded: %1").arg(ltError), 10000);
-  }
-  m_project = std::move(p);
-  m_path = path;
-  m_modified = recovered;
-  m_window->setWindowTitle(QStringLiteral("DeltaMatch \u2014 %1").arg(QFileInfo(path).completeBaseName()));
+  if (!adopt(std::move(p), path, recovered, error)) return false;
+  Q_EMIT fileUsed(path);
   return true;
 }
 
 bool ProjectController::saveProject(const QString& path, QString* error) {
-  if (!m_window->hasRecord()) {
+  if (m_current < 0) {
     if (error) *error = QStringLiteral("nothing to save: open a record first");
     return false;
   }
   try {
-    const Project p = currentProject();
+    const Project p = savedProject();
     ProjectFile::write(p, path.toStdString());
     ProjectAutosave(path.toStdString()).discard();
     if (m_path.isEmpty()) ProjectAutosave(untitledPath().toStdString()).discard();
@@ -159,6 +222,8 @@ bool ProjectController::saveProject(const QString& path, QString* error) {
   }
   m_path = path;
   m_modified = false;
+  updateTitle();
+  Q_EMIT fileUsed(path);
   return true;
 }
 
@@ -175,31 +240,77 @@ bool ProjectController::offerUntitledRecovery() {
   }
   QString error;
   try {
-    const auto p = autosave.recover();
-    if (!p || p->blows.empty()) return false;
-    const ProjectBlow& b = p->blows.front();
-    if (!m_window->showRecord(b.record, QString::fromStdString(b.recordPath), b.conditioning(), &error)) {
-      QMessageBox::warning(m_window, QStringLiteral("Cannot recover"), error);
+    auto p = autosave.recover();
+    // Recovered work is unsaved until the user saves it.
+    if (!p || !adopt(std::move(*p), QString(), true, &error)) {
+      if (!error.isEmpty()) QMessageBox::warning(m_window, QStringLiteral("Cannot recover"), error);
       return false;
     }
-    m_project = *p;
   } catch (const std::exception& e) {
     QMessageBox::warning(m_window, QStringLiteral("Cannot recover"), QString::fromStdString(e.what()));
     return false;
   }
-  m_modified = true;  // recovered work is unsaved until the user saves it
   return true;
 }
 
 bool ProjectController::autosave(QString* error) {
-  if (!m_window->hasRecord()) return true;
+  if (m_current < 0) return true;
   try {
-    ProjectAutosave((m_path.isEmpty() ? untitledPath() : m_path).toStdString()).save(currentProject());
+    ProjectAutosave((m_path.isEmpty() ? untitledPath() : m_path).toStdString()).save(savedProject());
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     return false;
   }
   return true;
+}
+
+bool ProjectController::importBlows(const std::vector<ImportedBlow>& blows, QString* error) {
+  if (blows.empty()) {
+    if (error) *error = QStringLiteral("nothing to import");
+    return false;
+  }
+  std::vector<ProjectBlow> added;
+  for (const ImportedBlow& b : blows) {
+    ProjectBlow pb;
+    pb.recordPath = b.file.toStdString();
+    pb.record = b.record;
+    try {
+      (void)condition(pb.record, pb.conditioning());  // a blow the project cannot show is not added
+    } catch (const RecordError& e) {
+      if (error) *error = QString::fromStdString(e.what());
+      return false;
+    } catch (const std::exception& e) {
+      if (error) *error = b.file + QStringLiteral(": ") + QString::fromStdString(e.what());
+      return false;
+    }
+    added.push_back(std::move(pb));
+  }
+  if (m_current < 0) {
+    Project p;
+    p.name = added.front().record.name;
+    p.units = m_window->unitSystem();
+    p.blows = std::move(added);
+    return adopt(std::move(p), QString(), true, error);  // imported work is unsaved
+  }
+  const int first = static_cast<int>(m_project.blows.size());
+  for (ProjectBlow& b : added) m_project.blows.push_back(std::move(b));
+  markModified();
+  Q_EMIT blowsAdded(first, static_cast<int>(m_project.blows.size()) - first);
+  QString showError;
+  if (!showBlow(first, &showError))
+    m_window->statusBar()->showMessage(QStringLiteral("Imported blow not shown: %1").arg(showError), 10000);
+  return true;
+}
+
+void ProjectController::importWithDialog() {
+  ImportWizard wizard(m_window);
+  useImportFileDialogs(wizard);
+  if (wizard.exec() != QDialog::Accepted) return;
+  QString error;
+  if (importBlows(wizard.importedBlows(), &error))
+    m_window->statusBar()->showMessage(QStringLiteral("Imported %1 blow(s).").arg(wizard.importedBlows().size()), 5000);
+  else
+    QMessageBox::warning(m_window, QStringLiteral("Cannot import"), error);
 }
 
 void ProjectController::openWithDialog() {

@@ -1,9 +1,10 @@
 #pragma once
 //! \file ProjectController.h
-//! Projects in the workstation: open (with the offer to recover unsaved changes), save and save as
+//! The project being edited (the document): open (with the offer to recover unsaved changes), a record
+//! opened on its own as a one-blow project, the shown blow, solutions per blow, save and save as
 //! (atomic), and an autosave timer writing the recovery file (core/project/ProjectAutosave).
 
-#include <memory>
+#include <vector>
 
 #include <QObject>
 #include <QString>
@@ -17,6 +18,7 @@ class QTimer;
 namespace dm {
 
 class MainWindow;
+struct ImportedBlow;
 
 //! A project file is only ever written by an explicit save: a project that failed to open is never
 //! the current one, so its file cannot be overwritten.
@@ -32,14 +34,29 @@ class ProjectController : public QObject {
   //! whether to restore it. Returns false and fills \p error (nothing changes) when the project or its
   //! first blow cannot be read.
   bool openProject(const QString& path, QString* error, bool offerRecovery);
-  //! Saves the current state (the shown blow replaces the project's first blow, with its markers, the
-  //! shown match as a solution and the load test) to \p path. Returns false and fills \p error.
+  //! Makes the blow the window shows (a record opened on its own) an untitled one-blow project.
+  void startFromShownRecord();
+  //! Shows blow \p index of the project. Returns false and fills \p error when it cannot be shown.
+  bool showBlow(int index, QString* error);
+  //! Saves the project (markers of the shown blow, units and load test as shown) to \p path. Returns
+  //! false and fills \p error.
   bool saveProject(const QString& path, QString* error);
   //! At start without a file: when an autosave of an untitled session exists (a crash), asks whether to
   //! restore it. Returns true when it was restored.
   bool offerUntitledRecovery();
   //! Writes the recovery file now (also done by the timer while there are unsaved changes).
   bool autosave(QString* error);
+  //! Adds \p blows (from the import wizard) to the project as new blows and shows the first of them;
+  //! without a project they become a new untitled one. All or nothing: when any record cannot be
+  //! conditioned, returns false with \p error naming the file and the project is left untouched.
+  bool importBlows(const std::vector<ImportedBlow>& blows, QString* error);
+
+  //! The project as edited (markers of the shown blow included).
+  [[nodiscard]] const Project& project() const { return m_project; }
+  //! Index of the shown blow (-1: none).
+  [[nodiscard]] int currentBlow() const { return m_current; }
+  //! Replaces the solutions of blow \p index; \p userEdit marks the project modified.
+  void setSolutions(int index, std::vector<ProjectSolution> solutions, bool userEdit = true);
   //! The project file being edited (empty: none yet).
   [[nodiscard]] const QString& projectPath() const { return m_path; }
   //! Unsaved changes since the last open or save.
@@ -47,16 +64,34 @@ class ProjectController : public QObject {
   //! Recovery file of the current project (or of the untitled one).
   [[nodiscard]] QString recoveryPath() const;
 
+ Q_SIGNALS:
+  //! A project was opened or started (the list of blows changed).
+  void projectReset();
+  //! Blow \p index is now shown.
+  void currentBlowChanged(int index);
+  //! The solutions of blow \p index changed.
+  void solutionsChanged(int index);
+  //! A project file was opened or saved at \p path (for the recent files list).
+  void fileUsed(const QString& path);
+  //! Blows were appended to the project (import).
+  void blowsAdded(int first, int count);
+
  private:
   void markModified();
+  void syncMarkers();
+  //! Makes \p p the document (shows its first blow); false with \p error when it cannot be shown.
+  bool adopt(Project p, const QString& path, bool modified, QString* error);
+  void updateTitle();
   void saveWithDialog(bool askPath);
   void openWithDialog();
-  [[nodiscard]] Project currentProject() const;
+  void importWithDialog();
+  [[nodiscard]] Project savedProject() const;
 
   MainWindow* m_window;
   QTimer* m_timer = nullptr;
   QString m_path;
-  Project m_project;  //!< as opened (its other blows are kept on save)
+  Project m_project;
+  int m_current = -1;
   bool m_modified = false;
 };
 

@@ -1,8 +1,11 @@
 // deltamatch: the DeltaMatch GUI.
 // `deltamatch [FILE|PROJECT.dmproj] [--screenshot FILE.png] [--size WxH] [--match auto|thesis]
-//             [--load-test FILE] [--export-report FILE.pdf] [--save-project FILE.dmproj]`.
+//             [--match-all] [--units si|us] [--load-test FILE] [--export-report FILE.pdf]
+//             [--save-project FILE.dmproj] [--show traces|match|editor|monitor]`.
 
 #include <cstdio>
+#include <optional>
+#include <stdexcept>
 
 #include <QApplication>
 #include <QCommandLineOption>
@@ -14,6 +17,7 @@
 #include <QTimer>
 
 #include "AnalysisController.h"
+#include "BlowController.h"
 #include "MainWindow.h"
 #include "ProjectController.h"
 #include "widgets/MatchRunner.h"
@@ -56,7 +60,7 @@ int main(int argc, char* argv[]) {
   parser.setApplicationDescription(QStringLiteral("DeltaMatch: analysis of dynamic pile tests (Rausche 1970)."));
   parser.addHelpOption();
   parser.addVersionOption();
-  parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("deltamatch-record CSV to open."),
+  parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("deltamatch-record CSV or project to open."),
                                QStringLiteral("[FILE]"));
   const QCommandLineOption screenshotOption(
       QStringLiteral("screenshot"),
@@ -78,7 +82,18 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption saveOption(QStringLiteral("save-project"),
                                       QStringLiteral("With --screenshot: save the project (after --match) to FILE."),
                                       QStringLiteral("FILE.dmproj"));
+  const QCommandLineOption matchAllOption(QStringLiteral("match-all"),
+                                          QStringLiteral("With --screenshot: match every blow of the project first."));
+  const QCommandLineOption unitsOption(QStringLiteral("units"), QStringLiteral("Display units: si or us."),
+                                       QStringLiteral("SYSTEM"));
+  const QCommandLineOption showOption(
+      QStringLiteral("show"),
+      QStringLiteral("Bring a view to the front: traces, match, editor (resistance editor) or monitor (run monitor)."),
+      QStringLiteral("VIEW"));
+  parser.addOption(showOption);
   parser.addOption(matchOption);
+  parser.addOption(matchAllOption);
+  parser.addOption(unitsOption);
   parser.addOption(loadTestOption);
   parser.addOption(reportOption);
   parser.addOption(saveOption);
@@ -101,6 +116,23 @@ int main(int argc, char* argv[]) {
     return 2;
   }
 
+  std::optional<dm::units::System> units;
+  if (parser.isSet(unitsOption)) {
+    try {
+      units = dm::units::parseSystem(parser.value(unitsOption).toStdString());
+    } catch (const std::invalid_argument&) {
+      printError(QStringLiteral("--units wants si or us, got '%1'").arg(parser.value(unitsOption)));
+      return 2;
+    }
+  }
+
+  const QString show = parser.value(showOption);
+  const QStringList views{QStringLiteral("traces"), QStringLiteral("match"), QStringLiteral("editor"),
+                          QStringLiteral("monitor")};
+  if (parser.isSet(showOption) && !views.contains(show)) {
+    printError(QStringLiteral("--show wants traces, match, editor or monitor, got '%1'").arg(show));
+    return 2;
+  }
   dm::MainWindow window;
   window.resize(size);
   if (parser.isSet(loadTestOption)) {
@@ -115,19 +147,19 @@ int main(int argc, char* argv[]) {
     // Scripted: no dialogs; a record that cannot be opened is an error on stderr.
     if (!files.isEmpty()) {
       QString error;
-      const bool project = files.front().endsWith(QStringLiteral(".dmproj"), Qt::CaseInsensitive);
-      if (!(project ? window.projects()->openProject(files.front(), &error, false)
-                    : window.loadRecord(files.front(), &error))) {
+      if (!window.openFile(files.front(), &error)) {
         printError(error);
         return 1;
       }
     }
+    if (units) window.setUnitSystem(*units);
     window.show();
     const QString path = parser.value(screenshotOption);
     // Let pending layout requests (plots, legends, status bar) run before grabbing.
     const QString saveTo = parser.value(saveOption);
-    auto grabLater = [&window, path, saveTo] {
-      QTimer::singleShot(200, &window, [&window, path, saveTo] {
+    auto grabLater = [&window, path, saveTo, show] {
+      QTimer::singleShot(200, &window, [&window, path, saveTo, show] {
+        if (!show.isEmpty()) window.raiseView(show);  // once laid out, so that docks can be resized
         QApplication::processEvents();
         QString error;
         if (!saveTo.isEmpty() && !window.projects()->saveProject(saveTo, &error)) {
@@ -138,7 +170,13 @@ int main(int argc, char* argv[]) {
         QApplication::exit(saveScreenshot(window, path) ? 0 : 1);
       });
     };
-    if (parser.isSet(matchOption)) {
+    if (parser.isSet(matchAllOption)) {
+      QObject::connect(window.blows(), &dm::BlowController::batchFinished, &window, grabLater);
+      if (!window.blows()->matchAll()) {
+        printError(QStringLiteral("--match-all needs an opened record or project"));
+        return 2;
+      }
+    } else if (parser.isSet(matchOption)) {
       // Grab once the match has been shown (or has failed: the status bar then says why).
       const QString report = parser.value(reportOption);
       QObject::connect(window.analysis(), &dm::AnalysisController::matchShown, &window, [&window, report, grabLater] {
@@ -166,6 +204,8 @@ int main(int argc, char* argv[]) {
     window.openRecord(files.front());
   else
     window.projects()->offerUntitledRecovery();
+  if (units) window.setUnitSystem(*units);
+  if (!show.isEmpty()) window.raiseView(show);
   if (parser.isSet(matchOption)) window.analysis()->startMatch(method);
   return QApplication::exec();
 }

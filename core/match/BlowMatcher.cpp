@@ -31,8 +31,9 @@ void MatchRequest::validate() const {
 
 namespace {
 double orNaN(bool valid, double v) { return valid ? v : std::numeric_limits<double>::quiet_NaN(); }
+}  // namespace
 
-PhaseSummary phases(const BlowSignals& blow, double jc) {
+PhaseSummary simplifiedPhases(const BlowSignals& blow, double jc) {
   PhaseSummary p{};
   const double nan = std::numeric_limits<double>::quiet_NaN();
   p = PhaseSummary{nan, nan, nan, nan, nan, nan};
@@ -54,7 +55,6 @@ PhaseSummary phases(const BlowSignals& blow, double jc) {
   }
   return p;
 }
-}  // namespace
 
 MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, const Progress* progress) {
   request.validate();
@@ -87,7 +87,7 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
   }
   rep.elementDepth_m.resize(static_cast<std::size_t>(request.elements));
   for (int e = 0; e < request.elements; ++e) rep.elementDepth_m[static_cast<std::size_t>(e)] = model.elementDepth(e);
-  rep.phases = phases(blow, request.caseDamping);
+  rep.phases = simplifiedPhases(blow, request.caseDamping);
   const SolverResult fin = model.simulate(model.soilModel(rep.solution.soil));
   rep.maxTopDisplacement_m = fin.topDisplacement.maxCoeff();
   if (rep.solution.shearTotal() > 0.0) {

@@ -34,6 +34,10 @@ struct PhaseSummary {
   double phaseI_N, phaseII_N, phaseIIA_N, phaseIII_shear_N, phaseIII_maxDamping_N, caseRsp_N;
 };
 
+//! Phase I, II, IIA (zero velocity, else minimum velocity), III and the Case RSP with damping \p caseDamping
+//! of \p blow, as matchBlow reports them in MatchReport::phases (NaN where a method does not apply).
+PhaseSummary simplifiedPhases(const BlowSignals& blow, double caseDamping);
+
 struct MatchReport {
   MatchMethod method = MatchMethod::Auto;
   Solution solution;

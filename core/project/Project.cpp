@@ -10,4 +10,10 @@ ConditioningParams ProjectBlow::conditioning() const {
   return p;
 }
 
+const ProjectSolution* ProjectBlow::preferredSolution() const {
+  for (const ProjectSolution& s : solutions)
+    if (s.preferred) return &s;
+  return nullptr;
+}
+
 }  // namespace dm

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "match/Solution.h"
 #include "record/Conditioning.h"
 #include "record/Record.h"
 #include "soil/SoilModel.h"
@@ -14,11 +15,13 @@
 
 namespace dm {
 
-//! A named set of soil parameters of one blow ("auto", "by inspection", ...).
-struct ProjectSolution {
-  std::string name;
-  std::string method;   //!< "auto", "thesis" or "inspection"
-  SoilParameters soil;  //!< per element: S0, quake, damping (SI)
+//! A named solution of one blow ("automatic", "thesis routine", "by inspection 1", ...): the full
+//! dm::Solution (name, method, soil, S_p, quality, max D, ranges) plus the project's preferred flag.
+struct ProjectSolution : Solution {
+  bool preferred = false;  //!< the blow's reported solution (at most one per blow)
+  //! S_p, the quality and max D are known. False for solutions migrated from schema < 3, which stored
+  //! only the soil: the GUI evaluates them again on the blow (simulateSolution) before showing them.
+  bool hasResults = true;
 };
 
 //! One blow of a project. SI.
@@ -31,6 +34,8 @@ struct ProjectBlow {
   double timeShift_s = 0.0;                //!< force/velocity shift (ConditioningParams::timeShift_s), since v2
   std::vector<ProjectSolution> solutions;
   std::string notes;
+  //! The preferred solution, or nullptr when none is marked.
+  [[nodiscard]] const ProjectSolution* preferredSolution() const;
   //! Conditioning parameters with the marker overrides.
   [[nodiscard]] ConditioningParams conditioning() const;
 };
@@ -38,8 +43,9 @@ struct ProjectBlow {
 //! The whole project.
 struct Project {
   //! Schema version written by this build. 1: the first schema. 2: markers.time_shift_s (the
-  //! force/velocity shift); version 1 files are migrated on reading (ProjectFile).
-  static constexpr int kVersion = 2;
+  //! force/velocity shift). 3: full solutions (S_p, quality, max D, ranges, preferred flag). Older
+  //! files are migrated on reading (ProjectFile).
+  static constexpr int kVersion = 3;
   std::string name;
   units::System units = units::System::SI;
   std::string notes;

@@ -1,6 +1,7 @@
 #include "project/ProjectFile.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -98,9 +99,20 @@ class Parser {
 
   //! Brings an older schema up to Project::kVersion, one version step at a time.
   static void migrate(json& j, int version) {
-    if (version < 2 && j.contains("blows") && j["blows"].is_array())  // v1 -> v2: the time shift marker
+    if (!j.contains("blows") || !j["blows"].is_array()) return;  // reported by the reader
+    if (version < 2)                                             // v1 -> v2: the time shift marker
       for (json& b : j["blows"])
         if (b.is_object() && b.contains("markers") && b["markers"].is_object()) b["markers"]["time_shift_s"] = 0.0;
+    if (version < 3)  // v2 -> v3: solutions had only their soil; the first one becomes the preferred one
+      for (json& b : j["blows"]) {
+        if (!b.is_object() || !b.contains("solutions") || !b["solutions"].is_array()) continue;
+        for (std::size_t k = 0; k < b["solutions"].size(); ++k) {
+          json& sol = b["solutions"][k];
+          if (!sol.is_object()) continue;
+          sol["preferred"] = k == 0;
+          sol["results"] = nullptr;
+        }
+      }
     j["version"] = Project::kVersion;
   }
 
@@ -131,16 +143,63 @@ class Parser {
     return (fs::path(m_folder) / p).lexically_normal().string();
   }
 
-  Eigen::VectorXd numbers(const json& o, const char* key, const std::string& where) const {
+  //! An array of finite numbers (>= 0 unless \p anySign).
+  Eigen::VectorXd numbers(const json& o, const char* key, const std::string& where, bool anySign = false) const {
     if (!o.contains(key) || !o[key].is_array()) fail(0, where + "." + key + ": expected an array of numbers");
     Eigen::VectorXd v(static_cast<Eigen::Index>(o[key].size()));
     for (std::size_t k = 0; k < o[key].size(); ++k) {
       const json& x = o[key][k];
-      if (!x.is_number() || !std::isfinite(x.get<double>()) || x.get<double>() < 0.0)
-        fail(0, where + "." + key + "[" + std::to_string(k) + "]: expected a finite number >= 0");
+      if (!x.is_number() || !std::isfinite(x.get<double>()) || (!anySign && x.get<double>() < 0.0))
+        fail(0, where + "." + key + "[" + std::to_string(k) + "]: expected a finite number" + (anySign ? "" : " >= 0"));
       v(static_cast<Eigen::Index>(k)) = x.get<double>();
     }
     return v;
+  }
+
+  double number(const json& o, const char* key, const std::string& where) const {
+    if (!o.contains(key) || !o[key].is_number() || !std::isfinite(o[key].get<double>()))
+      fail(0, where + "." + key + ": expected a finite number");
+    return o[key].get<double>();
+  }
+
+  std::array<double, 2> pair(const json& o, const char* key, const std::string& where) const {
+    const Eigen::VectorXd v = numbers(o, key, where, true);
+    if (v.size() != 2) fail(0, where + "." + key + ": expected [low, high]");
+    return {v(0), v(1)};
+  }
+
+  //! The "results" object of a solution (schema 3): what the soil yields on the blow.
+  void results(const json& r, const std::string& w, ProjectSolution& sol) const {
+    if (!r.is_object()) fail(0, w + ": expected an object or null");
+    allowOnly(r, w,
+              {"precompression_N", "quality", "max_damping_N", "capacity_range_N", "toe_range_N", "shaft_range_N",
+               "precompression_share_N", "iterations", "runtime_s"});
+    sol.precompression_N = number(r, "precompression_N", w);
+    if (!r.contains("quality") || !r["quality"].is_object()) fail(0, w + ".quality: expected an object");
+    const json& q = r["quality"];
+    const std::string wq = w + ".quality";
+    allowOnly(q, wq, {"mq", "e1_N", "e2_N", "e3_N", "cr1_N", "cr2_N", "cr3_N", "max_force_N"});
+    sol.quality.quality = number(q, "mq", wq);
+    sol.quality.e1 = number(q, "e1_N", wq);
+    sol.quality.e2 = number(q, "e2_N", wq);
+    sol.quality.e3 = number(q, "e3_N", wq);
+    sol.quality.cr1 = number(q, "cr1_N", wq);
+    sol.quality.cr2 = number(q, "cr2_N", wq);
+    sol.quality.cr3 = number(q, "cr3_N", wq);
+    sol.quality.maxForce = number(q, "max_force_N", wq);
+    sol.maxDamping_N = number(r, "max_damping_N", w);
+    sol.capacityRange_N = pair(r, "capacity_range_N", w);
+    sol.toeRange_N = pair(r, "toe_range_N", w);
+    sol.shaftRange_N = pair(r, "shaft_range_N", w);
+    sol.precompressionShare_N = numbers(r, "precompression_share_N", w, true);
+    if (sol.precompressionShare_N.size() != 0 && sol.precompressionShare_N.size() != sol.soil.ultimate_N.size())
+      fail(0, w + ".precompression_share_N: expected one value per element or none");
+    if (!r.contains("iterations") || !r["iterations"].is_number_integer() || r["iterations"].get<long long>() < 0 ||
+        r["iterations"].get<long long>() > 1000000000)
+      fail(0, w + ".iterations: expected an integer >= 0");
+    sol.iterations = r["iterations"].get<int>();
+    sol.runtime_s = number(r, "runtime_s", w);
+    sol.hasResults = true;
   }
 
   ProjectBlow blow(const json& b, const std::string& where) const {
@@ -175,18 +234,25 @@ class Parser {
         const std::string w = where + ".solutions[" + std::to_string(k) + "]";
         const json& s = b["solutions"][k];
         if (!s.is_object()) fail(0, w + ": expected an object");
-        allowOnly(s, w, {"name", "method", "S0_N", "quake_m", "damping_Nspm"});
+        allowOnly(s, w, {"name", "method", "preferred", "S0_N", "quake_m", "damping_Nspm", "results"});
         ProjectSolution sol;
         sol.name = optString(s, "name", "solution " + std::to_string(k + 1), w);
         sol.method = optString(s, "method", "inspection", w);
+        if (!s.contains("preferred") || !s["preferred"].is_boolean()) fail(0, w + ".preferred: expected true or false");
+        sol.preferred = s["preferred"].get<bool>();
         sol.soil.ultimate_N = numbers(s, "S0_N", w);
         sol.soil.quake_m = numbers(s, "quake_m", w);
         sol.soil.damping_Nspm = numbers(s, "damping_Nspm", w);
         if (sol.soil.quake_m.size() != sol.soil.ultimate_N.size() ||
             sol.soil.damping_Nspm.size() != sol.soil.ultimate_N.size() || sol.soil.ultimate_N.size() < 2)
           fail(0, w + ": S0_N, quake_m and damping_Nspm need the same length (>= 2)");
+        if (!s.contains("results")) fail(0, w + ".results: expected an object or null");
+        sol.hasResults = false;
+        if (!s["results"].is_null()) results(s["results"], w + ".results", sol);
         out.solutions.push_back(std::move(sol));
       }
+      if (std::count_if(out.solutions.begin(), out.solutions.end(), [](const auto& s) { return s.preferred; }) > 1)
+        fail(0, where + ".solutions: more than one solution is marked preferred");
     }
     return out;
   }
@@ -197,11 +263,35 @@ class Parser {
 
 json solutionJson(const ProjectSolution& s) {
   auto arr = [](const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); };
+  auto two = [](const std::array<double, 2>& a) { return std::vector<double>{a[0], a[1]}; };
+  json results = nullptr;
+  if (s.hasResults) {
+    const MatchQuality& q = s.quality;
+    results = {{"precompression_N", s.precompression_N},
+               {"quality",
+                {{"mq", q.quality},
+                 {"e1_N", q.e1},
+                 {"e2_N", q.e2},
+                 {"e3_N", q.e3},
+                 {"cr1_N", q.cr1},
+                 {"cr2_N", q.cr2},
+                 {"cr3_N", q.cr3},
+                 {"max_force_N", q.maxForce}}},
+               {"max_damping_N", s.maxDamping_N},
+               {"capacity_range_N", two(s.capacityRange_N)},
+               {"toe_range_N", two(s.toeRange_N)},
+               {"shaft_range_N", two(s.shaftRange_N)},
+               {"precompression_share_N", arr(s.precompressionShare_N)},
+               {"iterations", s.iterations},
+               {"runtime_s", s.runtime_s}};
+  }
   return {{"name", s.name},
           {"method", s.method},
+          {"preferred", s.preferred},
           {"S0_N", arr(s.soil.ultimate_N)},
           {"quake_m", arr(s.soil.quake_m)},
-          {"damping_Nspm", arr(s.soil.damping_Nspm)}};
+          {"damping_Nspm", arr(s.soil.damping_Nspm)},
+          {"results", results}};
 }
 
 //! A path as stored: relative to \p folder (also with ".."), so that a project folder can move together

@@ -1,7 +1,8 @@
 #pragma once
 //! \file ProjectFile.h
-//! The project file: JSON, `"format": "deltamatch-project"`, `"version": 2` (schema in README.md);
-//! older versions are migrated on reading.
+//! The project file: JSON, `"format": "deltamatch-project"`, `"version": 3` (schema in README.md);
+//! versions 1 and 2 are migrated on reading (their solutions get `"results": null` and the first one
+//! is marked preferred).
 //! Data only: nothing in it is executed. Paths are stored relative to the project's folder where
 //! possible and resolved against it on reading.
 

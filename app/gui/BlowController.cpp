@@ -1,0 +1,231 @@
+#include "BlowController.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <QAction>
+#include <QDockWidget>
+#include <QKeySequence>
+#include <QMenu>
+#include <QMenuBar>
+#include <QStatusBar>
+
+#include "AnalysisController.h"
+#include "MainWindow.h"
+#include "ProjectController.h"
+#include "SolutionsController.h"
+#include "widgets/BlowNavigator.h"
+#include "widgets/CapacityByBlowView.h"
+#include "widgets/MatchRunner.h"
+
+namespace dm {
+
+namespace {
+//! Same pile below the gauges: same segments (a warm start from another pile would mislead the optimizer).
+bool samePile(const PileModel& a, const PileModel& b) {
+  if (a.segments().size() != b.segments().size()) return false;
+  auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), std::abs(y)); };
+  for (std::size_t k = 0; k < a.segments().size(); ++k) {
+    const PileSegment& s = a.segments()[k];
+    const PileSegment& t = b.segments()[k];
+    if (!close(s.length_m, t.length_m) || !close(s.area_m2, t.area_m2) || !close(s.modulus_Pa, t.modulus_Pa) ||
+        !close(s.density_kgpm3, t.density_kgpm3))
+      return false;
+  }
+  return true;
+}
+}  // namespace
+
+BlowController::BlowController(MainWindow* window, ProjectController* projects, AnalysisController* analysis,
+                               SolutionsController* solutions)
+    : QObject(window), m_window(window), m_projects(projects), m_analysis(analysis) {
+  m_navigator = new BlowNavigator;
+  m_chart = new CapacityByBlowView;
+  m_navigatorDock = new QDockWidget(QStringLiteral("Blows"), window);
+  m_navigatorDock->setObjectName(QStringLiteral("blowsDock"));
+  m_navigatorDock->setWidget(m_navigator);
+  m_chartDock = new QDockWidget(QStringLiteral("Capacity by blow"), window);
+  m_chartDock->setObjectName(QStringLiteral("capacityDock"));
+  m_chartDock->setWidget(m_chart);
+  window->addDockWidget(Qt::LeftDockWidgetArea, m_navigatorDock);
+  window->addDockWidget(Qt::LeftDockWidgetArea, m_chartDock);
+
+  QMenu* menu = window->menuBar()->addMenu(QStringLiteral("&Blows"));
+  m_previous = menu->addAction(QStringLiteral("&Previous blow"));
+  m_previous->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(QStringLiteral("Alt+Left"))});
+  connect(m_previous, &QAction::triggered, this, &BlowController::previousBlow);
+  m_next = menu->addAction(QStringLiteral("&Next blow"));
+  m_next->setShortcuts({QKeySequence(Qt::Key_PageDown), QKeySequence(QStringLiteral("Alt+Right"))});
+  connect(m_next, &QAction::triggered, this, &BlowController::nextBlow);
+  menu->addSeparator();
+  m_matchAll = menu->addAction(QStringLiteral("Match &all blows"));
+  connect(m_matchAll, &QAction::triggered, this, &BlowController::matchAll);
+  m_cancelAll = menu->addAction(QStringLiteral("&Cancel match all"));
+  connect(m_cancelAll, &QAction::triggered, this, &BlowController::cancelMatchAll);
+  menu->addSeparator();
+  menu->addAction(m_navigatorDock->toggleViewAction());
+  menu->addAction(m_chartDock->toggleViewAction());
+
+  connect(m_navigator, &BlowNavigator::blowSelected, this, [this](int index) {
+    if (!goTo(index)) m_navigator->setCurrent(m_projects->currentBlow());
+  });
+  connect(m_navigator, &BlowNavigator::matchAllRequested, this, &BlowController::matchAll);
+  connect(m_navigator, &BlowNavigator::cancelRequested, this, &BlowController::cancelMatchAll);
+  connect(projects, &ProjectController::projectReset, this, &BlowController::refresh);
+  connect(projects, &ProjectController::blowsAdded, this, &BlowController::refresh);
+  connect(projects, &ProjectController::solutionsChanged, this, &BlowController::refresh);
+  connect(projects, &ProjectController::currentBlowChanged, this, [this](int index) {
+    m_navigator->setCurrent(index);
+    m_chart->setCurrent(index);
+    updateNavigation();
+  });
+
+  MatchRunner* runner = analysis->runner();
+  connect(runner, &MatchRunner::progressChanged, this, [this](double fraction, const QString&) {
+    if (!m_running) return;
+    const int total = static_cast<int>(m_projects->project().blows.size());
+    // The engine's fraction restarts per stage (thesis routine, optimizer): the bar never goes back.
+    const double overall = std::max(m_fraction, (m_index + std::clamp(fraction, 0.0, 1.0)) / std::max(1, total));
+    m_fraction = overall;
+    m_navigator->setBatchProgress(true, m_index, total, overall);
+    Q_EMIT batchProgress(m_index, total, overall);
+  });
+  connect(analysis, &AnalysisController::matchStarted, this, &BlowController::updateNavigation);
+  connect(runner, &MatchRunner::finished, this, [this] {
+    updateNavigation();
+    const auto& report = m_analysis->runner()->lastRunReport();  // this run, complete or cancelled
+    if (m_running && report && report->cancelled) finishBatch(true);
+  });
+  connect(runner, &MatchRunner::failed, this, [this](const QString& message) {
+    updateNavigation();
+    if (!m_running) return;
+    m_window->statusBar()->showMessage(QStringLiteral("Blow %1 not matched: %2").arg(m_index + 1).arg(message), 10000);
+    m_warmFrom = -1;  // the next blow starts cold
+    startBlow(m_index + 1);
+  });
+  connect(solutions, &SolutionsController::matchAdded, this, [this](int index, int row) {
+    if (!m_running || index != m_index) return;
+    ++m_matched;
+    m_warmFrom = index;
+    m_warmRow = row;
+    startBlow(index + 1);
+  });
+  updateNavigation();
+}
+
+void BlowController::setRequestTemplate(const MatchRequest& request) {
+  m_template = request;
+  m_template.start.reset();  // set per blow
+}
+
+void BlowController::setUnitSystem(units::System system) {
+  m_navigator->setUnitSystem(system);
+  m_chart->setUnitSystem(system);
+}
+
+void BlowController::refresh() {
+  std::vector<BlowSummary> blows;
+  const auto& all = m_projects->project().blows;
+  for (std::size_t k = 0; k < all.size(); ++k) blows.push_back(BlowSummary::of(all[k], static_cast<int>(k)));
+  m_navigator->setBlows(blows);
+  m_navigator->setCurrent(m_projects->currentBlow());
+  m_chart->setBlows(std::move(blows));
+  m_chart->setCurrent(m_projects->currentBlow());
+  updateNavigation();
+}
+
+bool BlowController::goTo(int index) {
+  if (m_running || m_analysis->runner()->isRunning()) return false;
+  QString error;
+  if (!m_projects->showBlow(index, &error)) {
+    m_window->statusBar()->showMessage(QStringLiteral("Cannot show blow %1: %2").arg(index + 1).arg(error), 10000);
+    return false;
+  }
+  return true;
+}
+
+bool BlowController::nextBlow() { return goTo(m_projects->currentBlow() + 1); }
+bool BlowController::previousBlow() { return m_projects->currentBlow() > 0 && goTo(m_projects->currentBlow() - 1); }
+
+bool BlowController::matchAll() {
+  if (m_running || m_analysis->runner()->isRunning() || m_projects->project().blows.empty()) return false;
+  m_running = true;
+  m_requests.clear();
+  m_matched = 0;
+  m_warmFrom = -1;
+  m_fraction = 0.0;
+  updateNavigation();
+  startBlow(0);
+  return true;
+}
+
+void BlowController::startBlow(int index) {
+  const auto& blows = m_projects->project().blows;
+  if (index >= static_cast<int>(blows.size())) {
+    finishBatch(false);
+    return;
+  }
+  m_index = index;
+  QString error;
+  if (!m_projects->showBlow(index, &error)) {
+    m_window->statusBar()->showMessage(QStringLiteral("Blow %1 skipped: %2").arg(index + 1).arg(error), 10000);
+    m_warmFrom = -1;
+    startBlow(index + 1);
+    return;
+  }
+  std::optional<SoilParameters> start;
+  if (m_warmFrom >= 0 && m_warmFrom == index - 1) {
+    const ProjectBlow& previous = blows[static_cast<std::size_t>(m_warmFrom)];
+    if (m_warmRow >= 0 && m_warmRow < static_cast<int>(previous.solutions.size()) &&
+        samePile(previous.record.pile, blows[static_cast<std::size_t>(index)].record.pile)) {
+      const SoilParameters& soil = previous.solutions[static_cast<std::size_t>(m_warmRow)].soil;
+      if (soil.size() == m_template.elements) start = soil;
+    }
+  }
+  MatchRequest request = m_template;
+  request.method = MatchMethod::Auto;  // the warm start applies to the optimizer only
+  request.start = start;
+  m_requests.push_back(request);
+  const int total = static_cast<int>(blows.size());
+  m_fraction = std::max(m_fraction, static_cast<double>(index) / total);
+  m_navigator->setBatchProgress(true, index, total, m_fraction);
+  Q_EMIT batchProgress(index, total, m_fraction);
+  if (!m_analysis->startMatch(request)) {
+    m_warmFrom = -1;
+    startBlow(index + 1);
+  }
+}
+
+void BlowController::cancelMatchAll() {
+  if (!m_running) return;
+  if (m_analysis->runner()->isRunning())
+    m_analysis->runner()->cancel();  // finishes the batch when the runner reports the cancelled match
+  else
+    finishBatch(true);
+}
+
+void BlowController::finishBatch(bool cancelled) {
+  m_running = false;
+  const int total = static_cast<int>(m_projects->project().blows.size());
+  m_navigator->setBatchProgress(false, m_matched, total, 1.0);
+  updateNavigation();
+  m_window->statusBar()->showMessage(
+      cancelled ? QStringLiteral("Match all cancelled: %1 of %2 blows matched.").arg(m_matched).arg(total)
+                : QStringLiteral("Match all: %1 of %2 blows matched.").arg(m_matched).arg(total),
+      10000);
+  Q_EMIT batchFinished(m_matched, cancelled);
+}
+
+void BlowController::updateNavigation() {
+  const bool busy = m_running || m_analysis->runner()->isRunning();
+  const int n = static_cast<int>(m_projects->project().blows.size());
+  const int cur = m_projects->currentBlow();
+  m_navigator->setNavigationEnabled(!busy);
+  m_previous->setEnabled(!busy && cur > 0);
+  m_next->setEnabled(!busy && cur + 1 < n);
+  m_matchAll->setEnabled(!busy && n > 0);
+  m_cancelAll->setEnabled(m_running);
+}
+
+}  // namespace dm

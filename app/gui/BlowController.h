@@ -1,0 +1,92 @@
+#pragma once
+//! \file BlowController.h
+//! Blow by blow (issue §9): the navigator and capacity-by-blow docks, previous/next blow (PgUp/PgDown,
+//! Alt+Left/Right), and "Match all": every blow in order on the worker, each warm-started from the
+//! previous blow's solution when the pile is the same, with progress and cancel.
+
+#include <vector>
+
+#include <QObject>
+
+#include "match/BlowMatcher.h"
+#include "units/Units.h"
+
+class QAction;
+class QDockWidget;
+
+namespace dm {
+
+class AnalysisController;
+class BlowNavigator;
+class CapacityByBlowView;
+class MainWindow;
+class ProjectController;
+class SolutionsController;
+
+//! Runs the batch through the AnalysisController (one match at a time on its MatchRunner): blow k is
+//! shown, matched, its result added as a solution (SolutionsController::matchAdded), then blow k + 1.
+class BlowController : public QObject {
+  Q_OBJECT
+
+ public:
+  //! Adds the docks and the Blows menu to \p window.
+  BlowController(MainWindow* window, ProjectController* projects, AnalysisController* analysis,
+                 SolutionsController* solutions);
+
+  //! Starts matching every blow with the request template (method auto; its start is set per blow).
+  //! False when there are no blows or a match is running.
+  bool matchAll();
+  //! Stops the batch after cancelling the running match (already matched blows keep their solutions).
+  void cancelMatchAll();
+  //! True while the batch runs.
+  [[nodiscard]] bool batchRunning() const { return m_running; }
+  //! The request every blow of the batch starts from (tests may limit the optimizer).
+  void setRequestTemplate(const MatchRequest& request);
+  //! The requests of the last batch, one per blow started (to check the warm starts).
+  [[nodiscard]] const std::vector<MatchRequest>& batchRequests() const { return m_requests; }
+  //! Previous / next blow; false at the ends or while a match runs.
+  bool nextBlow();
+  bool previousBlow();
+  //! The navigator and the chart.
+  [[nodiscard]] BlowNavigator* navigator() const { return m_navigator; }
+  [[nodiscard]] CapacityByBlowView* chart() const { return m_chart; }
+  [[nodiscard]] QDockWidget* navigatorDock() const { return m_navigatorDock; }
+  [[nodiscard]] QDockWidget* chartDock() const { return m_chartDock; }
+  //! Unit system of the navigator and the chart.
+  void setUnitSystem(units::System system);
+
+ Q_SIGNALS:
+  //! Batch progress: \p done blows of \p total, overall fraction in [0, 1].
+  void batchProgress(int done, int total, double fraction);
+  //! The batch ended; \p matched blows got a solution, \p cancelled when the user stopped it.
+  void batchFinished(int matched, bool cancelled);
+
+ private:
+  void refresh();
+  void startBlow(int index);
+  void finishBatch(bool cancelled);
+  void updateNavigation();
+  bool goTo(int index);
+
+  MainWindow* m_window;
+  ProjectController* m_projects;
+  AnalysisController* m_analysis;
+  BlowNavigator* m_navigator = nullptr;
+  CapacityByBlowView* m_chart = nullptr;
+  QDockWidget* m_navigatorDock = nullptr;
+  QDockWidget* m_chartDock = nullptr;
+  QAction* m_next = nullptr;
+  QAction* m_previous = nullptr;
+  QAction* m_matchAll = nullptr;
+  QAction* m_cancelAll = nullptr;
+  MatchRequest m_template;
+  std::vector<MatchRequest> m_requests;
+  bool m_running = false;
+  int m_index = -1;     //!< blow being matched
+  int m_matched = 0;    //!< blows matched in this batch
+  int m_warmFrom = -1;  //!< blow whose new solution warm-starts the next one (-1: none)
+  int m_warmRow = -1;
+  double m_fraction = 0.0;  //!< overall batch progress shown last
+};
+
+}  // namespace dm

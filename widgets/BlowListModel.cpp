@@ -1,0 +1,102 @@
+#include "widgets/BlowListModel.h"
+
+#include <utility>
+
+#include <QFileInfo>
+
+namespace dm {
+
+namespace {
+double forceUnit(units::System s) { return s == units::System::US ? units::kip : units::kN; }
+QString forceName(units::System s) { return s == units::System::US ? QStringLiteral("kip") : QStringLiteral("kN"); }
+}  // namespace
+
+BlowSummary BlowSummary::of(const ProjectBlow& blow, int index) {
+  BlowSummary s;
+  s.id = QString::fromStdString(blow.record.blow);
+  if (s.id.isEmpty()) s.id = QString::fromStdString(blow.record.name);
+  if (s.id.isEmpty()) s.id = QFileInfo(QString::fromStdString(blow.recordPath)).completeBaseName();
+  if (s.id.isEmpty()) s.id = QStringLiteral("blow %1").arg(index + 1);
+  s.solutions = static_cast<int>(blow.solutions.size());
+  if (const ProjectSolution* p = blow.preferredSolution(); p && p->hasResults) {
+    s.capacity_N = p->capacity();
+    if (p->capacityRange_N[1] > 0.0) {  // a range is known only where near-equivalent matches were searched
+      s.rangeLow_N = p->capacityRange_N[0];
+      s.rangeHigh_N = p->capacityRange_N[1];
+    }
+    s.maxDamping_N = p->maxDamping_N;
+    s.quality = p->quality.quality;
+  }
+  return s;
+}
+
+BlowListModel::BlowListModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void BlowListModel::setBlows(std::vector<BlowSummary> blows) {
+  beginResetModel();
+  m_blows = std::move(blows);
+  endResetModel();
+}
+
+void BlowListModel::setUnitSystem(units::System system) {
+  if (system == m_system) return;
+  m_system = system;
+  Q_EMIT headerDataChanged(Qt::Horizontal, Capacity, MaxDamping);
+  if (!m_blows.empty()) Q_EMIT dataChanged(index(0, Capacity), index(rowCount() - 1, MaxDamping));
+}
+
+int BlowListModel::rowCount(const QModelIndex& parent) const {
+  return parent.isValid() ? 0 : static_cast<int>(m_blows.size());
+}
+
+int BlowListModel::columnCount(const QModelIndex& parent) const { return parent.isValid() ? 0 : ColumnCount; }
+
+QVariant BlowListModel::data(const QModelIndex& index, int role) const {
+  if (!index.isValid() || index.row() >= rowCount()) return {};
+  const BlowSummary& b = m_blows[static_cast<std::size_t>(index.row())];
+  if (role == Qt::TextAlignmentRole)
+    return index.column() == Id ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
+                                : QVariant(Qt::AlignRight | Qt::AlignVCenter);
+  if (index.column() == Id) return role == Qt::DisplayRole ? QVariant(b.id) : QVariant();
+  std::optional<double> v;
+  int digits = 0;
+  switch (index.column()) {
+    case Capacity:
+      if (b.capacity_N) v = *b.capacity_N / forceUnit(m_system);
+      digits = m_system == units::System::US ? 1 : 0;
+      break;
+    case MaxDamping:
+      if (b.maxDamping_N) v = *b.maxDamping_N / forceUnit(m_system);
+      digits = m_system == units::System::US ? 1 : 0;
+      break;
+    case Quality:
+      v = b.quality;
+      digits = 4;
+      break;
+    default:
+      break;
+  }
+  if (role == Qt::UserRole) return v ? QVariant(*v) : QVariant();
+  if (role == Qt::DisplayRole)
+    return v ? QVariant(QString::number(*v, 'f', digits)) : QVariant(QStringLiteral("\u2014"));
+  return {};
+}
+
+QVariant BlowListModel::headerData(int section, Qt::Orientation orientation, int role) const {
+  if (role != Qt::DisplayRole) return {};
+  if (orientation == Qt::Vertical) return section + 1;
+  switch (section) {
+    case Id:
+      return QStringLiteral("Blow");
+    case Capacity:
+      return QStringLiteral("R_o (%1)").arg(forceName(m_system));
+    case MaxDamping:
+      return QStringLiteral("max D (%1)").arg(forceName(m_system));
+    case Quality:
+      return QStringLiteral("MQ");
+    default:
+      return {};
+  }
+}
+
+}  // namespace dm
