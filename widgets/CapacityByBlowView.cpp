@@ -8,6 +8,7 @@
 #include <QBrush>
 
 #include "widgets/EigenSeriesData.h"
+#include "widgets/Palette.h"
 
 namespace dm {
 
@@ -17,9 +18,10 @@ const QString CapacityByBlowView::kHigh = QStringLiteral("high");
 const QString CapacityByBlowView::kCurrent = QStringLiteral("current");
 
 namespace {
-const QColor kBlue(0, 80, 190);
-const QColor kOrange(230, 120, 0);
-const QColor kGrey(110, 110, 110);
+
+using palette::kBlue;
+using palette::kGrey;
+using palette::kOrange;
 }  // namespace
 
 CapacityByBlowView::CapacityByBlowView(QWidget* parent) : PlotView(parent) {

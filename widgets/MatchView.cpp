@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 
 #include "widgets/EigenSeriesData.h"
+#include "widgets/Palette.h"
 #include "widgets/ViewUnits.h"
 
 namespace dm {
@@ -24,13 +25,13 @@ const QString MatchView::kPicked = QStringLiteral("picked");
 
 namespace {
 
-const QColor kBlue(0, 80, 190);
-const QColor kRed(200, 30, 30);
-const QColor kGreen(0, 140, 60);
-const QColor kOrange(230, 120, 0);
-const QColor kPurple(120, 50, 160);
-const QColor kGrey(110, 110, 110);
-const QColor kBlack(20, 20, 20);
+using palette::kBlack;
+using palette::kBlue;
+using palette::kGreen;
+using palette::kGrey;
+using palette::kOrange;
+using palette::kPurple;
+using palette::kRed;
 
 using Shared = std::shared_ptr<const Eigen::VectorXd>;
 

@@ -20,15 +20,17 @@
 
 #include "widgets/EigenSeriesData.h"
 #include "widgets/MatchRunner.h"
+#include "widgets/Palette.h"
 #include "widgets/ViewUnits.h"
 
 namespace dm {
 
 namespace {
 
-const QColor kBlue(0, 80, 190);
-const QColor kRed(200, 30, 30);
-const QColor kGrey(110, 110, 110);
+using palette::kBlue;
+using palette::kGrey;
+using palette::kRed;
+
 const QColor kCriteria[3] = {QColor(70, 130, 220), QColor(230, 120, 0), QColor(0, 140, 60)};
 
 void setBoldTitle(PlotView& p, const QString& title) {

@@ -14,21 +14,22 @@
 
 #include "widgets/CorrelationView.h"
 #include "widgets/EigenSeriesData.h"
+#include "widgets/Palette.h"
 #include "widgets/StaticView.h"
 
 namespace dm {
 
 namespace {
 
-// One palette for every figure, distinct in print and for the common colour deficiencies.
-const QColor kBlue(0, 80, 190);
-const QColor kRed(200, 30, 30);
-const QColor kGreen(0, 140, 60);
-const QColor kOrange(230, 120, 0);
-const QColor kPurple(120, 50, 160);
-const QColor kGrey(110, 110, 110);
-const QColor kBlack(20, 20, 20);
-const QColor kTeal(0, 150, 150);
+using palette::kBlack;
+using palette::kBlue;
+using palette::kGreen;
+using palette::kGrey;
+using palette::kOrange;
+using palette::kPurple;
+using palette::kRed;
+using palette::kTeal;
+
 const QColor kCycleColors[] = {
     QColor(160, 160, 160), kOrange,           kPurple, kTeal, kGreen, kBlue, QColor(150, 100, 40),
     QColor(200, 60, 150),  QColor(90, 90, 30)};
