@@ -9,7 +9,7 @@ namespace dm::cli {
 void registerInfo(CLI::App& app);      // info RECORD [--json OUT]
 void registerDelta(CLI::App& app);     // delta RECORD --out FILE.csv
 void registerSimulate(CLI::App& app);  // simulate MODEL.json --out RECORD.csv [--truth TRUTH.json]
-void registerMatch(CLI::App& app);     // match RECORD [--method auto|thesis] [--elements N] [--json OUT]
+void registerMatch(CLI::App& app);     // match RECORD [--method auto|thesis] [--elements N] [--json OUT] [--effect ..]
 void registerBatch(CLI::App& app);     // batch RECORD... [--jobs K] [--method ..] [--elements N] --json OUT
 void registerStats(
     CLI::App& app);  // stats TABLE.csv --x COLUMN --y COLUMN [--exclude ROWS] [--sigma n-2|n] [--json OUT]

@@ -1,4 +1,5 @@
 // deltamatch-cli match RECORD [--method auto|thesis] [--elements N] [--json OUT] [--load-test FILE]
+//                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects]
 
 #include <cmath>
 #include <cstdio>
@@ -6,8 +7,10 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "CliCommands.h"
+#include "diagnose/EffectMatch.h"
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
 #include "match/MatchReportJson.h"
@@ -32,6 +35,42 @@ void printSummary(const std::string& file, const MatchReport& r) {
 }
 }  // namespace
 
+// "toe_gap:g=0.002" or "smith_damping": a catalogue effect with SI values for all its parameters.
+ModelEffect parseEffectOption(const std::string& text) {
+  const std::size_t colon = text.find(':');
+  ModelEffect e;
+  try {
+    e.kind = parseEffectKind(text.substr(0, colon));
+  } catch (const std::invalid_argument& ex) {
+    throw InputError(std::string("--effect: ") + ex.what());
+  }
+  const EffectInfo& info = effectInfo(e.kind);
+  e.values.assign(info.parameters.size(), std::nan(""));
+  std::string rest = colon == std::string::npos ? "" : text.substr(colon + 1);
+  while (!rest.empty()) {
+    const std::size_t comma = rest.find(',');
+    const std::string item = rest.substr(0, comma);
+    rest = comma == std::string::npos ? "" : rest.substr(comma + 1);
+    const std::size_t eq = item.find('=');
+    bool found = false;
+    for (std::size_t k = 0; k < info.parameters.size() && eq != std::string::npos; ++k) {
+      if (info.parameters[k].name != item.substr(0, eq)) continue;
+      try {
+        e.values[k] = std::stod(item.substr(eq + 1));
+      } catch (const std::exception&) {
+        throw InputError("--effect " + info.name + ": '" + item + "' is not PARAM=NUMBER");
+      }
+      found = true;
+    }
+    if (!found) throw InputError("--effect " + info.name + ": unknown parameter in '" + item + "'");
+  }
+  for (std::size_t k = 0; k < info.parameters.size(); ++k)
+    if (std::isnan(e.values[k]))
+      throw InputError("--effect " + info.name + ": missing " + info.parameters[k].name + "=VALUE (" +
+                       (info.parameters[k].unit.empty() ? "dimensionless" : info.parameters[k].unit) + ")");
+  return e;
+}
+
 void registerMatch(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("match", "Signal matching of one blow (auto: bounded least squares; thesis: App. A3.6)");
@@ -40,12 +79,17 @@ void registerMatch(CLI::App& app) {
   auto elements = std::make_shared<int>(10);
   auto json = std::make_shared<std::string>();
   auto loadTest = std::make_shared<std::string>();
+  auto effects = std::make_shared<std::vector<std::string>>();
+  auto fitEffects = std::make_shared<bool>(false);
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
   cmd->add_option("--json", *json, "write the result as JSON (keys in README)");
   cmd->add_option("--load-test", *loadTest,
                   "field static load test (deltamatch-loadtest CSV): adds R_d and the bounds of (3.4)");
+  cmd->add_option("--effect", *effects,
+                  "add a model effect by hand, e.g. toe_gap:g=0.002 (SI values; repeatable; method auto)");
+  cmd->add_flag("--fit-effects", *fitEffects, "fit the --effect parameters with the soil (else they are held)");
   cmd->callback([=] {
     const Record rec = RecordReader().readFile(*record);
     const BlowSignals blow = condition(rec);
@@ -55,7 +99,21 @@ void registerMatch(CLI::App& app) {
     MatchRequest req;
     req.method = parseMatchMethod(*method);
     req.elements = *elements;
-    const MatchReport rep = matchBlow(blow, req);
+    ModelEffects added;
+    for (const std::string& e : *effects) added.add(parseEffectOption(e));
+    if (!added.empty() && req.method != MatchMethod::Auto) throw InputError("--effect needs --method auto");
+    MatchReport rep = matchBlow(blow, req);
+    if (!added.empty()) {
+      try {
+        const EffectMatchResult em = matchWithEffects(blow, req.elements, added, *fitEffects);
+        rep.solution = em.solution;
+        rep.status = std::string("auto with ") + em.effects.describe();
+        added = em.effects;
+      } catch (const std::invalid_argument& ex) {
+        throw InputError(std::string("--effect: ") + ex.what());
+      }
+      rep.staticCurve = StaticCurve{};  // the static analysis knows the thesis's soil only
+    }
     printSummary(*record, rep);
     std::optional<CorrelationResult> corr;
     if (test) {
@@ -77,6 +135,15 @@ void registerMatch(CLI::App& app) {
                             {"R_d_lower_N", opt(corr->rdLower_N)},
                             {"R_d_upper_N", opt(corr->rdUpper_N)},
                             {"within_bounds", corr->withinBounds()}};
+      }
+      if (!added.empty()) {
+        j["effects"] = nlohmann::json::array();
+        for (const ModelEffect& e : added.effects()) {
+          nlohmann::json p = nlohmann::json::object();
+          const EffectInfo& info = effectInfo(e.kind);
+          for (std::size_t k = 0; k < info.parameters.size(); ++k) p[info.parameters[k].name] = e.values[k];
+          j["effects"].push_back({{"name", info.name}, {"parameters", p}});
+        }
       }
       j["record"] = *record;
       j["name"] = rec.name;

@@ -23,8 +23,9 @@ SoilModel effectSoil(const ForwardModel& fm, const SoilParameters& soil, const M
 
 }  // namespace
 
-EffectExtension::EffectExtension(const ForwardModel& base, std::vector<EffectKind> kinds)
-    : m_base(base), m_kinds(std::move(kinds)) {
+EffectExtension::EffectExtension(const ForwardModel& base, std::vector<EffectKind> kinds, ModelEffects fixed)
+    : m_base(base), m_kinds(std::move(kinds)), m_fixed(std::move(fixed)) {
+  for (const ModelEffect& e : m_fixed.effects()) e.validate(base.blow().pile.length());
   const double L = base.blow().pile.length();
   std::vector<double> lo, hi, sc;
   for (EffectKind k : m_kinds) {
@@ -45,7 +46,7 @@ EffectExtension::EffectExtension(const ForwardModel& base, std::vector<EffectKin
 
 ModelEffects EffectExtension::effects(const Eigen::Ref<const Eigen::VectorXd>& x) const {
   if (x.size() != m_lower.size()) throw std::invalid_argument("effect unknowns have the wrong size");
-  ModelEffects out;
+  ModelEffects out = m_fixed;
   Eigen::Index k = 0;
   for (EffectKind kind : m_kinds) {
     ModelEffect e{kind, {}};

@@ -14,8 +14,9 @@ namespace dm {
 //! in catalogue parameter order, effect after effect.
 class EffectExtension final : public ModelExtension {
  public:
-  //! \p base is the forward model of the nominal pile; it must outlive this object.
-  EffectExtension(const ForwardModel& base, std::vector<EffectKind> kinds);
+  //! \p base is the forward model of the nominal pile; it must outlive this object. \p fixed effects are
+  //! in the model with their values held (before the fitted ones).
+  EffectExtension(const ForwardModel& base, std::vector<EffectKind> kinds, ModelEffects fixed = {});
   [[nodiscard]] int size() const override { return static_cast<int>(m_lower.size()); }
   [[nodiscard]] Eigen::VectorXd lower() const override { return m_lower; }
   [[nodiscard]] Eigen::VectorXd upper() const override { return m_upper; }
@@ -25,9 +26,9 @@ class EffectExtension final : public ModelExtension {
                                       const Eigen::Ref<const Eigen::VectorXd>& x) const override;
   [[nodiscard]] MatchQuality quality(const SolverResult& result,
                                      const Eigen::Ref<const Eigen::VectorXd>& x) const override;
-  //! The effects for unknowns \p x (values clamped to the bounds).
+  //! The effects for unknowns \p x (values clamped to the bounds), after the fixed ones.
   [[nodiscard]] ModelEffects effects(const Eigen::Ref<const Eigen::VectorXd>& x) const;
-  //! Unknowns for \p effects (the kinds must match, in order).
+  //! Unknowns for \p effects (the free ones: the kinds must match, in order).
   [[nodiscard]] Eigen::VectorXd unknowns(const ModelEffects& effects) const;
   [[nodiscard]] const std::vector<EffectKind>& kinds() const { return m_kinds; }
   //! Computed force of \p soil with \p effects on the base model's time grid.
@@ -39,6 +40,7 @@ class EffectExtension final : public ModelExtension {
  private:
   const ForwardModel& m_base;
   std::vector<EffectKind> m_kinds;
+  ModelEffects m_fixed;
   Eigen::VectorXd m_lower, m_upper, m_scale;
 };
 

@@ -67,3 +67,46 @@ TEST_F(CliDiagnose, BadRecordExitsTwoAndWritesNothing) {
 }
 
 }  // namespace
+
+namespace {
+
+class CliEffect : public dm::test::CliTestFixture {};
+
+// Effects by hand: `match --effect` holds the given values (or fits them with --fit-effects).
+TEST_F(CliEffect, MatchWithAnEffectByHandLowersTheGapOnTheLagRecord) {
+  const std::string rec = "\"" + dm::test::sourcePath("data/doctor/lag_steel18.csv") + "\"";
+  const auto plain = m_dir / "plain.json", held = m_dir / "held.json", fitted = m_dir / "fitted.json";
+  ASSERT_EQ(cli("match " + rec + " --json \"" + plain.string() + "\"").exitCode, 0);
+  const auto r = cli("match " + rec + " --effect signal_lag:tau=0.0002 --json \"" + held.string() + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(
+      cli("match " + rec + " --effect signal_lag:tau=0.0001 --fit-effects --json \"" + fitted.string() + "\"").exitCode,
+      0);
+  const auto jp = nlohmann::json::parse(dm::test::slurp(plain));
+  const auto jh = nlohmann::json::parse(dm::test::slurp(held));
+  const auto jf = nlohmann::json::parse(dm::test::slurp(fitted));
+  EXPECT_LT(jh["match_quality"].get<double>(), 0.5 * jp["match_quality"].get<double>());
+  ASSERT_EQ(jh["effects"].size(), 1u);
+  EXPECT_EQ(jh["effects"][0]["name"], "signal_lag");
+  EXPECT_DOUBLE_EQ(jh["effects"][0]["parameters"]["tau"].get<double>(), 0.0002);  // held
+  const double tau = jf["effects"][0]["parameters"]["tau"].get<double>();
+  EXPECT_NEAR(tau, 0.0002, 0.3 * 0.0002);  // fitted from 0.1 ms towards the hidden 0.2 ms
+  EXPECT_NE(tau, 0.0001);
+}
+
+TEST_F(CliEffect, BadEffectOptionsExitTwoNamingTheProblem) {
+  const std::string rec = "\"" + dm::test::sourcePath("data/doctor/lag_steel18.csv") + "\"";
+  auto r = cli("match " + rec + " --effect signal_lag");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("missing tau=VALUE (s)"), std::string::npos) << r.err;
+  r = cli("match " + rec + " --effect signal_lag:tau=0.01");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("outside"), std::string::npos) << r.err;
+  r = cli("match " + rec + " --effect toe_gap:gap=0.001");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("unknown parameter"), std::string::npos) << r.err;
+  r = cli("match " + rec + " --method thesis --effect toe_gap:g=0.001");
+  EXPECT_EQ(r.exitCode, 2);
+}
+
+}  // namespace

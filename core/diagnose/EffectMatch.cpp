@@ -1,0 +1,30 @@
+#include "diagnose/EffectMatch.h"
+
+#include "diagnose/EffectExtension.h"
+#include "match/ThesisRoutine.h"
+
+namespace dm {
+
+EffectMatchResult matchWithEffects(const BlowSignals& blow, int elements, const ModelEffects& effects, bool fitEffects,
+                                   const Progress* progress) {
+  ForwardModelParams fp;
+  fp.elements = elements;
+  const ForwardModel model(blow, fp);
+  for (const ModelEffect& e : effects.effects()) e.validate(blow.pile.length());
+  std::vector<EffectKind> kinds;
+  if (fitEffects)
+    for (const ModelEffect& e : effects.effects()) kinds.push_back(e.kind);
+  const EffectExtension ext(model, kinds, fitEffects ? ModelEffects{} : effects);
+  const SoilParameters start = ThesisRoutine(model, ThesisRoutineParams{}).run(progress).solution.soil;
+  OptimizerParams op;
+  op.computeRanges = false;  // the ranges profile the thesis's model, not this one
+  const OptimizerResult r =
+      Optimizer(model, op, &ext).run(start, fitEffects ? ext.unknowns(effects) : Eigen::VectorXd(), progress);
+  EffectMatchResult out;
+  out.solution = r.solution;
+  out.effects = ext.effects(r.extension);
+  out.status = r.status;
+  return out;
+}
+
+}  // namespace dm
