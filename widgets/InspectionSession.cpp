@@ -5,6 +5,7 @@
 
 #include <QUndoStack>
 
+#include "widgets/EditEffectsCommand.h"
 #include "widgets/EditResistanceCommand.h"
 
 namespace dm {
@@ -73,6 +74,11 @@ const InspectionModel& InspectionSession::model() const {
   return *m_model;
 }
 
+const ModelEffects& InspectionSession::effects() const {
+  static const ModelEffects none;
+  return m_model ? m_model->effects() : none;
+}
+
 bool InspectionSession::isLocked(int e) const { return e >= 0 && e < m_locks.size() && m_locks[e]; }
 
 void InspectionSession::setLocked(int e, bool locked) {
@@ -129,6 +135,25 @@ bool InspectionSession::applySoil(const SoilParameters& next, const QString& tex
   if (EditResistanceCommand::identical(next, soil())) return false;
   m_stack->push(new EditResistanceCommand(this, soil(), next, text, mergeKey));
   return true;
+}
+
+bool InspectionSession::applyEffects(const ModelEffects& next, const QString& text, int mergeKey) {
+  if (!m_model) return false;
+  try {
+    for (const ModelEffect& e : next.effects()) e.validate(m_model->pileLength());
+  } catch (const std::invalid_argument&) {
+    return false;
+  }
+  if (EditEffectsCommand::identical(next, effects())) return false;
+  m_stack->push(new EditEffectsCommand(this, effects(), next, text, mergeKey));
+  return true;
+}
+
+void InspectionSession::restoreEffects(const ModelEffects& next) {
+  if (!m_model) throw std::logic_error("InspectionSession: no blow");
+  m_model->setEffects(next);
+  Q_EMIT effectsChanged();
+  Q_EMIT solutionChanged();
 }
 
 void InspectionSession::restore(const SoilParameters& next) {

@@ -1,7 +1,8 @@
 #pragma once
 //! \file InspectionSession.h
 //! The editable state of "fit by inspection" (issue 4 §5): an InspectionModel, the lock flags per soil
-//! element and the QUndoStack through which every edit goes (table, bar drag, nudge, move resistance).
+//! element and the QUndoStack through which every edit goes (table, bar drag, nudge, move resistance,
+//! model effects).
 
 #include <memory>
 
@@ -42,6 +43,8 @@ class InspectionSession : public QObject {
   [[nodiscard]] int elements() const { return m_model ? m_model->elements() : 0; }
   //! The current soil; throws std::logic_error when there is no blow.
   [[nodiscard]] const SoilParameters& soil() const { return model().soil(); }
+  //! The model effects of the current fit (empty without a blow or effects).
+  [[nodiscard]] const ModelEffects& effects() const;
   //! The undo stack of the edits (owned by the session).
   [[nodiscard]] QUndoStack* undoStack() const { return m_stack; }
 
@@ -68,15 +71,25 @@ class InspectionSession : public QObject {
   //! with the same key merge (see EditResistanceCommand). Refused when \p soil is invalid or unchanged.
   bool applySoil(const SoilParameters& soil, const QString& text, int mergeKey = -1);
 
+  //! Replaces the model effects as one undo step titled \p text (EditEffectsCommand); \p mergeKey >= 0
+  //! merges consecutive changes of one parameter. Refused (false) without a blow, when an effect is
+  //! invalid for this pile (wrong count, value outside its bounds) or when nothing changes.
+  bool applyEffects(const ModelEffects& effects, const QString& text, int mergeKey = -1);
+
   //! Sets the soil without touching the undo stack and re-runs the model; EditResistanceCommand's
   //! redo()/undo() call this. Throws std::invalid_argument for invalid soil, std::logic_error without blow.
   void restore(const SoilParameters& soil);
+  //! Sets the effects without touching the undo stack and re-runs the model (EditEffectsCommand's
+  //! redo()/undo()). Throws std::invalid_argument for invalid effects, std::logic_error without blow.
+  void restoreEffects(const ModelEffects& effects);
 
  Q_SIGNALS:
   //! A new blow was set (element count, depths and measured force may all have changed).
   void blowChanged();
   //! The soil changed by an edit, an undo or a redo; the model has been re-run.
   void solutionChanged();
+  //! The effects changed by an edit, an undo or a redo (solutionChanged() follows).
+  void effectsChanged();
   //! Element \p e was locked or unlocked.
   void lockChanged(int e);
 

@@ -19,6 +19,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "widgets/EffectsPanel.h"
 #include "widgets/InspectionSession.h"
 #include "widgets/ResistanceBarChart.h"
 
@@ -75,6 +76,8 @@ ResistanceEditor::ResistanceEditor(QWidget* parent)
   leftLayout->addWidget(m_table, 1);
   leftLayout->addWidget(buildMovePanel());
   leftLayout->addWidget(buildQualityPanel());
+  m_effects = new EffectsPanel(m_session);
+  leftLayout->addWidget(m_effects);
 
   auto* splitter = new QSplitter(Qt::Horizontal);
   splitter->addWidget(left);
@@ -186,6 +189,9 @@ QWidget* ResistanceEditor::buildQualityPanel() {
   grid->addWidget(m_capacity, 4, 1);
   grid->addWidget(new QLabel(tr("Toe / shaft S\u2080")), 5, 0);
   grid->addWidget(m_shear, 5, 1);
+  m_modelEffects = valueLabel(QStringLiteral("effectsValue"));
+  grid->addWidget(new QLabel(tr("Model effects")), 6, 0);
+  grid->addWidget(m_modelEffects, 6, 1);
   grid->setColumnStretch(1, 1);
   return box;
 }
@@ -204,6 +210,7 @@ void ResistanceEditor::setUnitSystem(units::System system) {
   if (m_unitsBox->currentIndex() != index) m_unitsBox->setCurrentIndex(index);  // re-enters once, harmless
   m_model->setUnitSystem(system);
   m_chart->setUnitSystem(system);
+  m_effects->setUnitSystem(system);
   refreshMoveUnits();
   refreshResults();
 }
@@ -217,6 +224,7 @@ void ResistanceEditor::setDampingDisplay(DampingDisplay mode) {
 const SoilParameters& ResistanceEditor::soil() const { return m_session->soil(); }
 const Eigen::VectorXd& ResistanceEditor::computedForce() const { return m_session->model().computedForce(); }
 const Eigen::VectorXd& ResistanceEditor::time() const { return m_session->model().time(); }
+const ModelEffects& ResistanceEditor::effects() const { return m_session->model().effects(); }
 const MatchQuality& ResistanceEditor::quality() const { return m_session->model().quality(); }
 double ResistanceEditor::capacity() const { return m_session->model().capacity(); }
 
@@ -273,7 +281,7 @@ void ResistanceEditor::refreshChart() {
 
 void ResistanceEditor::refreshResults() {
   if (!m_session->hasBlow()) {
-    for (QLabel* l : {m_quality, m_e[0], m_e[1], m_e[2], m_capacity, m_shear}) l->setText(tr("\u2013"));
+    for (QLabel* l : {m_quality, m_e[0], m_e[1], m_e[2], m_capacity, m_shear, m_modelEffects}) l->setText(tr("\u2013"));
     return;
   }
   const InspectionModel& m = m_session->model();
@@ -298,6 +306,8 @@ void ResistanceEditor::refreshResults() {
                           .arg(force(m.capacity()), force(m.shearTotal()), force(m.precompression()), unit));
   const double toe = m.soil().ultimate_N(m.elements() - 1);
   m_shear->setText(QStringLiteral("%1 / %2 %3").arg(force(toe), force(m.shearTotal() - toe), unit));
+  m_modelEffects->setText(m.effects().empty() ? tr("none (the thesis's model)")
+                                              : QString::fromStdString(m.effects().describe()).toHtmlEscaped());
 }
 
 void ResistanceEditor::refreshMoveUnits() { m_moveAmount->setSuffix(QStringLiteral(" ") + forceLabel(m_system)); }

@@ -2,7 +2,8 @@
 //! \file ResistanceEditor.h
 //! "Fit by inspection" (issue 4 §5, thesis data set 12): a table and a bar chart of the soil elements,
 //! edited by typing, dragging bars, keyboard nudges and moves of resistance, with undo and redo, and
-//! the match quality, E1-E3 against their limits and R_o updated on every edit.
+//! the match quality, E1-E3 against their limits and R_o updated on every edit. Model effects (issue 6 §1)
+//! are added and set in the EffectsPanel below the results, also as undo steps.
 
 #include <Eigen/Core>
 #include <QWidget>
@@ -20,6 +21,7 @@ class QTableView;
 
 namespace dm {
 
+class EffectsPanel;
 class InspectionSession;
 class ResistanceBarChart;
 
@@ -55,7 +57,9 @@ class ResistanceEditor : public QWidget {
   [[nodiscard]] const Eigen::VectorXd& computedForce() const;
   //! The matching-window time grid, s, 0 at impact.
   [[nodiscard]] const Eigen::VectorXd& time() const;
-  //! MQ, E1-E3 and CR1-CR3 of the current soil.
+  //! The model effects of the current fit (none after setBlow).
+  [[nodiscard]] const ModelEffects& effects() const;
+  //! MQ, E1-E3 and CR1-CR3 of the current soil and effects.
   [[nodiscard]] const MatchQuality& quality() const;
   //! R_o = S_o + S_p, N (A3.7).
   [[nodiscard]] double capacity() const;
@@ -73,11 +77,12 @@ class ResistanceEditor : public QWidget {
   [[nodiscard]] ResistanceTableModel* tableModel() const { return m_model; }
   [[nodiscard]] QTableView* tableView() const { return m_table; }
   [[nodiscard]] ResistanceBarChart* barChart() const { return m_chart; }
+  [[nodiscard]] EffectsPanel* effectsPanel() const { return m_effects; }
   [[nodiscard]] QAction* undoAction() const { return m_undo; }  //!< Ctrl+Z, enabled when there is an edit
   [[nodiscard]] QAction* redoAction() const { return m_redo; }  //!< Ctrl+Shift+Z / Ctrl+Y
 
  Q_SIGNALS:
-  //! The soil changed by an edit, an undo or a redo (not by setBlow); the model has been re-run.
+  //! The soil or the effects changed by an edit, an undo or a redo (not by setBlow); the model has been re-run.
   void solutionEdited();
 
  protected:
@@ -97,6 +102,7 @@ class ResistanceEditor : public QWidget {
   ResistanceTableModel* m_model = nullptr;
   QTableView* m_table = nullptr;
   ResistanceBarChart* m_chart = nullptr;
+  EffectsPanel* m_effects = nullptr;
   QAction* m_undo = nullptr;
   QAction* m_redo = nullptr;
   QComboBox* m_unitsBox = nullptr;
@@ -109,6 +115,7 @@ class ResistanceEditor : public QWidget {
   QLabel* m_e[3] = {nullptr, nullptr, nullptr};
   QLabel* m_capacity = nullptr;
   QLabel* m_shear = nullptr;
+  QLabel* m_modelEffects = nullptr;
   units::System m_system = units::System::SI;
 };
 

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "diagnose/EffectExtension.h"
+
 namespace dm {
 
 void InspectionModelParams::validate() const { forward.validate(); }
@@ -43,16 +45,32 @@ void InspectionModel::setSoil(const SoilParameters& soil) {
   rerun();
 }
 
+void InspectionModel::setEffects(const ModelEffects& effects) {
+  for (const ModelEffect& e : effects.effects()) e.validate(pileLength());
+  m_effects = effects;
+  rerun();
+}
+
 void InspectionModel::setPrecompression(double precompression_N) {
   checkPrecompression(precompression_N);
   m_precompression = precompression_N;
 }
 
 void InspectionModel::rerun() {
-  m_forward.simulate(m_forward.soilModel(m_soil), m_result);
-  m_computed = m_forward.computedForce(m_result);
-  m_windows = m_forward.windowsFor(m_result);
-  m_quality = evaluateMatch(m_forward.time(), m_forward.measuredForce(), m_computed, m_windows);
+  if (m_effects.empty()) {
+    // The fast path of the thesis's model: the solver reuses its history buffers (EditRerunBench).
+    m_forward.simulate(m_forward.soilModel(m_soil), m_result);
+    m_computed = m_forward.computedForce(m_result);
+    m_windows = m_forward.windowsFor(m_result);
+    m_quality = evaluateMatch(m_forward.time(), m_forward.measuredForce(), m_computed, m_windows);
+  } else {
+    // The same analysis the doctor fits with, so a hand-set effect and a diagnosed one compare.
+    const double lag = m_effects.signalLag_s();
+    m_result = EffectExtension::simulate(m_forward, m_soil, m_effects);
+    m_computed = m_forward.computedForce(m_result, lag);
+    m_windows = m_forward.windowsFor(m_result);
+    m_quality = m_forward.quality(m_result, lag);
+  }
 
   // Pile masses of each soil element as ForwardModel::pileMeshParameters spreads them: the lowest skin
   // element reaches down to the mass above the toe, and the toe mass carries the toe's damper only.
