@@ -1,13 +1,20 @@
 #include "widgets/TraceView.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
+#include <qwt_legend.h>
+#include <qwt_legend_label.h>
+#include <qwt_plot_curve.h>
+#include <qwt_scale_map.h>
 #include <qwt_text.h>
 #include <QColor>
+#include <QEvent>
 #include <QFont>
+#include <QMouseEvent>
 
 #include "units/Units.h"
 #include "widgets/EigenSeriesData.h"
@@ -27,6 +34,7 @@ constexpr double kMsPerS = 1.0 / units::ms;
 // Time axis shown until a blow arrives: a typical record length.
 constexpr double kEmptyStart_ms = -5.0;
 constexpr double kEmptyEnd_ms = 40.0;
+constexpr double kPickPixels = 6.0;  // the S_p level can be grabbed this close
 const QString kForceCurve = QStringLiteral("F");
 const QString kZvCurve = QStringLiteral("Zv");
 const QString kRawForceCurve = QStringLiteral("Fraw");
@@ -38,6 +46,13 @@ const QColor kImpactColor(60, 60, 60);
 const QColor kTMaxColor(0, 130, 60);
 const QColor kTwoLColor(170, 90, 0);
 const QColor kFourLColor(120, 40, 150);
+// Channel colours: blues and greens for forces, oranges and pinks for Z v, lighter than the averages.
+const QColor kForceChannelColors[] = {QColor(80, 160, 230), QColor(40, 170, 150), QColor(120, 120, 220),
+                                      QColor(90, 190, 90)};
+const QColor kZvChannelColors[] = {QColor(240, 140, 60), QColor(220, 90, 170), QColor(190, 160, 40),
+                                   QColor(160, 80, 60)};
+
+QPointF eventPos(const QMouseEvent* me) { return me->localPos(); }
 
 }  // namespace
 
@@ -48,17 +63,45 @@ TraceView::TraceView(QWidget* parent) : PlotView(parent) {
   font.setBold(true);
   title.setFont(font);
   setTitle(title);
-  setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("F, Z\u00B7v"),
-                    ViewUnits(m_system).forceName);
+  setAxisTitles();
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
+
+  // A click on a legend entry shows or hides that curve.
+  if (auto* lg = qobject_cast<QwtLegend*>(legend())) {
+    lg->setDefaultItemMode(QwtLegendData::Checkable);
+    connect(lg, &QwtLegend::checked, this, [this](const QVariant& info, bool on, int) {
+      const QwtPlotItem* item = infoToItem(info);
+      for (const QString& id : curveIds())
+        if (curve(id) == item) {
+          if (!setChannelVisible(id, on)) {
+            curve(id)->setVisible(on);  // the averages and the raw force can be hidden too
+            replot();
+          }
+        }
+    });
+  }
 
   connect(this, &PlotView::markerMoved, this, [this](const QString& id, double x) {
     if (id == kTMax) updateDerivedMarkers(x);
   });
   connect(this, &PlotView::markerReleased, this, [this](const QString& id, double x) {
-    if (id == kImpact) Q_EMIT impactMoved(x / kMsPerS);
-    if (id == kTMax) Q_EMIT tMaxVelocityMoved(x / kMsPerS);
+    if (id == kImpact) Q_EMIT impactMoved(x / xScale());
+    if (id == kTMax) {
+      m_tMax_s = x / xScale();
+      Q_EMIT tMaxVelocityMoved(m_tMax_s);
+    }
   });
+}
+
+double TraceView::xScale() const {
+  if (m_axis == TimeAxis::TravelTimes && m_travelTime_s > 0.0) return 1.0 / m_travelTime_s;
+  return kMsPerS;
+}
+
+void TraceView::setAxisTitles() {
+  const bool lc = m_axis == TimeAxis::TravelTimes;
+  setAxisQuantities(lc ? QStringLiteral("t/(L/c)") : QStringLiteral("t"), lc ? QString() : QStringLiteral("ms"),
+                    QStringLiteral("F, Z\u00B7v"), ViewUnits(m_system).forceName);
 }
 
 void TraceView::setBlow(const BlowSignals& blow) {
@@ -77,17 +120,72 @@ void TraceView::setBlow(const BlowSignals& blow) {
   m_impedance_Nspm = blow.impedance_Nspm;
   m_precompression_N = blow.precompression_N;
   m_travelTime_s = blow.travelTime_s;
+  m_tMax_s = blow.tMaxVelocity_s;
   m_hasBlow = true;
+  m_channelForce.clear();
+  m_channelVelocity.clear();
+  for (const QString& id : m_channelIds) removeCurve(id);
+  m_channelIds.clear();
+  setAxisTitles();
   drawCurves();
 
   // Labels of markers that sit close together go to different corners (impact and t_m are often
   // less than a millisecond apart).
   setVerticalMarker(kImpact, 0.0, QStringLiteral("impact"), kImpactColor, true, Qt::AlignBottom | Qt::AlignLeft);
-  setVerticalMarker(kTMax, blow.tMaxVelocity_s * kMsPerS, QStringLiteral("t_m"), kTMaxColor, true,
-                    Qt::AlignTop | Qt::AlignRight);
-  updateDerivedMarkers(blow.tMaxVelocity_s * kMsPerS);
+  setVerticalMarker(kTMax, displayX(m_tMax_s), QStringLiteral("t_m"), kTMaxColor, true, Qt::AlignTop | Qt::AlignRight);
+  updateDerivedMarkers(displayX(m_tMax_s));
   updateRawForce();
+  syncLegend();
   rescale();
+}
+
+void TraceView::setChannels(const ChannelTraces& channels, const std::vector<bool>& forceUsed,
+                            const std::vector<bool>& motionUsed) {
+  if (!m_hasBlow) return;
+  const auto n = m_t->size();
+  for (const auto& f : channels.force_N)
+    if (f.size() != n) throw std::invalid_argument("TraceView::setChannels: a force channel differs in length");
+  for (const auto& v : channels.velocity_mps)
+    if (v.size() != n) throw std::invalid_argument("TraceView::setChannels: a velocity channel differs in length");
+  for (const QString& id : m_channelIds) removeCurve(id);
+  m_channelForce.clear();
+  m_channelVelocity.clear();
+  m_channelIds.clear();
+  for (const auto& f : channels.force_N) m_channelForce.push_back(std::make_shared<const Eigen::VectorXd>(f));
+  for (const auto& v : channels.velocity_mps) m_channelVelocity.push_back(std::make_shared<const Eigen::VectorXd>(v));
+  for (std::size_t k = 0; k < m_channelForce.size(); ++k) m_channelIds << QStringLiteral("F%1").arg(k + 1);
+  for (std::size_t k = 0; k < m_channelVelocity.size(); ++k) m_channelIds << QStringLiteral("Zv%1").arg(k + 1);
+  m_forceUsed = forceUsed;
+  m_motionUsed = motionUsed;
+  m_motionKind = channels.motionKind;
+  drawChannels();
+  syncLegend();
+  replot();
+}
+
+bool TraceView::setChannelVisible(const QString& id, bool visible) {
+  QwtPlotCurve* c = m_channelIds.contains(id) ? curve(id) : nullptr;
+  if (!c) return false;
+  m_hiddenChannels.removeAll(id);
+  if (!visible) m_hiddenChannels << id;
+  c->setVisible(visible);
+  syncLegend();
+  replot();
+  return true;
+}
+
+bool TraceView::channelVisible(const QString& id) const {
+  const QwtPlotCurve* c = m_channelIds.contains(id) ? curve(id) : nullptr;
+  return c && c->isVisible();
+}
+
+void TraceView::syncLegend() {
+  auto* lg = qobject_cast<QwtLegend*>(legend());
+  if (!lg) return;
+  for (const QString& id : curveIds()) {
+    QwtPlotCurve* c = curve(id);
+    if (auto* label = qobject_cast<QwtLegendLabel*>(lg->legendWidget(itemToInfo(c)))) label->setChecked(c->isVisible());
+  }
 }
 
 void TraceView::clear() {
@@ -97,6 +195,9 @@ void TraceView::clear() {
   m_t.reset();
   m_force.reset();
   m_velocity.reset();
+  m_channelForce.clear();
+  m_channelVelocity.clear();
+  m_channelIds.clear();
   m_hasBlow = false;
   replot();
 }
@@ -106,6 +207,7 @@ void TraceView::setShowRawForce(bool on) {
   m_showRawForce = on;
   if (!m_hasBlow) return;
   updateRawForce();
+  syncLegend();
   rescale();
 }
 
@@ -113,38 +215,85 @@ std::optional<double> TraceView::markerTime(const QString& name) const {
   if (name == kPrecompression) return std::nullopt;  // a force level, not a time
   const std::optional<double> x = markerValue(name);
   if (!x) return std::nullopt;
-  return *x / kMsPerS;
+  return *x / xScale();
 }
 
-void TraceView::updateDerivedMarkers(double tMax_ms) {
-  const double twoL_ms = 2.0 * m_travelTime_s * kMsPerS;
-  setVerticalMarker(kTMaxPlus2L, tMax_ms + twoL_ms, QStringLiteral("t_m + 2L/c"), kTwoLColor, false,
+void TraceView::setTMaxVelocity(double t_s) {
+  if (!m_hasBlow || !std::isfinite(t_s)) return;
+  m_tMax_s = t_s;
+  setMarkerValue(kTMax, displayX(t_s));
+  updateDerivedMarkers(displayX(t_s));
+  replot();
+}
+
+void TraceView::updateDerivedMarkers(double tMax_x) {
+  const double twoL = displayX(2.0 * m_travelTime_s);
+  setVerticalMarker(kTMaxPlus2L, tMax_x + twoL, QStringLiteral("t_m + 2L/c"), kTwoLColor, false,
                     Qt::AlignTop | Qt::AlignRight);
-  setVerticalMarker(kTMaxPlus4L, tMax_ms + 2.0 * twoL_ms, QStringLiteral("t_m + 4L/c"), kFourLColor, false,
+  setVerticalMarker(kTMaxPlus4L, tMax_x + 2.0 * twoL, QStringLiteral("t_m + 4L/c"), kFourLColor, false,
                     Qt::AlignTop | Qt::AlignRight);
 }
 
 void TraceView::setUnitSystem(units::System system) {
   if (system == m_system) return;
   m_system = system;
-  setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("F, Z\u00B7v"),
-                    ViewUnits(m_system).forceName);
+  setAxisTitles();
   if (!m_hasBlow) {
     replot();
     return;
   }
   drawCurves();
+  drawChannels();
   updateRawForce();
+  rescale();
+}
+
+void TraceView::setTimeAxis(TimeAxis axis) {
+  if (axis == m_axis) return;
+  m_axis = axis;
+  setAxisTitles();
+  if (!m_hasBlow) {
+    replot();
+    return;
+  }
+  drawCurves();
+  drawChannels();
+  updateRawForce();
+  setMarkerValue(kTMax, displayX(m_tMax_s));
+  updateDerivedMarkers(displayX(m_tMax_s));
   rescale();
 }
 
 void TraceView::drawCurves() {
   const double toDisplay = 1.0 / ViewUnits(m_system).force;
-  setCurve(kForceCurve, QStringLiteral("F"), new EigenSeriesData(m_t, m_force, {kMsPerS, 0.0}, {toDisplay, 0.0}),
-           QPen(kForceColor, 1.6));
-  setCurve(kZvCurve, QStringLiteral("Z\u00B7v"),
-           new EigenSeriesData(m_t, m_velocity, {kMsPerS, 0.0}, {m_impedance_Nspm * toDisplay, 0.0}),
+  const bool channels = !m_channelIds.isEmpty();
+  setCurve(kForceCurve, channels ? QStringLiteral("F (average)") : QStringLiteral("F"),
+           new EigenSeriesData(m_t, m_force, {xScale(), 0.0}, {toDisplay, 0.0}), QPen(kForceColor, 1.6));
+  setCurve(kZvCurve, channels ? QStringLiteral("Z\u00B7v (average)") : QStringLiteral("Z\u00B7v"),
+           new EigenSeriesData(m_t, m_velocity, {xScale(), 0.0}, {m_impedance_Nspm * toDisplay, 0.0}),
            QPen(kZvColor, 1.6));
+}
+
+void TraceView::drawChannels() {
+  if (m_channelIds.isEmpty()) return;
+  drawCurves();  // the averages are titled "(average)" once channels are shown
+  const double toDisplay = 1.0 / ViewUnits(m_system).force;
+  const QString motion = m_motionKind == MotionKind::Acceleration ? QStringLiteral("A") : QStringLiteral("V");
+  const auto used = [](const std::vector<bool>& on, std::size_t k) { return on.empty() || k >= on.size() || on[k]; };
+  const auto add = [&](const QString& id, const QString& title, const std::shared_ptr<const Eigen::VectorXd>& y,
+                       double scale, const QColor& color, bool averaged) {
+    QwtPlotCurve* c = setCurve(id, averaged ? title : title + QStringLiteral(" (not averaged)"),
+                               new EigenSeriesData(m_t, y, {xScale(), 0.0}, {scale, 0.0}),
+                               QPen(color, 1.0, averaged ? Qt::SolidLine : Qt::DashLine));
+    c->setZ(c->z() + 1.0);  // thin lines over the averages, which would hide them where they agree
+    c->setVisible(!m_hiddenChannels.contains(id));
+  };
+  for (std::size_t k = 0; k < m_channelForce.size(); ++k)
+    add(QStringLiteral("F%1").arg(k + 1), QStringLiteral("F%1").arg(k + 1), m_channelForce[k], toDisplay,
+        kForceChannelColors[k % 4], used(m_forceUsed, k));
+  for (std::size_t k = 0; k < m_channelVelocity.size(); ++k)
+    add(QStringLiteral("Zv%1").arg(k + 1), QStringLiteral("Z\u00B7v (%1%2)").arg(motion).arg(k + 1),
+        m_channelVelocity[k], m_impedance_Nspm * toDisplay, kZvChannelColors[k % 4], used(m_motionUsed, k));
 }
 
 void TraceView::updateRawForce() {
@@ -153,7 +302,7 @@ void TraceView::updateRawForce() {
     const double toDisplay = 1.0 / u.force;
     // Raw force = dynamic force + S_p (App. B), shifted at sample time instead of copied.
     setCurve(kRawForceCurve, QStringLiteral("F + S_p (measured)"),
-             new EigenSeriesData(m_t, m_force, {kMsPerS, 0.0}, {toDisplay, m_precompression_N * toDisplay}),
+             new EigenSeriesData(m_t, m_force, {xScale(), 0.0}, {toDisplay, m_precompression_N * toDisplay}),
              QPen(kRawForceColor, 1.0, Qt::DashLine));
     setHorizontalMarker(kPrecompression, m_precompression_N * toDisplay,
                         QStringLiteral("S_p = %1").arg(u.forceText(m_precompression_N)), kRawForceColor,
@@ -162,6 +311,68 @@ void TraceView::updateRawForce() {
     removeCurve(kRawForceCurve);
     removeMarker(kPrecompression);
   }
+}
+
+double TraceView::interpolate(const Eigen::VectorXd& y, double t_s) const {
+  const Eigen::VectorXd& t = *m_t;
+  const Eigen::Index n = t.size();
+  if (n == 0) return 0.0;
+  if (t_s <= t[0]) return y[0];
+  if (t_s >= t[n - 1]) return y[n - 1];
+  const auto* hi = std::upper_bound(t.data(), t.data() + n, t_s);
+  const Eigen::Index k = hi - t.data();
+  const double w = (t_s - t[k - 1]) / (t[k] - t[k - 1]);
+  return y[k - 1] + w * (y[k] - y[k - 1]);
+}
+
+QString TraceView::cursorReadout(double x) const {
+  if (!m_hasBlow) return {};
+  const ViewUnits u(m_system);
+  const double t_s = x / xScale();
+  QString text = m_axis == TimeAxis::TravelTimes ? QStringLiteral("t/(L/c) = %1, ").arg(x, 0, 'f', 3) : QString();
+  text += QStringLiteral("t = %1 ms, F = %2, Z\u00B7v = %3")
+              .arg(t_s * kMsPerS, 0, 'f', 3)
+              .arg(u.forceText(interpolate(*m_force, t_s)))
+              .arg(u.forceText(m_impedance_Nspm * interpolate(*m_velocity, t_s)));
+  return text;
+}
+
+bool TraceView::eventFilter(QObject* object, QEvent* event) {
+  if (object == canvas() && m_showRawForce && hasMarker(kPrecompression)) {
+    const QwtScaleMap map = canvasMap(QwtPlot::yLeft);
+    const double toN = ViewUnits(m_system).force;
+    switch (event->type()) {
+      case QEvent::MouseButtonPress: {
+        const auto* me = static_cast<QMouseEvent*>(event);
+        const double py = map.transform(markerValue(kPrecompression).value_or(0.0));
+        if (me->button() == Qt::LeftButton && me->modifiers() == Qt::NoModifier &&
+            std::abs(eventPos(me).y() - py) <= kPickPixels) {
+          m_draggingLevel = true;
+          return true;
+        }
+        break;
+      }
+      case QEvent::MouseMove: {
+        if (m_draggingLevel) {
+          setMarkerValue(kPrecompression, map.invTransform(eventPos(static_cast<QMouseEvent*>(event)).y()));
+          replot();
+          return true;
+        }
+        break;
+      }
+      case QEvent::MouseButtonRelease: {
+        if (m_draggingLevel) {
+          m_draggingLevel = false;
+          Q_EMIT precompressionMoved(markerValue(kPrecompression).value_or(0.0) * toN);
+          return true;
+        }
+        break;
+      }
+      default:
+        break;
+    }
+  }
+  return PlotView::eventFilter(object, event);
 }
 
 }  // namespace dm

@@ -24,6 +24,7 @@
 #include "InspectionController.h"
 #include "ProjectController.h"
 #include "SolutionsController.h"
+#include "TraceController.h"
 #include "delta/DeltaCurves.h"
 #include "record/RecordError.h"
 #include "record/RecordReader.h"
@@ -76,7 +77,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->addWidget(m_summary, 1);
   statusBar()->addPermanentWidget(m_readout);
   connect(m_trace, &PlotView::cursorMoved, this,
-          [this](double x, double y) { m_readout->setText(m_trace->readoutText(QPointF(x, y))); });
+          [this](double x, double) { m_readout->setText(m_trace->cursorReadout(x)); });
   connect(m_delta, &PlotView::cursorMoved, this,
           [this](double x, double y) { m_readout->setText(m_delta->readoutText(QPointF(x, y))); });
 
@@ -89,10 +90,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     params.impactTime_s = m_blow.impactTime_s + t_s;
     recondition(params);
   });
-  connect(m_trace, &TraceView::tMaxVelocityMoved, this, [this](double t_s) {
-    m_blow.tMaxVelocity_s = t_s;
-    updateDelta();
-  });
+  connect(m_trace, &TraceView::tMaxVelocityMoved, this, &MainWindow::setTMaxVelocity);
 
   createActions();
   statusBar()->showMessage(QStringLiteral("Open a deltamatch-record file with File \u2192 Open."));
@@ -149,6 +147,7 @@ void MainWindow::createActions() {
   m_inspection = new InspectionController(this, m_solutions, m_tabs, edit);
   connect(m_projects, &ProjectController::fileUsed, m_recent, &RecentFiles::add);
   connect(this, &MainWindow::blowEdited, m_inspection, &InspectionController::refresh);
+  m_traces = new TraceController(this, view);
   view->addSeparator();
   view->addAction(m_solutions->solutionsDock()->toggleViewAction());
   view->addAction(m_solutions->resultsDock()->toggleViewAction());
@@ -160,6 +159,7 @@ void MainWindow::createActions() {
   tabifyDockWidget(m_blows->navigatorDock(), m_blows->chartDock());
   m_solutions->solutionsDock()->raise();
   tabifyDockWidget(m_solutions->resultsDock(), m_analysis->staticDock());
+  tabifyDockWidget(m_solutions->resultsDock(), m_traces->dock());
   m_solutions->resultsDock()->raise();
   resizeDocks({m_solutions->solutionsDock()}, {430}, Qt::Horizontal);
 
@@ -170,6 +170,7 @@ void MainWindow::createActions() {
   connect(this, &MainWindow::unitsChanged, m_solutions, &SolutionsController::setUnitSystem);
   connect(this, &MainWindow::unitsChanged, m_blows, &BlowController::setUnitSystem);
   connect(this, &MainWindow::unitsChanged, m_inspection, &InspectionController::setUnitSystem);
+  connect(this, &MainWindow::unitsChanged, m_traces, &TraceController::setUnitSystem);
 }
 
 bool MainWindow::raiseView(const QString& name) {
@@ -296,6 +297,7 @@ void MainWindow::showBlow() {
   m_exportAction->setEnabled(true);
   statusBar()->clearMessage();
   updateSummary();
+  Q_EMIT blowShown();
 }
 
 void MainWindow::updateSummary() {
@@ -321,6 +323,13 @@ void MainWindow::updateDelta() {
   } catch (const std::exception& e) {
     showError(QStringLiteral("Cannot compute the Delta curve"), QString::fromStdString(e.what()));
   }
+}
+
+void MainWindow::setTMaxVelocity(double t_s) {
+  if (!m_hasRecord) return;
+  m_blow.tMaxVelocity_s = t_s;
+  m_trace->setTMaxVelocity(t_s);  // numeric entry: the marker follows; a drag already put it there
+  updateDelta();
 }
 
 void MainWindow::recondition(const ConditioningParams& params) {

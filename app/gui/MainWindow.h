@@ -25,6 +25,7 @@ class InspectionController;
 class ProjectController;
 class RecentFiles;
 class SolutionsController;
+class TraceController;
 class DeltaView;
 class TraceView;
 
@@ -79,6 +80,14 @@ class MainWindow : public QMainWindow {
   //! File \u2192 Open recent.
   [[nodiscard]] RecentFiles* recentFiles() const { return m_recent; }
 
+  //! The channels of the trace view and the Markers dock.
+  [[nodiscard]] TraceController* traces() const { return m_traces; }
+  //! Conditions the record again with \p params (marker drag, numeric entry, channel switches); on
+  //! success the blow, S_p and the Delta curve update and blowEdited() is emitted, else a message box.
+  void recondition(const ConditioningParams& params);
+  //! Moves t_m of the shown blow (drag or numeric entry) and recomputes the Delta curve.
+  void setTMaxVelocity(double t_s);
+
   //! The display units (View \u2192 Units).
   [[nodiscard]] units::System unitSystem() const { return m_units; }
   //! Switches every view to \p system at once; emits unitsChanged() when it changes.
@@ -87,6 +96,8 @@ class MainWindow : public QMainWindow {
  Q_SIGNALS:
   //! The user changed the blow (a marker moved): the project has unsaved changes.
   void blowEdited();
+  //! A blow (or a moved t_m) is shown in the views.
+  void blowShown();
   //! The display units changed (connect further views here).
   void unitsChanged(dm::units::System system);
 
@@ -99,7 +110,6 @@ class MainWindow : public QMainWindow {
   void showBlow();
   void updateSummary();
   void updateDelta();
-  void recondition(const ConditioningParams& params);
   void showError(const QString& title, const QString& text);
 
   Record m_record;
@@ -115,6 +125,7 @@ class MainWindow : public QMainWindow {
   SolutionsController* m_solutions = nullptr;
   BlowController* m_blows = nullptr;
   InspectionController* m_inspection = nullptr;
+  TraceController* m_traces = nullptr;
   QTabWidget* m_tabs = nullptr;
   RecentFiles* m_recent = nullptr;
   QActionGroup* m_unitActions = nullptr;

@@ -94,6 +94,8 @@ void ProjectController::syncMarkers() {
   b.impactTime_s = m_window->conditioning().impactTime_s;
   b.precompression_N = m_window->conditioning().precompression_N;
   b.timeShift_s = m_window->conditioning().timeShift_s;
+  b.useForceChannel = m_window->conditioning().useForceChannel;
+  b.useMotionChannel = m_window->conditioning().useMotionChannel;
 }
 
 void ProjectController::startFromShownRecord() {

@@ -7,6 +7,8 @@ ConditioningParams ProjectBlow::conditioning() const {
   p.impactTime_s = impactTime_s;
   p.precompression_N = precompression_N;
   p.timeShift_s = timeShift_s;
+  p.useForceChannel = useForceChannel;
+  p.useMotionChannel = useMotionChannel;
   return p;
 }
 

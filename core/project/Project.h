@@ -32,6 +32,8 @@ struct ProjectBlow {
   std::optional<double> impactTime_s;      //!< marker override on the record's own time axis
   std::optional<double> precompression_N;  //!< S_p override
   double timeShift_s = 0.0;                //!< force/velocity shift (ConditioningParams::timeShift_s), since v2
+  std::vector<bool> useForceChannel;       //!< force channels averaged (empty = all), markers.use_force_channels
+  std::vector<bool> useMotionChannel;      //!< motion channels averaged (empty = all), markers.use_motion_channels
   std::vector<ProjectSolution> solutions;
   std::string notes;
   //! The preferred solution, or nullptr when none is marked.

@@ -135,6 +135,22 @@ class Parser {
     return o[key].get<double>();
   }
 
+  //! Optional per-channel averaging switches: an array of \p channels booleans; absent or null = all on.
+  std::vector<bool> optSwitches(const json& o, const char* key, std::size_t channels, const std::string& where) const {
+    if (!o.contains(key) || o[key].is_null()) return {};
+    const json& a = o[key];
+    if (!a.is_array() || a.size() != channels)
+      fail(0, where + "." + key + ": expected an array of " + std::to_string(channels) + " booleans");
+    std::vector<bool> out;
+    for (const json& v : a) {
+      if (!v.is_boolean()) fail(0, where + "." + key + ": expected booleans");
+      out.push_back(v.get<bool>());
+    }
+    if (std::none_of(out.begin(), out.end(), [](bool on) { return on; }))
+      fail(0, where + "." + key + ": at least one channel must be averaged");
+    return out;
+  }
+
   //! Relative paths stay relative to the project folder; nothing else is interpreted.
   std::string resolve(const std::string& stored) const {
     if (stored.empty()) fail(0, "empty path");
@@ -223,10 +239,13 @@ class Parser {
     if (b.contains("markers") && !b["markers"].is_null()) {
       const json& m = b["markers"];
       if (!m.is_object()) fail(0, where + ".markers: expected an object");
-      allowOnly(m, where + ".markers", {"impact_time_s", "precompression_N", "time_shift_s"});
+      allowOnly(m, where + ".markers",
+                {"impact_time_s", "precompression_N", "time_shift_s", "use_force_channels", "use_motion_channels"});
       out.impactTime_s = optNumber(m, "impact_time_s", where + ".markers");
       out.precompression_N = optNumber(m, "precompression_N", where + ".markers");
       out.timeShift_s = optNumber(m, "time_shift_s", where + ".markers").value_or(0.0);
+      out.useForceChannel = optSwitches(m, "use_force_channels", out.record.force_N.size(), where + ".markers");
+      out.useMotionChannel = optSwitches(m, "use_motion_channels", out.record.motion.size(), where + ".markers");
     }
     if (b.contains("solutions")) {
       if (!b["solutions"].is_array()) fail(0, where + ".solutions: expected an array");
@@ -345,6 +364,12 @@ void ProjectFile::write(const Project& project, const std::string& path, bool em
               {"time_shift_s", b.timeShift_s}}},
             {"notes", b.notes},
             {"solutions", solutions}};
+    // Channel switches only when a channel is excluded, so that older readers keep reading most files.
+    const auto allOn = [](const std::vector<bool>& v) {
+      return std::all_of(v.begin(), v.end(), [](bool on) { return on; });
+    };
+    if (!allOn(b.useForceChannel)) jb["markers"]["use_force_channels"] = b.useForceChannel;
+    if (!allOn(b.useMotionChannel)) jb["markers"]["use_motion_channels"] = b.useMotionChannel;
     if (embedRecords) {
       std::ostringstream embedded;
       RecordWriter(b.record.sourceUnits).write(b.record, embedded);

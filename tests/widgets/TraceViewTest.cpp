@@ -8,6 +8,10 @@
 #include <QMouseEvent>
 
 #include "SyntheticBlow.h"
+#include "TestHelpers.h"
+#include "record/Conditioning.h"
+#include "record/RecordReader.h"
+#include "widgets/ChannelTraces.h"
 #include "widgets/TraceView.h"
 
 namespace {
@@ -121,6 +125,123 @@ TEST(TraceView, ClearRemovesCurvesAndMarkers) {
   view.setShowRawForce(true);
   EXPECT_TRUE(view.curveIds().isEmpty());
   EXPECT_TRUE(view.showRawForce());
+}
+
+}  // namespace
+
+namespace {
+
+dm::Record mixedRecord() { return dm::RecordReader().readFile(dm::test::sourcePath("data/f60_mixed.csv")); }
+
+TEST(TraceViewChannels, ChannelCurvesEqualSingleChannelConditioning) {
+  const dm::Record rec = mixedRecord();
+  ASSERT_EQ(rec.force_N.size(), 2U);
+  ASSERT_EQ(rec.motion.size(), 2U);
+  const dm::BlowSignals blow = dm::condition(rec);
+  TraceView view;
+  view.setBlow(blow);
+  view.setChannels(dm::ChannelTraces::compute(rec, {}, blow));
+  EXPECT_EQ(view.channelIds(), (QStringList{"F1", "F2", "Zv1", "Zv2"}));
+  for (std::size_t k = 0; k < 2; ++k) {
+    dm::ConditioningParams p;
+    p.impactTime_s = blow.impactTime_s;
+    p.precompression_N = blow.precompression_N;
+    p.useForceChannel = {k == 0, k == 1};
+    const dm::BlowSignals f = dm::condition(rec, p);
+    p.useForceChannel.clear();
+    p.useMotionChannel = {k == 0, k == 1};
+    const dm::BlowSignals v = dm::condition(rec, p);
+    const QwtPlotCurve* fc = view.curve(QStringLiteral("F%1").arg(k + 1));
+    const QwtPlotCurve* zc = view.curve(QStringLiteral("Zv%1").arg(k + 1));
+    ASSERT_NE(fc, nullptr);
+    ASSERT_NE(zc, nullptr);
+    ASSERT_EQ(fc->dataSize(), static_cast<size_t>(blow.size()));
+    for (int i = 0; i < blow.size(); i += 37) {
+      EXPECT_NEAR(fc->sample(static_cast<size_t>(i)).y(), f.force[i] / 1000.0, 1e-9);
+      EXPECT_NEAR(zc->sample(static_cast<size_t>(i)).y(), blow.impedance_Nspm * v.velocity[i] / 1000.0, 1e-9);
+    }
+  }
+  // The average of the two single-channel forces is the averaged F (same S_p removed from both).
+  const auto ch = dm::ChannelTraces::compute(rec, {}, blow);
+  EXPECT_LT(((ch.force_N[0] + ch.force_N[1]) / 2.0 - blow.force).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_GT((ch.force_N[0] - ch.force_N[1]).cwiseAbs().maxCoeff(), 1.0) << "the gauges differ";
+}
+
+TEST(TraceViewChannels, TogglingAChannelHidesItsCurve) {
+  const dm::Record rec = mixedRecord();
+  const dm::BlowSignals blow = dm::condition(rec);
+  TraceView view;
+  view.setBlow(blow);
+  view.setChannels(dm::ChannelTraces::compute(rec, {}, blow));
+  EXPECT_TRUE(view.channelVisible("F2"));
+  EXPECT_TRUE(view.setChannelVisible("F2", false));
+  EXPECT_FALSE(view.channelVisible("F2"));
+  EXPECT_FALSE(view.curve("F2")->isVisible());
+  EXPECT_TRUE(view.curve("F1")->isVisible());
+  EXPECT_FALSE(view.setChannelVisible("F9", false));
+  // Kept when the channels are drawn again (e.g. after a re-conditioning).
+  view.setChannels(dm::ChannelTraces::compute(rec, {}, blow));
+  EXPECT_FALSE(view.channelVisible("F2"));
+  EXPECT_TRUE(view.setChannelVisible("F2", true));
+  EXPECT_TRUE(view.curve("F2")->isVisible());
+}
+
+TEST(TraceViewChannels, TravelTimeAxisMapsTToTOverLc) {
+  const dm::BlowSignals blow = dm::test::syntheticBlow();
+  TraceView view;
+  view.setBlow(blow);
+  view.setTimeAxis(TraceView::TimeAxis::TravelTimes);
+  const double lc = blow.travelTime_s;
+  EXPECT_NEAR(view.markerValue(TraceView::kTMaxPlus2L).value(), blow.tMaxVelocity_s / lc + 2.0, 1e-12);
+  EXPECT_NEAR(view.markerValue(TraceView::kTMaxPlus4L).value(), blow.tMaxVelocity_s / lc + 4.0, 1e-12);
+  EXPECT_NEAR(view.markerValue(TraceView::kTMax).value(), blow.tMaxVelocity_s / lc, 1e-12);
+  // markerTime() stays in seconds; the curves use t/(L/c).
+  EXPECT_NEAR(view.markerTime(TraceView::kTMaxPlus2L).value(), blow.tMaxVelocity_s + 2.0 * lc, 1e-12);
+  const int k = 116;
+  EXPECT_NEAR(view.curve("F")->sample(static_cast<size_t>(k)).x(), blow.t[k] / lc, 1e-12);
+  EXPECT_TRUE(view.axisTitle(QwtPlot::xBottom).text().contains("L/c"));
+  view.setTimeAxis(TraceView::TimeAxis::Milliseconds);
+  EXPECT_NEAR(view.markerValue(TraceView::kTMaxPlus2L).value(), (blow.tMaxVelocity_s + 2.0 * lc) * 1e3, 1e-9);
+}
+
+TEST(TraceViewChannels, ReadoutShowsInterpolatedForceAndZv) {
+  const dm::BlowSignals blow = dm::test::syntheticBlow();
+  TraceView view;
+  view.setBlow(blow);
+  // Half-way between samples 116 and 117 (t = 0.8 and 0.85 ms).
+  const double t = 0.5 * (blow.t[116] + blow.t[117]);
+  const double f = 0.5 * (blow.force[116] + blow.force[117]);
+  const double zv = blow.impedance_Nspm * 0.5 * (blow.velocity[116] + blow.velocity[117]);
+  const QString text = view.cursorReadout(t * 1e3);
+  EXPECT_TRUE(text.contains(QStringLiteral("t = %1 ms").arg(t * 1e3, 0, 'f', 3))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("F = %1 kN").arg(f / 1e3, 0, 'f', 1))) << text.toStdString();
+  EXPECT_TRUE(text.contains(QStringLiteral("Z\u00B7v = %1 kN").arg(zv / 1e3, 0, 'f', 1))) << text.toStdString();
+  view.setUnitSystem(dm::units::System::US);
+  EXPECT_TRUE(view.cursorReadout(t * 1e3).contains(QStringLiteral("kip")));
+}
+
+TEST(TraceViewChannels, DraggingTheSpLevelEmitsTheNewPrecompression) {
+  const dm::BlowSignals blow = dm::test::syntheticBlow();
+  TraceView view;
+  view.resize(800, 500);
+  view.setBlow(blow);
+  view.setShowRawForce(true);
+  view.replot();
+  double dropped = -1.0;
+  QObject::connect(&view, &TraceView::precompressionMoved, [&](double n) { dropped = n; });
+  const QwtScaleMap ymap = view.canvasMap(QwtPlot::yLeft);
+  const QwtScaleMap xmap = view.canvasMap(QwtPlot::xBottom);
+  const double px = xmap.transform(-3.0);
+  const QPointF from(px, ymap.transform(20.0));
+  const QPointF to(px, ymap.transform(150.0));
+  QWidget* c = view.canvas();
+  QMouseEvent press(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(c, &press);
+  QMouseEvent move(QEvent::MouseMove, to, Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  QApplication::sendEvent(c, &move);
+  QMouseEvent release(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
+  QApplication::sendEvent(c, &release);
+  EXPECT_NEAR(dropped, 150e3, 0.01 * 150e3);
 }
 
 }  // namespace
