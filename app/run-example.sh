@@ -51,6 +51,8 @@ echo "== the thesis's Table 3.4 regression (Table 3.6 'Analysis', Fig. 3.50 styl
   --json "$out/table36-analysis.json" --figure "$out/table36-analysis.png"
 echo "== the Chapter III study on the 21 synthetic twins (data/twins)"
 "$cli" batch data/twins/set*.csv --jobs "$(nproc)" --json "$out/twins-batch.json"
+echo "== the doctor on a blow with a hidden signal lag (data/doctor/lag_steel18.csv)"
+"$cli" diagnose data/doctor/lag_steel18.csv --json "$out/diagnose-lag.json"
 echo
 echo "outputs written to $out:"
 ls -1 "$out" | sed 's/^/  /'
