@@ -218,12 +218,16 @@ std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
     if (r.chosen < 0) continue;
     const CandidateResult& c = r.candidates[static_cast<std::size_t>(r.chosen)];
     const EffectInfo& info = effectInfo(c.effect.kind);
+    // The values after the final refit (the round's screening values are in the candidate table).
+    const ModelEffect* fitted = &c.effect;
+    for (const ModelEffect& e : d.chosen.effects())
+      if (e.kind == c.effect.kind) fitted = &e;
     s << "Adding " << info.name;
     if (!info.parameters.empty()) {
       s << " (";
       for (std::size_t k = 0; k < info.parameters.size(); ++k)
         s << (k ? ", " : "") << info.parameters[k].name << " = "
-          << formatEffectValue(c.effect.values[k], info.parameters[k]);
+          << formatEffectValue(fitted->values[k], info.parameters[k]);
       s << "; plausible: ";
       for (std::size_t k = 0; k < info.parameters.size(); ++k) s << (k ? "; " : "") << info.parameters[k].plausible;
       s << ")";
@@ -299,6 +303,19 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
   const int threads = params.threads > 0 ? params.threads : static_cast<int>(hw);
   Fit current{d.baseline, ModelEffects{}, d.baselineForce, rss(d.measuredForce, d.baselineForce)};
   std::vector<EffectKind> chosenKinds;
+  // After a winner is added the model is fitted again as the base model was (from the thesis routine's
+  // prediction, with the base fit's budget and restarts) and, warm, from the screening fit; the better one
+  // stays. The screening fit starts from soil that compensated for the missing effect and can stay in
+  // that valley (lag_hp25: MQ 0.016 warm, 0.0043 fresh); the next round would then score the leftover.
+  auto settle = [&](Fit fit) {
+    Fit warm = refit(model, chosenKinds, fit.solution.soil, fit.effects, params.finalIterations, progress,
+                     params.finalRestarts);
+    if (warm.rss < fit.rss) fit = std::move(warm);
+    Fit fresh = refit(model, chosenKinds, prediction.solution.soil, fit.effects, baseParams.maxIterations, progress,
+                      baseParams.restarts);
+    if (fresh.rss < fit.rss) fit = std::move(fresh);
+    return fit;
+  };
   for (int round = 0; round < params.maxRounds && !cancelled(); ++round) {
     std::vector<EffectKind> todo;
     for (EffectKind k : pool)
@@ -349,9 +366,9 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
       if (r.candidates[i].significant) r.chosen = static_cast<int>(i);
     if (r.chosen >= 0) {
       const EffectKind k = r.candidates[static_cast<std::size_t>(r.chosen)].effect.kind;
-      for (std::size_t i = 0; i < todo.size(); ++i)
-        if (todo[i] == k) current = fits[i];
       chosenKinds.push_back(k);
+      for (std::size_t i = 0; i < todo.size(); ++i)
+        if (todo[i] == k) current = settle(fits[i]);  // 5. refit with the winner in the model
     }
     d.rounds.push_back(r);
     if (progress) progress->notify(static_cast<double>(round + 1) / params.maxRounds, "screened the candidates");
@@ -359,12 +376,6 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
   }
   if (cancelled()) d.status = DiagnosisStatus::Cancelled;
 
-  // 5. Refit with the chosen effects in the model, with a longer budget than the screening.
-  if (!chosenKinds.empty() && !cancelled()) {
-    Fit final = refit(model, chosenKinds, current.solution.soil, current.effects, params.finalIterations, progress,
-                      params.finalRestarts);
-    if (final.rss < current.rss && !cancelled()) current = std::move(final);
-  }
   d.chosen = current.effects;
   d.final = current.solution;
   d.finalForce = current.force;

@@ -170,8 +170,8 @@ TEST(DoctorRecovery, HiddenEffectSetMeetsTheIssueCriteria) {
 }
 
 // Issue #6 asks for "no larger than before" on every correct diagnosis. It fails on two records whose
-// capacity the hidden effect hardly biased: drop_conc16 (-4.0 % before, +4.6 % after) and lag_hp25 (-0.3 %,
-// +1.3 %), within the N = 10 model's own scatter of a few per cent on records without any effect. This part
+// capacity the hidden effect hardly biased: drop_conc16 (-4.0 % before, +4.6 % after) and lag_hp25 (-0.27 %,
+// -0.34 %), within the N = 10 model's own scatter of a few per cent on records without any effect. This part
 // of the acceptance is open; the test stays here, disabled, until the doctor meets it.
 TEST(DoctorRecovery, DISABLED_CapacityErrorIsNotLargerAfterEachCorrectDiagnosis) {
   for (const Row* r : hidden()) {
