@@ -22,6 +22,7 @@
 
 #include "AnalysisController.h"
 #include "BlowController.h"
+#include "GuiFixture.h"
 #include "MainWindow.h"
 #include "ProjectController.h"
 #include "SolutionsController.h"
@@ -41,46 +42,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using dm::test::slurp;
+using dm::test::waitFor;
 
-//! Settings, app data (untitled autosave) and files in a temporary folder: the user's are not touched.
-class MainWindowTest : public ::testing::Test {
+//! The shared sandbox of tests/gui/GuiFixture.h (settings, app data and files in a temporary folder) with
+//! the 3-blow version 2 project.
+class MainWindowTest : public dm::test::GuiFixture {
  protected:
-  void SetUp() override {
-    ASSERT_TRUE(m_tmp.isValid());
-    QStandardPaths::setTestModeEnabled(true);
-    QCoreApplication::setOrganizationName(QStringLiteral("DeltaMatchTests"));
-    QCoreApplication::setApplicationName(QStringLiteral("dm_gui_tests"));
-    QSettings::setDefaultFormat(QSettings::IniFormat);
-    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_tmp.filePath(QStringLiteral("settings")));
-    QSettings().clear();
-    m_window = std::make_unique<dm::MainWindow>();
-    m_window->resize(1600, 1000);
-  }
-  void TearDown() override { m_window.reset(); }
-
-  QString dir(const char* name) const { return m_tmp.filePath(QString::fromLatin1(name)); }
-  static QString source(const char* rel) { return QString::fromStdString(dm::test::sourcePath(rel)); }
-  //! The 3-blow v2 project copied next to its records' relative location is not needed: paths resolve
-  //! against the project's folder in the source tree.
+  //! Paths resolve against the project's folder in the source tree.
   bool openRestrike() {
     QString error;
     const bool ok = m_window->openFile(source("tests/data/projects/v2_restrike3.dmproj"), &error);
     EXPECT_TRUE(ok) << error.toStdString();
     return ok;
   }
-  static bool waitFor(const std::function<bool()>& done, int timeoutMs) {
-    QElapsedTimer t;
-    t.start();
-    while (!done() && t.elapsed() < timeoutMs) QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
-    return done();
-  }
-
-  QTemporaryDir m_tmp;
-  std::unique_ptr<dm::MainWindow> m_window;
 };
 
 TEST_F(MainWindowTest, BundledProjectListsItsBlowsAndNavigates) {
