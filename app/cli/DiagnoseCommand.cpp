@@ -33,6 +33,8 @@ void printSummary(const std::string& file, const Diagnosis& d, units::System sys
   std::printf("  chosen: %s\n", d.chosen.describe().c_str());
   std::printf("  match quality %.4f -> %.4f (gap reduction %.0f %%); capacity %.1f -> %.1f %s\n", d.baselineQuality(),
               d.finalQuality(), 100.0 * d.gapReduction(), d.baseline.capacity() / f, d.final.capacity() / f, fu);
+  std::printf("  shaft %.1f -> %.1f %s, toe %.1f -> %.1f %s\n", d.baseline.shaftCapacity() / f,
+              d.final.shaftCapacity() / f, fu, d.baseline.toeCapacity() / f, d.final.toeCapacity() / f, fu);
   std::printf("  %s\n", d.explanation.c_str());
 }
 }  // namespace

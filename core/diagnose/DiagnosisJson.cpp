@@ -79,6 +79,11 @@ nlohmann::json diagnosisToJson(const Diagnosis& d, bool curves) {
   j["explanation"] = d.explanation;
   j["capacity_before_N"] = d.baseline.capacity();
   j["capacity_after_N"] = d.final.capacity();
+  // The split matters as much as the total: a missing effect can leave R_o right for the wrong reason.
+  j["shaft_before_N"] = d.baseline.shaftCapacity();
+  j["toe_before_N"] = d.baseline.toeCapacity();
+  j["shaft_after_N"] = d.final.shaftCapacity();
+  j["toe_after_N"] = d.final.toeCapacity();
   j["effective_samples"] = d.effectiveSamples;
   if (curves)
     j["curves"] = {{"t_s", vec(d.t)},

@@ -43,6 +43,14 @@ TEST_F(CliDiagnose, WritesTheContractKeysAndNamesTheHiddenLag) {
   const double q0 = j["baseline_match_quality"], q1 = j["final_match_quality"];
   EXPECT_NEAR(j["gap_reduction"].get<double>(), 1.0 - q1 / q0, 1e-12);
   EXPECT_GT(j["gap_reduction"].get<double>(), 0.4);
+  // The shaft/toe split of each capacity: parts of the same R_o.
+  for (const char* when : {"before", "after"}) {
+    const std::string w = when;
+    const double shaft = j["shaft_" + w + "_N"], toe = j["toe_" + w + "_N"], total = j["capacity_" + w + "_N"];
+    EXPECT_GT(toe, 0.0) << when;
+    EXPECT_NEAR(shaft + toe, total, 1e-9 * total) << when;
+  }
+  EXPECT_NE(r.out.find("shaft "), std::string::npos) << r.out;
 }
 
 TEST_F(CliDiagnose, ScreensOnlyTheNamedCandidates) {

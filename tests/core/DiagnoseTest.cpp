@@ -27,6 +27,7 @@ struct Row {
   std::string truthEffect;          // "" for none
   std::vector<double> truthValues;  // in catalogue parameter order
   double truthCapacity = 0.0;
+  double truthToe = 0.0;  // the toe's share of truthCapacity
   dm::Diagnosis diagnosis;
   [[nodiscard]] std::string first() const {
     return diagnosis.chosen.empty() ? "" : dm::toString(diagnosis.chosen.effects().front().kind);
@@ -34,6 +35,8 @@ struct Row {
   [[nodiscard]] bool named() const { return !truthEffect.empty() && first() == truthEffect; }
   [[nodiscard]] double capErrBefore() const { return diagnosis.baseline.capacity() / truthCapacity - 1.0; }
   [[nodiscard]] double capErrAfter() const { return diagnosis.final.capacity() / truthCapacity - 1.0; }
+  [[nodiscard]] double toeErrBefore() const { return diagnosis.baseline.toeCapacity() / truthToe - 1.0; }
+  [[nodiscard]] double toeErrAfter() const { return diagnosis.final.toeCapacity() / truthToe - 1.0; }
   //! Largest relative error of the fitted parameters of the named effect.
   [[nodiscard]] double paramError() const {
     if (!named()) return INFINITY;
@@ -52,6 +55,8 @@ Row diagnoseFile(const std::filesystem::path& csv) {
   Row row;
   row.name = csv.stem().string();
   row.truthCapacity = t.at("capacity_N").get<double>();
+  for (const nlohmann::json& s : t.at("soil").at("segments"))
+    if (s.at("kind") == "toe") row.truthToe += s.at("ultimate_N").get<double>();
   if (!t.at("effects").empty()) {
     const nlohmann::json& e = t.at("effects").at(0);
     row.truthEffect = e.at("name").get<std::string>();
@@ -74,15 +79,16 @@ const std::vector<Row>& rows() {
       files.push_back(dm::test::sourcePath(std::string("data/") + f + ".csv"));
     std::sort(files.begin(), files.end());
     for (const auto& f : files) all.push_back(diagnoseFile(f));
-    std::printf("%-20s %-17s %-17s %6s %6s %6s %9s %9s %8s\n", "record", "hidden", "named first", "MQ0", "MQ1", "gap",
-                "cap0 err", "cap1 err", "param");
+    std::printf("%-20s %-17s %-17s %6s %6s %6s %9s %9s %9s %9s %8s\n", "record", "hidden", "named first", "MQ0", "MQ1",
+                "gap", "cap0 err", "cap1 err", "toe0 err", "toe1 err", "param");
     for (const Row& r : all) {
       char param[32] = "-";
       if (r.named()) std::snprintf(param, sizeof param, "%+.0f%%", 100.0 * r.paramError());
-      std::printf("%-20s %-17s %-17s %6.4f %6.4f %6.2f %+8.1f%% %+8.1f%% %8s\n", r.name.c_str(),
+      std::printf("%-20s %-17s %-17s %6.4f %6.4f %6.2f %+8.1f%% %+8.1f%% %+8.0f%% %+8.0f%% %8s\n", r.name.c_str(),
                   r.truthEffect.empty() ? "none" : r.truthEffect.c_str(), r.first().empty() ? "[]" : r.first().c_str(),
                   r.diagnosis.baselineQuality(), r.diagnosis.finalQuality(), r.diagnosis.gapReduction(),
-                  100.0 * r.capErrBefore(), 100.0 * r.capErrAfter(), param);
+                  100.0 * r.capErrBefore(), 100.0 * r.capErrAfter(), 100.0 * r.toeErrBefore(), 100.0 * r.toeErrAfter(),
+                  param);
     }
   });
   return all;
@@ -148,6 +154,17 @@ TEST(DoctorRecovery, HiddenEffectSetMeetsTheIssueCriteria) {
   std::printf("mean |capacity error| on the correct diagnoses: %.1f %% before, %.1f %% after\n", 100.0 * before / n,
               100.0 * after / n);
   EXPECT_LT(after, before);
+  // And the split: the toe's share, which a missing effect can bias while the total stays right (lag_hp25:
+  // R_o within 0.3 % before, but almost all of it on the shaft).
+  double toeBefore = 0.0, toeAfter = 0.0;
+  for (const Row* r : hidden()) {
+    if (!r->named()) continue;
+    toeBefore += std::fabs(r->toeErrBefore());
+    toeAfter += std::fabs(r->toeErrAfter());
+  }
+  std::printf("mean |toe resistance error| on the correct diagnoses: %.0f %% before, %.0f %% after\n",
+              100.0 * toeBefore / n, 100.0 * toeAfter / n);
+  EXPECT_LT(toeAfter, toeBefore);
 
   // Every diagnosis is explained, reports its gap and ranks its candidates.
   for (const Row& r : rows()) {
