@@ -3,9 +3,10 @@
 #include <exception>
 #include <string>
 
-#include <QMetaObject>
 #include <QPointer>
 #include <QtConcurrent/QtConcurrentRun>
+
+#include "widgets/WorkerPost.h"
 
 namespace dm {
 
@@ -24,19 +25,7 @@ bool DiagnoseRunner::start(const BlowSignals& blow, const DiagnoseParams& params
   QPointer<DiagnoseRunner> self(this);
   auto cancelFlag = m_cancel;
   m_watcher.setFuture(QtConcurrent::run([self, cancelFlag, blow, params]() {
-    Progress progress;
-    // Polled by the candidate refits on the engine's own threads too: the flag is atomic.
-    progress.isCancelled = [cancelFlag] { return cancelFlag->load(); };
-    progress.report = [self](double fraction, const std::string& message) {
-      const QString text = QString::fromStdString(message);
-      if (self)
-        QMetaObject::invokeMethod(
-            self.data(),
-            [self, fraction, text] {
-              if (self) Q_EMIT self->progressChanged(fraction, text);
-            },
-            Qt::QueuedConnection);
-    };
+    Progress progress = workerProgress(self, cancelFlag);
     std::shared_ptr<const Diagnosis> result;
     QString error;
     try {
@@ -45,24 +34,18 @@ bool DiagnoseRunner::start(const BlowSignals& blow, const DiagnoseParams& params
       error = QString::fromStdString(e.what());
     }
     // The destructor waits for this worker, so the runner is still alive here.
-    if (!self) return;
-    QMetaObject::invokeMethod(
-        self.data(),
-        [self, result, error] {
-          if (!self) return;
-          self->m_running = false;
-          if (result) {
-            self->m_lastRun = result;
-            // A cancelled run keeps the previous complete result.
-            const bool cancelled = result->status == DiagnosisStatus::Cancelled;
-            if (!cancelled || !self->m_last || self->m_last->status == DiagnosisStatus::Cancelled)
-              self->m_last = result;
-            Q_EMIT self->finished();
-          } else {
-            Q_EMIT self->failed(error);
-          }
-        },
-        Qt::QueuedConnection);
+    postTo(self, [result, error](DiagnoseRunner* r) {
+      r->m_running = false;
+      if (result) {
+        r->m_lastRun = result;
+        // A cancelled run keeps the previous complete result.
+        const bool cancelled = result->status == DiagnosisStatus::Cancelled;
+        if (!cancelled || !r->m_last || r->m_last->status == DiagnosisStatus::Cancelled) r->m_last = result;
+        Q_EMIT r->finished();
+      } else {
+        Q_EMIT r->failed(error);
+      }
+    });
   }));
   return true;
 }

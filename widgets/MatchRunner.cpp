@@ -4,9 +4,10 @@
 #include <exception>
 #include <utility>
 
-#include <QMetaObject>
 #include <QPointer>
 #include <QtConcurrent/QtConcurrentRun>
+
+#include "widgets/WorkerPost.h"
 
 namespace dm {
 
@@ -30,18 +31,7 @@ bool MatchRunner::start(const BlowSignals& blow, const MatchRequest& request) {
   QPointer<MatchRunner> self(this);
   auto cancelFlag = m_cancel;
   m_watcher.setFuture(QtConcurrent::run([self, cancelFlag, blow, request]() {
-    Progress progress;
-    progress.isCancelled = [cancelFlag] { return cancelFlag->load(); };
-    progress.report = [self](double fraction, const std::string& message) {
-      const QString text = QString::fromStdString(message);
-      if (self)
-        QMetaObject::invokeMethod(
-            self.data(),
-            [self, fraction, text] {
-              if (self) Q_EMIT self->progressChanged(fraction, text);
-            },
-            Qt::QueuedConnection);
-    };
+    Progress progress = workerProgress(self, cancelFlag);
     // The engine's snapshot is copied once here (the worker) and shared read-only with the GUI thread.
     progress.snapshot = [self, sequence = 0](const std::any& partial) mutable {
       auto snap = std::make_shared<MatchSnapshot>();
@@ -53,15 +43,10 @@ bool MatchRunner::start(const BlowSignals& blow, const MatchRequest& request) {
         return;  // a partial result the views do not know
       snap->sequence = ++sequence;
       MatchSnapshotPtr shared = std::move(snap);
-      if (self)
-        QMetaObject::invokeMethod(
-            self.data(),
-            [self, shared] {
-              if (!self) return;
-              ++self->m_snapshots;
-              Q_EMIT self->snapshotPosted(shared);
-            },
-            Qt::QueuedConnection);
+      postTo(self, [shared](MatchRunner* r) {
+        ++r->m_snapshots;
+        Q_EMIT r->snapshotPosted(shared);
+      });
     };
     std::shared_ptr<const MatchReport> report;
     QString error;
@@ -71,22 +56,17 @@ bool MatchRunner::start(const BlowSignals& blow, const MatchRequest& request) {
       error = QString::fromStdString(e.what());
     }
     // The destructor waits for this worker, so the runner is still alive here.
-    if (!self) return;
-    QMetaObject::invokeMethod(
-        self.data(),
-        [self, report, error] {
-          if (!self) return;
-          self->m_running = false;
-          if (report) {
-            self->m_lastRun = report;
-            // A cancelled run keeps the previous complete result (issue 4: cancel leaves it untouched).
-            if (!report->cancelled || !self->m_last || self->m_last->cancelled) self->m_last = report;
-            Q_EMIT self->finished();
-          } else {
-            Q_EMIT self->failed(error);
-          }
-        },
-        Qt::QueuedConnection);
+    postTo(self, [report, error](MatchRunner* r) {
+      r->m_running = false;
+      if (report) {
+        r->m_lastRun = report;
+        // A cancelled run keeps the previous complete result (issue 4: cancel leaves it untouched).
+        if (!report->cancelled || !r->m_last || r->m_last->cancelled) r->m_last = report;
+        Q_EMIT r->finished();
+      } else {
+        Q_EMIT r->failed(error);
+      }
+    });
   }));
   return true;
 }
