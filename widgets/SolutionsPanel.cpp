@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QInputDialog>
@@ -21,8 +22,18 @@ SolutionsPanel::SolutionsPanel(QWidget* parent) : QWidget(parent) {
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);
   m_table->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
   m_table->verticalHeader()->setVisible(false);
-  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  m_table->horizontalHeader()->setSectionResizeMode(SolutionListModel::Name, QHeaderView::Stretch);
+  // Fixed widths from the font for the short columns and the rest for the name: ResizeToContents
+  // measured the columns before the results arrived and cut the MQ column to "0..." (1600 x 1000).
+  QHeaderView* header = m_table->horizontalHeader();
+  header->setSectionResizeMode(QHeaderView::Interactive);
+  header->setSectionResizeMode(SolutionListModel::Name, QHeaderView::Stretch);
+  const QFontMetrics fm(m_table->font());
+  const std::pair<int, const char*> samples[] = {{SolutionListModel::Compare, "Overlay"},
+                                                 {SolutionListModel::Method, "Method"},
+                                                 {SolutionListModel::Capacity, "R_o (kip)  "},
+                                                 {SolutionListModel::Quality, "0.00000"}};
+  for (const auto& [column, sample] : samples)
+    header->resizeSection(column, fm.horizontalAdvance(QString::fromLatin1(sample)) + 3 * fm.averageCharWidth());
   connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& now, const QModelIndex&) {
             updateButtons();

@@ -4,10 +4,13 @@
 // computes them; moving S0 keeps S_o, so they are equal) and that the overlay shows both computed forces.
 // Also the golden images of the main window after that automatic match and of the resistance editor.
 
+#include <QFontMetrics>
+#include <QHeaderView>
 #include <QImage>
 #include <QPixmap>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTableView>
 
 #include "../widgets/ImageCompare.h"
 #include "GuiFixture.h"
@@ -105,6 +108,25 @@ TEST_F(DataSet12, GoldenMainWindowAndResistanceEditorAfterTheAutomaticMatch) {
   ASSERT_TRUE(m_window->raiseView(QStringLiteral("editor")));
   QCoreApplication::processEvents();
   expectGolden(*m_window->inspection()->editor(), "gui_resistance_editor.png", m_tmp.path());
+}
+
+// Regression: the Solutions table cut the MQ column to "0..." at 1600 x 1000 once a run had finished (its
+// columns were fitted to their contents before the results arrived).
+TEST_F(DataSet12, SolutionsTableShowsEveryColumnInFullAfterTheAutomaticMatch) {
+  ASSERT_TRUE(openToledo());
+  m_window->show();
+  ASSERT_EQ(match(QStringLiteral("auto")), 0);
+  QCoreApplication::processEvents();
+  auto* table = m_window->solutions()->panel()->findChild<QTableView*>();
+  ASSERT_NE(table, nullptr);
+  const dm::SolutionListModel* model = m_window->solutions()->panel()->model();
+  ASSERT_GE(model->rowCount(), 1);
+  const QFontMetrics fm(table->font());
+  for (int c = 0; c < dm::SolutionListModel::ColumnCount; ++c) {
+    const QString text = model->data(model->index(0, c), Qt::DisplayRole).toString();
+    EXPECT_GE(table->columnWidth(c), fm.horizontalAdvance(text)) << "column " << c << ": " << qPrintable(text);
+  }
+  EXPECT_LE(table->horizontalHeader()->length(), table->viewport()->width()) << "no column outside the view";
 }
 
 }  // namespace
