@@ -17,8 +17,8 @@ QString windowCaption(const DisagreementWindow& window, units::System system);
 
 //! A read-only table with the columns kBefore (the thesis's model), kAfter (with the chosen effects) and kChange.
 //! Rows: kRowQuality (MQ), kRowE1..kRowE3 (mean Error Delta, A3.74, with the limits CR1-CR3), kRowCapacity
-//! (R_o = S_o + S_p), then one row per disagreement window from kFirstWindowRow on (mean |measured - computed|
-//! over the window). Forces in kN (SI) or kip (US).
+//! (R_o = S_o + S_p), kRowShaft and kRowToe (its split), then one row per disagreement window from kFirstWindowRow on
+//! (mean |measured - computed| over the window). Forces in kN (SI) or kip (US).
 class GapSummaryTable : public QTableWidget {
   Q_OBJECT
 
@@ -26,7 +26,7 @@ class GapSummaryTable : public QTableWidget {
   //! Columns (the row titles are the vertical header).
   enum Column { kBefore, kAfter, kChange, kColumnCount };
   //! Fixed rows.
-  enum FixedRow { kRowQuality, kRowE1, kRowE2, kRowE3, kRowCapacity, kFirstWindowRow };
+  enum FixedRow { kRowQuality, kRowE1, kRowE2, kRowE3, kRowCapacity, kRowShaft, kRowToe, kFirstWindowRow };
 
   //! An empty table.
   explicit GapSummaryTable(QWidget* parent = nullptr);

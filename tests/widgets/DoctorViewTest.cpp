@@ -201,6 +201,10 @@ TEST(DoctorView, SummaryShowsTheGapBeforeAndAfter) {
             QStringLiteral("%1 kN").arg(d.baseline.capacity() / 1000.0, 0, 'f', 0));
   EXPECT_EQ(s.cellText(T::kRowCapacity, T::kAfter),
             QStringLiteral("%1 kN").arg(d.final.capacity() / 1000.0, 0, 'f', 0));
+  EXPECT_EQ(s.cellText(T::kRowShaft, T::kAfter),
+            QStringLiteral("%1 kN").arg(d.final.shaftCapacity() / 1000.0, 0, 'f', 0));
+  EXPECT_EQ(s.cellText(T::kRowToe, T::kBefore),
+            QStringLiteral("%1 kN").arg(d.baseline.toeCapacity() / 1000.0, 0, 'f', 0));
   ASSERT_EQ(s.rowCount(), T::kFirstWindowRow + static_cast<int>(d.windowResiduals.size()));
   for (std::size_t w = 0; w < d.windowResiduals.size(); ++w) {
     const int row = T::kFirstWindowRow + static_cast<int>(w);
