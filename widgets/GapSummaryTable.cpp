@@ -107,10 +107,12 @@ void GapSummaryTable::rebuild() {
   setRow(kRowCapacity, tr("Capacity R_o"), u.forceText(d.baseline.capacity(), 0), u.forceText(d.final.capacity(), 0),
          relativeChange(d.baseline.capacity(), d.final.capacity()), tr("R_o = S_o + S_p (A3.7)"));
   // The split as well: a missing effect can leave R_o right with the resistance in the wrong place.
-  setRow(kRowShaft, tr("  shaft"), u.forceText(d.baseline.shaftCapacity(), 0), u.forceText(d.final.shaftCapacity(), 0),
-         relativeChange(d.baseline.shaftCapacity(), d.final.shaftCapacity()), tr("R_o less the toe's share"));
-  setRow(kRowToe, tr("  toe"), u.forceText(d.baseline.toeCapacity(), 0), u.forceText(d.final.toeCapacity(), 0),
-         relativeChange(d.baseline.toeCapacity(), d.final.toeCapacity()), tr("The toe's S0 with its share of S_p"));
+  setRow(kRowShaft, tr("Shaft share of R_o"), u.forceText(d.baseline.shaftCapacity(), 0),
+         u.forceText(d.final.shaftCapacity(), 0), relativeChange(d.baseline.shaftCapacity(), d.final.shaftCapacity()),
+         tr("R_o less the toe's share"));
+  setRow(kRowToe, tr("Toe share of R_o"), u.forceText(d.baseline.toeCapacity(), 0),
+         u.forceText(d.final.toeCapacity(), 0), relativeChange(d.baseline.toeCapacity(), d.final.toeCapacity()),
+         tr("The toe's S0 with its share of S_p"));
   for (std::size_t w = 0; w < d.windowResiduals.size(); ++w) {
     const WindowResidual& r = d.windowResiduals[w];
     setRow(kFirstWindowRow + static_cast<int>(w),

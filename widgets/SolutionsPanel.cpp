@@ -1,7 +1,9 @@
 #include "widgets/SolutionsPanel.h"
 
+#include <algorithm>
 #include <utility>
 
+#include <QEvent>
 #include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -22,18 +24,16 @@ SolutionsPanel::SolutionsPanel(QWidget* parent) : QWidget(parent) {
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);
   m_table->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
   m_table->verticalHeader()->setVisible(false);
-  // Fixed widths from the font for the short columns and the rest for the name: ResizeToContents
-  // measured the columns before the results arrived and cut the MQ column to "0..." (1600 x 1000).
-  QHeaderView* header = m_table->horizontalHeader();
-  header->setSectionResizeMode(QHeaderView::Interactive);
-  header->setSectionResizeMode(SolutionListModel::Name, QHeaderView::Stretch);
-  const QFontMetrics fm(m_table->font());
-  const std::pair<int, const char*> samples[] = {{SolutionListModel::Compare, "Overlay"},
-                                                 {SolutionListModel::Method, "Method"},
-                                                 {SolutionListModel::Capacity, "R_o (kip)  "},
-                                                 {SolutionListModel::Quality, "0.00000"}};
-  for (const auto& [column, sample] : samples)
-    header->resizeSection(column, fm.horizontalAdvance(QString::fromLatin1(sample)) + 3 * fm.averageCharWidth());
+  // The short columns are fitted by fitColumns() whenever rows or values change and the name takes the
+  // rest: ResizeToContents measured before the results arrived and cut the MQ column to "0..." (1600 x 1000).
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+  m_table->horizontalHeader()->setSectionResizeMode(SolutionListModel::Name, QHeaderView::Stretch);
+  for (auto signal : {&QAbstractItemModel::rowsInserted, &QAbstractItemModel::rowsRemoved})
+    connect(m_model, signal, this, &SolutionsPanel::fitColumns);
+  connect(m_model, &QAbstractItemModel::modelReset, this, &SolutionsPanel::fitColumns);
+  connect(m_model, &QAbstractItemModel::dataChanged, this, &SolutionsPanel::fitColumns);
+  connect(m_model, &QAbstractItemModel::headerDataChanged, this, &SolutionsPanel::fitColumns);
+  fitColumns();
   connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& now, const QModelIndex&) {
             updateButtons();
@@ -117,6 +117,28 @@ void SolutionsPanel::renameWithDialog() {
   if (ok && !m_model->rename(row, name))
     QMessageBox::warning(this, QStringLiteral("Rename solution"),
                          QStringLiteral("The name must be non-empty and differ from the blow's other solutions."));
+}
+
+void SolutionsPanel::changeEvent(QEvent* event) {
+  QWidget::changeEvent(event);
+  if (event->type() == QEvent::FontChange) fitColumns();
+}
+
+void SolutionsPanel::fitColumns() {
+  QHeaderView* header = m_table->horizontalHeader();
+  // Widest of the header, the rows and a typical value (the rows are measured only when shown).
+  const QFontMetrics fm(m_table->font());
+  const int pad = 3 * fm.averageCharWidth();
+  const std::pair<int, QString> typical[] = {{SolutionListModel::Compare, QString()},
+                                             {SolutionListModel::Method, QStringLiteral("inspection")},
+                                             {SolutionListModel::Capacity, QStringLiteral("99999")},
+                                             {SolutionListModel::Quality, QStringLiteral("0.0000")}};
+  for (const auto& [column, sample] : typical) {
+    const int w = std::max({header->sectionSizeHint(column),
+                            static_cast<const QAbstractItemView*>(m_table)->sizeHintForColumn(column),
+                            fm.horizontalAdvance(sample) + pad});
+    if (header->sectionSize(column) != w) header->resizeSection(column, w);
+  }
 }
 
 void SolutionsPanel::updateButtons() {

@@ -47,9 +47,13 @@ class SolutionsPanel : public QWidget {
   //! The current row changed (-1: none).
   void currentSolutionChanged(int row);
 
+ protected:
+  void changeEvent(QEvent* event) override;  // refits the columns to a new font
+
  private:
   void renameWithDialog();
   void updateButtons();
+  void fitColumns();  //!< short columns as wide as their header and values
 
   SolutionListModel* m_model = nullptr;
   QTableView* m_table = nullptr;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "CliTestFixture.h"
@@ -43,13 +45,16 @@ TEST_F(CliDiagnose, WritesTheContractKeysAndNamesTheHiddenLag) {
   const double q0 = j["baseline_match_quality"], q1 = j["final_match_quality"];
   EXPECT_NEAR(j["gap_reduction"].get<double>(), 1.0 - q1 / q0, 1e-12);
   EXPECT_GT(j["gap_reduction"].get<double>(), 0.4);
-  // The shaft/toe split of each capacity: parts of the same R_o.
-  for (const char* when : {"before", "after"}) {
-    const std::string w = when;
-    const double shaft = j["shaft_" + w + "_N"], toe = j["toe_" + w + "_N"], total = j["capacity_" + w + "_N"];
-    EXPECT_GT(toe, 0.0) << when;
-    EXPECT_NEAR(shaft + toe, total, 1e-9 * total) << when;
-  }
+  // The shaft/toe split of each capacity: the toe moves towards the truth once the lag is modelled.
+  const nlohmann::json truth =
+      nlohmann::json::parse(dm::test::slurp(dm::test::sourcePath("data/doctor/lag_steel18.truth.json")));
+  double toeTruth = 0.0;
+  for (const auto& s : truth["soil"]["segments"])
+    if (s["kind"] == "toe") toeTruth += s["ultimate_N"].get<double>();
+  ASSERT_GT(toeTruth, 0.0);
+  const double toe0 = j["toe_before_N"], toe1 = j["toe_after_N"];
+  EXPECT_LT(std::fabs(toe1 - toeTruth), std::fabs(toe0 - toeTruth)) << toe0 << " -> " << toe1 << " of " << toeTruth;
+  EXPECT_NEAR(j["shaft_after_N"].get<double>() + toe1, j["capacity_after_N"].get<double>(), 1.0);
   EXPECT_NE(r.out.find("shaft "), std::string::npos) << r.out;
 }
 

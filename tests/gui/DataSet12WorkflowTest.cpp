@@ -117,16 +117,19 @@ TEST_F(DataSet12, SolutionsTableShowsEveryColumnInFullAfterTheAutomaticMatch) {
   m_window->show();
   ASSERT_EQ(match(QStringLiteral("auto")), 0);
   QCoreApplication::processEvents();
-  auto* table = m_window->solutions()->panel()->findChild<QTableView*>();
+  dm::SolutionsPanel* panel = m_window->solutions()->panel();
+  ASSERT_EQ(panel->model()->duplicate(0), 1);  // method "inspection", the widest method name
+  QCoreApplication::processEvents();
+  const QAbstractItemView* table = panel->findChild<QTableView*>();  // sizeHintForColumn is public here
   ASSERT_NE(table, nullptr);
-  const dm::SolutionListModel* model = m_window->solutions()->panel()->model();
-  ASSERT_GE(model->rowCount(), 1);
-  const QFontMetrics fm(table->font());
+  ASSERT_EQ(table->model()->rowCount(), 2);
+  const QHeaderView* header = panel->findChild<QTableView*>()->horizontalHeader();
   for (int c = 0; c < dm::SolutionListModel::ColumnCount; ++c) {
-    const QString text = model->data(model->index(0, c), Qt::DisplayRole).toString();
-    EXPECT_GE(table->columnWidth(c), fm.horizontalAdvance(text)) << "column " << c << ": " << qPrintable(text);
+    // sizeHintForColumn: the widest row text with the cell's padding, as the delegate paints it.
+    EXPECT_GE(header->sectionSize(c), table->sizeHintForColumn(c)) << "column " << c;
+    EXPECT_GE(header->sectionSize(c), header->sectionSizeHint(c)) << "header of column " << c;
   }
-  EXPECT_LE(table->horizontalHeader()->length(), table->viewport()->width()) << "no column outside the view";
+  EXPECT_LE(header->length(), table->viewport()->width()) << "no column outside the view";
 }
 
 }  // namespace
