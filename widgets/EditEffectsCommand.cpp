@@ -1,31 +1,11 @@
 #include "widgets/EditEffectsCommand.h"
 
-#include <utility>
-
 #include "widgets/InspectionSession.h"
 
 namespace dm {
 
-EditEffectsCommand::EditEffectsCommand(InspectionSession* session, ModelEffects before, ModelEffects after,
-                                       const QString& text, int mergeKey, QUndoCommand* parent)
-    : QUndoCommand(text, parent),
-      m_session(session),
-      m_before(std::move(before)),
-      m_after(std::move(after)),
-      m_mergeKey(mergeKey < 0 ? -1 : mergeKey) {}
-
-void EditEffectsCommand::undo() { m_session->restoreEffects(m_before); }
-
-void EditEffectsCommand::redo() { m_session->restoreEffects(m_after); }
-
-int EditEffectsCommand::id() const { return m_mergeKey < 0 ? -1 : kMergeableId; }
-
-bool EditEffectsCommand::mergeWith(const QUndoCommand* other) {
-  const auto* next = dynamic_cast<const EditEffectsCommand*>(other);
-  if (next == nullptr || m_mergeKey < 0 || next->m_mergeKey != m_mergeKey || next->m_session != m_session) return false;
-  m_after = next->m_after;
-  setObsolete(identical(m_before, m_after));
-  return true;
+void EditEffectsCommand::apply(InspectionSession* session, const ModelEffects& effects) {
+  session->restoreEffects(effects);
 }
 
 bool EditEffectsCommand::identical(const ModelEffects& a, const ModelEffects& b) {
