@@ -234,31 +234,28 @@ void TraceView::updateDerivedMarkers(double tMax_x) {
                     Qt::AlignTop | Qt::AlignRight);
 }
 
-void TraceView::setUnitSystem(units::System system) {
-  if (system == m_system) return;
-  m_system = system;
+bool TraceView::redrawTraces() {
   setAxisTitles();
   if (!m_hasBlow) {
     replot();
-    return;
+    return false;
   }
   drawCurves();
   drawChannels();
   updateRawForce();
-  rescale();
+  return true;
+}
+
+void TraceView::setUnitSystem(units::System system) {
+  if (system == m_system) return;
+  m_system = system;
+  if (redrawTraces()) rescale();
 }
 
 void TraceView::setTimeAxis(TimeAxis axis) {
   if (axis == m_axis) return;
   m_axis = axis;
-  setAxisTitles();
-  if (!m_hasBlow) {
-    replot();
-    return;
-  }
-  drawCurves();
-  drawChannels();
-  updateRawForce();
+  if (!redrawTraces()) return;
   setMarkerValue(kTMax, displayX(m_tMax_s));
   updateDerivedMarkers(displayX(m_tMax_s));
   rescale();

@@ -105,6 +105,9 @@ class TraceView : public PlotView {
   void drawChannels();
   void syncLegend();
   void setAxisTitles();
+  //! Axis titles, curves, channels and the raw force in the current units and time axis; false (after a
+  //! replot) without a blow.
+  bool redrawTraces();
   [[nodiscard]] double interpolate(const Eigen::VectorXd& y, double t_s) const;
 
   std::shared_ptr<const Eigen::VectorXd> m_t;
