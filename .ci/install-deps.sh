@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages DeltaMatch needs, only those that are missing.
 # Used by both README commands and by CI. Needs root (or sudo) when something is missing.
 set -euo pipefail
-pkgs=(build-essential cmake ninja-build pkg-config
+pkgs=(build-essential cmake ninja-build pkg-config git
       libeigen3-dev nlohmann-json3-dev libcsv-dev libcli11-dev
       libgtest-dev libgmock-dev libbenchmark-dev
       qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev
