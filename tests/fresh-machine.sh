@@ -107,6 +107,8 @@ new_root() {
     [ -f "$f" ] && grep -qE '^[[:space:]]*Acquire::(http|https)?::?[Pp]roxy|Check-Valid-Until' "$f" &&
       cp "$f" "$r/etc/apt/apt.conf.d/"
   done
+  # The throwaway root's apt runs as root: the shared download cache below is not the _apt user's.
+  echo 'APT::Sandbox::User "root";' >"$r/etc/apt/apt.conf.d/00deltamatch-fresh"
   mount -t proc proc "$r/proc"
   mount --rbind /dev "$r/dev"
   mount --make-rslave "$r/dev"
