@@ -1,4 +1,4 @@
-// deltamatch-cli batch RECORD... [--jobs K] [--method auto|thesis] [--elements N] --json OUT
+// deltamatch-cli batch RECORD... [--jobs K] [--method auto|thesis] [--elements N] [--pile-model M] --json OUT
 //
 // Blows are matched in the order given, each starting from the previous blow's solution. With --jobs K
 // the list is cut into K contiguous runs matched in parallel (one core each); the first blow of every
@@ -71,11 +71,14 @@ void registerBatch(CLI::App& app) {
   auto method = std::make_shared<std::string>("auto");
   auto elements = std::make_shared<int>(10);
   auto json = std::make_shared<std::string>();
+  auto pileModel = std::make_shared<std::string>("characteristics");
   cmd->add_option("RECORD", *records, "deltamatch-record CSV files, in blow order")->required();
   cmd->add_option("--jobs", *jobs, "parallel runs (default 1)")->check(CLI::Range(1, 64));
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
   cmd->add_option("--json", *json, "output JSON")->required();
+  cmd->add_option("--pile-model", *pileModel, "characteristics (default: no numerical dispersion) or lumped (App. A1)")
+      ->check(CLI::IsMember({"characteristics", "lumped"}));
   cmd->callback([=] {
     // Read and condition everything first: a bad file stops the batch before any work (exit 2).
     std::vector<BlowInput> inputs;
@@ -95,6 +98,7 @@ void registerBatch(CLI::App& app) {
         MatchRequest req;
         req.method = parseMatchMethod(*method);
         req.elements = *elements;
+        req.pileModel = parsePileModelKind(*pileModel);
         req.optimizer.threads = 1;  // one core per run: --jobs decides the parallelism
         if (i > begin &&
             !samePile(inputs[static_cast<std::size_t>(i)].blow.pile, inputs[static_cast<std::size_t>(i - 1)].blow.pile))

@@ -13,9 +13,10 @@ void registerMatch(CLI::App& app);     // match RECORD [--method auto|thesis] [-
 void registerBatch(CLI::App& app);     // batch RECORD... [--jobs K] [--method ..] [--elements N] --json OUT
 void registerStats(
     CLI::App& app);  // stats TABLE.csv --x COLUMN --y COLUMN [--exclude ROWS] [--sigma n-2|n] [--json OUT]
-void registerTwins(CLI::App& app);   // twins [--thesis DIR] [--shear SPLIT.csv] [--out DIR]
-void registerImport(CLI::App& app);  // import FILE --spec MAPPING.json --out RECORD.csv
-void registerReport(CLI::App& app);  // report RECORD... --out DIR [--format ..] [--method ..] [--units ..]
+void registerTwins(CLI::App& app);        // twins [--thesis DIR] [--shear SPLIT.csv] [--out DIR]
+void registerRecoverySet(CLI::App& app);  // recovery-set --out DIR [--seed S] [--count N] [--pile-model M]
+void registerImport(CLI::App& app);       // import FILE --spec MAPPING.json --out RECORD.csv
+void registerReport(CLI::App& app);       // report RECORD... --out DIR [--format ..] [--method ..] [--units ..]
 void registerCalc(CLI::App& app);
 void registerDiagnose(CLI::App& app);  // diagnose RECORD [--json OUT] [--elements N] [--units si|us]    // calc
                                        // <calculator> ... (field calculators, thesis Ch. IV and App. B)

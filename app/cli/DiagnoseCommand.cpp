@@ -1,4 +1,5 @@
-// deltamatch-cli diagnose RECORD [--json OUT] [--elements N] [--units si|us] [--curves] [--candidates LIST|all]
+// deltamatch-cli diagnose RECORD [--json OUT] [--elements N] [--pile-model M] [--units si|us] [--curves] [--candidates
+// LIST|all]
 
 #include <cstdio>
 #include <iostream>
@@ -48,10 +49,13 @@ void registerDiagnose(CLI::App& app) {
   auto unitsText = std::make_shared<std::string>("si");
   auto curves = std::make_shared<bool>(false);
   auto candidates = std::make_shared<std::string>();
+  auto pileModel = std::make_shared<std::string>("characteristics");
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--json", *json, "write the diagnosis as JSON (keys in README)");
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 100));
   cmd->add_option("--units", *unitsText, "units of the printed summary: si (default) or us");
+  cmd->add_option("--pile-model", *pileModel, "characteristics (default: no numerical dispersion) or lumped (App. A1)")
+      ->check(CLI::IsMember({"characteristics", "lumped"}));
   cmd->add_flag("--curves", *curves, "add the overlay curves (measured, baseline, final force) to the JSON");
   cmd->add_option("--candidates", *candidates,
                   "effects to screen, comma-separated catalogue names, or 'all' (default: all but smith_damping)");
@@ -66,6 +70,7 @@ void registerDiagnose(CLI::App& app) {
     const BlowSignals blow = condition(rec);
     DiagnoseParams p;
     p.elements = *elements;
+    p.pileModel = parsePileModelKind(*pileModel);
     p.units = sys;
     if (*candidates == "all") {
       for (const EffectInfo& e : effectCatalogue()) p.candidates.push_back(e.kind);

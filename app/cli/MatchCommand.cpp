@@ -1,4 +1,5 @@
-// deltamatch-cli match RECORD [--method auto|thesis] [--elements N] [--json OUT] [--load-test FILE]
+// deltamatch-cli match RECORD [--method auto|thesis] [--elements N] [--pile-model characteristics|lumped] [--json OUT]
+// [--load-test FILE]
 //                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects]
 
 #include <cmath>
@@ -23,9 +24,14 @@ namespace dm::cli {
 namespace {
 void printSummary(const std::string& file, const MatchReport& r) {
   const Solution& s = r.solution;
-  std::printf("%s: method %s, %d elements\n", file.c_str(), toString(r.method), s.soil.size());
-  std::printf("  capacity R_o = %.1f kN  (range %.1f .. %.1f kN; S_p = %.1f kN)\n", s.capacity() / 1e3,
-              s.capacityRange_N[0] / 1e3, s.capacityRange_N[1] / 1e3, s.precompression_N / 1e3);
+  std::printf("%s: method %s, %d elements, %s pile model\n", file.c_str(), toString(r.method), s.soil.size(),
+              toString(s.pileModel));
+  if (s.capacityRange_N[1] > 0.0)
+    std::printf("  capacity R_o = %.1f kN  (range %.1f .. %.1f kN; S_p = %.1f kN)\n", s.capacity() / 1e3,
+                s.capacityRange_N[0] / 1e3, s.capacityRange_N[1] / 1e3, s.precompression_N / 1e3);
+  else
+    std::printf("  capacity R_o = %.1f kN  (range not known; S_p = %.1f kN)\n", s.capacity() / 1e3,
+                s.precompression_N / 1e3);
   std::printf("  shear S_o = %.1f kN: shaft %.1f kN, toe %.1f kN; max damping %.1f kN\n", s.shearTotal() / 1e3,
               s.shaft() / 1e3, s.toe() / 1e3, s.maxDamping_N / 1e3);
   std::printf("  match quality %.4f; E1 %.1f (CR1 %.1f), E2 %.1f (CR2 %.1f), E3 %.1f (CR3 %.1f) kN\n",
@@ -81,10 +87,13 @@ void registerMatch(CLI::App& app) {
   auto loadTest = std::make_shared<std::string>();
   auto effects = std::make_shared<std::vector<std::string>>();
   auto fitEffects = std::make_shared<bool>(false);
+  auto pileModel = std::make_shared<std::string>("characteristics");
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
   cmd->add_option("--json", *json, "write the result as JSON (keys in README)");
+  cmd->add_option("--pile-model", *pileModel, "characteristics (default: no numerical dispersion) or lumped (App. A1)")
+      ->check(CLI::IsMember({"characteristics", "lumped"}));
   cmd->add_option("--load-test", *loadTest,
                   "field static load test (deltamatch-loadtest CSV): adds R_d and the bounds of (3.4)");
   cmd->add_option("--effect", *effects,
@@ -99,13 +108,14 @@ void registerMatch(CLI::App& app) {
     MatchRequest req;
     req.method = parseMatchMethod(*method);
     req.elements = *elements;
+    req.pileModel = parsePileModelKind(*pileModel);
     ModelEffects added;
     for (const std::string& e : *effects) added.add(parseEffectOption(e));
     if (!added.empty() && req.method != MatchMethod::Auto) throw InputError("--effect needs --method auto");
     MatchReport rep = matchBlow(blow, req);
     if (!added.empty()) {
       try {
-        const EffectMatchResult em = matchWithEffects(blow, req.elements, added, *fitEffects);
+        const EffectMatchResult em = matchWithEffects(blow, req.elements, added, *fitEffects, nullptr, req.pileModel);
         rep.solution = em.solution;
         rep.status = std::string("auto with ") + em.effects.describe();
         added = em.effects;

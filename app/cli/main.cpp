@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   dm::cli::registerStats(app);
   dm::cli::registerCalc(app);
   dm::cli::registerTwins(app);
+  dm::cli::registerRecoverySet(app);
   dm::cli::registerReport(app);
   dm::cli::registerImport(app);
   dm::cli::registerDiagnose(app);

@@ -2,12 +2,14 @@
 
 #include <exception>
 #include <stdexcept>
+#include <utility>
 
 #include <QDate>
 #include <QInputDialog>
 #include <QMenu>
 
 #include <QAction>
+#include <QActionGroup>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QMainWindow>
@@ -66,6 +68,18 @@ AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QM
     m_doctorDock->raise();
     m_doctor->startDiagnosis();  // it runs on its own worker
   });
+  QMenu* pileModels = analysis->addMenu(QStringLiteral("&Pile model"));
+  m_pileModelActions = new QActionGroup(this);
+  for (const auto& [kind, label] :
+       {std::pair{PileModelKind::Characteristics, QStringLiteral("&Characteristics (no numerical dispersion)")},
+        std::pair{PileModelKind::Lumped, QStringLiteral("&Lumped masses (App. A1)")}}) {
+    QAction* a = pileModels->addAction(label);
+    a->setCheckable(true);
+    a->setChecked(kind == m_pileModel);
+    a->setData(static_cast<int>(kind));
+    m_pileModelActions->addAction(a);
+    connect(a, &QAction::triggered, this, [this, k = kind] { setPileModel(k); });
+  }
   analysis->addSeparator();
   QAction* loadTest = analysis->addAction(QStringLiteral("Open field &load test\u2026"));
   connect(loadTest, &QAction::triggered, this, &AnalysisController::openLoadTestWithDialog);
@@ -129,8 +143,14 @@ void AnalysisController::setBlow(const Record& record, const QString& path, cons
   updateActions();
 }
 
+void AnalysisController::setPileModel(PileModelKind kind) {
+  for (QAction* a : m_pileModelActions->actions()) a->setChecked(a->data().toInt() == static_cast<int>(kind));
+  m_pileModel = kind;
+}
+
 bool AnalysisController::startMatch(const QString& method) {
   MatchRequest request;
+  request.pileModel = m_pileModel;
   try {
     request.method = parseMatchMethod(method.toStdString());
   } catch (const std::invalid_argument&) {
@@ -150,6 +170,7 @@ bool AnalysisController::startMatch(const MatchRequest& request) {
   try {
     ForwardModelParams fp;
     fp.elements = request.elements;
+    fp.pileModel = request.method == MatchMethod::Thesis ? PileModelKind::Lumped : request.pileModel;
     m_monitor->setBlow(*m_blow, fp);
   } catch (const std::invalid_argument& e) {
     m_window->statusBar()->showMessage(QStringLiteral("Cannot match: %1").arg(e.what()));

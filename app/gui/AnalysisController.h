@@ -17,6 +17,7 @@
 #include "units/Units.h"
 
 class QAction;
+class QActionGroup;
 class QDockWidget;
 class QMainWindow;
 class QMenu;
@@ -64,6 +65,9 @@ class AnalysisController : public QObject {
   [[nodiscard]] const MatchRequest& lastRequest() const { return m_request; }
   //! Path of the field load test read last (empty when none).
   [[nodiscard]] const QString& loadTestPath() const { return m_loadTestPath; }
+  //! The pile model of new automatic matches and diagnoses (Analysis \u2192 Pile model; saved in the project).
+  [[nodiscard]] PileModelKind pileModel() const { return m_pileModel; }
+  void setPileModel(PileModelKind kind);
   //! The static view in the dock.
   [[nodiscard]] StaticView* staticView() const { return m_static; }
   //! The dock holding the static view.
@@ -117,6 +121,8 @@ class AnalysisController : public QObject {
   std::optional<BlowSignals> m_blow;
   std::optional<LoadTestCurve> m_loadTest;
   QString m_loadTestPath;
+  PileModelKind m_pileModel = PileModelKind::Characteristics;
+  QActionGroup* m_pileModelActions = nullptr;
   std::shared_ptr<const MatchReport> m_report;
 };
 

@@ -53,6 +53,7 @@ ForwardModelParams InspectionController::forwardParams(const Solution& s) {
   // As matched: the defaults of matching with the solution's element count.
   ForwardModelParams fp;
   fp.elements = s.soil.size();
+  fp.pileModel = s.pileModel;  // re-analysed on the model it was found with
   return fp;
 }
 

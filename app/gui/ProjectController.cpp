@@ -141,6 +141,7 @@ Project ProjectController::savedProject() const {
   Project p = m_project;
   if (p.name.empty()) p.name = QFileInfo(m_window->recordPath()).completeBaseName().toStdString();
   p.units = m_window->unitSystem();
+  p.pileModel = m_window->analysis()->pileModel();
   if (!m_window->analysis()->loadTestPath().isEmpty())
     p.loadTestPath = m_window->analysis()->loadTestPath().toStdString();
   return p;
@@ -159,6 +160,7 @@ bool ProjectController::adopt(Project p, const QString& path, bool modified, QSt
       m_window->statusBar()->showMessage(QStringLiteral("Load test not loaded: %1").arg(ltError), 10000);
   }
   const units::System system = p.units;
+  m_window->analysis()->setPileModel(p.pileModel);
   m_project = std::move(p);
   m_path = path;
   m_current = 0;

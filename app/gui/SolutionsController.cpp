@@ -73,6 +73,7 @@ bool SolutionsController::evaluateMissing(std::vector<ProjectSolution>& solution
     try {
       ForwardModelParams fp;
       fp.elements = s.soil.size();
+      fp.pileModel = s.pileModel;
       s.precompression_N = m_window->blow().precompression_N;
       const SolutionSignals sig = simulateSolution(m_window->blow(), s, fp);
       s.quality = sig.quality;

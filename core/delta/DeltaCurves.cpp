@@ -66,7 +66,7 @@ double stepShearDelta(double t, double ultimate_N, double depth_m, double length
   return ultimate_N * sum;
 }
 
-ResistanceDelta simulatedResistanceDelta(const LumpedMassSolver& solver, const Eigen::Ref<const Eigen::VectorXd>& t,
+ResistanceDelta simulatedResistanceDelta(const PileSolver& solver, const Eigen::Ref<const Eigen::VectorXd>& t,
                                          const Eigen::Ref<const Eigen::VectorXd>& topAcceleration,
                                          const SoilModel& soil) {
   if (solver.params().boundary != TopBoundary::Velocity)

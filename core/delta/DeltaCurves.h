@@ -6,7 +6,7 @@
 
 #include "record/BlowSignals.h"
 #include "soil/SoilModel.h"
-#include "solver/LumpedMassSolver.h"
+#include "solver/PileSolver.h"
 
 namespace dm {
 
@@ -42,7 +42,7 @@ struct ResistanceDelta {
 
 //! Resistance Delta curve of \p soil by simulation: the top force with the prescribed top
 //! acceleration and the soil, minus the same run without soil (Ch. II.4).
-ResistanceDelta simulatedResistanceDelta(const LumpedMassSolver& solver, const Eigen::Ref<const Eigen::VectorXd>& t,
+ResistanceDelta simulatedResistanceDelta(const PileSolver& solver, const Eigen::Ref<const Eigen::VectorXd>& t,
                                          const Eigen::Ref<const Eigen::VectorXd>& topAcceleration,
                                          const SoilModel& soil);
 

@@ -261,10 +261,14 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
   ForwardModelParams fp;
   fp.elements = params.elements;
   fp.minPileMasses = params.pileMasses;
+  fp.pileModel = params.pileModel;
   const ForwardModel model(blow, fp);
+  fp.pileModel = PileModelKind::Lumped;
+  fp.minPileMasses = ForwardModelParams{}.minPileMasses;
+  const ForwardModel thesisModel(blow, fp);  // the thesis routine's prediction, as in matchBlow
   Progress cancelOnly;
   if (progress) cancelOnly.isCancelled = progress->isCancelled;
-  const ThesisResult prediction = ThesisRoutine(model, ThesisRoutineParams{}).run(&cancelOnly);
+  const ThesisResult prediction = ThesisRoutine(thesisModel, ThesisRoutineParams{}).run(&cancelOnly);
   OptimizerParams baseParams;
   baseParams.computeRanges = false;
   const OptimizerResult base = Optimizer(model, baseParams).run(prediction.solution.soil, &cancelOnly);

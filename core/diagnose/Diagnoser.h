@@ -22,6 +22,9 @@ struct DiagnoseParams {
   //! to bias the refit (damping_drop on data/doctor/drop_conc20: capacity +10 % on 40 masses, -2 % on 60).
   //! The cost grows with the square of the masses (the time step shrinks with them).
   int pileMasses = 60;
+  //! The pile model of the base fit, the screening and the refits (the thesis routine's prediction is
+  //! lumped, as in matching). pileMasses applies to the lumped model only.
+  PileModelKind pileModel = PileModelKind::Characteristics;
   int maxRounds = 3;
   //! A candidate is significant when its BIC gain exceeds minScore ("strong evidence", Kass and Raftery)
   //! and it removes at least minImprovement of the round's gap (MQ).

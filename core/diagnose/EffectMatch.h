@@ -8,6 +8,8 @@
 #include "match/Solution.h"
 #include "record/BlowSignals.h"
 
+#include "solver/PileSolver.h"
+
 namespace dm {
 
 //! The match with effects.
@@ -21,6 +23,7 @@ struct EffectMatchResult {
 //! model; with \p fitEffects their parameters are fitted from the given values, else held. Throws
 //! std::invalid_argument for unusable input or effect values outside their bounds.
 EffectMatchResult matchWithEffects(const BlowSignals& blow, int elements, const ModelEffects& effects, bool fitEffects,
-                                   const Progress* progress = nullptr);
+                                   const Progress* progress = nullptr,
+                                   PileModelKind pileModel = PileModelKind::Characteristics);
 
 }  // namespace dm

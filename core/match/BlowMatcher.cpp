@@ -61,12 +61,16 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
   const auto t0 = std::chrono::steady_clock::now();
   ForwardModelParams fp;
   fp.elements = request.elements;
-  const ForwardModel model(blow, fp);
+  fp.pileModel = PileModelKind::Lumped;
+  const ForwardModel thesisModel(blow, fp);  // the thesis routine's C and E matrices are lumped (App. A1)
+  fp.pileModel = request.method == MatchMethod::Thesis ? PileModelKind::Lumped : request.pileModel;
+  const ForwardModel matchModel(blow, fp);
+  const ForwardModel& model = request.method == MatchMethod::Thesis ? thesisModel : matchModel;
   MatchReport rep;
   rep.method = request.method;
 
   if (request.method == MatchMethod::Thesis) {
-    const ThesisResult tr = ThesisRoutine(model, request.thesis).run(progress);
+    const ThesisResult tr = ThesisRoutine(thesisModel, request.thesis).run(progress);
     rep.solution = tr.solution;
     rep.iterations = tr.analyses;
     rep.cancelled = tr.cancelled;
@@ -77,7 +81,7 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
       start = *request.start;
     } else {
       // The optimizer starts from the thesis routine (issue contract) plus its seeded restarts.
-      start = ThesisRoutine(model, request.thesis).run(progress).solution.soil;
+      start = ThesisRoutine(thesisModel, request.thesis).run(progress).solution.soil;
     }
     const OptimizerResult opt = Optimizer(model, request.optimizer).run(start, progress);
     rep.solution = opt.solution;
@@ -85,8 +89,13 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
     rep.cancelled = opt.status == OptimizerStatus::Cancelled;
     rep.status = opt.stopReason;
   }
+  rep.solution.pileModel = model.pileModel();
   rep.elementDepth_m.resize(static_cast<std::size_t>(request.elements));
-  for (int e = 0; e < request.elements; ++e) rep.elementDepth_m[static_cast<std::size_t>(e)] = model.elementDepth(e);
+  rep.elementTopDepth_m.resize(static_cast<std::size_t>(request.elements));
+  for (int e = 0; e < request.elements; ++e) {
+    rep.elementDepth_m[static_cast<std::size_t>(e)] = model.elementDepth(e);
+    rep.elementTopDepth_m[static_cast<std::size_t>(e)] = model.elementMap().topDepth(e);
+  }
   rep.phases = simplifiedPhases(blow, request.caseDamping);
   const SolverResult fin = model.simulate(model.soilModel(rep.solution.soil));
   rep.maxTopDisplacement_m = fin.topDisplacement.maxCoeff();
@@ -110,16 +119,8 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
       share = (1.0 - w) * a.soilForce_N + w * b.soilForce_N;
       if (share.sum() > 0.0) share *= Sp / share.sum();
     }
-    // Back to soil elements (the inverse of the pile-mesh mapping: sum the masses of each element).
-    const int n = request.elements;
-    Eigen::VectorXd elementShare = Eigen::VectorXd::Zero(n);
-    const int masses = static_cast<int>(mesh.size());
-    const int sub = masses / n;
-    for (int j = 0; j < masses; ++j) {
-      int e = std::min(j / sub, n - 2);
-      if (j == masses - 1) e = n - 1;
-      elementShare(e) += share(j);
-    }
+    // Back to soil elements (the inverse of the pile-mesh mapping).
+    const Eigen::VectorXd elementShare = model.subdivisions() == 1 ? share : model.elementMap().gather(share);
     rep.solution.precompressionShare_N = elementShare;
     SoilParameters staticSoil = mesh;
     staticSoil.ultimate_N += share;

@@ -11,6 +11,7 @@
 #include "match/Solution.h"
 #include "match/ThesisRoutine.h"
 #include "record/BlowSignals.h"
+#include "solver/PileSolver.h"
 #include "statics/StaticCurve.h"
 
 namespace dm {
@@ -21,7 +22,11 @@ const char* toString(MatchMethod m);
 
 struct MatchRequest {
   MatchMethod method = MatchMethod::Auto;
-  int elements = 10;                    //!< soil elements (the thesis's N)
+  int elements = 10;  //!< soil elements (the thesis's N)
+  //! The pile model of the optimizer and of the final analysis (auto). The thesis routine always works on
+  //! the lumped-mass model the thesis prescribes for its C and E matrices (App. A1, A3.58-A3.87), and so
+  //! does the final analysis of method thesis.
+  PileModelKind pileModel = PileModelKind::Characteristics;
   std::optional<SoilParameters> start;  //!< warm start (e.g. the previous blow's solution); auto only
   double caseDamping = 0.4;             //!< J_c for the Case RSP reported with the phases
   OptimizerParams optimizer;
@@ -41,7 +46,8 @@ PhaseSummary simplifiedPhases(const BlowSignals& blow, double caseDamping);
 struct MatchReport {
   MatchMethod method = MatchMethod::Auto;
   Solution solution;
-  std::vector<double> elementDepth_m;  //!< lower end of each soil element below the gauges
+  std::vector<double> elementDepth_m;     //!< lower end of each soil element below the gauges
+  std::vector<double> elementTopDepth_m;  //!< upper end: the element's soil acts over [top, lower end]
   PhaseSummary phases{};
   StaticCurve staticCurve;            //!< simulated static load test (App. A2) with S_p added (A3.7)
   double maxTopDisplacement_m = 0.0;  //!< from the final analysis

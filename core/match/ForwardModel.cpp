@@ -5,7 +5,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "pile/CharacteristicsMesh.h"
+#include "solver/CharacteristicsSolver.h"
 #include "solver/FreePile.h"
+#include "solver/LumpedMassSolver.h"
 
 namespace dm {
 
@@ -15,6 +18,8 @@ void ForwardModelParams::validate() const {
   if (subdivisions < 0 || subdivisions > 20) throw std::invalid_argument("subdivisions must be in [0, 20]");
   if (minPileMasses < 2 || minPileMasses > 2000) throw std::invalid_argument("minPileMasses must be in [2, 2000]");
   if (!(windowEnd_Lc >= 4.0) || windowEnd_Lc > 20.0) throw std::invalid_argument("windowEnd_Lc must be in [4, 20]");
+  if (!(cellTime_s >= 0.0) || !std::isfinite(cellTime_s))
+    throw std::invalid_argument("cellTime_s must be >= 0 (0: from the record)");
   SolverParams s;
   s.phi = phi;
   s.epsilon = epsilon;
@@ -48,16 +53,33 @@ double analysisEnd(const BlowSignals& blow, double windowEndLc = 4.0) {
 }
 }  // namespace
 
+double characteristicsCellTime(const BlowSignals& blow) {
+  const double lc = blow.travelTime_s;
+  double cell = blow.sampleInterval();
+  if (blow.tMaxVelocity_s > 0.0) cell = std::min(cell, blow.tMaxVelocity_s / 16.0);
+  if (lc > 0.0) cell = std::min(cell, lc / 24.0);
+  return cell;
+}
+
 ForwardModel::ForwardModel(const BlowSignals& blow, ForwardModelParams params)
-    : m_blow(blow),
-      m_params(params),
-      m_sub(pickSubdivisions(params)),
-      m_pile(blow.pile.discretize(params.elements * m_sub)),
-      m_solver(m_pile,
-               solverParams(params, analysisEnd(blow, params.windowEnd_Lc) + analysisLead(blow, params) + 1e-9, true)),
-      m_forceOnlySolver(
-          m_pile,
-          solverParams(params, analysisEnd(blow, params.windowEnd_Lc) + analysisLead(blow, params) + 1e-9, false)) {
+    : m_blow(blow), m_params(params), m_sub(pickSubdivisions(params)) {
+  const double duration = analysisEnd(blow, params.windowEnd_Lc) + analysisLead(blow, params) + 1e-9;
+  if (params.pileModel == PileModelKind::Lumped) {
+    m_pile = blow.pile.discretize(params.elements * m_sub);
+    m_solver = std::make_shared<LumpedMassSolver>(m_pile, solverParams(params, duration, true));
+    m_forceOnlySolver = std::make_shared<LumpedMassSolver>(m_pile, solverParams(params, duration, false));
+    m_map = ElementMap::lumped(params.elements, m_sub, m_pile);
+  } else {
+    m_sub = 0;
+    const double cell = params.cellTime_s > 0.0 ? params.cellTime_s : characteristicsCellTime(blow);
+    CharacteristicsMesh mesh = CharacteristicsMesh::build(blow.pile, cell);
+    if (mesh.nodes() < 2 * params.elements)
+      mesh = CharacteristicsMesh::build(blow.pile, mesh.travelTime() / (2 * params.elements));
+    m_pile = mesh.asLumpedPile();
+    m_solver = std::make_shared<CharacteristicsSolver>(mesh, solverParams(params, duration, true));
+    m_forceOnlySolver = std::make_shared<CharacteristicsSolver>(mesh, solverParams(params, duration, false));
+    m_map = ElementMap::byDepth(params.elements, m_pile);
+  }
   m_start = -analysisLead(blow, params);
   m_inputTime = blow.t.array() - m_start;
   if (blow.size() < 3) throw std::invalid_argument("blow has fewer than 3 samples");
@@ -87,35 +109,7 @@ SoilParameters ForwardModel::pileMeshParameters(const SoilParameters& soil) cons
     throw std::invalid_argument("soil parameters have " + std::to_string(soil.size()) + " elements, the model " +
                                 std::to_string(m_params.elements));
   if (m_sub == 1) return soil;  // the thesis's own model
-  const int n = m_params.elements;
-  const int masses = n * m_sub;
-  SoilParameters fine = SoilParameters::zeros(masses);
-  // The toe element's resistance is the toe's (last mass). The skin of the lowest skin element extends
-  // over the toe element down to the toe, so that skin friction there is not lumped into the toe bearing.
-  // On the toe mass the two act together; the toe law (no tension) is the one modelled there, so that
-  // mass's skin share is added to its static resistance.
-  fine.ultimate_N(masses - 1) = soil.ultimate_N(n - 1);
-  fine.quake_m(masses - 1) = soil.quake_m(n - 1);
-  fine.damping_Nspm(masses - 1) = soil.damping_Nspm(n - 1);
-  for (int e = 0; e + 1 < n; ++e) {
-    const int begin = e * m_sub;
-    const int end = (e == n - 2) ? masses : begin + m_sub;
-    const int count = end - begin;
-    for (int j = begin; j < end; ++j) {
-      if (j == masses - 1) {  // the toe mass carries its share of skin too (a skin law beside the toe law)
-        fine.ultimate_N(j) += soil.ultimate_N(e) / count;
-        continue;
-      }
-      fine.ultimate_N(j) = soil.ultimate_N(e) / count;
-      fine.quake_m(j) = soil.quake_m(e);
-      fine.damping_Nspm(j) = soil.damping_Nspm(e) / count;
-    }
-  }
-  // A toe without resistance may have quake 0, but its mass still carries the skin share: that spring
-  // then yields at the skin element's quake (a quake of 0 with S0 > 0 is no valid law).
-  if (n >= 2 && fine.quake_m(masses - 1) <= 0.0 && fine.ultimate_N(masses - 1) > 0.0)
-    fine.quake_m(masses - 1) = soil.quake_m(n - 2);
-  return fine;
+  return m_map.spread(soil);
 }
 
 SoilModel ForwardModel::soilModel(const SoilParameters& soil) const {
@@ -124,21 +118,22 @@ SoilModel ForwardModel::soilModel(const SoilParameters& soil) const {
 
 double ForwardModel::elementDepth(int e) const {
   if (e < 0 || e >= m_params.elements) throw std::invalid_argument("soil element index out of range");
-  if (e == m_params.elements - 1) return m_blow.pile.length();
-  return m_pile.depth_m((e + 1) * m_sub - 1);
+  return m_map.bottomDepth(e);
 }
 
 SolverResult ForwardModel::simulate(const SoilModel& soil, const Progress* progress) const {
-  return m_solver.run(m_inputTime, m_blow.acceleration, soil, progress);
+  SolverResult r;
+  m_solver->run(m_inputTime, m_blow.acceleration, soil, r, progress);
+  return r;
 }
 
 void ForwardModel::simulate(const SoilModel& soil, SolverResult& reuse) const {
-  m_solver.run(m_inputTime, m_blow.acceleration, soil, reuse);
+  m_solver->run(m_inputTime, m_blow.acceleration, soil, reuse);
 }
 
 Eigen::VectorXd ForwardModel::simulateForce(const SoilModel& soil, double lag_s) const {
   thread_local SolverResult scratch;  // reused buffers; simulateForce may run on several threads
-  m_forceOnlySolver.run(m_inputTime, m_blow.acceleration, soil, scratch);
+  m_forceOnlySolver->run(m_inputTime, m_blow.acceleration, soil, scratch);
   return computedForce(scratch, lag_s);
 }
 
@@ -158,8 +153,7 @@ Eigen::VectorXd ForwardModel::computedForce(const SolverResult& r, double lag_s)
 
 int ForwardModel::representativeMass(int e) const {
   if (e < 0 || e >= m_params.elements) throw std::invalid_argument("soil element index out of range");
-  if (e == m_params.elements - 1) return m_pile.size() - 1;
-  return e * m_sub + m_sub / 2;
+  return m_map.representativePoint(e);
 }
 
 double ForwardModel::historyAt(const Eigen::MatrixXd& rows, int mass, double t, double dt) const {

@@ -1,18 +1,21 @@
 #pragma once
 //! \file ForwardModel.h
-//! The forward problem of signal matching: the measured top motion drives the lumped-mass pile with a
-//! trial soil; the computed top force is compared with the measured one (Ch. II.5, App. A3.6).
-//! The analysis starts a little before the detected impact (preImpact_s), so that a late impact pick
-//! does not cut off the first part of the motion: the pile is at rest there.
+//! The forward problem of signal matching: the measured top motion drives the pile model (the
+//! characteristics model by default, or the lumped-mass model of App. A1) with a trial soil; the computed top force is
+//! compared with the measured one (Ch. II.5, App. A3.6). The analysis starts a little before the detected impact
+//! (preImpact_s), so that a late impact pick does not cut off the first part of the motion: the pile is at rest there.
 
 #include <Eigen/Core>
 
+#include <memory>
+
+#include "match/ElementMap.h"
 #include "match/MatchQuality.h"
 #include "match/MatchWindows.h"
 #include "pile/LumpedPile.h"
 #include "record/BlowSignals.h"
 #include "soil/SoilModel.h"
-#include "solver/LumpedMassSolver.h"
+#include "solver/PileSolver.h"
 
 namespace dm {
 
@@ -27,11 +30,20 @@ struct ForwardModelParams {
   //! 0 picks the smallest subdivision with at least minPileMasses masses.
   int subdivisions = 0;
   int minPileMasses = 40;
+  //! The pile model. Characteristics (default): no numerical dispersion, so the resistance is not moved
+  //! between shaft and toe by the mesh; Lumped: App. A1 on elements x subdivisions masses.
+  PileModelKind pileModel = PileModelKind::Characteristics;
+  //! Characteristics cell travel time, s; 0 takes it from the record (characteristicsCellTime()).
+  double cellTime_s = 0.0;
   //! End of the matching window in L/c after t_m. The thesis stops at 4L/c (A3.75); matching the
   //! unloading that follows separates toe from skin resistance (the toe carries no tension, C.5).
   double windowEnd_Lc = 4.0;
   void validate() const;  //!< throws std::invalid_argument
 };
+
+//! The characteristics cell travel time that the record asks for: at most the sampling interval and
+//! t_m / 16 (the rise to the peak velocity spans 16 cells or more), and at least 24 cells over L/c.
+double characteristicsCellTime(const BlowSignals& blow);
 
 class ForwardModel {
  public:
@@ -39,11 +51,18 @@ class ForwardModel {
   explicit ForwardModel(const BlowSignals& blow, ForwardModelParams params = {});
 
   [[nodiscard]] const BlowSignals& blow() const { return m_blow; }
+  //! The pile mesh: the lumped masses, or the characteristics nodes as an equivalent spring chain (for
+  //! the static analysis and depth lookups; CharacteristicsMesh::asLumpedPile).
   [[nodiscard]] const LumpedPile& pile() const { return m_pile; }
   [[nodiscard]] int elements() const { return m_params.elements; }  //!< soil elements n
-  [[nodiscard]] int subdivisions() const { return m_sub; }          //!< pile masses per soil element
+  //! Lumped pile masses per soil element (0 for the characteristics model, whose nodes are meshPoints()).
+  [[nodiscard]] int subdivisions() const { return m_sub; }
+  [[nodiscard]] int meshPoints() const { return m_pile.size(); }
+  [[nodiscard]] PileModelKind pileModel() const { return m_params.pileModel; }
+  //! Soil elements on the mesh points: the one place of that rule.
+  [[nodiscard]] const ElementMap& elementMap() const { return m_map; }
   [[nodiscard]] const ForwardModelParams& params() const { return m_params; }
-  [[nodiscard]] const LumpedMassSolver& solver() const { return m_solver; }
+  [[nodiscard]] const PileSolver& solver() const { return *m_solver; }
   //! Windows with t_f at the end of the matching window; see windowsFor() for (A3.75).
   [[nodiscard]] const MatchWindows& windows() const { return m_windows; }
   //! Measured samples in the matching window [0, t_m + 4L/c] (clamped to the record).
@@ -58,8 +77,8 @@ class ForwardModel {
   //! History of pile mass \p mass (row of u, v, a, soil matrices of \p result) at blow time \p t.
   [[nodiscard]] double historyAt(const Eigen::MatrixXd& rows, int mass, double t, double dt) const;
 
-  //! The pile-mesh soil model for n-element soil parameters: each skin element's S0 and d are spread evenly
-  //! over its pile masses (same quake); the toe element's resistance acts on the last mass (the toe), and
+  //! The pile-mesh soil model for n-element soil parameters (ElementMap::spread): each skin element's S0
+  //! and d are spread over its mesh points (same quake); the toe element's resistance acts on the toe, and
   //! the lowest skin element extends over the rest of the toe element.
   [[nodiscard]] SoilModel soilModel(const SoilParameters& soil) const;
   //! The same mapping as parameters on the pile mesh (for static analysis and along-pile output).
@@ -89,8 +108,9 @@ class ForwardModel {
   ForwardModelParams m_params;
   int m_sub = 1;
   LumpedPile m_pile;
-  LumpedMassSolver m_solver;
-  LumpedMassSolver m_forceOnlySolver;
+  std::shared_ptr<const PileSolver> m_solver;           // with histories
+  std::shared_ptr<const PileSolver> m_forceOnlySolver;  // top force only (the optimizer's fast path)
+  ElementMap m_map;
   MatchWindows m_windows;
   Eigen::VectorXd m_time, m_force, m_velocity;
   double m_start = 0.0;         //!< the analysis starts this long before impact (t < 0)

@@ -72,26 +72,13 @@ void InspectionModel::rerun() {
     m_quality = m_forward.quality(m_result, lag);
   }
 
-  // Pile masses of each soil element as ForwardModel::pileMeshParameters spreads them: the lowest skin
-  // element reaches down to the mass above the toe, and the toe mass carries the toe's damper only.
+  // Each soil element's damping summed over its mesh points (ForwardModel::elementMap, as spread).
   const int n = m_forward.elements();
-  const int sub = m_forward.subdivisions();
-  const int masses = static_cast<int>(m_result.dampingSoil.rows());
   m_maxDamping = Eigen::VectorXd::Zero(n);
-  if (masses != n * sub || m_result.dampingSoil.cols() == 0) return;
-  Eigen::VectorXd sum(m_result.dampingSoil.cols());
-  for (int e = 0; e < n; ++e) {
-    int begin = e * sub;
-    int end = begin + sub;
-    if (e == n - 2) end = masses - 1;
-    if (e == n - 1) {
-      begin = masses - 1;
-      end = masses;
-    }
-    sum.setZero();
-    for (int k = begin; k < end; ++k) sum += m_result.dampingSoil.row(k).transpose();
-    m_maxDamping(e) = sum.cwiseAbs().maxCoeff();
-  }
+  if (m_result.dampingSoil.rows() != m_forward.meshPoints() || m_result.dampingSoil.cols() == 0) return;
+  const Eigen::MatrixXd d =
+      m_forward.subdivisions() == 1 ? m_result.dampingSoil : m_forward.elementMap().gatherRows(m_result.dampingSoil);
+  for (int e = 0; e < n; ++e) m_maxDamping(e) = d.row(e).cwiseAbs().maxCoeff();
 }
 
 }  // namespace dm

@@ -1,5 +1,6 @@
 #include "match/MatchReportJson.h"
 
+#include <array>
 #include <cmath>
 
 namespace dm {
@@ -12,6 +13,7 @@ nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) 
   const Solution& s = r.solution;
   nlohmann::json j;
   j["method"] = toString(r.method);
+  j["pile_model"] = toString(r.solution.pileModel);
   j["status"] = r.status;
   j["precompression_N"] = blow.precompression_N;
   j["impact_time_s"] = blow.impactTime_s;
@@ -24,9 +26,15 @@ nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) 
   j["capacity_N"] = s.capacity();
   j["toe_capacity_N"] = s.toeCapacity();
   j["shaft_capacity_N"] = s.shaftCapacity();
-  j["capacity_range_N"] = {s.capacityRange_N[0], s.capacityRange_N[1]};
-  j["toe_range_N"] = {s.toeRange_N[0], s.toeRange_N[1]};
-  j["shaft_range_N"] = {s.shaftRange_N[0], s.shaftRange_N[1]};
+  // A range is known where near-equivalent matches were searched (capacity range > 0); null otherwise
+  // (e.g. a fit stopped by its time limit).
+  const bool known = s.capacityRange_N[1] > 0.0;
+  const auto range = [&](const std::array<double, 2>& lohi) {
+    return known ? nlohmann::json{lohi[0], lohi[1]} : nlohmann::json(nullptr);
+  };
+  j["capacity_range_N"] = range(s.capacityRange_N);
+  j["toe_range_N"] = range(s.toeRange_N);
+  j["shaft_range_N"] = range(s.shaftRange_N);
   j["max_damping_N"] = s.maxDamping_N;
   j["match_quality"] = s.quality.quality;
   j["E1_N"] = s.quality.e1;
@@ -39,6 +47,9 @@ nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) 
   for (int e = 0; e < s.soil.size(); ++e) {
     elements.push_back({{"index", e + 1},
                         {"depth_m", r.elementDepth_m.at(static_cast<std::size_t>(e))},
+                        {"depth_top_m", r.elementTopDepth_m.size() == r.elementDepth_m.size()
+                                            ? r.elementTopDepth_m.at(static_cast<std::size_t>(e))
+                                            : r.elementDepth_m.at(static_cast<std::size_t>(e))},
                         {"S0_N", s.soil.ultimate_N(e)},
                         {"quake_m", s.soil.quake_m(e)},
                         {"damping_Nspm", s.soil.damping_Nspm(e)}});

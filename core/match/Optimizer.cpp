@@ -387,9 +387,17 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Eigen::VectorX
     toe = {std::min(toe[0], pToe[0]), std::max(toe[1], pToe[1])};
     shaft = {std::min(shaft[0], pShaft[0]), std::max(shaft[1], pShaft[1])};
   }
-  sol.capacityRange_N = {total[0] + sp, total[1] + sp};
-  sol.toeRange_N = toe;
-  sol.shaftRange_N = shaft;
+  if (stoppedEarly) {
+    // Stopped before convergence (time limit, cancel): no profile was run, and the multi-start spread
+    // alone would collapse to a point that need not hold the truth. The range is not known ({0, 0}).
+    sol.capacityRange_N = {0.0, 0.0};
+    sol.toeRange_N = {0.0, 0.0};
+    sol.shaftRange_N = {0.0, 0.0};
+  } else {
+    sol.capacityRange_N = {total[0] + sp, total[1] + sp};
+    sol.toeRange_N = toe;
+    sol.shaftRange_N = shaft;
+  }
 
   // Final analysis with histories for the reported quality and damping.
   const SolverResult final =
@@ -407,7 +415,8 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Eigen::VectorX
     res.stopReason = "cancelled by the user; the last accepted parameters are kept";
   } else if (stoppedEarly) {
     res.status = OptimizerStatus::TimeLimit;
-    res.stopReason = "time limit reached";
+    res.stopReason = "time limit of " + std::to_string(static_cast<int>(m_params.timeLimit_s)) +
+                     " s reached before convergence: no capacity, toe or shaft range is given";
   } else if (!best.converged) {
     res.status = OptimizerStatus::IterationLimit;
     res.stopReason = "iteration limit reached";

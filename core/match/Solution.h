@@ -7,6 +7,7 @@
 
 #include "match/MatchQuality.h"
 #include "soil/SoilModel.h"
+#include "solver/PileSolver.h"
 
 namespace dm {
 
@@ -15,6 +16,8 @@ namespace dm {
 struct Solution {
   std::string name;
   std::string method;  //!< "auto", "thesis", "inspection"
+  //! The pile model the solution was found and evaluated with (re-analyses use the same).
+  PileModelKind pileModel = PileModelKind::Characteristics;
   SoilParameters soil;
   double precompression_N = 0.0;
   MatchQuality quality;

@@ -35,24 +35,23 @@ SolutionSignals simulateSolution(const BlowSignals& blow, const Solution& soluti
   s.toeVelocity_mps = sampleRow(model, r.v, masses - 1, dt);
 
   const int n = params.elements;
-  const int sub = model.subdivisions();
+  const ElementMap& map = model.elementMap();
   s.elementDepth_m.resize(n);
   s.maxStatic_N = Eigen::VectorXd::Zero(n);
   s.maxDamping_N = Eigen::VectorXd::Zero(n);
   s.maxCompression_N = Eigen::VectorXd::Zero(n);
   s.maxTension_N = Eigen::VectorXd::Zero(n);
+  // Each element's soil summed over its mesh points at each step, then the maximum over time.
+  const Eigen::MatrixXd st = map.gatherRows(r.staticSoil);
+  const Eigen::MatrixXd d = map.gatherRows(r.dampingSoil);
   for (int e = 0; e < n; ++e) {
     s.elementDepth_m(e) = model.elementDepth(e);
-    // Sum the element's pile masses at each step, then take the maximum (a time history per element).
-    Eigen::VectorXd st = Eigen::VectorXd::Zero(r.staticSoil.cols()), d = st;
-    for (int k = e * sub; k < std::min((e + 1) * sub, masses); ++k) {
-      st += r.staticSoil.row(k).transpose();
-      d += r.dampingSoil.row(k).transpose();
-    }
-    s.maxStatic_N(e) = st.size() ? st.maxCoeff() : 0.0;
-    s.maxDamping_N(e) = d.size() ? d.cwiseAbs().maxCoeff() : 0.0;
-    // Spring below the element's last mass (the toe element: the last spring above the toe mass).
-    const int spring = std::min((e + 1) * sub - 1, static_cast<int>(r.springForce.rows()) - 1);
+    s.maxStatic_N(e) = st.cols() ? st.row(e).maxCoeff() : 0.0;
+    s.maxDamping_N(e) = d.cols() ? d.row(e).cwiseAbs().maxCoeff() : 0.0;
+    // The spring (cell) just above the element's lower end (the toe element: the last one above the toe).
+    int spring = 0;
+    while (spring + 1 < masses - 1 && model.pile().depth_m(spring) < s.elementDepth_m(e) - 1e-9) ++spring;
+    spring = std::min(spring, static_cast<int>(r.springForce.rows()) - 1);
     if (spring >= 0) {
       s.maxCompression_N(e) = std::max(0.0, r.springForce.row(spring).maxCoeff());
       s.maxTension_N(e) = std::min(0.0, r.springForce.row(spring).minCoeff());

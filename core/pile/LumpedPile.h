@@ -7,10 +7,10 @@
 namespace dm {
 
 //! Discretized pile below the gauges (App. A1, Fig. A1.1). The gauges are at the middle of the top element
-//! (element 0), so dL = L / (n - 1/2) and element 0 carries only the mass of its lower half; element i's
-//! mass point is i dL below the gauges and the toe element ends at L.
+//! (element 0) and the toe mass at the toe, so dL = L / (n - 1); elements 0 and n-1 carry the mass of
+//! half an element; element i's mass point is i dL below the gauges and the springs span exactly L.
 struct LumpedPile {
-  double elementLength_m = 0.0;  //!< dL = L / (n - 1/2)
+  double elementLength_m = 0.0;  //!< dL = L / (n - 1)
   Eigen::VectorXd mass;          //!< M_i, kg (A1.2: M = A rho dL; half of it for the top element)
   Eigen::VectorXd stiffness;     //!< k_i between element i and i+1, N/m, size n-1 (A1.1: k = EA / dL)
   Eigen::VectorXd impedance;     //!< EA/c of the material at each element centre, N s/m

@@ -9,9 +9,9 @@ namespace dm {
 
 double LumpedPile::criticalTimeStep() const {
   double best = elementLength_m / waveSpeed.maxCoeff();
-  // Element-wise sqrt(M/k) bounds the step too when segments differ (A1.12 b); the half top element is
-  // left out, as phi is defined on full elements (A1.13).
-  for (int i = 1; i + 1 < size(); ++i) {
+  // Element-wise sqrt(M/k) bounds the step too when segments differ (A1.12 b); the half top and toe
+  // elements are left out, as phi is defined on full elements (A1.13).
+  for (int i = 1; i + 2 < size(); ++i) {
     best = std::min(best, std::sqrt(std::min(mass(i), mass(i + 1)) / stiffness(i)));
   }
   return best;
@@ -86,11 +86,13 @@ LumpedPile PileModel::discretize(int n) const {
   if (empty()) throw std::invalid_argument("cannot discretize an empty pile model");
   if (n < 2 || n > 2000)
     throw std::invalid_argument("number of pile elements must be in [2, 2000], got " + std::to_string(n));
-  // The gauges are at the middle of the top element (App. A1): the modelled length n dL includes the
-  // upper half of the top element above the gauges, so that exactly L lies below them. Only the lower
-  // half of the top element is below the gauges and enters the model.
+  // The gauges are at the middle of the top element (App. A1), so only its lower half lies below them;
+  // the toe mass is likewise the upper half of an element centred on the toe. Masses sit at i dL,
+  // dL = L / (n - 1), and the n - 1 springs span exactly L. (With full toe element, dL = L / (n - 1/2), the
+  // springs spanned L - dL/2: the static stiffness came out up to 4 % high at n = 10 and the toe
+  // reflection arrived dL/(2c) early.)
   const double L = length();
-  const double dx = L / (n - 0.5);
+  const double dx = L / (n - 1);
   LumpedPile p;
   p.elementLength_m = dx;
   p.mass.resize(n);
@@ -100,7 +102,7 @@ LumpedPile PileModel::discretize(int n) const {
   p.depth_m.resize(n);
   for (int i = 0; i < n; ++i) {
     const double a = i == 0 ? 0.0 : (i - 0.5) * dx;
-    const double b = (i + 0.5) * dx;
+    const double b = std::min((i + 0.5) * dx, L);
     p.mass(i) =
         integrate(m_segments, a, b, [](const PileSegment& s) { return s.area_m2 * s.density_kgpm3; });  // (A1.2)
     const PileSegment& mid = segmentAt(i * dx);

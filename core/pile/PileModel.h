@@ -28,9 +28,9 @@ class PileModel {
   //! Segment at depth x (clamped to the pile).
   [[nodiscard]] const PileSegment& segmentAt(double depth_m) const;
 
-  //! Split into n equal elements (A1.1, A1.2) with the gauges at the middle of the top element, so that
-  //! dL = L / (n - 1/2). Masses integrate rho*A over each element; springs join element centres in
-  //! series. Throws std::invalid_argument if n < 2 or n > 2000.
+  //! Split into n elements (A1.1, A1.2) with the gauges at the middle of the top element and the toe mass at
+  //! the toe (half elements at both ends), so that dL = L / (n - 1) and the springs span L. Masses integrate rho*A over
+  //! each element; springs join element centres in series. Throws std::invalid_argument if n < 2 or n > 2000.
   [[nodiscard]] LumpedPile discretize(int n) const;
 
  private:

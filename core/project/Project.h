@@ -11,6 +11,7 @@
 #include "record/Conditioning.h"
 #include "record/Record.h"
 #include "soil/SoilModel.h"
+#include "solver/PileSolver.h"
 #include "units/Units.h"
 
 namespace dm {
@@ -45,11 +46,13 @@ struct ProjectBlow {
 //! The whole project.
 struct Project {
   //! Schema version written by this build. 1: the first schema. 2: markers.time_shift_s (the
-  //! force/velocity shift). 3: full solutions (S_p, quality, max D, ranges, preferred flag). Older
-  //! files are migrated on reading (ProjectFile).
-  static constexpr int kVersion = 3;
+  //! force/velocity shift). 3: full solutions (S_p, quality, max D, ranges, preferred flag). 4: the pile
+  //! model, of the project (new analyses) and of each solution (v3 solutions were lumped). Older files are
+  //! migrated on reading (ProjectFile).
+  static constexpr int kVersion = 4;
   std::string name;
   units::System units = units::System::SI;
+  PileModelKind pileModel = PileModelKind::Characteristics;  //!< the pile model of new analyses
   std::string notes;
   std::optional<std::string> loadTestPath;  //!< as resolved
   std::vector<ProjectBlow> blows;

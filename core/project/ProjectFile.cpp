@@ -77,7 +77,12 @@ class Parser {
     migrate(j, version);
 
     Project p;
-    allowOnly(j, "", {"format", "version", "name", "units", "notes", "load_test", "blows"});
+    allowOnly(j, "", {"format", "version", "name", "units", "notes", "load_test", "blows", "pile_model"});
+    try {
+      p.pileModel = parsePileModelKind(optString(j, "pile_model", "characteristics"));
+    } catch (const std::invalid_argument& e) {
+      fail(0, std::string("\"pile_model\": ") + e.what());
+    }
     p.name = optString(j, "name", "");
     p.notes = optString(j, "notes", "");
     const std::string units = optString(j, "units", "si");
@@ -112,6 +117,12 @@ class Parser {
           sol["preferred"] = k == 0;
           sol["results"] = nullptr;
         }
+      }
+    if (version < 4)  // v3 -> v4: every solution so far came from the lumped-mass model
+      for (json& b : j["blows"]) {
+        if (!b.is_object() || !b.contains("solutions") || !b["solutions"].is_array()) continue;
+        for (json& sol : b["solutions"])
+          if (sol.is_object()) sol["pile_model"] = "lumped";
       }
     j["version"] = Project::kVersion;
   }
@@ -253,10 +264,15 @@ class Parser {
         const std::string w = where + ".solutions[" + std::to_string(k) + "]";
         const json& s = b["solutions"][k];
         if (!s.is_object()) fail(0, w + ": expected an object");
-        allowOnly(s, w, {"name", "method", "preferred", "S0_N", "quake_m", "damping_Nspm", "results"});
+        allowOnly(s, w, {"name", "method", "preferred", "S0_N", "quake_m", "damping_Nspm", "results", "pile_model"});
         ProjectSolution sol;
         sol.name = optString(s, "name", "solution " + std::to_string(k + 1), w);
         sol.method = optString(s, "method", "inspection", w);
+        try {
+          sol.pileModel = parsePileModelKind(optString(s, "pile_model", "characteristics", w));
+        } catch (const std::invalid_argument& e) {
+          fail(0, w + ".pile_model: " + e.what());
+        }
         if (!s.contains("preferred") || !s["preferred"].is_boolean()) fail(0, w + ".preferred: expected true or false");
         sol.preferred = s["preferred"].get<bool>();
         sol.soil.ultimate_N = numbers(s, "S0_N", w);
@@ -306,6 +322,7 @@ json solutionJson(const ProjectSolution& s) {
   }
   return {{"name", s.name},
           {"method", s.method},
+          {"pile_model", toString(s.pileModel)},
           {"preferred", s.preferred},
           {"S0_N", arr(s.soil.ultimate_N)},
           {"quake_m", arr(s.soil.quake_m)},
@@ -351,6 +368,7 @@ void ProjectFile::write(const Project& project, const std::string& path, bool em
   j["version"] = Project::kVersion;
   j["name"] = project.name;
   j["units"] = project.units == units::System::US ? "us" : "si";
+  j["pile_model"] = toString(project.pileModel);
   j["notes"] = project.notes;
   j["load_test"] = project.loadTestPath ? json(storedPath(*project.loadTestPath, folder)) : json(nullptr);
   json blows = json::array();

@@ -18,7 +18,9 @@ BlowReportData completeBlowReport(const Record& record, const std::string& recor
   d.match = match;
   ForwardModelParams fp;
   fp.elements = request.elements;
+  fp.pileModel = match.solution.pileModel;
   d.signals = simulateSolution(blow, match.solution, fp);
+  fp.pileModel = PileModelKind::Lumped;  // the thesis routine's own model (App. A1)
   const ForwardModel model(blow, fp);
   d.thesis = ThesisRoutine(model, request.thesis).run();
   d.loadTest = loadTest;

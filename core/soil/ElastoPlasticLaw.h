@@ -28,6 +28,13 @@ class ElastoPlasticLaw final : public ResistanceLaw {
   [[nodiscard]] SoilForce trial(double u, double v, double t) const override;
   void commit(double u, double v, double t) override;
   [[nodiscard]] double dampingCoefficient() const { return m_params.damping_Nspm; }
+  //! dS/du at \p u given the committed history: S0/q on the elastic branch, 0 where the spring yields or
+  //! the toe has lifted off (A3.30, C.4, C.5).
+  [[nodiscard]] double staticTangent(double u) const {
+    if (m_stiffness <= 0.0) return 0.0;
+    const double elastic = m_stiffness * (u - m_offset);
+    return (elastic < m_params.ultimate_N && elastic > lowerLimit()) ? m_stiffness : 0.0;
+  }
   //! trial() and commit() at once, for the solver's end of step: the force at the accepted state.
   SoilForce accept(double u, double v, double t);
   [[nodiscard]] double ultimate() const override { return m_params.ultimate_N; }
@@ -35,6 +42,11 @@ class ElastoPlasticLaw final : public ResistanceLaw {
   [[nodiscard]] const ElastoPlasticParams& params() const { return m_params; }
   //! Plastic offset: the displacement at which the spring is unstressed.
   [[nodiscard]] double plasticOffset() const { return m_offset; }
+  //! The v that solves  impedance v + S(uBase + h v) + D(v) = drive  exactly (S and D as in trial(), the
+  //! committed history): the implicit node equation of the characteristics solver. Impedance > 0, h >= 0.
+  //! The left side increases with v, so the branch (elastic, yield at +S0 or at the lower limit; toe
+  //! damper on or off) is the one whose solution lies inside it.
+  [[nodiscard]] double implicitVelocity(double impedance, double drive, double uBase, double h) const;
   //! Start the blow with a locked-in static force (residual force); the offset is set so that S(0) = force.
   void setInitialForce(double force_N);
 
@@ -67,6 +79,23 @@ inline SoilForce ElastoPlasticLaw::accept(double u, double v, double t) {
   const SoilForce f = ElastoPlasticLaw::trial(u, v, t);
   ElastoPlasticLaw::commit(u, v, t);
   return f;
+}
+
+inline double ElastoPlasticLaw::implicitVelocity(double impedance, double drive, double uBase, double h) const {
+  const double k = m_stiffness;
+  const auto solve = [&](double d) {
+    if (k > 0.0) {
+      const double v = (drive - k * (uBase - m_offset)) / (impedance + d + k * h);  // elastic branch
+      const double elastic = k * (uBase + h * v - m_offset);
+      if (elastic > m_params.ultimate_N) return (drive - m_params.ultimate_N) / (impedance + d);
+      if (elastic < lowerLimit()) return (drive - lowerLimit()) / (impedance + d);
+      return v;
+    }
+    return drive / (impedance + d);
+  };
+  const double v = solve(m_params.damping_Nspm);
+  if (m_params.toe && v < 0.0) return solve(0.0);  // toe damper acts in compression only (C.6)
+  return v;
 }
 
 inline void ElastoPlasticLaw::commit(double u, double /*v*/, double /*t*/) {

@@ -1,6 +1,7 @@
 #include "solver/LumpedMassSolver.h"
 
 #include "soil/ElastoPlasticLaw.h"
+#include "solver/InputSampler.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,28 +16,6 @@ namespace {
 constexpr double kBeta = 1.0 / 6.0;    // linear acceleration (A1.4 vs A1.4a)
 constexpr double kDivergence = 1.0e4;  // |v| beyond this (m/s) means the run blew up
 constexpr int kCancelPollSteps = 64;
-
-// Straight-line resampling of the prescribed input at increasing times (A1: "sequence of straight lines").
-class InputSampler {
- public:
-  InputSampler(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::VectorXd>& y)
-      : m_t(t), m_y(y) {}
-  double at(double tt) {
-    const Eigen::Index n = m_t.size();
-    if (tt < m_t(0) || tt < 0.0) return 0.0;  // nothing before impact / before the input starts
-    if (tt >= m_t(n - 1)) return m_y(n - 1);
-    while (m_k + 1 < n && m_t(m_k + 1) <= tt) ++m_k;
-    const double t0 = m_t(m_k);
-    const double t1 = m_t(m_k + 1);
-    const double w = (t1 > t0) ? (tt - t0) / (t1 - t0) : 0.0;
-    return m_y(m_k) + w * (m_y(m_k + 1) - m_y(m_k));
-  }
-
- private:
-  const Eigen::Ref<const Eigen::VectorXd>& m_t;
-  const Eigen::Ref<const Eigen::VectorXd>& m_y;
-  Eigen::Index m_k = 0;
-};
 
 }  // namespace
 
@@ -80,7 +59,22 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
     plain[static_cast<std::size_t>(i)] = dynamic_cast<ElastoPlasticLaw*>(soil.law(i));
   }
 
-  const double dt = m_dt;
+  // Newmark beta = 1/6 is stable for omega dt < 2 sqrt(3) only (A1.12): the pile chain keeps omega dt <= 2/phi,
+  // but a very stiff soil spring (S0/q against the element mass) can exceed it, and then the run grows
+  // without bound however implicitly the spring is solved. Such a soil sub-steps the run: dt is divided
+  // until every element meets omega dt <= 3.
+  double dt = m_dt;
+  {
+    double omegaMax = 0.0;
+    for (int i = (m_params.boundary == TopBoundary::Velocity ? 1 : 0); i < n; ++i) {
+      const ElastoPlasticLaw* law = plain[static_cast<std::size_t>(i)];
+      if (!law || law->params().ultimate_N <= 0.0) continue;
+      const double kChain = (i > 0 ? m_pile.stiffness(i - 1) : 0.0) + (i + 1 < n ? m_pile.stiffness(i) : 0.0);
+      const double kSoil = law->params().ultimate_N / law->params().quake_m;
+      omegaMax = std::max(omegaMax, std::sqrt((kChain + kSoil) / m_pile.mass(i)));
+    }
+    if (omegaMax * dt > 3.0) dt = m_dt / std::ceil(omegaMax * m_dt / 3.0);
+  }
   const double tEnd = m_params.duration_s > 0.0 ? m_params.duration_s : t(t.size() - 1);
   if (tEnd <= 0.0) throw std::invalid_argument("solver input ends before impact (t = 0)");
   const int steps = static_cast<int>(std::floor(tEnd / dt + 1e-9)) + 1;
@@ -185,9 +179,10 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
           a(0) = prescribed;  // prescribed top motion
         } else {
           // Resistance from the previous iterate of u_i, v_i (A1.7 text), linearized about it so that the
-          // fixed point is the same but stiff springs and strong dampers do not slow the iteration.
-          // The damper is treated implicitly (its force is linear in a_i); the spring stays explicit, its
-          // stiffness being small against M / (beta dt^2).
+          // fixed point is the same but stiff springs and strong dampers neither slow nor break the
+          // iteration: the damper (linear in a_i) and, on its elastic branch, the spring (S0/q beta dt^2)
+          // are implicit. An explicit spring diverged once S0/q exceeded about M / (beta dt^2), e.g. a
+          // 5e10 N/m toe at N = 10 or 20.
           double r = 0.0;
           double g = 0.0;
           double inv = invDiag(i);
@@ -200,6 +195,10 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
             if (sf.dampingForce != 0.0 || !law->params().toe) {
               g = dampG(i);
               inv = invDiagDamped(i);
+            }
+            if (const double kt = law->staticTangent(uPrev) * h2; kt > 0.0) {
+              g += kt;
+              inv = 1.0 / (diag(i) + g);
             }
           } else if (ResistanceLaw* gen = laws[idx]) {
             const SoilForce sf = gen->trial(uPrev, vPrev, tj);

@@ -8,12 +8,13 @@
 #include "common/Progress.h"
 #include "pile/LumpedPile.h"
 #include "soil/SoilModel.h"
+#include "solver/PileSolver.h"
 #include "solver/SolverParams.h"
 #include "solver/SolverResult.h"
 
 namespace dm {
 
-class LumpedMassSolver {
+class LumpedMassSolver final : public PileSolver {
  public:
   //! Throws std::invalid_argument for invalid params or an empty pile.
   LumpedMassSolver(LumpedPile pile, SolverParams params);
@@ -28,11 +29,12 @@ class LumpedMassSolver {
   //! As above, reusing the storage of \p result (matching loops run thousands of analyses; fresh
   //! history matrices of tens of MB per run cost more in page faults than the integration itself).
   void run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::VectorXd>& input,
-           const SoilModel& soil, SolverResult& result, const Progress* progress = nullptr) const;
+           const SoilModel& soil, SolverResult& result, const Progress* progress = nullptr) const override;
 
-  [[nodiscard]] double timeStep() const { return m_dt; }  //!< dt = dL / (phi c_max)
+  [[nodiscard]] double timeStep() const override { return m_dt; }  //!< dt = dL / (phi c_max)
   [[nodiscard]] const LumpedPile& pile() const { return m_pile; }
-  [[nodiscard]] const SolverParams& params() const { return m_params; }
+  [[nodiscard]] const SolverParams& params() const override { return m_params; }
+  [[nodiscard]] PileModelKind kind() const override { return PileModelKind::Lumped; }
 
  private:
   LumpedPile m_pile;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "soil/ElastoPlasticLaw.h"
+#include "synth/CharacteristicsPileRun.h"
 
 namespace dm {
 
@@ -103,9 +104,12 @@ SynthResult RecordGenerator::generate() const {
   for (const auto& e : m.effects) pile = e->modifyPile(pile);
   const int n = m.elements;
   const double L = pile.length();
-  const double dx = L / n;
+  // Masses at the chain's nodes i dx (dx = chain length / n, PileModel::discretize); the gauges sit on spring
+  // 0, at the boundary dx/2 below node 0, so the chain starts dx/2 above them and its toe node is at L:
+  // dx = L / (n - 1/2). (A chain starting L/n above the gauges made the pile below them L + dx/2 long.)
+  const double dx = L / (n - 0.5);
   std::vector<PileSegment> chainSegs{pile.segments().front()};
-  chainSegs.front().length_m = dx;
+  chainSegs.front().length_m = 0.5 * dx;
   chainSegs.insert(chainSegs.end(), pile.segments().begin(), pile.segments().end());
   const LumpedPile chain = PileModel(chainSegs).discretize(n + 1);
   const int nodes = n + 1;  // node 0 above the gauges, node k+1 = soil element k
@@ -197,15 +201,8 @@ SynthResult RecordGenerator::generate() const {
     return Sp * (s - std::sin(2.0 * kPi * s) / (2.0 * kPi));  // cycloidal: rate rises and falls smoothly
   };
 
-  // State: pile nodes, helmet (when separate), ram. Velocities at half steps.
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(nodes), v = Eigen::VectorXd::Zero(nodes);
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(nodes), a = Eigen::VectorXd::Zero(nodes);
-  Eigen::VectorXd spring(nodes - 1);
-  double uh = 0.0, vh = 0.0, ur = 0.0, vr = 0.0;
-  bool ramActive = false;
   std::vector<double> maxD(static_cast<std::size_t>(n) + 1, 0.0);
   double precompressionWork = 0.0;
-
   SynthHistory hist;
   hist.time_s.resize(nSamples);
   hist.force_N.resize(nSamples);
@@ -216,97 +213,128 @@ SynthResult RecordGenerator::generate() const {
   hist.toeDamping_N.resize(nSamples);
   hist.soilResistance_N.resize(nSamples);
   hist.pileMomentum_Ns.resize(nSamples);
+  double stepUsed = dt;
 
-  // Gauge acceleration at every integration step: the recorded samples are its mean over each sample
-  // interval (an ideal anti-alias filter of the recorder). Point samples of the node-level ringing would
-  // alias, and their trapezoid integral would drift away from the true velocity.
-  std::vector<double> gaugeAccel;
-  gaugeAccel.reserve(static_cast<std::size_t>(kEnd - kStart + 1));
-  for (long k = kStart; k <= kEnd; ++k) {
-    const double tRel = static_cast<double>(k) * dt;
-    const double tRec = impactTime + tRel;
-    if (k == 0) {  // the ram touches the cushion: unstressed cushion, ram at v_h
-      ramActive = true;
-      ur = separateHelmet ? uh : u(0);
-      vr = h.impactVelocity_mps;
+  if (m.pileModel == PileModelKind::Characteristics) {
+    CharacteristicsPileRun run;
+    run.pile = &pile;
+    run.hammer = &h;
+    run.topMass_kg = mass(0);  // the half element above the gauges (and the helmet unless it is separate)
+    run.dtMax = dtMax;
+    run.samplingInterval_s = Ts;
+    run.nPre = nPre;
+    run.nSamples = nSamples;
+    run.impactTime_s = impactTime;
+    run.start_s = static_cast<double>(kStart) * dt;
+    run.end_s = static_cast<double>(kEnd) * dt;
+    run.precompression = precompression;
+    for (int k = 0; k < n; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const double top = k == 0 ? 0.0 : dist.bottom_m[kk - 1];
+      run.skinDepth_m.push_back(0.5 * (top + dist.bottom_m[kk]));
+      run.skin.push_back(skin[kk].get());
     }
-    const double uTopHammer = separateHelmet ? uh : u(0);
-    const double cushionC = ramActive ? ur - uTopHammer : 0.0;
-    const double Fc = ramActive ? cushion.force(cushionC) : 0.0;
-    const double P = precompression(tRel);
-    const double pcC = separateHelmet ? uh - u(0) : 0.0;
-    const double Fpc = separateHelmet ? pileCushion->force(pcC) : 0.0;
+    run.toe = toe.get();
+    runCharacteristicsPile(run, hist, maxD, precompressionWork, stepUsed);
+  } else {
+    // State: pile nodes, helmet (when separate), ram. Velocities at half steps.
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(nodes), v = Eigen::VectorXd::Zero(nodes);
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(nodes), a = Eigen::VectorXd::Zero(nodes);
+    Eigen::VectorXd spring(nodes - 1);
+    double uh = 0.0, vh = 0.0, ur = 0.0, vr = 0.0;
+    bool ramActive = false;
 
-    for (int i = 0; i + 1 < nodes; ++i) spring(i) = chain.stiffness(i) * (u(i) - u(i + 1));  // compression +
-    f.setZero();
-    f(0) = separateHelmet ? Fpc : Fc + P;
-    for (int i = 0; i + 1 < nodes; ++i) {
-      f(i) -= spring(i);
-      f(i + 1) += spring(i);
+    // Gauge acceleration at every integration step: the recorded samples are its mean over each sample
+    // interval (an ideal anti-alias filter of the recorder). Point samples of the node-level ringing would
+    // alias, and their trapezoid integral would drift away from the true velocity.
+    std::vector<double> gaugeAccel;
+    gaugeAccel.reserve(static_cast<std::size_t>(kEnd - kStart + 1));
+    for (long k = kStart; k <= kEnd; ++k) {
+      const double tRel = static_cast<double>(k) * dt;
+      const double tRec = impactTime + tRel;
+      if (k == 0) {  // the ram touches the cushion: unstressed cushion, ram at v_h
+        ramActive = true;
+        ur = separateHelmet ? uh : u(0);
+        vr = h.impactVelocity_mps;
+      }
+      const double uTopHammer = separateHelmet ? uh : u(0);
+      const double cushionC = ramActive ? ur - uTopHammer : 0.0;
+      const double Fc = ramActive ? cushion.force(cushionC) : 0.0;
+      const double P = precompression(tRel);
+      const double pcC = separateHelmet ? uh - u(0) : 0.0;
+      const double Fpc = separateHelmet ? pileCushion->force(pcC) : 0.0;
+
+      for (int i = 0; i + 1 < nodes; ++i) spring(i) = chain.stiffness(i) * (u(i) - u(i + 1));  // compression +
+      f.setZero();
+      f(0) = separateHelmet ? Fpc : Fc + P;
+      for (int i = 0; i + 1 < nodes; ++i) {
+        f(i) -= spring(i);
+        f(i + 1) += spring(i);
+      }
+      SoilForce toeForce;
+      double soilSum = 0.0;
+      for (int k2 = 0; k2 < n; ++k2) {
+        const int node = k2 + 1;
+        const SoilForce r = skin[static_cast<std::size_t>(k2)]->trial(u(node), v(node), tRec);
+        f(node) -= r.total();
+        soilSum += r.total();
+        auto& md = maxD[static_cast<std::size_t>(k2)];
+        md = std::max(md, std::fabs(r.dampingForce));
+      }
+      toeForce = toe->trial(u(n), v(n), tRec);
+      f(n) -= toeForce.total();
+      maxD[static_cast<std::size_t>(n)] = std::max(maxD[static_cast<std::size_t>(n)], std::fabs(toeForce.dampingForce));
+
+      // Commit the laws at (u_n, v_{n-1/2}).
+      for (int k2 = 0; k2 < n; ++k2) skin[static_cast<std::size_t>(k2)]->commit(u(k2 + 1), v(k2 + 1), tRec);
+      toe->commit(u(n), v(n), tRec);
+      if (ramActive) cushion.commit(cushionC);
+      if (separateHelmet) pileCushion->commit(pcC);
+
+      // Leapfrog update.
+      a = f.cwiseQuotient(mass);
+      const Eigen::VectorXd vOld = v;
+      v += dt * a;
+      gaugeAccel.push_back(0.5 * (a(0) + a(1)));
+      const double ah = separateHelmet ? (Fc + P - Fpc) / h.helmetMass_kg : 0.0;
+      vh += dt * ah;
+      const double ar = ramActive ? -Fc / h.ramMass_kg : 0.0;
+      vr += dt * ar;
+      if (k >= 0) precompressionWork += P * dt * (separateHelmet ? vh : v(0));
+
+      if (k >= -nPre * sub && (k + nPre * sub) % sub == 0) {
+        const long j = (k + nPre * sub) / sub;
+        hist.time_s(j) = tRec;
+        hist.force_N(j) = spring(0);
+        hist.velocity_mps(j) = 0.25 * (vOld(0) + v(0) + vOld(1) + v(1));
+        hist.acceleration_mps2(j) = 0.5 * (a(0) + a(1));
+        hist.displacement_m(j) = 0.5 * (u(0) + u(1));
+        hist.toeStatic_N(j) = toeForce.staticForce;
+        hist.toeDamping_N(j) = toeForce.dampingForce;
+        hist.soilResistance_N(j) = soilSum + toeForce.total();
+        hist.pileMomentum_Ns(j) = 0.5 * mass.tail(n).dot(vOld.tail(n) + v.tail(n));
+      }
+      u += dt * v;
+      if (separateHelmet) uh += dt * vh;
+      if (ramActive) ur += dt * vr;
     }
-    SoilForce toeForce;
-    double soilSum = 0.0;
-    for (int k2 = 0; k2 < n; ++k2) {
-      const int node = k2 + 1;
-      const SoilForce r = skin[static_cast<std::size_t>(k2)]->trial(u(node), v(node), tRec);
-      f(node) -= r.total();
-      soilSum += r.total();
-      auto& md = maxD[static_cast<std::size_t>(k2)];
-      md = std::max(md, std::fabs(r.dampingForce));
+
+    // The accelerometers report the box average of the gauge acceleration over [t_j - Ts/2, t_j + Ts/2]
+    // (half weights at both ends): an ideal anti-alias filter, so that the trapezoid integral of the
+    // sampled acceleration follows the velocity although the fine chain rings above the Nyquist rate.
+    for (long j = 0; j < nSamples; ++j) {
+      const long centre = j * sub - nPre * sub - kStart;
+      const long half = sub / 2;
+      double sum = 0.0;
+      double weight = 0.0;
+      for (long q = centre - half; q <= centre + half; ++q) {
+        if (q < 0 || q >= static_cast<long>(gaugeAccel.size())) continue;
+        const double w = (sub % 2 == 0 && (q == centre - half || q == centre + half)) ? 0.5 : 1.0;
+        sum += w * gaugeAccel[static_cast<std::size_t>(q)];
+        weight += w;
+      }
+      if (weight > 0.0) hist.acceleration_mps2(j) = sum / weight;
     }
-    toeForce = toe->trial(u(n), v(n), tRec);
-    f(n) -= toeForce.total();
-    maxD[static_cast<std::size_t>(n)] = std::max(maxD[static_cast<std::size_t>(n)], std::fabs(toeForce.dampingForce));
-
-    // Commit the laws at (u_n, v_{n-1/2}).
-    for (int k2 = 0; k2 < n; ++k2) skin[static_cast<std::size_t>(k2)]->commit(u(k2 + 1), v(k2 + 1), tRec);
-    toe->commit(u(n), v(n), tRec);
-    if (ramActive) cushion.commit(cushionC);
-    if (separateHelmet) pileCushion->commit(pcC);
-
-    // Leapfrog update.
-    a = f.cwiseQuotient(mass);
-    const Eigen::VectorXd vOld = v;
-    v += dt * a;
-    gaugeAccel.push_back(0.5 * (a(0) + a(1)));
-    const double ah = separateHelmet ? (Fc + P - Fpc) / h.helmetMass_kg : 0.0;
-    vh += dt * ah;
-    const double ar = ramActive ? -Fc / h.ramMass_kg : 0.0;
-    vr += dt * ar;
-    if (k >= 0) precompressionWork += P * dt * (separateHelmet ? vh : v(0));
-
-    if (k >= -nPre * sub && (k + nPre * sub) % sub == 0) {
-      const long j = (k + nPre * sub) / sub;
-      hist.time_s(j) = tRec;
-      hist.force_N(j) = spring(0);
-      hist.velocity_mps(j) = 0.25 * (vOld(0) + v(0) + vOld(1) + v(1));
-      hist.acceleration_mps2(j) = 0.5 * (a(0) + a(1));
-      hist.displacement_m(j) = 0.5 * (u(0) + u(1));
-      hist.toeStatic_N(j) = toeForce.staticForce;
-      hist.toeDamping_N(j) = toeForce.dampingForce;
-      hist.soilResistance_N(j) = soilSum + toeForce.total();
-      hist.pileMomentum_Ns(j) = 0.5 * mass.tail(n).dot(vOld.tail(n) + v.tail(n));
-    }
-    u += dt * v;
-    if (separateHelmet) uh += dt * vh;
-    if (ramActive) ur += dt * vr;
-  }
-
-  // The accelerometers report the box average of the gauge acceleration over [t_j - Ts/2, t_j + Ts/2]
-  // (half weights at both ends): an ideal anti-alias filter, so that the trapezoid integral of the
-  // sampled acceleration follows the velocity although the fine chain rings above the Nyquist rate.
-  for (long j = 0; j < nSamples; ++j) {
-    const long centre = j * sub - nPre * sub - kStart;
-    const long half = sub / 2;
-    double sum = 0.0;
-    double weight = 0.0;
-    for (long q = centre - half; q <= centre + half; ++q) {
-      if (q < 0 || q >= static_cast<long>(gaugeAccel.size())) continue;
-      const double w = (sub % 2 == 0 && (q == centre - half || q == centre + half)) ? 0.5 : 1.0;
-      sum += w * gaugeAccel[static_cast<std::size_t>(q)];
-      weight += w;
-    }
-    if (weight > 0.0) hist.acceleration_mps2(j) = sum / weight;
   }
 
   // Truth.
@@ -336,7 +364,7 @@ SynthResult RecordGenerator::generate() const {
   t.precompressionDisplacement_m = u0;
   t.maxTopVelocity_mps = hist.velocity_mps.tail(nSamples - nPre).maxCoeff();
   t.ramEnergy_J = h.kineticEnergy_J();
-  t.timeStep_s = dt;
+  t.timeStep_s = stepUsed;
   t.precompressionRamp_s = m.precompression_N > 0.0 ? rampTime : 0.0;
   t.elements = n;
   for (const auto& e : m.effects) t.effects.push_back(e->toJson());

@@ -317,6 +317,13 @@ SynthModel SynthModel::fromJson(const nlohmann::json& j) {
   } catch (const std::invalid_argument& e) {
     Obj::failAt("units", e.what());
   }
+  if (o.has("pile_model")) {
+    try {
+      m.pileModel = parsePileModelKind(o.string("pile_model", std::string("lumped")));
+    } catch (const std::invalid_argument& e) {
+      Obj::failAt("pile_model", e.what());
+    }
+  }
   if (!o.has("pile")) o.fail("missing \"pile\"");
   {
     Obj p = o.child("pile");
@@ -396,6 +403,7 @@ nlohmann::json SynthModel::toJson() const {
                     {"modulus_Pa", s.modulus_Pa},
                     {"density_kgpm3", s.density_kgpm3}});
   j["pile"] = {{"segments", segs}, {"elements", elements}};
+  j["pile_model"] = toString(pileModel);
   auto cushion = [](const CushionParams& c) {
     return json{{"stiffness_Npm", c.stiffness_Npm}, {"restitution", c.restitution}};
   };

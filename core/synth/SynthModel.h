@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "pile/PileModel.h"
+#include "solver/PileSolver.h"
 #include "synth/HammerParams.h"
 #include "synth/SynthEffect.h"
 #include "synth/SynthRecordParams.h"
@@ -26,7 +27,11 @@ struct SynthModel {
   std::uint64_t seed = 1;                   //!< seeds std::mt19937_64 for the gauge noise
   units::System units = units::System::SI;  //!< units of the written record
   PileModel pile;                           //!< pile below the gauges, top segment first
-  int elements = 100;                       //!< generator elements below the gauges, 60..1000
+  int elements = 100;                       //!< generator soil elements below the gauges, 60..1000
+  //! The generator's pile: its own lumped chain (explicit, `elements` masses) or the characteristics model
+  //! (cells of the generator's time step, soil elements at their centres). Matching studies generate with
+  //! the other model from the one they match with (no inverse crime).
+  PileModelKind pileModel = PileModelKind::Lumped;
   HammerParams hammer;
   double precompression_N = 0.0;  //!< S_p (App. B); 0 = none
   double precompressionRamp_Lc =

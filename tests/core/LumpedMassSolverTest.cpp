@@ -8,6 +8,7 @@
 #include "PhysicsFixtures.h"
 #include "TestHelpers.h"
 #include "pile/PileModel.h"
+#include "soil/ElastoPlasticLaw.h"
 #include "soil/SoilModel.h"
 #include "solver/FreePile.h"
 #include "solver/LumpedMassSolver.h"
@@ -144,6 +145,32 @@ TEST(LumpedMassSolver, CancelStopsAtLastCompleteStep) {
   EXPECT_GT(r.steps(), 0);
   EXPECT_LT(r.steps(), static_cast<int>(0.05 / solver.timeStep()));
   EXPECT_EQ(r.u.cols(), r.steps());
+}
+
+// Regression: a 5e10 N/m toe spring (S0 5 MN, quake 0.1 mm) at N = 10 or 20 made the explicit soil
+// update diverge. The spring is implicit on its elastic branch now; the near-fixed toe gives at most the
+// fixed end's F = Z [v(t) + 2 sum v(t - 2jL/c)] (with 15 % for the coarse mesh).
+TEST(LumpedMassSolver, VeryStiffToeSpringStaysStable) {
+  const PileModel pile = testPile();
+  const ThesisPulse h;
+  const SampledPulse in = sample(h, 4.0 * pile.travelTime());
+  double fixedEnd = 0.0;
+  for (Eigen::Index j = 0; j < in.t.size(); ++j) {
+    double f = h.v(in.t(j));
+    for (int k = 1; in.t(j) - 2.0 * k * pile.travelTime() > 0.0; ++k)
+      f += 2.0 * h.v(in.t(j) - 2.0 * k * pile.travelTime());
+    fixedEnd = std::max(fixedEnd, pile.impedanceAtTop() * f);
+  }
+  for (int n : {10, 20}) {
+    LumpedMassSolver solver(pile.discretize(n), SolverParams{});
+    dm::SoilModel soil(n);
+    soil.set(n - 1, std::make_unique<dm::ElastoPlasticLaw>(dm::ElastoPlasticParams{5e6, 1e-4, 0.0, true}));
+    const dm::SolverResult r = solver.run(in.t, in.a, soil);
+    EXPECT_TRUE(r.ok()) << "N = " << n << ": " << r.message;
+    EXPECT_TRUE(r.topForce.allFinite());
+    EXPECT_LT(r.topForce.cwiseAbs().maxCoeff(), 1.15 * fixedEnd) << "N = " << n;
+    EXPECT_GT(r.staticSoil.row(n - 1).maxCoeff(), 1e5) << "the toe spring was loaded";
+  }
 }
 
 }  // namespace

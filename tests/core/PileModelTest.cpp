@@ -1,5 +1,6 @@
 // Discretization of the pile below the gauges (A1.1, A1.2) with the gauges at the middle of the top
-// element: uniform and two-segment piles against hand formulas.
+// element and the toe mass at the toe: uniform and two-segment piles against hand formulas. Regression:
+// the springs spanned L - dL/2 (dL = L / (n - 1/2)), so the pile was too stiff and too short.
 
 #include <gtest/gtest.h>
 
@@ -18,10 +19,12 @@ TEST(PileModel, UniformPileUsesA11A12WithTheGaugesMidTopElement) {
   const dm::PileModel pile = dm::PileModel::uniform(L, A, E, rho);
   const int n = 10;
   const dm::LumpedPile p = pile.discretize(n);
-  const double dx = L / (n - 0.5);
+  const double dx = L / (n - 1);
   EXPECT_TRUE(relClose(p.elementLength_m, dx, 1e-14));
-  EXPECT_TRUE(relClose(p.mass(0), 0.5 * A * rho * dx, 1e-12));                        // only the half below the gauges
-  for (int i = 1; i < n; ++i) EXPECT_TRUE(relClose(p.mass(i), A * rho * dx, 1e-12));  // (A1.2)
+  EXPECT_TRUE(relClose(p.mass(0), 0.5 * A * rho * dx, 1e-12));      // only the half below the gauges
+  EXPECT_TRUE(relClose(p.mass(n - 1), 0.5 * A * rho * dx, 1e-12));  // only the half above the toe
+  for (int i = 1; i + 1 < n; ++i) EXPECT_TRUE(relClose(p.mass(i), A * rho * dx, 1e-12));  // (A1.2)
+  EXPECT_TRUE(relClose(p.stiffness.cwiseInverse().sum(), L / (E * A), 1e-12)) << "the springs span L";
   for (int i = 0; i + 1 < n; ++i) EXPECT_TRUE(relClose(p.stiffness(i), E * A / dx, 1e-12));  // (A1.1)
   EXPECT_TRUE(relClose(p.mass.sum(), pile.mass(), 1e-12));
   EXPECT_TRUE(relClose(p.depth_m(n - 1), L, 1e-12));
@@ -35,11 +38,9 @@ TEST(PileModel, TwoSegmentPileIntegratesMassAndFlexibility) {
   const dm::PileModel pile({{6.0, 0.02, 2.0e11, 7850.0}, {12.0, 0.01, 2.0e11, 7850.0}});
   const int n = 40;
   const dm::LumpedPile p = pile.discretize(n);
-  const double dx = 18.0 / (n - 0.5);
   EXPECT_TRUE(relClose(p.mass.sum(), 7850.0 * (6.0 * 0.02 + 12.0 * 0.01), 1e-12));
-  // Springs join mass points 0 .. (n-1) dx: flexibilities add up to the integral of dx / EA.
-  const double span = (n - 1) * dx;
-  const double expected = 6.0 / (2.0e11 * 0.02) + (span - 6.0) / (2.0e11 * 0.01);
+  // Springs join mass points 0 .. (n-1) dx = L: flexibilities add up to the integral of dx / EA over L.
+  const double expected = 6.0 / (2.0e11 * 0.02) + 12.0 / (2.0e11 * 0.01);
   EXPECT_TRUE(relClose(p.stiffness.cwiseInverse().sum(), expected, 1e-12));
   EXPECT_TRUE(relClose(p.impedance(0), pile.segments()[0].impedance(), 1e-14));
   EXPECT_TRUE(relClose(p.impedance(n - 1), pile.segments()[1].impedance(), 1e-14));

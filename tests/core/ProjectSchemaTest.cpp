@@ -102,7 +102,7 @@ TEST_F(ProjectSchema, FullSolutionsRoundTripExactly) {
   const fs::path f = m_dir / "p.dmproj";
   const dm::Project p = sample();
   dm::ProjectFile::write(p, f.string());
-  EXPECT_NE(slurp(f).find("\"version\": 3"), std::string::npos);
+  EXPECT_NE(slurp(f).find("\"version\": " + std::to_string(dm::Project::kVersion)), std::string::npos);
   const dm::Project q = dm::ProjectFile::read(f.string());
   ASSERT_EQ(q.blows.size(), 1U);
   ASSERT_EQ(q.blows[0].solutions.size(), 2U);
@@ -130,7 +130,7 @@ TEST_F(ProjectSchema, VersionTwoMigrates) {
   const fs::path out = m_dir / "migrated.dmproj";
   dm::ProjectFile::write(p, out.string(), false);
   const std::string text = slurp(out);
-  EXPECT_NE(text.find("\"version\": 3"), std::string::npos);
+  EXPECT_NE(text.find("\"version\": " + std::to_string(dm::Project::kVersion)), std::string::npos);
   EXPECT_NE(text.find("\"results\": null"), std::string::npos);
   const fs::path again = m_dir / "again.dmproj";
   dm::ProjectFile::write(dm::ProjectFile::read(out.string()), again.string(), false);

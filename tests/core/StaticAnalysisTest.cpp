@@ -49,12 +49,11 @@ TEST(StaticAnalysis, ToeSpringOnlyGivesElasticShorteningPlusToeQuakeThenFlat) {
   q(n - 1) = 2.5e-3;
   const StaticCurve c = StaticAnalysis().run(pile, s0, q);
 
-  // Springs (k = EA/dL) join element centres: the chain from the centre of element 0 to the centre of
-  // the toe element is L_eff = (n-1) dL long, so the shortening under P is P L_eff / EA. (dL = L/n gives
-  // (n-1) L/n; with the gauges at the middle of element 0, dL = L/(n - 1/2).)
+  // Springs (k = EA/dL) join the mass points from the gauges (middle of element 0) to the toe, so the
+  // shortening under P is P L / EA, the rod's. Regression: with a full toe element the chain was
+  // L - dL/2 long and the rod 4 % too stiff at n = 10.
   const double lEff = (n - 1) * pile.elementLength_m;
-  EXPECT_GT(lEff, 0.85 * kL);
-  EXPECT_LT(lEff, kL);
+  EXPECT_TRUE(relClose(lEff, kL, 1e-12));
   EXPECT_TRUE(relClose((pile.stiffness.cwiseInverse()).sum(), lEff / kEA, 1e-12));
   ASSERT_EQ(c.points.size(), 2u);
   EXPECT_EQ(c.points[0].load_N, 0.0);
@@ -230,9 +229,11 @@ TEST(StaticAnalysis, UniformSkinResistanceShortensByHalfOfTheToeOnlyCase) {
   s0(n - 1) = R;
   const StaticCurve toe = StaticAnalysis().run(pile, s0, Eigen::VectorXd::Constant(n, q));
   EXPECT_TRUE(relClose(toe.elasticShorteningPlusToeQuake(), (n - 1) * dL * R / kEA + q, 1e-10));
-  // Both lie within the (3.4) range [L R/(2EA), L R/EA] + q up to the discretization.
+  // Both lie within the (3.4) range [L R/(2EA), L R/EA] + q; the springs span L, so the toe-only case is
+  // the rod's L R/EA exactly (before the span fix it was (L - dL/2) R/EA).
   EXPECT_LT(uniform.elasticShorteningPlusToeQuake(), toe.elasticShorteningPlusToeQuake());
-  EXPECT_LT(toe.elasticShorteningPlusToeQuake(), kL * R / kEA + q);
+  EXPECT_GE(uniform.elasticShorteningPlusToeQuake(), 0.5 * kL * R / kEA + q);
+  EXPECT_TRUE(relClose(toe.elasticShorteningPlusToeQuake(), kL * R / kEA + q, 1e-12));
   EXPECT_TRUE(relClose(toe.ultimatePoint().topDisplacement_m, toe.elasticShorteningPlusToeQuake(), 1e-12));
 }
 

@@ -21,6 +21,7 @@
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
 #include "record/RecordWriter.h"
+#include "solver/FreePile.h"
 #include "synth/RecordGenerator.h"
 
 namespace {
@@ -142,6 +143,48 @@ TEST(Synth, ForceEqualsImpedanceTimesVelocityBefore2LcWithoutUpperFriction) {
     if (s.time_s(i) > t2L && s.time_s(i) < t2L + 2.0 * r.truth.pile.travelTime())
       maxDiff = std::max(maxDiff, std::fabs(s.force_N(i) - Sp - Z * s.velocity_mps(i)));
   EXPECT_GT(maxDiff, 0.1 * maxF);
+}
+
+// The pile below the gauges is L long in both generator pile models: on a free pile (no soil, no S_p)
+// the gauge force follows A3.18 from the gauge velocity with the true 2L/c. The effective 2L/c is the one
+// that fits best (scanned in 0.25 us steps). Regression: the lumped chain started L/n above the gauges,
+// so its pile was L + dx/2 long and every round trip came 13 us late at 300 elements.
+double fittedTwoLoverCShift(const std::string& pileModel, int elements) {
+  json j = baseModel();
+  j["pile"]["elements"] = elements;
+  j["pile_model"] = pileModel;
+  j["soil"] = json::parse(R"({"toe": {"ultimate_kN": 0.0}})");
+  j["precompression"] = json::parse(R"({"force_kN": 0.0})");
+  j["record"] = json::parse(R"({"sampling_Hz": 50000, "force_noise": 0.0, "accel_noise": 0.0})");
+  const auto r = generate(j);
+  const auto& s = r.signals;
+  const double Z = r.truth.pile.impedanceAtTop();
+  const double twoLc = 2.0 * r.truth.pile.travelTime();
+  const int i0 = impactIndex(r);
+  const Eigen::Index n = s.time_s.size() - i0;
+  const Eigen::VectorXd t = s.time_s.tail(n).array() - r.truth.impactTime_s;
+  const Eigen::VectorXd v = s.velocity_mps.tail(n);
+  const Eigen::VectorXd f = s.force_N.tail(n);
+  double best = 0.0, bestRms = 1e300;
+  for (double shift = -30e-6; shift <= 30e-6; shift += 0.25e-6) {
+    const Eigen::VectorXd ff = dm::freePileForce(t, v, Z, twoLc + shift);
+    double sum = 0.0;
+    int count = 0;
+    for (Eigen::Index k = 0; k < n && t(k) <= 2.0 * twoLc; ++k, ++count) sum += std::pow(f(k) - ff(k), 2);
+    const double rms = std::sqrt(sum / count);
+    if (rms < bestRms) {
+      bestRms = rms;
+      best = shift;
+    }
+  }
+  std::printf("%s generator, %d elements: best-fitting 2L/c is %+.2f us off, RMS %.4f of max F\n", pileModel.c_str(),
+              elements, best * 1e6, bestRms / f.maxCoeff());
+  return best;
+}
+
+TEST(Synth, PileBelowTheGaugesIsLLongInBothPileModels) {
+  EXPECT_LE(std::fabs(fittedTwoLoverCShift("lumped", 300)), 2e-6);
+  EXPECT_LE(std::fabs(fittedTwoLoverCShift("characteristics", 300)), 1e-6);
 }
 
 TEST(Synth, PileReceivesNoMoreEnergyThanTheRamAndPrecompressionSupply) {

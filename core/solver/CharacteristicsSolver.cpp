@@ -1,0 +1,240 @@
+#include "solver/CharacteristicsSolver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "soil/ElastoPlasticLaw.h"
+#include "solver/InputSampler.h"
+#include "solver/NodeEquation.h"
+
+namespace dm {
+
+namespace {
+
+constexpr double kDivergence = 1.0e4;  // |v| beyond this (m/s) means the run blew up
+constexpr int kCancelPollSteps = 64;
+
+}  // namespace
+
+CharacteristicsSolver::CharacteristicsSolver(CharacteristicsMesh mesh, SolverParams params)
+    : m_mesh(std::move(mesh)), m_params(params) {
+  m_params.validate();
+  const int c = m_mesh.cells();
+  if (c < 1) throw std::invalid_argument("characteristics solver: the mesh has no cells");
+  if (!(m_mesh.dt > 0.0) || !std::isfinite(m_mesh.dt))
+    throw std::invalid_argument("characteristics solver: the cell travel time must be positive");
+  if (m_mesh.cellImpedance.size() != c || m_mesh.nodeDepth_m.size() != c + 1 ||
+      !(m_mesh.cellImpedance.array() > 0.0).all() || !m_mesh.cellImpedance.allFinite())
+    throw std::invalid_argument("characteristics solver: impedances must be finite and positive, one per cell");
+}
+
+SolverResult CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
+                                        const Eigen::Ref<const Eigen::VectorXd>& input, const SoilModel& soil,
+                                        const Progress* progress) const {
+  SolverResult res;
+  run(t, input, soil, res, progress);
+  return res;
+}
+
+void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
+                                const Eigen::Ref<const Eigen::VectorXd>& input, const SoilModel& soilIn,
+                                SolverResult& res, const Progress* progress) const {
+  if (t.size() != input.size()) throw std::invalid_argument("solver input: time and value sizes differ");
+  if (t.size() < 2) throw std::invalid_argument("solver input needs at least 2 samples");
+  if (!t.allFinite() || !input.allFinite()) throw std::invalid_argument("solver input contains NaN or Inf");
+  for (Eigen::Index k = 1; k < t.size(); ++k)
+    if (!(t(k) > t(k - 1))) throw std::invalid_argument("solver input time must be strictly increasing");
+  const int cells = m_mesh.cells();
+  const int n = cells + 1;  // nodes
+  if (soilIn.size() != 0 && soilIn.size() != n)
+    throw std::invalid_argument("soil model has " + std::to_string(soilIn.size()) + " elements, the pile has " +
+                                std::to_string(n) + " nodes");
+
+  SoilModel soil = soilIn;
+  soil.reset();
+  std::vector<ElastoPlasticLaw*> plain(static_cast<std::size_t>(n), nullptr);
+  std::vector<ResistanceLaw*> laws(static_cast<std::size_t>(n), nullptr);
+  for (int i = 0; i < soil.size(); ++i) {
+    laws[static_cast<std::size_t>(i)] = soil.law(i);
+    plain[static_cast<std::size_t>(i)] = dynamic_cast<ElastoPlasticLaw*>(soil.law(i));
+  }
+
+  const double dt = m_mesh.dt;
+  const double h = 0.5 * dt;
+  const double tEnd = m_params.duration_s > 0.0 ? m_params.duration_s : t(t.size() - 1);
+  if (tEnd <= 0.0) throw std::invalid_argument("solver input ends before impact (t = 0)");
+  const int steps = static_cast<int>(std::floor(tEnd / dt + 1e-9)) + 1;
+  const bool velocityTop = m_params.boundary == TopBoundary::Velocity;
+  const bool store = m_params.storeHistories;
+
+  res.status = SolverStatus::Converged;
+  res.message.clear();
+  res.iterations = 0;
+  res.unconvergedSteps = 0;
+  res.dt = dt;
+  res.t = Eigen::VectorXd::LinSpaced(steps, 0.0, dt * (steps - 1));
+  res.topForce.resize(steps);
+  res.topVelocity.resize(steps);
+  res.topDisplacement.resize(steps);
+  if (store) {
+    res.u.resize(n, steps);
+    res.v.resize(n, steps);
+    res.a.resize(n, steps);
+    res.springForce.resize(cells, steps);
+    res.staticSoil.resize(n, steps);
+    res.dampingSoil.resize(n, steps);
+  }
+
+  const Eigen::VectorXd& Z = m_mesh.cellImpedance;
+  // Waves leaving each cell's ends at the last step: down(j) from node j into cell j, up(j) from node j+1
+  // into cell j. They arrive at the far end of the cell one step later.
+  Eigen::VectorXd down = Eigen::VectorXd::Zero(cells), up = down, downNew = down, upNew = down;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = u, vOld = u, rs = u, rd = u;
+  Eigen::VectorXd fAbove = u, fBelow = u;  // force just above and just below each node
+
+  InputSampler sampler(t, input);
+  double vTop = 0.0;  // the integrated top velocity (Velocity boundary)
+  double aTopPrev = 0.0;
+
+  // The resistance at node i for the accepted (u, v): committed to the law's history.
+  const auto acceptSoil = [&](int i, double tj) {
+    const auto idx = static_cast<std::size_t>(i);
+    if (ElastoPlasticLaw* law = plain[idx]) {
+      const SoilForce sf = law->accept(u(i), v(i), tj);
+      rs(i) = sf.staticForce;
+      rd(i) = sf.dampingForce;
+    } else if (ResistanceLaw* gen = laws[idx]) {
+      const SoilForce sf = gen->trial(u(i), v(i), tj);
+      rs(i) = sf.staticForce;
+      rd(i) = sf.dampingForce;
+      gen->commit(u(i), v(i), tj);
+    } else {
+      rs(i) = 0.0;
+      rd(i) = 0.0;
+    }
+  };
+  // v at node i from  impedance v + R(u(v), v) = drive.
+  const auto nodeVelocity = [&](int i, double impedance, double drive, double tj) {
+    const auto idx = static_cast<std::size_t>(i);
+    const double uBase = u(i) + h * vOld(i);
+    if (const ElastoPlasticLaw* law = plain[idx]) return law->implicitVelocity(impedance, drive, uBase, h);
+    if (const ResistanceLaw* gen = laws[idx]) {
+      const auto g = [&](double vv) { return impedance * vv + gen->trial(uBase + h * vv, vv, tj).total() - drive; };
+      return solveNodeEquation(g, impedance, vOld(i));
+    }
+    return drive / impedance;
+  };
+
+  const auto storeStep = [&](int j, double force) {
+    res.topForce(j) = force;
+    res.topVelocity(j) = v(0);
+    res.topDisplacement(j) = u(0);
+    if (!store) return;
+    res.u.col(j) = u;
+    res.v.col(j) = v;
+    res.a.col(j) = (v - vOld) / dt;
+    for (int c = 0; c < cells; ++c) res.springForce(c, j) = 0.5 * (fBelow(c) + fAbove(c + 1));
+    res.staticSoil.col(j) = rs;
+    res.dampingSoil.col(j) = rd;
+  };
+
+  // Step 0: at rest; a non-zero top force at t = 0 already enters the top cell.
+  double f0 = 0.0;
+  if (velocityTop) {
+    aTopPrev = sampler.at(0.0);
+  } else {
+    f0 = sampler.at(0.0);
+    v(0) = nodeVelocity(0, Z(0), f0, 0.0);
+    acceptSoil(0, 0.0);
+    fBelow(0) = f0 - rs(0) - rd(0);
+    down(0) = fBelow(0) - 0.0;  // no upward wave has arrived yet: W_d = F_below - W_u
+  }
+  storeStep(0, f0);
+  vOld = v;
+
+  int lastGood = 0;
+  for (int j = 1; j < steps; ++j) {
+    const double tj = j * dt;
+    const double prescribed = sampler.at(tj);
+    double fTop = 0.0;
+    // Top node: the upward wave up(0) arrives from cell 0.
+    {
+      const double wu = up(0);
+      if (velocityTop) {
+        vTop += h * (aTopPrev + prescribed);  // trapezoidal rule (A1.3 with the same straight-line input)
+        aTopPrev = prescribed;
+        v(0) = vTop;
+        u(0) += h * (vOld(0) + v(0));
+        acceptSoil(0, tj);
+        fBelow(0) = 2.0 * wu + Z(0) * v(0);
+        fTop = fBelow(0) + rs(0) + rd(0);
+      } else {
+        fTop = prescribed;
+        v(0) = nodeVelocity(0, Z(0), prescribed - 2.0 * wu, tj);
+        u(0) += h * (vOld(0) + v(0));
+        acceptSoil(0, tj);
+        fBelow(0) = fTop - rs(0) - rd(0);
+      }
+      fAbove(0) = fTop;
+      downNew(0) = fBelow(0) - wu;
+    }
+    // Interior nodes and the toe.
+    for (int i = 1; i < n; ++i) {
+      const double wd = down(i - 1);  // arriving from the cell above
+      const bool toe = i == cells;
+      const double wu = toe ? 0.0 : up(i);  // arriving from the cell below
+      const double za = Z(i - 1);
+      const double zb = toe ? 0.0 : Z(i);
+      v(i) = nodeVelocity(i, za + zb, 2.0 * (wd - wu), tj);
+      u(i) += h * (vOld(i) + v(i));
+      acceptSoil(i, tj);
+      fAbove(i) = 2.0 * wd - za * v(i);
+      upNew(i - 1) = fAbove(i) - wd;
+      if (!toe) {
+        fBelow(i) = 2.0 * wu + zb * v(i);
+        downNew(i) = fBelow(i) - wu;
+      } else {
+        fBelow(i) = 0.0;
+      }
+    }
+    down.swap(downNew);
+    up.swap(upNew);
+    if (!v.allFinite() || !std::isfinite(fTop) || v.cwiseAbs().maxCoeff() > kDivergence) {
+      res.status = SolverStatus::NonFinite;
+      res.message = "solution became non-finite or diverged at t = " + std::to_string(tj) + " s";
+      break;
+    }
+    storeStep(j, fTop);
+    lastGood = j;
+    vOld = v;
+    if (progress && j % kCancelPollSteps == 0) {
+      if (progress->cancelled()) {
+        res.status = SolverStatus::Cancelled;
+        res.message = "cancelled at t = " + std::to_string(tj) + " s";
+        break;
+      }
+      progress->notify(static_cast<double>(j) / (steps - 1), "characteristics analysis");
+    }
+  }
+
+  if (lastGood + 1 < steps) {  // truncate to the last complete step
+    const int m = lastGood + 1;
+    res.t.conservativeResize(m);
+    res.topForce.conservativeResize(m);
+    res.topVelocity.conservativeResize(m);
+    res.topDisplacement.conservativeResize(m);
+    if (store) {
+      res.u.conservativeResize(Eigen::NoChange, m);
+      res.v.conservativeResize(Eigen::NoChange, m);
+      res.a.conservativeResize(Eigen::NoChange, m);
+      res.springForce.conservativeResize(Eigen::NoChange, m);
+      res.staticSoil.conservativeResize(Eigen::NoChange, m);
+      res.dampingSoil.conservativeResize(Eigen::NoChange, m);
+    }
+  }
+}
+
+}  // namespace dm

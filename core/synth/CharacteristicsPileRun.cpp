@@ -1,0 +1,195 @@
+#include "synth/CharacteristicsPileRun.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "pile/CharacteristicsMesh.h"
+#include "solver/NodeEquation.h"
+
+namespace dm {
+
+namespace {
+
+// Compression-only cushion with Smith's restitution (as the lumped generator's).
+class Cushion {
+ public:
+  explicit Cushion(const CushionParams& p) : m_k(p.stiffness_Npm), m_e2(p.restitution * p.restitution) {}
+  [[nodiscard]] double force(double c) const {
+    if (c >= m_cMax) return m_k * std::max(c, 0.0);
+    return std::max(0.0, m_k * m_cMax - (m_k / m_e2) * (m_cMax - c));
+  }
+  void commit(double c) { m_cMax = std::max(m_cMax, c); }
+
+ private:
+  double m_k;
+  double m_e2;
+  double m_cMax = 0.0;
+};
+
+double interpolate(const std::vector<double>& t, const std::vector<double>& y, double tt) {
+  if (tt <= t.front()) return y.front();
+  if (tt >= t.back()) return y.back();
+  const auto it = std::upper_bound(t.begin(), t.end(), tt);
+  const auto i = static_cast<std::size_t>(it - t.begin()) - 1;
+  const double w = (tt - t[i]) / (t[i + 1] - t[i]);
+  return (1.0 - w) * y[i] + w * y[i + 1];
+}
+
+}  // namespace
+
+void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& hist, std::vector<double>& maxD,
+                            double& work, double& dtUsed) {
+  if (!run.pile || !run.hammer || !run.toe || run.skin.size() != run.skinDepth_m.size() || !(run.topMass_kg > 0.0))
+    throw std::invalid_argument("characteristics generator: incomplete run");
+  const HammerParams& h = *run.hammer;
+  // Cells no longer than the generator's step; rounding to the nearest cell count may lengthen dt by a
+  // fraction of a cell, so ask for a little less.
+  const CharacteristicsMesh mesh = CharacteristicsMesh::build(*run.pile, 0.9 * run.dtMax);
+  const double dt = mesh.dt;
+  const double hh = 0.5 * dt;
+  dtUsed = dt;
+  const int cells = mesh.cells();
+  const int nodes = cells + 1;
+  const Eigen::VectorXd& Z = mesh.cellImpedance;
+  const Eigen::VectorXd nodeMass = mesh.asLumpedPile().mass;
+
+  // Laws at nodes: each soil element at the node nearest its centre (below the gauge node), the toe last.
+  std::vector<std::vector<ResistanceLaw*>> at(static_cast<std::size_t>(nodes));
+  std::vector<std::vector<std::size_t>> elementAt(static_cast<std::size_t>(nodes));
+  for (std::size_t k = 0; k < run.skin.size(); ++k) {
+    const auto it = std::lower_bound(mesh.nodeDepth_m.data(), mesh.nodeDepth_m.data() + nodes, run.skinDepth_m[k]);
+    auto j = static_cast<int>(it - mesh.nodeDepth_m.data());
+    if (j > 0 && j < nodes && run.skinDepth_m[k] - mesh.nodeDepth_m(j - 1) < mesh.nodeDepth_m(j) - run.skinDepth_m[k])
+      --j;
+    j = std::clamp(j, 1, nodes - 1);
+    at[static_cast<std::size_t>(j)].push_back(run.skin[k]);
+    elementAt[static_cast<std::size_t>(j)].push_back(k);
+  }
+  at.back().push_back(run.toe);
+  elementAt.back().push_back(run.skin.size());
+
+  const bool separateHelmet = h.pileCushion.has_value();
+  Cushion cushion(h.cushion);
+  std::unique_ptr<Cushion> pileCushion;
+  if (separateHelmet) pileCushion = std::make_unique<Cushion>(*h.pileCushion);
+
+  Eigen::VectorXd down = Eigen::VectorXd::Zero(cells), up = down, downNew = down, upNew = down;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(nodes), v = u, vOld = u;
+  double uh = 0.0, vh = 0.0, ur = 0.0, vr = 0.0;
+  bool ramActive = false;
+  work = 0.0;
+  maxD.assign(run.skin.size() + 1, 0.0);
+
+  const long kStart = static_cast<long>(std::floor(run.start_s / dt));
+  const long kEnd = static_cast<long>(std::ceil(run.end_s / dt)) + 1;
+  const std::size_t steps = static_cast<std::size_t>(kEnd - kStart + 1);
+  std::vector<double> tFine, fFine, vFine, aFine, uFine, toeS, toeD, soil, momentum;
+  for (auto* vec : {&tFine, &fFine, &vFine, &aFine, &uFine, &toeS, &toeD, &soil, &momentum}) vec->reserve(steps);
+
+  for (long k = kStart; k <= kEnd; ++k) {
+    const double tRel = static_cast<double>(k) * dt;
+    const double tRec = run.impactTime_s + tRel;
+    if (!ramActive && tRel >= 0.0) {  // the ram touches the cushion: unstressed cushion, ram at v_h
+      ramActive = true;
+      ur = separateHelmet ? uh : u(0);
+      vr = h.impactVelocity_mps;
+    }
+    // Hammer forces from the last state (explicit, as in the lumped generator; dtMax keeps it stable).
+    const double uTopHammer = separateHelmet ? uh : u(0);
+    const double cushionC = ramActive ? ur - uTopHammer : 0.0;
+    const double Fc = ramActive ? cushion.force(cushionC) : 0.0;
+    const double P = run.precompression ? run.precompression(tRel) : 0.0;
+    const double pcC = separateHelmet ? uh - u(0) : 0.0;
+    const double Fpc = separateHelmet ? pileCushion->force(pcC) : 0.0;
+    const double Ftop = separateHelmet ? Fpc : Fc + P;
+    if (ramActive) cushion.commit(cushionC);
+    if (separateHelmet) pileCushion->commit(pcC);
+
+    // Gauge node with the mass above the gauges: M (v - v_old)/dt + (2 W_u + Z v) = F_top.
+    const double M = run.topMass_kg;
+    v(0) = (M * vOld(0) / dt + Ftop - 2.0 * up(0)) / (M / dt + Z(0));
+    u(0) += hh * (vOld(0) + v(0));
+    const double gaugeForce = 2.0 * up(0) + Z(0) * v(0);
+    downNew(0) = gaugeForce - up(0);
+    double soilSum = 0.0, toeStatic = 0.0, toeDamping = 0.0;
+    for (int i = 1; i < nodes; ++i) {
+      const bool isToe = i == cells;
+      const double wd = down(i - 1);
+      const double wu = isToe ? 0.0 : up(i);
+      const double zs = Z(i - 1) + (isToe ? 0.0 : Z(i));
+      const double drive = 2.0 * (wd - wu);
+      const auto& laws = at[static_cast<std::size_t>(i)];
+      if (laws.empty()) {
+        v(i) = drive / zs;
+      } else {
+        const double uBase = u(i) + hh * vOld(i);
+        const auto g = [&](double vv) {
+          double r = 0.0;
+          for (const ResistanceLaw* law : laws) r += law->trial(uBase + hh * vv, vv, tRec).total();
+          return zs * vv + r - drive;
+        };
+        v(i) = solveNodeEquation(g, zs, vOld(i));
+      }
+      u(i) += hh * (vOld(i) + v(i));
+      for (std::size_t q = 0; q < laws.size(); ++q) {
+        const SoilForce r = laws[q]->trial(u(i), v(i), tRec);
+        laws[q]->commit(u(i), v(i), tRec);
+        soilSum += r.total();
+        const std::size_t e = elementAt[static_cast<std::size_t>(i)][q];
+        maxD[e] = std::max(maxD[e], std::fabs(r.dampingForce));
+        if (laws[q] == run.toe) {
+          toeStatic = r.staticForce;
+          toeDamping = r.dampingForce;
+        }
+      }
+      const double fAbove = 2.0 * wd - Z(i - 1) * v(i);
+      upNew(i - 1) = fAbove - wd;
+      if (!isToe) downNew(i) = 2.0 * wu + Z(i) * v(i) - wu;
+    }
+    down.swap(downNew);
+    up.swap(upNew);
+
+    // Ram and separate helmet (leapfrog, as in the lumped generator).
+    const double ah = separateHelmet ? (Fc + P - Fpc) / h.helmetMass_kg : 0.0;
+    vh += dt * ah;
+    uh += dt * vh;
+    if (ramActive) {
+      vr += dt * (-Fc / h.ramMass_kg);
+      ur += dt * vr;
+    }
+    if (tRel >= 0.0) work += P * dt * (separateHelmet ? vh : v(0));
+    if (!v.allFinite()) throw std::invalid_argument("characteristics generator: the run diverged");
+
+    tFine.push_back(tRec);
+    fFine.push_back(gaugeForce);
+    vFine.push_back(v(0));
+    aFine.push_back((v(0) - vOld(0)) / dt);
+    uFine.push_back(u(0));
+    toeS.push_back(toeStatic);
+    toeD.push_back(toeDamping);
+    soil.push_back(soilSum);
+    momentum.push_back(nodeMass.dot(v));  // the pile below the gauges
+    vOld = v;
+  }
+
+  // The record's samples: interpolated states, and the acceleration averaged over each sampling interval.
+  const double Ts = run.samplingInterval_s;
+  for (long j = 0; j < run.nSamples; ++j) {
+    const double tt = static_cast<double>(j) * Ts;
+    const auto jj = static_cast<Eigen::Index>(j);
+    hist.time_s(jj) = tt;
+    hist.force_N(jj) = interpolate(tFine, fFine, tt);
+    hist.velocity_mps(jj) = interpolate(tFine, vFine, tt);
+    hist.displacement_m(jj) = interpolate(tFine, uFine, tt);
+    hist.toeStatic_N(jj) = interpolate(tFine, toeS, tt);
+    hist.toeDamping_N(jj) = interpolate(tFine, toeD, tt);
+    hist.soilResistance_N(jj) = interpolate(tFine, soil, tt);
+    hist.pileMomentum_Ns(jj) = interpolate(tFine, momentum, tt);
+    // Mean acceleration over [tt - Ts/2, tt + Ts/2] = (v(tt + Ts/2) - v(tt - Ts/2)) / Ts.
+    hist.acceleration_mps2(jj) =
+        (interpolate(tFine, vFine, tt + 0.5 * Ts) - interpolate(tFine, vFine, tt - 0.5 * Ts)) / Ts;
+  }
+}
+
+}  // namespace dm
