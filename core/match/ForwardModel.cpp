@@ -55,8 +55,8 @@ double analysisEnd(const BlowSignals& blow, double windowEndLc = 4.0) {
 
 double characteristicsCellTime(const BlowSignals& blow) {
   const double lc = blow.travelTime_s;
-  double cell = blow.sampleInterval();
-  if (blow.tMaxVelocity_s > 0.0) cell = std::min(cell, blow.tMaxVelocity_s / 16.0);
+  double cell = 2.0 * blow.sampleInterval();
+  if (blow.tMaxVelocity_s > 0.0) cell = std::min(cell, blow.tMaxVelocity_s / 8.0);
   if (lc > 0.0) cell = std::min(cell, lc / 24.0);
   return cell;
 }

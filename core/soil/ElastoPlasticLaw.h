@@ -42,11 +42,20 @@ class ElastoPlasticLaw final : public ResistanceLaw {
   [[nodiscard]] const ElastoPlasticParams& params() const { return m_params; }
   //! Plastic offset: the displacement at which the spring is unstressed.
   [[nodiscard]] double plasticOffset() const { return m_offset; }
+  //! Reciprocals of the node equation's slopes for one impedance and half step h (constant over a run).
+  struct ImplicitCoefficients {
+    double elastic = 0.0, plastic = 0.0;                  //!< 1/(Z + d + k h), 1/(Z + d)
+    double elasticNoDamper = 0.0, plasticNoDamper = 0.0;  //!< the same without the damper (toe lifting off)
+  };
+  [[nodiscard]] ImplicitCoefficients implicitCoefficients(double impedance, double h) const {
+    const double d = m_params.damping_Nspm, kh = m_stiffness * h;
+    return {1.0 / (impedance + d + kh), 1.0 / (impedance + d), 1.0 / (impedance + kh), 1.0 / impedance};
+  }
   //! The v that solves  impedance v + S(uBase + h v) + D(v) = drive  exactly (S and D as in trial(), the
-  //! committed history): the implicit node equation of the characteristics solver. Impedance > 0, h >= 0.
-  //! The left side increases with v, so the branch (elastic, yield at +S0 or at the lower limit; toe
-  //! damper on or off) is the one whose solution lies inside it.
-  [[nodiscard]] double implicitVelocity(double impedance, double drive, double uBase, double h) const;
+  //! committed history), with \p c from implicitCoefficients(impedance, h): the implicit node equation of
+  //! the characteristics solver. The left side increases with v, so the branch (elastic, yield at +S0 or at
+  //! the lower limit; toe damper on or off) is the one whose solution lies inside it.
+  [[nodiscard]] double implicitVelocity(const ImplicitCoefficients& c, double drive, double uBase, double h) const;
   //! Start the blow with a locked-in static force (residual force); the offset is set so that S(0) = force.
   void setInitialForce(double force_N);
 
@@ -81,20 +90,19 @@ inline SoilForce ElastoPlasticLaw::accept(double u, double v, double t) {
   return f;
 }
 
-inline double ElastoPlasticLaw::implicitVelocity(double impedance, double drive, double uBase, double h) const {
+inline double ElastoPlasticLaw::implicitVelocity(const ImplicitCoefficients& c, double drive, double uBase,
+                                                 double h) const {
   const double k = m_stiffness;
-  const auto solve = [&](double d) {
-    if (k > 0.0) {
-      const double v = (drive - k * (uBase - m_offset)) / (impedance + d + k * h);  // elastic branch
-      const double elastic = k * (uBase + h * v - m_offset);
-      if (elastic > m_params.ultimate_N) return (drive - m_params.ultimate_N) / (impedance + d);
-      if (elastic < lowerLimit()) return (drive - lowerLimit()) / (impedance + d);
-      return v;
-    }
-    return drive / (impedance + d);
+  const auto solve = [&](double invElastic, double invPlastic) {
+    if (k <= 0.0) return drive * invPlastic;
+    const double v = (drive - k * (uBase - m_offset)) * invElastic;  // elastic branch
+    const double elastic = k * (uBase + h * v - m_offset);
+    if (elastic > m_params.ultimate_N) return (drive - m_params.ultimate_N) * invPlastic;
+    if (elastic < lowerLimit()) return (drive - lowerLimit()) * invPlastic;
+    return v;
   };
-  const double v = solve(m_params.damping_Nspm);
-  if (m_params.toe && v < 0.0) return solve(0.0);  // toe damper acts in compression only (C.6)
+  const double v = solve(c.elastic, c.plastic);
+  if (m_params.toe && v < 0.0) return solve(c.elasticNoDamper, c.plasticNoDamper);  // damper in compression (C.6)
   return v;
 }
 

@@ -96,8 +96,28 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   Eigen::VectorXd fAbove = u, fBelow = u;  // force just above and just below each node
 
   InputSampler sampler(t, input);
-  double vTop = 0.0;  // the integrated top velocity (Velocity boundary)
-  double aTopPrev = 0.0;
+  // Velocity boundary: the straight-line acceleration integrated exactly on its own samples (zero before
+  // t = 0), so that cells longer than the sampling interval do not alias the input.
+  // The straight line between samples k and k+1 integrated from max(t_k, 0) to tt (trapezoid: exact).
+  const auto lineIntegral = [&](Eigen::Index k, double tt) {
+    const double lo = std::max(t(k), 0.0);
+    if (tt <= lo) return 0.0;
+    const double slope = (input(k + 1) - input(k)) / (t(k + 1) - t(k));
+    return 0.5 * (tt - lo) * (input(k) + slope * (lo - t(k)) + input(k) + slope * (tt - t(k)));
+  };
+  Eigen::VectorXd vIn;  // velocity at the input samples
+  if (velocityTop) {
+    vIn = Eigen::VectorXd::Zero(t.size());
+    for (Eigen::Index k = 1; k < t.size(); ++k) vIn(k) = vIn(k - 1) + lineIntegral(k - 1, t(k));
+  }
+  Eigen::Index kIn = 0;
+  const auto topVelocityAt = [&](double tt) {
+    if (tt <= 0.0 || tt <= t(0)) return 0.0;
+    const Eigen::Index last = t.size() - 1;
+    if (tt >= t(last)) return vIn(last) + input(last) * (tt - std::max(t(last), 0.0));
+    while (kIn + 1 < t.size() && t(kIn + 1) <= tt) ++kIn;
+    return vIn(kIn) + lineIntegral(kIn, tt);
+  };
 
   // The resistance at node i for the accepted (u, v): committed to the law's history.
   const auto acceptSoil = [&](int i, double tj) {
@@ -116,11 +136,19 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       rd(i) = 0.0;
     }
   };
+  // The node impedances (Z above + Z below; the top and toe have one cell) and, for the standard law, the
+  // reciprocals of its branch slopes: constant over the run.
+  Eigen::VectorXd zNode(n);
+  for (int i = 0; i < n; ++i) zNode(i) = (i > 0 ? Z(i - 1) : 0.0) + (i < cells ? Z(i) : 0.0);
+  std::vector<ElastoPlasticLaw::ImplicitCoefficients> coeff(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    if (const ElastoPlasticLaw* law = plain[static_cast<std::size_t>(i)])
+      coeff[static_cast<std::size_t>(i)] = law->implicitCoefficients(zNode(i), h);
   // v at node i from  impedance v + R(u(v), v) = drive.
   const auto nodeVelocity = [&](int i, double impedance, double drive, double tj) {
     const auto idx = static_cast<std::size_t>(i);
     const double uBase = u(i) + h * vOld(i);
-    if (const ElastoPlasticLaw* law = plain[idx]) return law->implicitVelocity(impedance, drive, uBase, h);
+    if (const ElastoPlasticLaw* law = plain[idx]) return law->implicitVelocity(coeff[idx], drive, uBase, h);
     if (const ResistanceLaw* gen = laws[idx]) {
       const auto g = [&](double vv) { return impedance * vv + gen->trial(uBase + h * vv, vv, tj).total() - drive; };
       return solveNodeEquation(g, impedance, vOld(i));
@@ -144,7 +172,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   // Step 0: at rest; a non-zero top force at t = 0 already enters the top cell.
   double f0 = 0.0;
   if (velocityTop) {
-    aTopPrev = sampler.at(0.0);
+    (void)sampler.at(0.0);
   } else {
     f0 = sampler.at(0.0);
     v(0) = nodeVelocity(0, Z(0), f0, 0.0);
@@ -164,9 +192,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     {
       const double wu = up(0);
       if (velocityTop) {
-        vTop += h * (aTopPrev + prescribed);  // trapezoidal rule (A1.3 with the same straight-line input)
-        aTopPrev = prescribed;
-        v(0) = vTop;
+        v(0) = topVelocityAt(tj);
         u(0) += h * (vOld(0) + v(0));
         acceptSoil(0, tj);
         fBelow(0) = 2.0 * wu + Z(0) * v(0);
