@@ -7,7 +7,8 @@ pkgs=(build-essential cmake ninja-build pkg-config
       libgtest-dev libgmock-dev libbenchmark-dev
       qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev
       clang clang-format clang-tidy libclang-rt-14-dev
-      xvfb xauth poppler-utils imagemagick)
+      xvfb xauth poppler-utils imagemagick
+      appstream desktop-file-utils librsvg2-bin dpkg-dev file)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
