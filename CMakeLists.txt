@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.21)
+# The one place the version is set: DeltaMatchVersion.h (GUI, CLI), the metainfo and the package use it.
 project(DeltaMatch VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -45,6 +47,7 @@ if(DM_BUILD_GUI)
   add_subdirectory(widgets)
 endif()
 add_subdirectory(app)
+add_subdirectory(resources)
 
 if(DM_BUILD_TESTS)
   enable_testing()
@@ -53,6 +56,7 @@ endif()
 if(DM_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+include(resources/Packaging.cmake)  # cpack -G DEB
 
 message(STATUS "DeltaMatch ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, Eigen ${Eigen3_VERSION}, "
                "GUI ${DM_BUILD_GUI}, tests ${DM_BUILD_TESTS}, bench ${DM_BUILD_BENCH}, werror ${DM_WERROR}, "

@@ -64,6 +64,49 @@ if(DM_BUILD_GUI)
                        TIMEOUT 120 FIXTURES_REQUIRED gui_project)
 endif()
 
+# The version of project() reaches the CLI.
+add_test(NAME cli_version COMMAND deltamatch-cli --version)
+string(REPLACE "." "\\." _dm_version_re "${PROJECT_VERSION}")
+set_tests_properties(cli_version PROPERTIES LABELS packaging PASS_REGULAR_EXPRESSION "^deltamatch-cli ${_dm_version_re}\n?$")
+
+# Desktop integration files as installed: AppStream metainfo, desktop entry, MIME types.
+find_program(DM_APPSTREAMCLI appstreamcli)
+find_program(DM_DESKTOP_FILE_VALIDATE desktop-file-validate)
+if(DM_APPSTREAMCLI)
+  add_test(NAME packaging_metainfo_valid COMMAND ${DM_APPSTREAMCLI} validate --no-net ${DM_METAINFO})
+  set_tests_properties(packaging_metainfo_valid PROPERTIES LABELS packaging)
+else()
+  message(WARNING "appstreamcli not found (Debian: appstream): packaging_metainfo_valid is not run")
+endif()
+if(DM_DESKTOP_FILE_VALIDATE)
+  add_test(NAME packaging_desktop_file_valid COMMAND ${DM_DESKTOP_FILE_VALIDATE} ${DM_DESKTOP_FILE})
+  # desktop-file-validate exits 0 on hints too; any "error:" or "warning:" line fails.
+  set_tests_properties(packaging_desktop_file_valid PROPERTIES LABELS packaging FAIL_REGULAR_EXPRESSION "error:;warning:")
+else()
+  message(WARNING "desktop-file-validate not found (Debian: desktop-file-utils): packaging_desktop_file_valid is not run")
+endif()
+
+# cmake --install into a fresh prefix: exactly the programs, desktop files, icons and man pages, and
+# the installed programs run outside the source tree.
+add_test(NAME packaging_install_tree
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_tree/usr
+                 -DRECORD=${PROJECT_SOURCE_DIR}/data/f60_mixed.csv -DVERSION=${PROJECT_VERSION} -DGUI=${DM_BUILD_GUI}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/headless/InstallTree.cmake)
+set_tests_properties(packaging_install_tree PROPERTIES LABELS packaging TIMEOUT 120)
+
+# Headless runs print no Qt warnings, with XDG_RUNTIME_DIR unset: the CLI report (no display, no
+# platform chosen) and the GUI's off-screen screenshot.
+if(DM_BUILD_GUI)
+  add_test(NAME headless_cli_report_quiet
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:deltamatch-cli>|report|${PROJECT_SOURCE_DIR}/data/f60_mixed.csv|--out|${CMAKE_CURRENT_BINARY_DIR}/headless_report|--format|png|--method|thesis"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/headless/QuietStderr.cmake)
+  add_test(NAME headless_gui_screenshot_quiet
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:deltamatch>|${PROJECT_SOURCE_DIR}/data/f60_mixed.csv|--match|thesis|--screenshot|${CMAKE_CURRENT_BINARY_DIR}/headless_gui.png|--size|1600x1000"
+                   -DPLATFORM=offscreen -P ${CMAKE_CURRENT_SOURCE_DIR}/headless/QuietStderr.cmake)
+  set_tests_properties(headless_cli_report_quiet headless_gui_screenshot_quiet PROPERTIES LABELS "packaging;widgets"
+                       TIMEOUT 300)
+endif()
+
 if(DM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

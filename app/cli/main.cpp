@@ -8,11 +8,13 @@
 #include <nlohmann/json.hpp>
 
 #include "CliCommands.h"
+#include "DeltaMatchVersion.h"
 #include "record/RecordError.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"deltamatch-cli: dynamic pile test analysis (Rausche 1970) without a GUI"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "deltamatch-cli " DM_VERSION_STRING, "Print the version and exit");
   dm::cli::registerInfo(app);
   dm::cli::registerDelta(app);
   dm::cli::registerSimulate(app);

@@ -53,14 +53,17 @@ AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QM
 
   QMenu* analysis = window->menuBar()->addMenu(QStringLiteral("&Analysis"));
   m_matchAuto = analysis->addAction(QStringLiteral("Match blow (&auto)"));
+  m_matchAuto->setObjectName(QStringLiteral("actionMatchAuto"));
   m_matchAuto->setShortcut(QKeySequence(QStringLiteral("Ctrl+M")));
   connect(m_matchAuto, &QAction::triggered, this, [this] { startMatch(QStringLiteral("auto")); });
   m_matchThesis = analysis->addAction(QStringLiteral("Match blow (&thesis routine)"));
+  m_matchThesis->setObjectName(QStringLiteral("actionMatchThesis"));
   connect(m_matchThesis, &QAction::triggered, this, [this] { startMatch(QStringLiteral("thesis")); });
   m_cancel = analysis->addAction(QStringLiteral("&Cancel match"));
   m_cancel->setShortcut(QKeySequence(Qt::Key_Escape));
   connect(m_cancel, &QAction::triggered, m_runner, &MatchRunner::cancel);
   m_diagnose = analysis->addAction(QStringLiteral("&Diagnose (model doctor)"));
+  m_diagnose->setObjectName(QStringLiteral("actionDiagnose"));
   connect(m_diagnose, &QAction::triggered, this, [this] {
     m_doctorDock->show();
     m_doctorDock->raise();
@@ -74,6 +77,7 @@ AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QM
   m_exportFigure = new QAction(QStringLiteral("Export &standard figure\u2026"), this);
   connect(m_exportFigure, &QAction::triggered, this, &AnalysisController::exportFigureWithDialog);
   m_exportReport = new QAction(QStringLiteral("Export &report (PDF)\u2026"), this);
+  m_exportReport->setObjectName(QStringLiteral("actionExportReport"));
   connect(m_exportReport, &QAction::triggered, this, &AnalysisController::exportReportWithDialog);
   fileMenu->insertAction(before, m_exportFigure);
   fileMenu->insertAction(before, m_exportReport);

@@ -19,9 +19,11 @@
 #include <QStatusBar>
 #include <QTabWidget>
 
+#include "AboutDialog.h"
 #include "AnalysisController.h"
 #include "BlowController.h"
 #include "InspectionController.h"
+#include "MainToolBar.h"
 #include "ProjectController.h"
 #include "SolutionsController.h"
 #include "TraceController.h"
@@ -60,6 +62,9 @@ std::vector<double> quarterPoints(const PileModel& pile) {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(QStringLiteral("DeltaMatch"));
+  // An explicit minimum, so the layout does not set one on the shown window each time the docks change
+  // (the off-screen platform cannot pass size hints on and warned "does not support propagateSizeHints()").
+  setMinimumSize(640, 480);
 
   m_trace = new TraceView;
   m_delta = new DeltaView;
@@ -100,6 +105,7 @@ void MainWindow::createActions() {
   QMenu* file = menuBar()->addMenu(QStringLiteral("&File"));
   // addAction(text) plus connect(): QMenu's receiver overloads are deprecated in Qt 6.
   QAction* open = file->addAction(QStringLiteral("&Open\u2026"));
+  open->setObjectName(QStringLiteral("actionOpen"));
   open->setShortcut(QKeySequence::Open);
   connect(open, &QAction::triggered, this, &MainWindow::openWithDialog);
   m_recent = new RecentFiles(file->addMenu(QStringLiteral("Open &recent")), this);
@@ -171,6 +177,9 @@ void MainWindow::createActions() {
   connect(this, &MainWindow::unitsChanged, m_blows, &BlowController::setUnitSystem);
   connect(this, &MainWindow::unitsChanged, m_inspection, &InspectionController::setUnitSystem);
   connect(this, &MainWindow::unitsChanged, m_traces, &TraceController::setUnitSystem);
+
+  AboutDialog::addHelpMenu(this);
+  addMainToolBar(this);  // open, import, save, match auto, thesis routine, diagnose, export report
 }
 
 bool MainWindow::raiseView(const QString& name) {

@@ -40,12 +40,14 @@ ProjectController::ProjectController(MainWindow* window, QMenu* fileMenu, QActio
   auto* open = new QAction(QStringLiteral("Open &project\u2026"), this);
   connect(open, &QAction::triggered, this, &ProjectController::openWithDialog);
   auto* save = new QAction(QStringLiteral("&Save project"), this);
+  save->setObjectName(QStringLiteral("actionSave"));
   save->setShortcut(QKeySequence::Save);
   connect(save, &QAction::triggered, this, [this] { saveWithDialog(false); });
   auto* saveAs = new QAction(QStringLiteral("Save project &as\u2026"), this);
   saveAs->setShortcut(QKeySequence::SaveAs);
   connect(saveAs, &QAction::triggered, this, [this] { saveWithDialog(true); });
   auto* import = new QAction(QStringLiteral("&Import CSV/ASCII\u2026"), this);
+  import->setObjectName(QStringLiteral("actionImport"));
   import->setShortcut(QKeySequence(QStringLiteral("Ctrl+I")));
   connect(import, &QAction::triggered, this, &ProjectController::importWithDialog);
   fileMenu->insertAction(before, import);

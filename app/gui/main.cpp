@@ -18,9 +18,12 @@
 
 #include "AnalysisController.h"
 #include "BlowController.h"
+#include "DeltaMatchVersion.h"
+#include "MainToolBar.h"
 #include "MainWindow.h"
 #include "ProjectController.h"
 #include "widgets/MatchRunner.h"
+#include "widgets/RuntimeDirectory.h"
 
 namespace {
 
@@ -52,9 +55,12 @@ bool saveScreenshot(QWidget& window, const QString& path) {
 }  // namespace
 
 int main(int argc, char* argv[]) {
+  dm::ensureRuntimeDirectory();  // before Qt looks for it: no "XDG_RUNTIME_DIR not set" on headless runs
   QApplication app(argc, argv);
   QApplication::setApplicationName(QStringLiteral("DeltaMatch"));
-  QApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+  QApplication::setApplicationVersion(QStringLiteral(DM_VERSION_STRING));
+  QApplication::setWindowIcon(dm::applicationIcon());
+  QGuiApplication::setDesktopFileName(QStringLiteral("io.github.deltamatch.DeltaMatch"));
 
   QCommandLineParser parser;
   parser.setApplicationDescription(QStringLiteral("DeltaMatch: analysis of dynamic pile tests (Rausche 1970)."));

@@ -7,12 +7,15 @@
 #include <QApplication>
 #include <QByteArray>
 
+#include "widgets/RuntimeDirectory.h"
+
 namespace {
 
 class QtTestEnvironment : public ::testing::Environment {
  public:
   void SetUp() override {
     if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", QByteArray("offscreen"));
+    dm::ensureRuntimeDirectory();  // as the programs do: no "XDG_RUNTIME_DIR not set" where none is set
     if (QApplication::instance() == nullptr) m_app = std::make_unique<QApplication>(m_argc, m_argv);
   }
   void TearDown() override { m_app.reset(); }

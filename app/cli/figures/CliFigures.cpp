@@ -11,6 +11,7 @@
 #include "../CliCommands.h"
 #include "widgets/CorrelationView.h"
 #include "widgets/FigureExporter.h"
+#include "widgets/RuntimeDirectory.h"
 
 namespace dm::cli {
 
@@ -23,6 +24,7 @@ void ensureApplication() {
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
       qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
     qputenv("QT_QPA_PLATFORM", "offscreen");
+  ensureRuntimeDirectory();  // Qt asks for XDG_RUNTIME_DIR at start-up; the CLI runs where none is set
   static int argc = 1;
   static char name[] = "deltamatch-cli";
   static char* argv[] = {name, nullptr};

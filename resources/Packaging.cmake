@@ -1,0 +1,28 @@
+# CPack: `cpack -G DEB` in the build directory makes deltamatch_<version>_<arch>.deb of what
+# `cmake --install` installs (the two programs, desktop file, icons, metainfo, MIME types, man pages;
+# no tests or benchmarks). The version is that of project(); Depends comes from dpkg-shlibdeps.
+set(CPACK_PACKAGE_NAME deltamatch)
+set(CPACK_PACKAGE_VENDOR "DeltaMatch developers")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "dynamic pile test analysis by signal matching (Rausche 1970)")
+set(CPACK_PACKAGE_DESCRIPTION
+    "DeltaMatch finds the soil resistance along a pile (static shear and damping, and where they act) and\n"
+    "the static capacity from the force and acceleration measured at the pile head under a hammer blow,\n"
+    "following F. Rausche's 1970 thesis \"Soil Response from Dynamic Analysis and Measurements on Piles\".\n"
+    "It has a Qt/Qwt workstation (deltamatch) with traces, Delta curves, automatic and thesis-routine\n"
+    "matching, a resistance editor, static load test correlation, a model doctor, projects and PDF reports,\n"
+    "and a command-line program (deltamatch-cli) that runs the same analysis without a display.")
+string(REPLACE ";" "" CPACK_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "DeltaMatch developers <deltamatch@localhost.invalid>")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# The icon themes and MIME database the installed files plug into (their dpkg triggers update the caches).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "hicolor-icon-theme, shared-mime-info, desktop-file-utils")
+
+include(CPack)
