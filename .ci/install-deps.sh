@@ -8,7 +8,7 @@ pkgs=(build-essential cmake ninja-build pkg-config
       qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev
       clang clang-format clang-tidy libclang-rt-14-dev
       xvfb xauth poppler-utils imagemagick
-      appstream desktop-file-utils librsvg2-bin dpkg-dev file)
+      appstream desktop-file-utils librsvg2-bin dpkg-dev file shared-mime-info libglib2.0-bin)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -14,6 +14,8 @@ foreach(page deltamatch deltamatch-cli)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/man/${page}.1 ${CMAKE_CURRENT_BINARY_DIR}/man/${page}.1 @ONLY)
 endforeach()
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/man/deltamatch-cli.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# The licence where Debian looks for it.
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/deltamatch RENAME copyright)
 
 if(DM_BUILD_GUI)
   find_program(DM_RSVG_CONVERT rsvg-convert REQUIRED)

@@ -5,14 +5,16 @@ set(CPACK_PACKAGE_NAME deltamatch)
 set(CPACK_PACKAGE_VENDOR "DeltaMatch developers")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "dynamic pile test analysis by signal matching (Rausche 1970)")
-set(CPACK_PACKAGE_DESCRIPTION
-    "DeltaMatch finds the soil resistance along a pile (static shear and damping, and where they act) and\n"
-    "the static capacity from the force and acceleration measured at the pile head under a hammer blow,\n"
-    "following F. Rausche's 1970 thesis \"Soil Response from Dynamic Analysis and Measurements on Piles\".\n"
-    "It has a Qt/Qwt workstation (deltamatch) with traces, Delta curves, automatic and thesis-routine\n"
-    "matching, a resistance editor, static load test correlation, a model doctor, projects and PDF reports,\n"
-    "and a command-line program (deltamatch-cli) that runs the same analysis without a display.")
-string(REPLACE ";" "" CPACK_PACKAGE_DESCRIPTION "${CPACK_PACKAGE_DESCRIPTION}")
+# No double quotes in it: CPack writes the text into CPackConfig.cmake unescaped.
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+       "DeltaMatch finds the soil resistance along a pile (static shear and damping,\n"
+       "and where they act) and the static capacity from the force and acceleration\n"
+       "measured at the pile head under a hammer blow, following F. Rausche's 1970\n"
+       "thesis, Soil Response from Dynamic Analysis and Measurements on Piles.\n"
+       "It has a Qt/Qwt workstation (deltamatch) with traces, Delta curves,\n"
+       "automatic and thesis-routine matching, a resistance editor, static load test\n"
+       "correlation, a model doctor, projects and PDF reports, and a command-line\n"
+       "program (deltamatch-cli) that runs the same analysis without a display.")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)

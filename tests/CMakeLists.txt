@@ -94,6 +94,19 @@ add_test(NAME packaging_install_tree
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/headless/InstallTree.cmake)
 set_tests_properties(packaging_install_tree PROPERTIES LABELS packaging TIMEOUT 120)
 
+find_program(DM_UPDATE_MIME_DATABASE update-mime-database)
+find_program(DM_GIO gio)
+if(DM_UPDATE_MIME_DATABASE AND DM_GIO)
+  add_test(NAME packaging_mime_types
+           COMMAND ${CMAKE_COMMAND} -DMIME_XML=${PROJECT_SOURCE_DIR}/resources/deltamatch-mime.xml
+                   -DRECORD=${PROJECT_SOURCE_DIR}/data/f60_mixed.csv -DWORK=${CMAKE_CURRENT_BINARY_DIR}/mime_types
+                   -DUPDATE_MIME_DATABASE=${DM_UPDATE_MIME_DATABASE} -DGIO=${DM_GIO}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/headless/MimeTypes.cmake)
+  set_tests_properties(packaging_mime_types PROPERTIES LABELS packaging)
+else()
+  message(WARNING "update-mime-database or gio not found (Debian: shared-mime-info, libglib2.0-bin): packaging_mime_types is not run")
+endif()
+
 # Headless runs print no Qt warnings, with XDG_RUNTIME_DIR unset: the CLI report (no display, no
 # platform chosen) and the GUI's off-screen screenshot.
 if(DM_BUILD_GUI)

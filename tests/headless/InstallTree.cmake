@@ -9,7 +9,7 @@ if(NOT rc EQUAL 0)
 endif()
 
 set(id io.github.deltamatch.DeltaMatch)
-set(expected bin/deltamatch-cli share/man/man1/deltamatch-cli.1)
+set(expected bin/deltamatch-cli share/man/man1/deltamatch-cli.1 share/doc/deltamatch/copyright)
 if(GUI)
   list(APPEND expected bin/deltamatch share/applications/${id}.desktop share/metainfo/${id}.metainfo.xml
        share/mime/packages/${id}.xml share/icons/hicolor/scalable/apps/${id}.svg share/man/man1/deltamatch.1)
