@@ -1,6 +1,7 @@
 # Installs the build into a fresh prefix and checks the tree and the installed programs, run from
 # outside the source and build trees on a copy of a bundled record (nothing may come from the source tree).
 #   cmake -DBUILD_DIR=... -DPREFIX=... -DRECORD=.../f60_mixed.csv -DVERSION=x.y.z [-DGUI=ON] -P InstallTree.cmake
+cmake_minimum_required(VERSION 3.21)  # script mode: policies such as IN_LIST
 file(REMOVE_RECURSE ${PREFIX})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${PREFIX} RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)

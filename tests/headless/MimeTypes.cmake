@@ -3,6 +3,7 @@
 # ("# deltamatch-record") where no glob decides (GIO takes a unique glob match, so a .csv record stays
 # text/csv, its parent type); another text file is not a record.
 #   cmake -DMIME_XML=... -DRECORD=... -DWORK=... -DUPDATE_MIME_DATABASE=... -DGIO=... -P MimeTypes.cmake
+cmake_minimum_required(VERSION 3.21)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK}/share/mime/packages ${WORK}/files)
 configure_file(${MIME_XML} ${WORK}/share/mime/packages/io.github.deltamatch.DeltaMatch.xml COPYONLY)

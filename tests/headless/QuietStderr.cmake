@@ -3,6 +3,7 @@
 # runtime directory), a "qt." logging category, QWidget, QFont/fontconfig or propagateSizeHints lines.
 #   cmake "-DCOMMAND=prog|arg|..." [-DPLATFORM=offscreen] [-DWORKDIR=dir] -P QuietStderr.cmake
 # (arguments separated by '|', which survives add_test where ';' would not).
+cmake_minimum_required(VERSION 3.21)
 if(NOT COMMAND)
   message(FATAL_ERROR "QuietStderr.cmake: -DCOMMAND=... is required")
 endif()
