@@ -61,6 +61,15 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     laws[static_cast<std::size_t>(i)] = soil.law(i);
     plain[static_cast<std::size_t>(i)] = dynamic_cast<ElastoPlasticLaw*>(soil.law(i));
   }
+  // The standard laws as one contiguous array (the hot loop walks the nodes in order; the laws are this
+  // run's copies anyway, so their state lives here).
+  std::vector<ElastoPlasticLaw> standard;
+  standard.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i)
+    if (ElastoPlasticLaw* law = plain[static_cast<std::size_t>(i)]) standard.push_back(*law);
+  for (int i = 0, k = 0; i < n; ++i)
+    if (plain[static_cast<std::size_t>(i)])
+      plain[static_cast<std::size_t>(i)] = &standard[static_cast<std::size_t>(k++)];
 
   const double dt = m_mesh.dt;
   const double h = 0.5 * dt;
@@ -208,27 +217,36 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       downNew(0) = fBelow(0) - wu;
     }
     // Interior nodes and the toe.
+    bool bad = !std::isfinite(fTop);
     for (int i = 1; i < n; ++i) {
+      const auto idx = static_cast<std::size_t>(i);
       const double wd = down(i - 1);  // arriving from the cell above
       const bool toe = i == cells;
       const double wu = toe ? 0.0 : up(i);  // arriving from the cell below
       const double za = Z(i - 1);
       const double zb = toe ? 0.0 : Z(i);
-      v(i) = nodeVelocity(i, za + zb, 2.0 * (wd - wu), tj);
-      u(i) += h * (vOld(i) + v(i));
-      acceptSoil(i, tj);
+      const double drive = 2.0 * (wd - wu);
+      if (ElastoPlasticLaw* law = plain[idx]) {  // the hot path: exact branch solve, then commit
+        const double uBase = u(i) + h * vOld(i);
+        v(i) = law->implicitVelocity(coeff[idx], drive, uBase, h);
+        u(i) = uBase + h * v(i);
+        const SoilForce sf = law->accept(u(i), v(i), tj);
+        rs(i) = sf.staticForce;
+        rd(i) = sf.dampingForce;
+      } else {
+        v(i) = nodeVelocity(i, za + zb, drive, tj);
+        u(i) += h * (vOld(i) + v(i));
+        acceptSoil(i, tj);
+      }
+      bad |= !(std::fabs(v(i)) <= kDivergence);  // also NaN
       fAbove(i) = 2.0 * wd - za * v(i);
       upNew(i - 1) = fAbove(i) - wd;
-      if (!toe) {
-        fBelow(i) = 2.0 * wu + zb * v(i);
-        downNew(i) = fBelow(i) - wu;
-      } else {
-        fBelow(i) = 0.0;
-      }
+      fBelow(i) = toe ? 0.0 : 2.0 * wu + zb * v(i);
+      if (!toe) downNew(i) = fBelow(i) - wu;
     }
     down.swap(downNew);
     up.swap(upNew);
-    if (!v.allFinite() || !std::isfinite(fTop) || v.cwiseAbs().maxCoeff() > kDivergence) {
+    if (bad || !std::isfinite(v(0))) {
       res.status = SolverStatus::NonFinite;
       res.message = "solution became non-finite or diverged at t = " + std::to_string(tj) + " s";
       break;

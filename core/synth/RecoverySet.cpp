@@ -77,8 +77,10 @@ std::vector<nlohmann::json> recoverySetModels(const RecoverySetParams& params) {
     const double total = d.uniform(0.35, 0.95) * impedance * vMax;
     const double toeShare = d.uniform(0.10, 0.80);
     const bool triangular = d.uniform(0.0, 1.0) < 0.5;
-    const double skinQuake = d.uniform(1.5e-3, 3.5e-3);
-    const double toeQuake = d.uniform(2.0e-3, 5.0e-3);
+    // Quakes inside the matcher's bound (0.12 in, the thesis's; ParameterizationOptions::quakeCap_m): the
+    // study measures the pile model's error, not that bound.
+    const double skinQuake = d.uniform(1.0e-3, 3.0e-3);
+    const double toeQuake = d.uniform(1.5e-3, 3.0e-3);
     const double skinZ = d.uniform(0.05, 0.40);
     const double toeZ = d.uniform(0.10, 0.50);
     const double sp = d.uniform(0.0, 1.0) < 0.5 ? 0.0 : d.uniform(0.02, 0.06) * total;

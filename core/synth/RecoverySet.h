@@ -1,7 +1,8 @@
 #pragma once
 //! \file RecoverySet.h
 //! The recovery study's blows (data/recovery): seeded random piles (steel pipe and H-pile, concrete, steel
-//! over concrete), soils (toe share 10-80 %, uniform or triangular shaft, quakes, Smith-like damping),
+//! over concrete), soils (toe share 10-80 %, uniform or triangular shaft, quakes within the matcher's 0.12 in bound,
+//! damping as a fraction of EA/c),
 //! drop hammers and cushions, precompression, SI and US records. Each blow is generated with either pile
 //! model at a fine resolution, so that matching with the other model shows the model's own error rather
 //! than hiding it (no inverse crime).

@@ -52,15 +52,23 @@ void expectMatchKeys(const nlohmann::json& j) {
   EXPECT_LE(j["capacity_range_N"][0].get<double>(), j["capacity_N"].get<double>() + 1e-6);
   EXPECT_GE(j["capacity_range_N"][1].get<double>(), j["capacity_N"].get<double>() - 1e-6);
   ASSERT_EQ(j["elements_detail"].size(), 10u);
+  // Each element's soil acts over [depth_top_m, depth_m]; the skin elements tile the pile down to the toe
+  // (the lowest one reaches L), and the toe element acts at L.
   double sum = 0.0, lastDepth = 0.0;
-  for (const auto& e : j["elements_detail"]) {
-    for (const char* k : {"index", "depth_m", "S0_N", "quake_m", "damping_Nspm"}) EXPECT_TRUE(e.contains(k)) << k;
-    EXPECT_GT(e["depth_m"].get<double>(), lastDepth);
+  const auto& el = j["elements_detail"];
+  for (const auto& e : el) {
+    for (const char* k : {"index", "depth_m", "depth_top_m", "S0_N", "quake_m", "damping_Nspm"})
+      EXPECT_TRUE(e.contains(k)) << k;
+    EXPECT_NEAR(e["depth_top_m"].get<double>(), lastDepth, 1e-9);
+    if (&e != &el.back()) {
+      EXPECT_GT(e["depth_m"].get<double>(), e["depth_top_m"].get<double>());
+    }
     lastDepth = e["depth_m"].get<double>();
     EXPECT_GE(e["S0_N"].get<double>(), 0.0);
     sum += e["S0_N"].get<double>();
   }
   EXPECT_NEAR(sum, j["shear_total_N"].get<double>(), 1e-6 * sum);
+  EXPECT_NEAR(el[el.size() - 2]["depth_m"].get<double>(), el.back()["depth_m"].get<double>(), 1e-9);
   for (const char* k : {"I_N", "II_N", "IIA_N", "III_shear_N", "III_max_damping_N", "case_rsp_N"})
     EXPECT_TRUE(j["phase"].contains(k)) << k;
   // The simulated load test starts at the origin and ends at the capacity (S_p included).

@@ -1,0 +1,125 @@
+// Google Benchmark: one forward run of the characteristics pile model over 8L/c, in ns per node-step,
+// beside a minimal elastic loop on the same mesh with no soil, timed in the same binary (the issue's
+// reference: target <= 3x that loop). The soil is the lumped benchmark's (SolverBench.cpp), spread onto
+// the nodes: 60 % skin on every node, 40 % toe, quake 2.5 mm, skin damping 0.1 Z in total, toe 0.4 Z.
+// Run: dm_bench --benchmark_filter='Characteristics|ElasticLoop' --benchmark_repetitions=5
+//      --benchmark_report_aggregates_only=true
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "pile/CharacteristicsMesh.h"
+#include "soil/SoilModel.h"
+#include "solver/CharacteristicsSolver.h"
+#include "units/Units.h"
+
+namespace {
+
+dm::PileModel f60() {
+  const double E = 30.0e6 * dm::units::psi;
+  const double c = 17000.0 * dm::units::ft;
+  return dm::PileModel::uniform(60.5 * dm::units::ft, 9.82 * dm::units::in2, E, E / (c * c));
+}
+
+struct Input {
+  Eigen::VectorXd t, a;
+};
+
+Input pulse(double lc) {
+  const double V = 9.1 * dm::units::ft;
+  const double tau = 1.64e-3;
+  const int m = 4000;
+  Input in{Eigen::VectorXd::LinSpaced(m, 0.0, 8.0 * lc), Eigen::VectorXd(m)};
+  for (int i = 0; i < m; ++i) {
+    const double s = in.t(i) / tau;
+    in.a(i) = V / tau * std::exp(2.0 * (1.0 - s)) * (2.0 * s - 2.0 * s * s);
+  }
+  return in;
+}
+
+void counters(benchmark::State& state, int nodes, int steps) {
+  state.counters["ns_per_node_step"] =
+      benchmark::Counter(static_cast<double>(nodes) * steps * 1e-9,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["nodes"] = nodes;
+  state.counters["steps"] = steps;
+}
+
+//! The characteristics solver with the standard soil on every node (range(0) cells over L).
+void BM_CharacteristicsForward(benchmark::State& state) {
+  const dm::PileModel pile = f60();
+  const double lc = pile.travelTime();
+  const dm::CharacteristicsMesh mesh = dm::CharacteristicsMesh::build(pile, lc / static_cast<double>(state.range(0)));
+  const int n = mesh.nodes();
+  const double Z = pile.impedanceAtTop();
+  dm::SoilParameters sp = dm::SoilParameters::zeros(n);
+  for (int i = 1; i + 1 < n; ++i) {
+    sp.ultimate_N(i) = 0.6e6 / (n - 2);
+    sp.quake_m(i) = 2.5e-3;
+    sp.damping_Nspm(i) = 0.1 * Z / (n - 2);
+  }
+  sp.ultimate_N(n - 1) = 0.4e6;
+  sp.quake_m(n - 1) = 2.5e-3;
+  sp.damping_Nspm(n - 1) = 0.4 * Z;
+  const dm::SoilModel soil = dm::SoilModel::fromParameters(sp);
+  dm::SolverParams params;
+  params.duration_s = 8.0 * lc;
+  params.storeHistories = false;
+  const dm::CharacteristicsSolver solver(mesh, params);
+  const Input in = pulse(lc);
+  dm::SolverResult r;
+  for (auto _ : state) {
+    solver.run(in.t, in.a, soil, r);
+    benchmark::DoNotOptimize(r.topForce.data());
+  }
+  counters(state, n, r.steps());
+}
+
+//! The least a characteristics step can cost: the same mesh, the same input and steps, waves through
+//! every node with the impedance-step update and no soil, written inline.
+void BM_ElasticLoopReference(benchmark::State& state) {
+  const dm::PileModel pile = f60();
+  const double lc = pile.travelTime();
+  const dm::CharacteristicsMesh mesh = dm::CharacteristicsMesh::build(pile, lc / static_cast<double>(state.range(0)));
+  const int cells = mesh.cells();
+  const double dt = mesh.dt;
+  const int steps = static_cast<int>(std::floor(8.0 * lc / dt + 1e-9)) + 1;
+  const Input in = pulse(lc);
+  const Eigen::VectorXd& Z = mesh.cellImpedance;
+  Eigen::VectorXd down(cells), up(cells), downNew(cells), upNew(cells), v(cells + 1), force(steps);
+  for (auto _ : state) {
+    down.setZero();
+    up.setZero();
+    double vTop = 0.0, aPrev = in.a(0);
+    Eigen::Index k = 0;
+    for (int j = 1; j < steps; ++j) {
+      const double tj = j * dt;
+      while (k + 1 < in.t.size() && in.t(k + 1) <= tj) ++k;
+      const double w = (tj - in.t(k)) / (in.t(k + 1) - in.t(k));
+      const double a = in.a(k) + w * (in.a(k + 1) - in.a(k));
+      vTop += 0.5 * dt * (aPrev + a);
+      aPrev = a;
+      v(0) = vTop;
+      force(j) = 2.0 * up(0) + Z(0) * vTop;
+      downNew(0) = force(j) - up(0);
+      for (int i = 1; i <= cells; ++i) {
+        const double wd = down(i - 1);
+        const double wu = i < cells ? up(i) : 0.0;
+        const double zb = i < cells ? Z(i) : 0.0;
+        v(i) = 2.0 * (wd - wu) / (Z(i - 1) + zb);
+        upNew(i - 1) = wd - Z(i - 1) * v(i);
+        if (i < cells) downNew(i) = wu + zb * v(i);
+      }
+      down.swap(downNew);
+      up.swap(upNew);
+    }
+    benchmark::DoNotOptimize(force.data());
+  }
+  counters(state, cells + 1, steps);
+}
+
+}  // namespace
+
+BENCHMARK(BM_CharacteristicsForward)->Arg(40)->Arg(160)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ElasticLoopReference)->Arg(40)->Arg(160)->Unit(benchmark::kMicrosecond);
