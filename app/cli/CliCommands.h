@@ -17,12 +17,18 @@ void registerTwins(CLI::App& app);   // twins [--thesis DIR] [--shear SPLIT.csv]
 void registerImport(CLI::App& app);  // import FILE --spec MAPPING.json --out RECORD.csv
 void registerReport(CLI::App& app);  // report RECORD... --out DIR [--format ..] [--method ..] [--units ..]
 void registerCalc(CLI::App& app);
+void registerCheck(CLI::App& app);     // check RECORD... [--json OUT] [--limits FILE] [--units si|us] [--strict]
 void registerDiagnose(CLI::App& app);  // diagnose RECORD [--json OUT] [--elements N] [--units si|us]    // calc
                                        // <calculator> ... (field calculators, thesis Ch. IV and App. B)
 
 //! Thrown by commands for bad user input that is not a RecordError (exit code 2).
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+//! Thrown by a command that finished but must exit with \p code (check --strict: 3).
+struct ExitStatus {
+  int code = 0;
 };
 
 //! Writes \p text to \p path atomically (temporary file in the same folder, then rename).

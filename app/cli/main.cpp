@@ -1,5 +1,5 @@
 // deltamatch-cli: the headless face of the DeltaMatch engine.
-// Exit codes: 0 success, 2 bad input (message on stderr), 1 internal error.
+// Exit codes: 0 success, 2 bad input (message on stderr), 1 internal error, 3 check --strict found a failure.
 
 #include <exception>
 #include <iostream>
@@ -24,11 +24,14 @@ int main(int argc, char** argv) {
   dm::cli::registerReport(app);
   dm::cli::registerImport(app);
   dm::cli::registerDiagnose(app);
+  dm::cli::registerCheck(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
+  } catch (const dm::cli::ExitStatus& e) {
+    return e.code;
   } catch (const dm::RecordError& e) {
     std::cerr << "deltamatch-cli: error: " << e.what() << "\n";
     return 2;

@@ -379,6 +379,11 @@ SynthResult RecordGenerator::generate() const {
       ch(j) = m.record.accelGains[c] * hist.acceleration_mps2(j) + m.record.accelOffsets_mps2[c] + sdA * noise.next();
     rec.motion.push_back(ch);
   }
+  // Measurement faults (issue #15) act on the noisy channels, so the noise is that of the sound record.
+  for (const auto& fault : m.faults) {
+    fault->apply(rec, hist, impactTime);
+    t.faults.push_back(fault->toJson());
+  }
   res.signals = std::move(hist);
   return res;
 }

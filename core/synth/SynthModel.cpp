@@ -358,6 +358,17 @@ SynthModel SynthModel::fromJson(const nlohmann::json& j) {
       }
     }
   }
+  if (o.has("faults")) {
+    const json& f = o.raw("faults");
+    if (!f.is_array()) Obj::failAt("faults", "expected an array");
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      try {
+        m.faults.push_back(makeSynthFault(f[i], m.seed, i));
+      } catch (const std::invalid_argument& ex) {
+        Obj::failAt("faults[" + std::to_string(i) + "]", ex.what());
+      }
+    }
+  }
   o.finish();
   try {
     m.validate();
@@ -438,6 +449,11 @@ nlohmann::json SynthModel::toJson() const {
   json effs = json::array();
   for (const auto& e : effects) effs.push_back(e->toJson());
   j["effects"] = effs;
+  if (!faults.empty()) {  // only when there are faults, so fault-free models keep their canonical JSON
+    json fs = json::array();
+    for (const auto& f : faults) fs.push_back(f->toJson()["spec"]);
+    j["faults"] = fs;
+  }
   return j;
 }
 

@@ -13,6 +13,7 @@
 #include "pile/PileModel.h"
 #include "synth/HammerParams.h"
 #include "synth/SynthEffect.h"
+#include "synth/SynthFault.h"
 #include "synth/SynthRecordParams.h"
 #include "synth/SynthSoil.h"
 #include "units/Units.h"
@@ -34,7 +35,9 @@ struct SynthModel {
   SynthSoil soil;
   SynthRecordParams record;
   std::vector<std::shared_ptr<const SynthEffect>> effects;  //!< applied in order
-  nlohmann::json source;                                    //!< the JSON the model was read from (echoed in the truth)
+  //! Measurement faults (issue #15), applied in order to the noisy channels; empty = a sound record.
+  std::vector<std::shared_ptr<const SynthFault>> faults;
+  nlohmann::json source;  //!< the JSON the model was read from (echoed in the truth)
 
   //! Throws std::invalid_argument naming the bad part.
   void validate() const;

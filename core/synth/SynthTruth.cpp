@@ -56,6 +56,7 @@ nlohmann::json SynthTruth::toJson() const {
   j["precompression_ramp_s"] = precompressionRamp_s;
   j["elements"] = elements;
   j["effects"] = effects;
+  if (!faults.empty()) j["faults"] = faults;
   return j;
 }
 

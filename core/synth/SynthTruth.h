@@ -46,6 +46,8 @@ struct SynthTruth {
   double precompressionRamp_s = 0.0;          //!< duration of the S_p ramp before impact (0 = none)
   int elements = 0;                           //!< generator elements below the gauges
   nlohmann::json effects = nlohmann::json::array();
+  //! Measurement faults with their drawn magnitudes and the check that must flag each (written only when present).
+  nlohmann::json faults = nlohmann::json::array();
   units::System units = units::System::SI;  //!< units of the record file
 
   [[nodiscard]] double capacity_N() const { return totalUltimate_N; }
