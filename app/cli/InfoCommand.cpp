@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 
 #include "CliCommands.h"
+#include "quality/ChannelSignals.h"
+#include "quality/PdaQuantities.h"
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
 
@@ -49,7 +51,7 @@ void runInfo(const InfoOptions& opt) {
   std::cout << buf;
 
   if (!opt.json.empty()) {
-    const nlohmann::json j = {
+    nlohmann::json j = {
         {"channels",
          {{"force", rec.force_N.size()},
           {"motion", rec.motion.size()},
@@ -63,6 +65,9 @@ void runInfo(const InfoOptions& opt) {
         {"two_L_over_c_s", sig.twoLoverC()},
         {"impedance_Nspm", sig.impedance_Nspm},
     };
+    // The standard per-blow quantities (issue #15), with the default J_c of check.
+    const ChannelSignals channels = ChannelSignals::of(rec, sig);
+    j["quantities"] = PdaQuantities::compute(sig, &channels).toJson();
     std::ofstream out(opt.json, std::ios::trunc);
     if (!out) throw InputError("cannot write '" + opt.json + "'");
     out << j.dump(2) << "\n";

@@ -56,11 +56,12 @@ PdaQuantities PdaQuantities::compute(const BlowSignals& b, const ChannelSignals*
   const Vec wd = 0.5 * (f + z * b.velocity);
   const Vec wu = 0.5 * (f - z * b.velocity);
   const double dt = b.sampleInterval();
-  const int k2L = static_cast<int>(std::lround(b.twoLoverC() / dt));
+  const double k2L = b.twoLoverC() / dt;
   const int kL = static_cast<int>(std::lround(b.travelTime_s / dt));
   const double toeArea = b.pile.segments().back().area_m2;
   double csb = 0.0;
-  for (int i = i0; i + k2L < n; ++i) csb = std::max(csb, wd(i) + wu(i + k2L));
+  for (int i = i0; i < n && b.t(i) + b.twoLoverC() <= b.t(n - 1); ++i)
+    csb = std::max(csb, wd(i) + b.interpolate(wu, b.t(i) + b.twoLoverC()));
   q.csb_Pa = csb / toeArea;
   double tension = 0.0;
   for (int i = i0; i < n; ++i)

@@ -1,0 +1,239 @@
+// Data-quality screening (issue #15): every generated fault is flagged by the check its truth names,
+// sound records raise nothing, and the bundled fault-free records give no fails and at most 5 % warns.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "TestHelpers.h"
+#include "quality/QualityLimits.h"
+#include "quality/QualityScreen.h"
+#include "record/Conditioning.h"
+#include "record/RecordReader.h"
+#include "synth/RecordGenerator.h"
+#include "synth/SynthModel.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kChecks{"proportionality", "force_agreement", "motion_agreement",
+                                       "velocity_drift",  "clipping",        "loose_gauge",
+                                       "pretrigger",      "sampling",        "wave_speed"};
+
+nlohmann::json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+//! The records of a folder that have a truth file beside them, sorted.
+std::vector<fs::path> recordsIn(const std::string& folder) {
+  std::vector<fs::path> out;
+  for (const auto& e : fs::directory_iterator(dm::test::sourcePath(folder))) {
+    const fs::path p = e.path();
+    if (p.extension() != ".csv") continue;
+    if (!fs::exists(fs::path(p).replace_extension(".truth.json"))) continue;
+    out.push_back(p);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+dm::QualityReport screenFile(const fs::path& p) {
+  const dm::Record rec = dm::RecordReader().readFile(p.string());
+  const dm::BlowSignals blow = dm::condition(rec);
+  return dm::QualityScreen().screen(rec, blow);
+}
+
+char letter(dm::QualityStatus s) {
+  return s == dm::QualityStatus::Pass ? '.' : (s == dm::QualityStatus::Warn ? 'W' : 'F');
+}
+
+TEST(QualityScreen, EveryFaultIsFlaggedByItsCheckAndCleanRecordsRaiseNothing) {
+  const auto files = recordsIn("data/faults");
+  ASSERT_GE(files.size(), 20u);
+  std::printf("%-36s %-17s", "record", "expected check");
+  for (const auto& c : kChecks) std::printf(" %-6.6s", c.c_str());
+  std::printf("\n");
+  std::map<std::string, int> faultsSeen;
+  int clean = 0;
+  for (const auto& f : files) {
+    const nlohmann::json truth = readJson(fs::path(f).replace_extension(".truth.json"));
+    const dm::QualityReport r = screenFile(f);
+    const bool faulty = truth.contains("faults") && !truth["faults"].empty();
+    const std::string expected = faulty ? truth["faults"][0]["check"].get<std::string>() : "-";
+    std::printf("%-36s %-17s", f.filename().string().c_str(), expected.c_str());
+    for (const auto& c : kChecks) {
+      const dm::QualityCheck* q = r.find(c);
+      ASSERT_NE(q, nullptr) << c;
+      std::printf(" %c%-5.3g", letter(q->status), q->value);
+    }
+    std::printf("\n");
+    if (faulty) {
+      ++faultsSeen[truth["faults"][0]["name"].get<std::string>()];
+      const dm::QualityCheck* q = r.find(expected);
+      ASSERT_NE(q, nullptr) << expected;
+      EXPECT_NE(q->status, dm::QualityStatus::Pass) << f << ": " << expected << " = " << q->value << ": " << q->message;
+      EXPECT_NE(r.overall(), dm::QualityStatus::Pass) << f;
+    } else {
+      ++clean;
+      for (const auto& q : r.checks())
+        EXPECT_EQ(q.status, dm::QualityStatus::Pass) << f << ": " << q.name << " = " << q.value << ": " << q.message;
+    }
+  }
+  EXPECT_GE(clean, 4);
+  // At least two records of every fault of the catalogue.
+  for (const char* name : {"accel_zero_shift", "loose_gauge", "bending", "accel_calibration", "strain_calibration",
+                           "clipping", "strain_offset", "wave_speed"})
+    EXPECT_GE(faultsSeen[name], 2) << name;
+}
+
+TEST(QualityScreen, NoFailsAndAtMostFivePercentWarnsOnRecordsWithoutAMeasurementFault) {
+  std::vector<fs::path> files = recordsIn("data");
+  for (const char* folder : {"data/twins", "data/doctor"}) {
+    const auto more = recordsIn(folder);
+    files.insert(files.end(), more.begin(), more.end());
+  }
+  ASSERT_GE(files.size(), 40u);
+  int fails = 0;
+  int warns = 0;
+  std::map<std::string, int> firing;
+  for (const auto& f : files) {
+    const dm::QualityReport r = screenFile(f);
+    // A signal lag (data/doctor/lag_*) is a measurement effect of its own: proportionality may show it.
+    const bool lag = f.filename().string().rfind("lag_", 0) == 0;
+    dm::QualityStatus worst = dm::QualityStatus::Pass;
+    for (const auto& q : r.checks()) {
+      if (q.status == dm::QualityStatus::Pass) continue;
+      const std::string folder = f.parent_path().filename().string();
+      std::printf("%-8s %-28s %-16s %s %.4g (%s)\n", folder.c_str(), f.filename().string().c_str(), q.name.c_str(),
+                  dm::toString(q.status).c_str(), q.value, q.message.c_str());
+      if (lag && q.name == "proportionality") continue;
+      ++firing[q.name];
+      worst = dm::worse(worst, q.status);
+    }
+    if (worst == dm::QualityStatus::Fail) ++fails;
+    if (worst == dm::QualityStatus::Warn) ++warns;
+  }
+  std::printf("fault-free records: %zu, fails %d, warns %d (%.1f %%)\n", files.size(), fails, warns,
+              100.0 * warns / static_cast<double>(files.size()));
+  for (const auto& [name, count] : firing) std::printf("  %s fired on %d\n", name.c_str(), count);
+  EXPECT_EQ(fails, 0);
+  EXPECT_LE(warns, static_cast<int>(0.05 * static_cast<double>(files.size())));
+}
+
+TEST(QualityScreen, LagShowsInProportionalityOnTheDoctorLagRecords) {
+  for (const char* name : {"data/doctor/lag_steel18.csv", "data/doctor/lag_hp25.csv"}) {
+    const dm::QualityReport r = screenFile(dm::test::sourcePath(name));
+    EXPECT_NE(r.find("proportionality")->status, dm::QualityStatus::Pass) << name;
+  }
+}
+
+TEST(QualityScreen, EveryContractCheckIsReportedAndTheOverallIsTheWorst) {
+  const dm::QualityReport r = screenFile(dm::test::sourcePath("data/faults/clipping_steel18.csv"));
+  ASSERT_EQ(r.checks().size(), kChecks.size());
+  for (std::size_t i = 0; i < kChecks.size(); ++i) EXPECT_EQ(r.checks()[i].name, kChecks[i]);
+  EXPECT_EQ(r.overall(), dm::QualityStatus::Fail);
+  const dm::QualityCheck* clip = r.find("clipping");
+  EXPECT_EQ(clip->channels, (std::vector<std::string>{"A1", "A2"}));
+  ASSERT_TRUE(clip->faultStart_s && clip->faultEnd_s);
+  EXPECT_LT(*clip->faultStart_s, *clip->faultEnd_s);
+  EXPECT_NE(r.summary(dm::QualityStatus::Fail).find("clipping A1, A2"), std::string::npos) << r.summary();
+  const nlohmann::json j = r.toJson(true);
+  EXPECT_EQ(j["status"], "fail");
+  for (const auto& c : j["checks"]) EXPECT_NE(c["status"], "pass");
+}
+
+TEST(QualityScreen, PostMatchChecksFollowTheVendorRatiosAndTheToeQuake) {
+  const dm::QualityScreen screen;
+  const auto status = [&](double ru, double fmx, double toe, double quake, const char* which) {
+    dm::QualityReport r;
+    screen.addMatchChecks(r, {ru, fmx, toe, quake});
+    return r.find(which)->status;
+  };
+  EXPECT_EQ(status(1.2e6, 1.0e6, 0.01, 0.0025, "ru_over_fmx"), dm::QualityStatus::Pass);
+  EXPECT_EQ(status(1.4e6, 1.0e6, 0.01, 0.0025, "ru_over_fmx"), dm::QualityStatus::Warn);
+  EXPECT_EQ(status(1.7e6, 1.0e6, 0.01, 0.0025, "ru_over_fmx"), dm::QualityStatus::Fail);
+  EXPECT_EQ(status(1.0e6, 1.0e6, 0.0030, 0.0025, "mobilization"), dm::QualityStatus::Pass);
+  EXPECT_EQ(status(1.0e6, 1.0e6, 0.0020, 0.0025, "mobilization"), dm::QualityStatus::Warn);
+  dm::QualityReport r;
+  screen.addMatchChecks(r, {1.0e6, 1.0e6, 0.0020, 0.0025});
+  EXPECT_NE(r.find("mobilization")->message.find("lower bound"), std::string::npos);
+}
+
+TEST(QualityLimits, RoundTripsThroughJsonAndRejectsBadLimits) {
+  dm::QualityLimits l;
+  l.ruOverFmx = {1.25, 1.5};
+  l.samplingRate_Hz = {12000.0, 6000.0};
+  const dm::QualityLimits back = dm::QualityLimits::fromJson(l.toJson());
+  EXPECT_EQ(back.toJson(), l.toJson());
+  EXPECT_DOUBLE_EQ(back.ruOverFmx.fail, 1.5);
+  EXPECT_THROW(dm::QualityLimits::fromJson({{"ru_over_fmx", {{"warn", 2.0}, {"fail", 1.5}}}}), std::invalid_argument);
+  EXPECT_THROW(dm::QualityLimits::fromJson({{"sampling_rate_Hz", {{"warn", 4000.0}}}}), std::invalid_argument);
+  EXPECT_THROW(dm::QualityLimits::fromJson({{"no_such_limit", {{"warn", 1.0}}}}), std::invalid_argument);
+  EXPECT_THROW(dm::QualityLimits::fromJson({{"clipping_run_samples", {{"warn", -1.0}}}}), std::invalid_argument);
+  const fs::path p = dm::test::tempRoot() / "limits.json";
+  l.saveFile(p.string());
+  EXPECT_EQ(dm::QualityLimits::fromFile(p.string()).toJson(), l.toJson());
+  try {
+    (void)dm::QualityLimits::fromFile((dm::test::tempRoot() / "missing.json").string());
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("missing.json"), std::string::npos);
+  }
+}
+
+// A fault acts after the noise: the channels it does not touch are those of the sound record.
+TEST(SynthFaults, LeaveTheOtherChannelsAndTheTruthAloneAndDrawTheirMagnitudeFromTheSeed) {
+  nlohmann::json model = readJson(dm::test::sourcePath("data/faults/models/clean_conc16.json"));
+  const dm::SynthResult sound = dm::RecordGenerator(dm::SynthModel::fromJson(model)).generate();
+  model["faults"] = {{{"name", "clipping"}, {"fraction", nlohmann::json::array({0.5, 0.6})}}};
+  const dm::SynthResult clipped = dm::RecordGenerator(dm::SynthModel::fromJson(model)).generate();
+  EXPECT_EQ(clipped.record.force_N[0], sound.record.force_N[0]);
+  EXPECT_EQ(clipped.record.force_N[1], sound.record.force_N[1]);
+  EXPECT_NE(clipped.record.motion[0], sound.record.motion[0]);
+  EXPECT_DOUBLE_EQ(clipped.truth.totalUltimate_N, sound.truth.totalUltimate_N);
+  ASSERT_EQ(clipped.truth.faults.size(), 1u);
+  const double fraction = clipped.truth.faults[0]["fraction"].get<double>();
+  EXPECT_GE(fraction, 0.5);
+  EXPECT_LE(fraction, 0.6);
+  EXPECT_EQ(clipped.truth.faults[0]["check"], "clipping");
+  const double peak = sound.record.motion[0].cwiseAbs().maxCoeff();
+  EXPECT_NEAR(clipped.record.motion[0].maxCoeff(), fraction * peak, 1e-9 * peak);
+  // Same seed, same draw.
+  const dm::SynthResult again = dm::RecordGenerator(dm::SynthModel::fromJson(model)).generate();
+  EXPECT_EQ(again.truth.faults[0]["fraction"], clipped.truth.faults[0]["fraction"]);
+  // A sound model's truth carries no "faults" key (bundled truths stay as they are).
+  EXPECT_FALSE(sound.truth.toJson().contains("faults"));
+}
+
+TEST(SynthFaults, BadSpecificationsNameTheProblem) {
+  nlohmann::json model = readJson(dm::test::sourcePath("data/faults/models/clean_conc16.json"));
+  const auto message = [&](const nlohmann::json& faults) {
+    model["faults"] = faults;
+    try {
+      (void)dm::SynthModel::fromJson(model);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({{{"name", "nosuch"}}}).find("unknown fault 'nosuch'"), std::string::npos);
+  EXPECT_NE(message({{{"name", "clipping"}}}).find("\"fraction\" is missing"), std::string::npos);
+  EXPECT_NE(message({{{"name", "clipping"}, {"fraction", 3.0}}}).find("outside"), std::string::npos);
+  EXPECT_NE(message({{{"name", "bending"}, {"amplitude", 0.1}, {"typo", 1}}}).find("unknown key \"typo\""),
+            std::string::npos);
+  EXPECT_NE(message({{{"name", "strain_offset"}, {"channel", 1.5}, {"offset", 0.1}}}).find("faults[0]"),
+            std::string::npos);
+}
+
+}  // namespace
