@@ -20,6 +20,7 @@
 #include "CliCommands.h"
 #include "match/BlowMatcher.h"
 #include "match/MatchReportJson.h"
+#include "quality/MatchDataQuality.h"
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
 
@@ -133,6 +134,10 @@ void registerBatch(CLI::App& app) {
         ++failed;
       } else {
         j = matchReportToJson(reports[static_cast<std::size_t>(i)], in.blow);
+        const MatchDataQuality dq =
+            MatchDataQuality::assess(in.record, in.blow, reports[static_cast<std::size_t>(i)].solution, *elements);
+        j["data_quality"] = dq.toJson();
+        j["warnings"] = dq.warnings;
         j["record"] = in.path;
         j["name"] = in.record.name;
         j["blow"] = in.record.blow;

@@ -14,6 +14,7 @@
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
 #include "match/MatchReportJson.h"
+#include "quality/MatchDataQuality.h"
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
 #include "statics/FieldLoadTestReader.h"
@@ -21,17 +22,25 @@
 namespace dm::cli {
 
 namespace {
-void printSummary(const std::string& file, const MatchReport& r) {
+void printSummary(const std::string& file, const MatchReport& r, const MatchDataQuality& dq) {
   const Solution& s = r.solution;
+  // A failing record still matches, but its verdict comes first and stays on the capacity line.
+  if (dq.report.overall() == QualityStatus::Fail) {
+    std::printf("%s: DATA QUALITY FAIL - the capacity below is not reliable\n", file.c_str());
+    for (const std::string& w : dq.warnings) std::printf("  %s\n", w.c_str());
+  }
   std::printf("%s: method %s, %d elements\n", file.c_str(), toString(r.method), s.soil.size());
-  std::printf("  capacity R_o = %.1f kN  (range %.1f .. %.1f kN; S_p = %.1f kN)\n", s.capacity() / 1e3,
-              s.capacityRange_N[0] / 1e3, s.capacityRange_N[1] / 1e3, s.precompression_N / 1e3);
+  std::printf("  capacity R_o = %.1f kN  (range %.1f .. %.1f kN; S_p = %.1f kN); %s\n", s.capacity() / 1e3,
+              s.capacityRange_N[0] / 1e3, s.capacityRange_N[1] / 1e3, s.precompression_N / 1e3,
+              dq.capacityNote().c_str());
   std::printf("  shear S_o = %.1f kN: shaft %.1f kN, toe %.1f kN; max damping %.1f kN\n", s.shearTotal() / 1e3,
               s.shaft() / 1e3, s.toe() / 1e3, s.maxDamping_N / 1e3);
   std::printf("  match quality %.4f; E1 %.1f (CR1 %.1f), E2 %.1f (CR2 %.1f), E3 %.1f (CR3 %.1f) kN\n",
               s.quality.quality, s.quality.e1 / 1e3, s.quality.cr1 / 1e3, s.quality.e2 / 1e3, s.quality.cr2 / 1e3,
               s.quality.e3 / 1e3, s.quality.cr3 / 1e3);
   std::printf("  %s; %d iterations, %.2f s\n", r.status.c_str(), r.iterations, r.runtime_s);
+  if (dq.report.overall() == QualityStatus::Warn)
+    for (const std::string& w : dq.warnings) std::printf("  warning: %s\n", w.c_str());
 }
 }  // namespace
 
@@ -114,7 +123,8 @@ void registerMatch(CLI::App& app) {
       }
       rep.staticCurve = StaticCurve{};  // the static analysis knows the thesis's soil only
     }
-    printSummary(*record, rep);
+    const MatchDataQuality dq = MatchDataQuality::assess(rec, blow, rep.solution, req.elements);
+    printSummary(*record, rep, dq);
     std::optional<CorrelationResult> corr;
     if (test) {
       corr = correlateWithLoadTest(rep, blow, *test);
@@ -125,6 +135,8 @@ void registerMatch(CLI::App& app) {
     }
     if (!json->empty()) {
       nlohmann::json j = matchReportToJson(rep, blow);
+      j["data_quality"] = dq.toJson();
+      j["warnings"] = dq.warnings;
       if (corr) {
         auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
         j["correlation"] = {{"load_test", *loadTest},
