@@ -101,7 +101,9 @@ TEST_F(CliInfo, GoodRecordPrintsSummaryAndWritesJson) {
   EXPECT_NE(r.out.find("2 force, 1 acceleration"), std::string::npos) << r.out;
 
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
-  EXPECT_EQ(j.size(), 9u) << j.dump();
+  EXPECT_EQ(j.size(), 10u) << j.dump();  // 9 summary keys and the PDA "quantities" (issue #15)
+  EXPECT_NEAR(j.at("quantities").at("FMX_N").get<double>(),
+              j.at("max_force_N").get<double>() + j.at("precompression_N").get<double>(), 1e-6);
   EXPECT_EQ(j.at("channels").at("force").get<int>(), 2);
   EXPECT_EQ(j.at("channels").at("motion").get<int>(), 1);
   EXPECT_EQ(j.at("channels").at("motion_kind").get<std::string>(), "acceleration");
