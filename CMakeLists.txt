@@ -38,8 +38,18 @@ if(DM_BUILD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3.10 REQUIRED)
+# A missing dependency stops the configure step naming the Debian package that provides it (the one
+# way we catch an incomplete install list; .ci/install-deps.sh installs them all, and tests/fresh-machine.sh
+# shows on a fresh Debian root that the list is complete). A macro, so the package's variables stay visible.
+macro(dm_require_package name debian)
+  find_package(${name} ${ARGN} QUIET)
+  if(NOT ${name}_FOUND)
+    message(FATAL_ERROR "DeltaMatch needs the CMake package ${name}: install the Debian package ${debian} "
+                        "(bash .ci/install-deps.sh installs every package the build needs)")
+  endif()
+endmacro()
+dm_require_package(Eigen3 libeigen3-dev 3.4 NO_MODULE)
+dm_require_package(nlohmann_json nlohmann-json3-dev 3.10)
 
 add_subdirectory(core)
 if(DM_BUILD_GUI)

@@ -1,7 +1,7 @@
 # deltamatch-cli: headless; CLI11 for the command line. deltamatch: the Qt GUI.
 # With the GUI enabled the CLI also renders figures through the widgets (off-screen); without it the
 # figure options report that they are unavailable.
-find_package(CLI11 REQUIRED)
+dm_require_package(CLI11 libcli11-dev)
 
 # The version of project() as a generated header (DM_VERSION_STRING), for both programs.
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/DeltaMatchVersion.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/DeltaMatchVersion.h

@@ -1,4 +1,4 @@
-find_package(GTest REQUIRED)
+dm_require_package(GTest libgtest-dev)
 include(GoogleTest)
 
 # Test data root, so tests find data/ and tests/data/ from any build directory.

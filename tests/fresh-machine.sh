@@ -84,6 +84,7 @@ make_base() {
   fi
   rm -rf "$tmp/var/cache/apt/archives/"*.deb
   tar -C "$tmp" -cf "$base_tar.part" . && mv "$base_tar.part" "$base_tar"
+  rm -rf --one-file-system "$tmp"
 }
 
 # A new root from the cached base, with this machine's apt sources and settings, DNS and mounts; its

@@ -1,4 +1,4 @@
-find_package(benchmark REQUIRED)
+dm_require_package(benchmark libbenchmark-dev)
 file(GLOB DM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(DM_BENCH_SOURCES)
   add_executable(dm_bench ${DM_BENCH_SOURCES})

@@ -48,7 +48,9 @@ TEST(CliDelta, WritesTheMeasuredDeltaCurve) {
     EXPECT_GT(v[0], lastT);
     EXPECT_GE(v[0], 0.0);  // the curve starts at impact
     lastT = v[0];
-    EXPECT_NEAR(v[4], v[1] - v[3], 1e-6 * std::max(1.0, std::fabs(v[1])));  // Delta = F - F_free
+    // Delta = F - F_free, up to the file's 10 significant digits (half a unit of the 10th digit in each of
+    // the three columns; a tolerance relative to F alone failed where F is small and F_free is not).
+    EXPECT_NEAR(v[4], v[1] - v[3], 1e-9 * (std::fabs(v[1]) + std::fabs(v[3]) + std::fabs(v[4])) + 1e-9);
     maxF = std::max(maxF, v[1]);
     // Before 2L/c (3.9 ms on this 10 m pile) the free pile force is Z v (A3.18, r = 0), and the toe-bearing
     // pile has little skin friction, so Delta stays small.
