@@ -23,8 +23,10 @@ struct DiagnoseParams {
   //! The cost grows with the square of the masses (the time step shrinks with them).
   int pileMasses = 60;
   //! The pile model of the base fit, the screening and the refits (the thesis routine's prediction is
-  //! lumped, as in matching). pileMasses applies to the lumped model only.
-  PileModelKind pileModel = PileModelKind::Characteristics;
+  //! lumped, as in matching). pileMasses applies to the lumped model only. Lumped by default for now: the
+  //! screening thresholds were set on it, and on the characteristics model the hidden-effect set named 9
+  //! of 12 effects first (10 on the lumped model) with one false positive (issue #16 keeps this open).
+  PileModelKind pileModel = PileModelKind::Lumped;
   int maxRounds = 3;
   //! A candidate is significant when its BIC gain exceeds minScore ("strong evidence", Kass and Raftery)
   //! and it removes at least minImprovement of the round's gap (MQ).

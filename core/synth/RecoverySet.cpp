@@ -69,12 +69,14 @@ std::vector<nlohmann::json> recoverySetModels(const RecoverySetParams& params) {
     }
     // Drop hammer sized to the pile: peak top velocity about v0 Z_c / (Z_c + Z) for a stiff cushion.
     const double ram = d.uniform(2500.0, 8000.0) * (kind >= 2 ? 1.5 : 1.0);
-    const double height = d.uniform(0.5, 1.0);
+    const double height = d.uniform(0.3, 0.7);
     const double v0 = std::sqrt(2.0 * 9.81 * height);
     const double cushion = d.uniform(1.0e9, 3.0e9) * (kind >= 2 ? 1.5 : 1.0);
-    // Capacity that the blow can move: a fraction of the incident force Z v_max.
+    // A test blow, not easy driving: a capacity near the incident force Z v_max, so that the set per blow
+    // stays in the usual range of a few millimetres to about 15 mm (over-driven blows with sets of 30-45 mm
+    // end the matching window while the pile is still moving).
     const double vMax = 0.6 * v0;
-    const double total = d.uniform(0.35, 0.95) * impedance * vMax;
+    const double total = d.uniform(0.6, 1.1) * impedance * vMax;
     const double toeShare = d.uniform(0.10, 0.80);
     const bool triangular = d.uniform(0.0, 1.0) < 0.5;
     // Quakes inside the matcher's bound (0.12 in, the thesis's; ParameterizationOptions::quakeCap_m): the

@@ -44,7 +44,7 @@ void BM_EditRerun(benchmark::State& state) {
     benchmark::DoNotOptimize(model.quality().quality);
     benchmark::DoNotOptimize(model.computedForce().data());
   }
-  state.counters["pile_masses"] = static_cast<double>(n * model.forward().subdivisions());
+  state.counters["pile_points"] = static_cast<double>(model.forward().meshPoints());
   state.counters["steps"] = static_cast<double>(model.result().steps());
 }
 BENCHMARK(BM_EditRerun)->Arg(10)->Arg(40)->Unit(benchmark::kMillisecond);

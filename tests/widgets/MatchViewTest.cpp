@@ -80,12 +80,14 @@ TEST(MatchView, SliderShowsThePileForceProfileOfThatSample) {
   for (int j = 0; j < r.springForce.rows(); j += 5)
     EXPECT_NEAR(p(j + 1), model.historyAt(r.springForce, j, s.t(k), dt), 1e-6) << "spring " << j;
 
-  // Over all samples, the profile at each element's lower end stays within the engine's envelope.
-  const int sub = model.subdivisions();
+  // Over all samples, the profile at each element's lower end stays within the engine's envelope (the
+  // spring just above that end, as SolutionSignals takes it; profile point j + 1 is spring j).
   for (Eigen::Index e = 0; e + 1 < s.elementDepth_m.size(); ++e) {
+    int spring = 0;
+    while (spring + 1 < r.springForce.rows() && model.pile().depth_m(spring) < s.elementDepth_m(e) - 1e-9) ++spring;
     double peak = 0.0;
     for (int kk = 0; kk < static_cast<int>(s.t.size()); ++kk)
-      peak = std::max(peak, view.profileForce_N(kk)(static_cast<Eigen::Index>((e + 1) * sub)));
+      peak = std::max(peak, view.profileForce_N(kk)(static_cast<Eigen::Index>(spring + 1)));
     EXPECT_LE(peak, s.maxCompression_N(e) * (1.0 + 1e-9) + 1e-6);
     EXPECT_GE(peak, 0.9 * s.maxCompression_N(e)) << "element " << e;
   }
