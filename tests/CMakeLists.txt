@@ -29,6 +29,14 @@ if(DM_BUILD_GUI)
 endif()
 
 if(DM_BUILD_GUI)
+  # Include what you use, for Qwt: each Qwt class a file names (or gets from a Qwt call) must come from a
+  # Qwt header the file includes, itself or through a project header, never only through Qwt's own
+  # includes (Qwt 6.1 pulls in qwt_text.h and qwt_interval.h where 6.2 forward-declares them).
+  add_test(NAME qwt_includes
+           COMMAND ${CMAKE_COMMAND} -DDM_SOURCE_DIR=${PROJECT_SOURCE_DIR} "-DDM_QWT_INCLUDE_DIRS=${QWT_INCLUDE_DIRS}"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_qwt_includes.cmake)
+  set_tests_properties(qwt_includes PROPERTIES LABELS "lint;widgets")
+
   # The main window driven in-process (offscreen): projects, blow navigator, match all, solutions, units.
   file(GLOB DM_GUI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp)
   if(DM_GUI_TEST_SOURCES)

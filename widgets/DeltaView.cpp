@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include <qwt_interval.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoneitem.h>

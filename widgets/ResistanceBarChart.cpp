@@ -9,6 +9,7 @@
 #include <qwt_plot_item.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_map.h>
+#include <qwt_text.h>
 #include <QBrush>
 #include <QEvent>
 #include <QFontMetricsF>

@@ -7,6 +7,7 @@
 #include <string>
 
 #include <qwt_legend.h>
+#include <qwt_legend_data.h>
 #include <qwt_legend_label.h>
 #include <qwt_plot_curve.h>
 #include <qwt_scale_map.h>

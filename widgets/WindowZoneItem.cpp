@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <qwt_interval.h>
 #include <qwt_scale_map.h>
 #include <QBrush>
 #include <QFont>

@@ -3,6 +3,7 @@
 //! A shaded time window on a plot with a short tag and its meaning written inside it.
 
 #include <qwt_plot_zoneitem.h>
+#include <qwt_scale_map.h>
 #include <QColor>
 #include <QString>
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_zoneitem.h>
+#include <qwt_text.h>
 
 #include "AnalysisViewData.h"
 #include "SyntheticBlow.h"

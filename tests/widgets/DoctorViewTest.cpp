@@ -9,6 +9,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <qwt_interval.h>
 #include <qwt_plot_curve.h>
 #include <qwt_series_data.h>
 #include <qwt_text.h>

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 #include <qwt_plot_curve.h>
+#include <qwt_text.h>
 #include <QSlider>
 
 #include "AnalysisViewData.h"

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_scale_map.h>
+#include <qwt_text.h>
 #include <QAction>
 #include <QApplication>
 #include <QImage>

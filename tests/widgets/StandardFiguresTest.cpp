@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 #include <qwt_plot_curve.h>
+#include <qwt_text.h>
 #include <QFile>
 #include <QHash>
 #include <QImage>

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <qwt_plot_curve.h>
 #include <qwt_scale_map.h>
+#include <qwt_text.h>
 #include <QApplication>
 #include <QMouseEvent>
 
