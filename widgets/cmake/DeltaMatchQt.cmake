@@ -16,6 +16,11 @@ if(NOT DM_QT_MAJOR STREQUAL "5")
     endif()
   endif()
 endif()
+if(NOT _dm_qt_found AND DM_QT_MAJOR STREQUAL "6")
+  message(FATAL_ERROR "DM_QT_MAJOR=6, but Qt 6 (Core Gui Widgets Svg PrintSupport Concurrent Test) or the "
+                      "pkg-config module Qt6Qwt6>=6.2 was not found: put the Qwt prefix in CMAKE_PREFIX_PATH and "
+                      "its lib/pkgconfig in PKG_CONFIG_PATH (README: Building against Qt 6)")
+endif()
 if(NOT _dm_qt_found)
   find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Svg PrintSupport Concurrent Test)
   pkg_check_modules(QWT REQUIRED IMPORTED_TARGET Qt5Qwt6)
