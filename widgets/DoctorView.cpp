@@ -23,6 +23,7 @@
 #include "widgets/DiagnoseRunner.h"
 #include "widgets/EigenSeriesData.h"
 #include "widgets/GapSummaryTable.h"
+#include "widgets/PlotTitle.h"
 #include "widgets/PlotView.h"
 #include "widgets/ViewUnits.h"
 #include "widgets/WindowZoneItem.h"
@@ -59,14 +60,6 @@ QColor regionColor(WindowRegion region) {
       return {30, 160, 90};
   }
   return {120, 120, 120};
-}
-
-void setBoldTitle(PlotView& p, const QString& title) {
-  QwtText t(title);
-  QFont font = t.font();
-  font.setBold(true);
-  t.setFont(font);
-  p.setTitle(t);
 }
 
 QGroupBox* group(const QString& title, QWidget* content, QWidget* parent) {

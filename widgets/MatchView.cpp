@@ -17,6 +17,7 @@
 
 #include "widgets/EigenSeriesData.h"
 #include "widgets/Palette.h"
+#include "widgets/PlotTitle.h"
 #include "widgets/ViewUnits.h"
 
 namespace dm {
@@ -38,14 +39,6 @@ using Shared = std::shared_ptr<const Eigen::VectorXd>;
 //! A member array of the shared signals, sharing their ownership (no copy).
 Shared member(const std::shared_ptr<const SolutionSignals>& s, const Eigen::VectorXd SolutionSignals::*field) {
   return Shared(s, &((*s).*field));
-}
-
-void setBoldTitle(PlotView& p, const QString& title) {
-  QwtText t(title);
-  QFont font = t.font();
-  font.setBold(true);
-  t.setFont(font);
-  p.setTitle(t);
 }
 
 //! Pile force at the profile nodes for every sample of the model's matching window: the top force (the

@@ -21,6 +21,7 @@
 #include "widgets/EigenSeriesData.h"
 #include "widgets/MatchRunner.h"
 #include "widgets/Palette.h"
+#include "widgets/PlotTitle.h"
 #include "widgets/ViewUnits.h"
 
 namespace dm {
@@ -32,14 +33,6 @@ using palette::kGrey;
 using palette::kRed;
 
 const QColor kCriteria[3] = {QColor(70, 130, 220), QColor(230, 120, 0), QColor(0, 140, 60)};
-
-void setBoldTitle(PlotView& p, const QString& title) {
-  QwtText t(title);
-  QFont font = t.font();
-  font.setBold(true);
-  t.setFont(font);
-  p.setTitle(t);
-}
 
 QString distributionName(int d) {
   switch (d) {

@@ -15,6 +15,7 @@
 #include "widgets/CorrelationView.h"
 #include "widgets/EigenSeriesData.h"
 #include "widgets/Palette.h"
+#include "widgets/PlotTitle.h"
 #include "widgets/StaticView.h"
 
 namespace dm {
@@ -66,11 +67,7 @@ QString caption(const BlowReportData& d, const Units& u) {
 }
 
 void style(PlotView& p, const QString& title, const QString& footer) {
-  QwtText t(title);
-  QFont font = t.font();
-  font.setBold(true);
-  t.setFont(font);
-  p.setTitle(t);
+  setBoldTitle(p, title);
   QwtText f(footer);
   QFont small = f.font();
   small.setPointSizeF(small.pointSizeF() > 0 ? small.pointSizeF() * 0.85 : 8.0);
