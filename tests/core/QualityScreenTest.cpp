@@ -61,7 +61,7 @@ char letter(dm::QualityStatus s) {
 TEST(QualityScreen, EveryFaultIsFlaggedByItsCheckAndCleanRecordsRaiseNothing) {
   const auto files = recordsIn("data/faults");
   ASSERT_GE(files.size(), 20u);
-  std::printf("%-36s %-17s", "record", "expected check");
+  std::printf("%-36s %-18s %-17s", "record", "fault", "expected check");
   for (const auto& c : kChecks) std::printf(" %-6.6s", c.c_str());
   std::printf("\n");
   std::map<std::string, int> faultsSeen;
@@ -71,7 +71,8 @@ TEST(QualityScreen, EveryFaultIsFlaggedByItsCheckAndCleanRecordsRaiseNothing) {
     const dm::QualityReport r = screenFile(f);
     const bool faulty = truth.contains("faults") && !truth["faults"].empty();
     const std::string expected = faulty ? truth["faults"][0]["check"].get<std::string>() : "-";
-    std::printf("%-36s %-17s", f.filename().string().c_str(), expected.c_str());
+    const std::string fault = faulty ? truth["faults"][0]["name"].get<std::string>() : "none";
+    std::printf("%-36s %-18s %-17s", f.filename().string().c_str(), fault.c_str(), expected.c_str());
     for (const auto& c : kChecks) {
       const dm::QualityCheck* q = r.find(c);
       ASSERT_NE(q, nullptr) << c;
