@@ -154,6 +154,35 @@ TEST(QualityScreen, EveryContractCheckIsReportedAndTheOverallIsTheWorst) {
   for (const auto& c : j["checks"]) EXPECT_NE(c["status"], "pass");
 }
 
+TEST(QualityScreen, AnObservedSetFarFromDfnIsFlaggedAndOneThatFitsIsNot) {
+  const fs::path f = dm::test::sourcePath("data/faults/clean_conc16.csv");
+  const dm::Record rec = dm::RecordReader().readFile(f.string());
+  const dm::BlowSignals blow = dm::condition(rec);
+  const double dfn = blow.displacement(blow.size() - 1) - blow.displacement(blow.impactIndex());
+  dm::ScreenOptions o;
+  o.finalSet_m = dfn;
+  EXPECT_EQ(dm::QualityScreen().screen(rec, blow, o).find("velocity_drift")->status, dm::QualityStatus::Pass);
+  o.finalSet_m = 0.25 * dfn;  // the set the crew measured is a quarter of what the record integrates to
+  const dm::QualityCheck* q = dm::QualityScreen().screen(rec, blow, o).find("velocity_drift");
+  EXPECT_EQ(q->status, dm::QualityStatus::Fail) << q->message;
+  EXPECT_NE(q->message.find("observed set"), std::string::npos);
+}
+
+TEST(QualityScreen, ARecordShorterThanFourLOverCFailsSampling) {
+  dm::Record rec = dm::RecordReader().readFile(dm::test::sourcePath("data/faults/clean_conc16.csv"));
+  const dm::BlowSignals full = dm::condition(rec);
+  // Keep 3 L/c after impact.
+  const int keep = full.impactIndex() + static_cast<int>(3.0 * full.travelTime_s / full.sampleInterval());
+  rec.time_s.conservativeResize(keep);
+  for (auto& c : rec.force_N) c.conservativeResize(keep);
+  for (auto& c : rec.motion) c.conservativeResize(keep);
+  const dm::BlowSignals blow = dm::condition(rec);
+  const dm::QualityCheck* q = dm::QualityScreen().screen(rec, blow).find("sampling");
+  EXPECT_EQ(q->status, dm::QualityStatus::Fail) << q->message;
+  EXPECT_EQ(q->unit, "L/c");
+  EXPECT_NEAR(q->value, 3.0, 0.05);
+}
+
 TEST(QualityScreen, PostMatchChecksFollowTheVendorRatiosAndTheToeQuake) {
   const dm::QualityScreen screen;
   const auto status = [&](double ru, double fmx, double toe, double quake, const char* which) {
