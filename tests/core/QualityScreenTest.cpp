@@ -61,7 +61,7 @@ char letter(dm::QualityStatus s) {
 TEST(QualityScreen, EveryFaultIsFlaggedByItsCheckAndCleanRecordsRaiseNothing) {
   const auto files = recordsIn("data/faults");
   ASSERT_GE(files.size(), 20u);
-  std::printf("%-36s %-17s", "record", "expected check");
+  std::printf("%-36s %-18s %-17s", "record", "fault", "expected check");
   for (const auto& c : kChecks) std::printf(" %-6.6s", c.c_str());
   std::printf("\n");
   std::map<std::string, int> faultsSeen;
@@ -71,7 +71,8 @@ TEST(QualityScreen, EveryFaultIsFlaggedByItsCheckAndCleanRecordsRaiseNothing) {
     const dm::QualityReport r = screenFile(f);
     const bool faulty = truth.contains("faults") && !truth["faults"].empty();
     const std::string expected = faulty ? truth["faults"][0]["check"].get<std::string>() : "-";
-    std::printf("%-36s %-17s", f.filename().string().c_str(), expected.c_str());
+    const std::string fault = faulty ? truth["faults"][0]["name"].get<std::string>() : "none";
+    std::printf("%-36s %-18s %-17s", f.filename().string().c_str(), fault.c_str(), expected.c_str());
     for (const auto& c : kChecks) {
       const dm::QualityCheck* q = r.find(c);
       ASSERT_NE(q, nullptr) << c;
@@ -151,6 +152,35 @@ TEST(QualityScreen, EveryContractCheckIsReportedAndTheOverallIsTheWorst) {
   const nlohmann::json j = r.toJson(true);
   EXPECT_EQ(j["status"], "fail");
   for (const auto& c : j["checks"]) EXPECT_NE(c["status"], "pass");
+}
+
+TEST(QualityScreen, AnObservedSetFarFromDfnIsFlaggedAndOneThatFitsIsNot) {
+  const fs::path f = dm::test::sourcePath("data/faults/clean_conc16.csv");
+  const dm::Record rec = dm::RecordReader().readFile(f.string());
+  const dm::BlowSignals blow = dm::condition(rec);
+  const double dfn = blow.displacement(blow.size() - 1) - blow.displacement(blow.impactIndex());
+  dm::ScreenOptions o;
+  o.finalSet_m = dfn;
+  EXPECT_EQ(dm::QualityScreen().screen(rec, blow, o).find("velocity_drift")->status, dm::QualityStatus::Pass);
+  o.finalSet_m = 0.25 * dfn;  // the set the crew measured is a quarter of what the record integrates to
+  const dm::QualityCheck* q = dm::QualityScreen().screen(rec, blow, o).find("velocity_drift");
+  EXPECT_EQ(q->status, dm::QualityStatus::Fail) << q->message;
+  EXPECT_NE(q->message.find("observed set"), std::string::npos);
+}
+
+TEST(QualityScreen, ARecordShorterThanFourLOverCFailsSampling) {
+  dm::Record rec = dm::RecordReader().readFile(dm::test::sourcePath("data/faults/clean_conc16.csv"));
+  const dm::BlowSignals full = dm::condition(rec);
+  // Keep 3 L/c after impact.
+  const int keep = full.impactIndex() + static_cast<int>(3.0 * full.travelTime_s / full.sampleInterval());
+  rec.time_s.conservativeResize(keep);
+  for (auto& c : rec.force_N) c.conservativeResize(keep);
+  for (auto& c : rec.motion) c.conservativeResize(keep);
+  const dm::BlowSignals blow = dm::condition(rec);
+  const dm::QualityCheck* q = dm::QualityScreen().screen(rec, blow).find("sampling");
+  EXPECT_EQ(q->status, dm::QualityStatus::Fail) << q->message;
+  EXPECT_EQ(q->unit, "L/c");
+  EXPECT_NEAR(q->value, 3.0, 0.05);
 }
 
 TEST(QualityScreen, PostMatchChecksFollowTheVendorRatiosAndTheToeQuake) {
