@@ -192,6 +192,11 @@ foreach(src IN LISTS _sources)
       if(cls IN_LIST used)
         continue()
       endif()
+      # QAction::icon(), QWidget::windowIcon() and friends return QIcon: a call to icon() tells nothing
+      # about QwtGraphic (QwtLegendData::icon) without the type of its object.
+      if(meth STREQUAL "icon")
+        continue()
+      endif()
       if(kind STREQUAL "val")
         set(pattern "[.>:][ \t]*${meth}[ \t]*\\(|[^A-Za-z0-9_.>:]${meth}[ \t]*\\(")
       elseif(kind STREQUAL "ref")
