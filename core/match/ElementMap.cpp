@@ -54,7 +54,7 @@ ElementMap ElementMap::lumped(int elements, int subdivisions, const LumpedPile& 
     }
     m.m_top.push_back(tributaryTop(mesh, begin));
     m.m_bottom.push_back(mesh.depth_m(e == elements - 2 ? toe : end - 1));
-    m.m_representative.push_back(e == elements - 2 ? begin + subdivisions / 2 : begin + subdivisions / 2);
+    m.m_representative.push_back(begin + subdivisions / 2);
   }
   m.m_members[elements - 1] = {{toe, 1.0}};
   m.m_parts[elements - 1] = {{toe, 1.0}};
