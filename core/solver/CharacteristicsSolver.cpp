@@ -42,11 +42,7 @@ SolverResult CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>&
 void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
                                 const Eigen::Ref<const Eigen::VectorXd>& input, const SoilModel& soilIn,
                                 SolverResult& res, const Progress* progress) const {
-  if (t.size() != input.size()) throw std::invalid_argument("solver input: time and value sizes differ");
-  if (t.size() < 2) throw std::invalid_argument("solver input needs at least 2 samples");
-  if (!t.allFinite() || !input.allFinite()) throw std::invalid_argument("solver input contains NaN or Inf");
-  for (Eigen::Index k = 1; k < t.size(); ++k)
-    if (!(t(k) > t(k - 1))) throw std::invalid_argument("solver input time must be strictly increasing");
+  validateSolverInput(t, input);
   const int cells = m_mesh.cells();
   const int n = cells + 1;  // nodes
   if (soilIn.size() != 0 && soilIn.size() != n)
@@ -79,23 +75,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   const bool velocityTop = m_params.boundary == TopBoundary::Velocity;
   const bool store = m_params.storeHistories;
 
-  res.status = SolverStatus::Converged;
-  res.message.clear();
-  res.iterations = 0;
-  res.unconvergedSteps = 0;
-  res.dt = dt;
-  res.t = Eigen::VectorXd::LinSpaced(steps, 0.0, dt * (steps - 1));
-  res.topForce.resize(steps);
-  res.topVelocity.resize(steps);
-  res.topDisplacement.resize(steps);
-  if (store) {
-    res.u.resize(n, steps);
-    res.v.resize(n, steps);
-    res.a.resize(n, steps);
-    res.springForce.resize(cells, steps);
-    res.staticSoil.resize(n, steps);
-    res.dampingSoil.resize(n, steps);
-  }
+  res.start(n, steps, dt, store);
 
   const Eigen::VectorXd& Z = m_mesh.cellImpedance;
   // Waves leaving each cell's ends at the last step: down(j) from node j into cell j, up(j) from node j+1
@@ -265,19 +245,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   }
 
   if (lastGood + 1 < steps) {  // truncate to the last complete step
-    const int m = lastGood + 1;
-    res.t.conservativeResize(m);
-    res.topForce.conservativeResize(m);
-    res.topVelocity.conservativeResize(m);
-    res.topDisplacement.conservativeResize(m);
-    if (store) {
-      res.u.conservativeResize(Eigen::NoChange, m);
-      res.v.conservativeResize(Eigen::NoChange, m);
-      res.a.conservativeResize(Eigen::NoChange, m);
-      res.springForce.conservativeResize(Eigen::NoChange, m);
-      res.staticSoil.conservativeResize(Eigen::NoChange, m);
-      res.dampingSoil.conservativeResize(Eigen::NoChange, m);
-    }
+    res.truncate(lastGood + 1);
   }
 }
 

@@ -39,11 +39,7 @@ SolverResult LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
 
 void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::VectorXd>& input,
                            const SoilModel& soilIn, SolverResult& res, const Progress* progress) const {
-  if (t.size() != input.size()) throw std::invalid_argument("solver input: time and value sizes differ");
-  if (t.size() < 2) throw std::invalid_argument("solver input needs at least 2 samples");
-  if (!t.allFinite() || !input.allFinite()) throw std::invalid_argument("solver input contains NaN or Inf");
-  for (Eigen::Index k = 1; k < t.size(); ++k)
-    if (!(t(k) > t(k - 1))) throw std::invalid_argument("solver input time must be strictly increasing");
+  validateSolverInput(t, input);
   const int n = m_pile.size();
   if (soilIn.size() != 0 && soilIn.size() != n)
     throw std::invalid_argument("soil model has " + std::to_string(soilIn.size()) + " elements, pile has " +
@@ -81,24 +77,7 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
   const bool velocityTop = m_params.boundary == TopBoundary::Velocity;
   const bool store = m_params.storeHistories;
 
-  res.status = SolverStatus::Converged;
-  res.message.clear();
-  res.iterations = 0;
-  res.unconvergedSteps = 0;
-  res.dt = dt;
-  res.t = Eigen::VectorXd::LinSpaced(steps, 0.0, dt * (steps - 1));
-  res.topForce.resize(steps);
-  res.topVelocity.resize(steps);
-  res.topDisplacement.resize(steps);
-  if (store) {
-    // Every column is written once below; no need to zero tens of MB first.
-    res.u.resize(n, steps);
-    res.v.resize(n, steps);
-    res.a.resize(n, steps);
-    res.springForce.resize(n - 1, steps);
-    res.staticSoil.resize(n, steps);
-    res.dampingSoil.resize(n, steps);
-  }
+  res.start(n, steps, dt, store);
 
   // State at the previous step (j-1) and the current iterate (j).
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(n), v0 = u0, a0 = u0;
@@ -275,19 +254,7 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
   }
 
   if (lastGood + 1 < steps) {  // truncate to the last complete step
-    const int m = lastGood + 1;
-    res.t.conservativeResize(m);
-    res.topForce.conservativeResize(m);
-    res.topVelocity.conservativeResize(m);
-    res.topDisplacement.conservativeResize(m);
-    if (store) {
-      res.u.conservativeResize(Eigen::NoChange, m);
-      res.v.conservativeResize(Eigen::NoChange, m);
-      res.a.conservativeResize(Eigen::NoChange, m);
-      res.springForce.conservativeResize(Eigen::NoChange, m);
-      res.staticSoil.conservativeResize(Eigen::NoChange, m);
-      res.dampingSoil.conservativeResize(Eigen::NoChange, m);
-    }
+    res.truncate(lastGood + 1);
   } else if (res.unconvergedSteps > 0) {
     res.status = SolverStatus::IterationLimit;
     res.message = std::to_string(res.unconvergedSteps) + " steps did not meet epsilon within " +

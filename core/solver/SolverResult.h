@@ -17,6 +17,10 @@ enum class SolverStatus {
 
 const char* toString(SolverStatus status);
 
+//! The solvers' common input checks: same sizes, at least 2 samples, finite, strictly increasing time.
+//! Throws std::invalid_argument.
+void validateSolverInput(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::VectorXd>& input);
+
 //! Histories on the solver's own time grid t_j = j dt (t = 0 at impact). Matrices are elements x steps
 //! (column j is the whole pile at step j, so the solver writes contiguously; row i is element i's history).
 struct SolverResult {
@@ -35,6 +39,11 @@ struct SolverResult {
   int unconvergedSteps = 0;
 
   [[nodiscard]] int steps() const { return static_cast<int>(t.size()); }
+  //! Ready for a run of \p steps steps of \p dt on \p points mesh points (histories only when \p histories;
+  //! the columns are written once by the solver, so nothing is zeroed).
+  void start(int points, int steps, double dt, bool histories);
+  //! Keeps the first \p steps steps (the last complete one after a stop).
+  void truncate(int steps);
   [[nodiscard]] bool ok() const { return status == SolverStatus::Converged || status == SolverStatus::IterationLimit; }
 };
 

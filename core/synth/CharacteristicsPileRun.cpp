@@ -6,26 +6,11 @@
 
 #include "pile/CharacteristicsMesh.h"
 #include "solver/NodeEquation.h"
+#include "synth/CushionSpring.h"
 
 namespace dm {
 
 namespace {
-
-// Compression-only cushion with Smith's restitution (as the lumped generator's).
-class Cushion {
- public:
-  explicit Cushion(const CushionParams& p) : m_k(p.stiffness_Npm), m_e2(p.restitution * p.restitution) {}
-  [[nodiscard]] double force(double c) const {
-    if (c >= m_cMax) return m_k * std::max(c, 0.0);
-    return std::max(0.0, m_k * m_cMax - (m_k / m_e2) * (m_cMax - c));
-  }
-  void commit(double c) { m_cMax = std::max(m_cMax, c); }
-
- private:
-  double m_k;
-  double m_e2;
-  double m_cMax = 0.0;
-};
 
 double interpolate(const std::vector<double>& t, const std::vector<double>& y, double tt) {
   if (tt <= t.front()) return y.front();
@@ -70,9 +55,9 @@ void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& his
   elementAt.back().push_back(run.skin.size());
 
   const bool separateHelmet = h.pileCushion.has_value();
-  Cushion cushion(h.cushion);
-  std::unique_ptr<Cushion> pileCushion;
-  if (separateHelmet) pileCushion = std::make_unique<Cushion>(*h.pileCushion);
+  CushionSpring cushion(h.cushion);
+  std::unique_ptr<CushionSpring> pileCushion;
+  if (separateHelmet) pileCushion = std::make_unique<CushionSpring>(*h.pileCushion);
 
   Eigen::VectorXd down = Eigen::VectorXd::Zero(cells), up = down, downNew = down, upNew = down;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(nodes), v = u, vOld = u;
