@@ -163,7 +163,9 @@ TEST(QualityScreen, AnObservedSetFarFromDfnIsFlaggedAndOneThatFitsIsNot) {
   o.finalSet_m = dfn;
   EXPECT_EQ(dm::QualityScreen().screen(rec, blow, o).find("velocity_drift")->status, dm::QualityStatus::Pass);
   o.finalSet_m = 0.25 * dfn;  // the set the crew measured is a quarter of what the record integrates to
-  const dm::QualityCheck* q = dm::QualityScreen().screen(rec, blow, o).find("velocity_drift");
+  const dm::QualityReport report = dm::QualityScreen().screen(rec, blow, o);  // q points into it
+  const dm::QualityCheck* q = report.find("velocity_drift");
+  ASSERT_NE(q, nullptr);
   EXPECT_EQ(q->status, dm::QualityStatus::Fail) << q->message;
   EXPECT_NE(q->message.find("observed set"), std::string::npos);
 }
@@ -177,7 +179,9 @@ TEST(QualityScreen, ARecordShorterThanFourLOverCFailsSampling) {
   for (auto& c : rec.force_N) c.conservativeResize(keep);
   for (auto& c : rec.motion) c.conservativeResize(keep);
   const dm::BlowSignals blow = dm::condition(rec);
-  const dm::QualityCheck* q = dm::QualityScreen().screen(rec, blow).find("sampling");
+  const dm::QualityReport report = dm::QualityScreen().screen(rec, blow);  // q points into it
+  const dm::QualityCheck* q = report.find("sampling");
+  ASSERT_NE(q, nullptr);
   EXPECT_EQ(q->status, dm::QualityStatus::Fail) << q->message;
   EXPECT_EQ(q->unit, "L/c");
   EXPECT_NEAR(q->value, 3.0, 0.05);
