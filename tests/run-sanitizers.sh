@@ -14,11 +14,12 @@ CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithD
 cmake --build "$build" -j "$jobs"
 echo "== core and CLI tests under ASan + UBSan"
 # Left out here (they run uninstrumented in the main job): the statistical whole-pipeline studies
-# (the 21-twin generation and batch, the 20-blow batch, the auto recovery table, 500 thesis-routine
+# (the 21-twin generation and batch, the 20-blow batch, the auto recovery table, the 48-blow recovery
+# study of the pile models, 500 thesis-routine
 # property cases, the doctor on its 19-record set and two CLI diagnoses) take about 30 CPU minutes under
 # the sanitizers and repeat code paths that the other
 # tests already drive (generator, matcher, CLI).
-slow='ThesisTwinsCli\.|CliMatch\.BatchOfTwentyRecords|MatchRecovery\.AutoRecovers|Property\.ThesisRoutine|DoctorRecovery\.|CliDiagnose\.(Writes|Screens)|CliEffect\.MatchWith'
+slow='RecoveryStudy\.|ThesisTwinsCli\.|CliMatch\.BatchOfTwentyRecords|MatchRecovery\.AutoRecovers|Property\.ThesisRoutine|DoctorRecovery\.|CliDiagnose\.(Writes|Screens)|CliEffect\.MatchWith'
 (cd "$build" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest -L core -E "$slow" --output-on-failure -j "$jobs" --timeout 900)
 echo "== fuzz smoke (${DM_FUZZ_SECONDS:-60} s per harness)"
