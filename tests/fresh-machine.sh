@@ -62,6 +62,7 @@ fi
 roots=()
 cleanup() {
   local rc=$? r m
+  trap '' INT TERM  # a second Ctrl-C must not cut the unmounting short (it left a root mounted once)
   for r in "${roots[@]}"; do
     # Unmount everything below the root, deepest first.
     while read -r m; do umount -l "$m" 2>/dev/null || true; done < <(awk -v r="$r" '$2 == r || index($2, r "/") == 1 {print $2}' /proc/self/mounts | sort -r)
