@@ -1,6 +1,7 @@
 // deltamatch-cli check RECORD... [--json OUT] [--limits FILE] [--units si|us] [--strict] [--set-mm S]
-// [--jc J] [--rated-energy-kJ E]: data-quality screening of field records (issue #15) and the PDA
-// quantities of each blow. Exit 0 whatever the status; --strict exits 3 when any record fails; 2 on bad input.
+// [--jc J] [--rated-energy-kJ E] and the conditioning options of ConditioningOptions.h: data-quality screening of field
+// records (issue #15) and the PDA quantities of each blow. Exit 0 whatever the status; --strict exits 3 when any record
+// fails; 2 on bad input.
 
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CliCommands.h"
+#include "ConditioningOptions.h"
 #include "quality/PdaQuantities.h"
 #include "quality/QualityScreen.h"
 #include "record/Conditioning.h"
@@ -29,7 +31,7 @@ struct CheckOptions {
   std::string limits;
   std::string units = "si";
   bool strict = false;
-  std::optional<double> set_mm;
+  ConditioningOptions conditioning;
   double jc = 0.5;
   std::optional<double> ratedEnergy_kJ;
 };
@@ -79,10 +81,8 @@ void runCheck(const CheckOptions& o) {
   const bool us = sys == units::System::US;
   const QualityScreen screen(o.limits.empty() ? QualityLimits{} : QualityLimits::fromFile(o.limits));
   ScreenOptions so;
-  if (o.set_mm) {
-    if (!(*o.set_mm >= 0.0)) throw InputError("--set-mm must be >= 0");
-    so.finalSet_m = *o.set_mm * 1e-3;
-  }
+  so.conditioning = o.conditioning.params();
+  so.finalSet_m = o.conditioning.finalSet_m();
   PdaOptions po;
   po.caseDamping = o.jc;
   if (o.ratedEnergy_kJ) po.ratedEnergy_J = *o.ratedEnergy_kJ * 1e3;
@@ -145,7 +145,7 @@ void registerCheck(CLI::App& app) {
   cmd->add_option("--limits", opt->limits, "data-quality limits JSON (keys in README, defaults otherwise)");
   cmd->add_option("--units", opt->units, "units of the printed summary: si (default) or us");
   cmd->add_flag("--strict", opt->strict, "exit 3 when any record fails a check");
-  cmd->add_option("--set-mm", opt->set_mm, "observed permanent set of the blow, mm (checked against DFN)");
+  opt->conditioning.addTo(cmd);  // --set-mm / --set-in: the final set, also checked against DFN
   cmd->add_option("--jc", opt->jc, "Case damping J_c of RSP and RMX (default 0.5)");
   cmd->add_option("--rated-energy-kJ", opt->ratedEnergy_kJ, "rated hammer energy, kJ (gives ETR)");
   cmd->callback([opt]() { runCheck(*opt); });

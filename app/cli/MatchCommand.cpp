@@ -1,5 +1,6 @@
 // deltamatch-cli match RECORD [--method auto|thesis] [--elements N] [--pile-model characteristics|lumped] [--json OUT]
-// [--load-test FILE]
+// [--load-test FILE] [--zero-line none|velocity_zero_at_end|final_set] [--set-mm S | --set-in S]
+// [--strain-zero-after-blow] [--force-calibration F1,F2] [--motion-calibration A1,A2]
 //                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects]
 
 #include <cmath>
@@ -11,12 +12,14 @@
 #include <vector>
 
 #include "CliCommands.h"
+#include "ConditioningOptions.h"
 #include "diagnose/EffectMatch.h"
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
 #include "match/MatchReportJson.h"
 #include "quality/MatchDataQuality.h"
 #include "record/Conditioning.h"
+#include "record/ConditioningJson.h"
 #include "record/RecordReader.h"
 #include "statics/FieldLoadTestReader.h"
 
@@ -97,6 +100,7 @@ void registerMatch(CLI::App& app) {
   auto effects = std::make_shared<std::vector<std::string>>();
   auto fitEffects = std::make_shared<bool>(false);
   auto pileModel = std::make_shared<std::string>("characteristics");
+  auto conditioning = std::make_shared<ConditioningOptions>();
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
@@ -108,9 +112,18 @@ void registerMatch(CLI::App& app) {
   cmd->add_option("--effect", *effects,
                   "add a model effect by hand, e.g. toe_gap:g=0.002 (SI values; repeatable; method auto)");
   cmd->add_flag("--fit-effects", *fitEffects, "fit the --effect parameters with the soil (else they are held)");
+  conditioning->addTo(cmd);
   cmd->callback([=] {
     const Record rec = RecordReader().readFile(*record);
-    const BlowSignals blow = condition(rec);
+    ScreenOptions screenOptions;
+    screenOptions.conditioning = conditioning->params();
+    screenOptions.finalSet_m = conditioning->finalSet_m();
+    BlowSignals blow;
+    try {
+      blow = condition(rec, screenOptions.conditioning);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(*record + ": " + e.what());
+    }
     // Read the load test before matching: a bad file stops the command before any work (exit 2).
     std::optional<LoadTestCurve> test;
     if (!loadTest->empty()) test = FieldLoadTestReader().readFile(*loadTest);
@@ -133,8 +146,10 @@ void registerMatch(CLI::App& app) {
       }
       rep.staticCurve = StaticCurve{};  // the static analysis knows the thesis's soil only
     }
-    const MatchDataQuality dq = MatchDataQuality::assess(rec, blow, rep.solution, req.elements);
+    const MatchDataQuality dq = MatchDataQuality::assess(rec, blow, rep.solution, req.elements, {}, screenOptions);
     printSummary(*record, rep, dq);
+    if (hasDriftCorrections(screenOptions.conditioning))
+      std::printf("  conditioning: %s\n", describeDriftCorrections(screenOptions.conditioning, blow).c_str());
     std::optional<CorrelationResult> corr;
     if (test) {
       corr = correlateWithLoadTest(rep, blow, *test);
@@ -146,6 +161,7 @@ void registerMatch(CLI::App& app) {
     if (!json->empty()) {
       nlohmann::json j = matchReportToJson(rep, blow);
       j["data_quality"] = dq.toJson();
+      j["conditioning"] = conditioningToJson(screenOptions.conditioning, blow);
       j["warnings"] = dq.warnings;
       if (corr) {
         auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };

@@ -9,6 +9,11 @@ ConditioningParams ProjectBlow::conditioning() const {
   p.timeShift_s = timeShift_s;
   p.useForceChannel = useForceChannel;
   p.useMotionChannel = useMotionChannel;
+  p.zeroLine = zeroLine;
+  p.finalSet_m = finalSet_m;
+  p.strainZeroAfterBlow = strainZeroAfterBlow;
+  p.forceCalibration = forceCalibration;
+  p.motionCalibration = motionCalibration;
   return p;
 }
 

@@ -35,6 +35,12 @@ struct ProjectBlow {
   double timeShift_s = 0.0;                //!< force/velocity shift (ConditioningParams::timeShift_s), since v2
   std::vector<bool> useForceChannel;       //!< force channels averaged (empty = all), markers.use_force_channels
   std::vector<bool> useMotionChannel;      //!< motion channels averaged (empty = all), markers.use_motion_channels
+  //! Drift and calibration options (ConditioningParams; the blow's "conditioning" object), since v5.
+  ZeroLine zeroLine = ZeroLine::None;
+  std::optional<double> finalSet_m;  //!< observed permanent set of the blow
+  bool strainZeroAfterBlow = false;
+  std::vector<double> forceCalibration;   //!< replay factors per strain channel (empty = 1)
+  std::vector<double> motionCalibration;  //!< replay factors per motion channel (empty = 1)
   std::vector<ProjectSolution> solutions;
   std::string notes;
   //! The preferred solution, or nullptr when none is marked.
@@ -47,9 +53,10 @@ struct ProjectBlow {
 struct Project {
   //! Schema version written by this build. 1: the first schema. 2: markers.time_shift_s (the
   //! force/velocity shift). 3: full solutions (S_p, quality, max D, ranges, preferred flag). 4: the pile
-  //! model, of the project (new analyses) and of each solution (v3 solutions were lumped). Older files are
-  //! migrated on reading (ProjectFile).
-  static constexpr int kVersion = 4;
+  //! model, of the project (new analyses) and of each solution (v3 solutions were lumped). 5: a blow's drift
+  //! and calibration options ("conditioning"; absent = none, as every older file). Older files are migrated
+  //! on reading (ProjectFile).
+  static constexpr int kVersion = 5;
   std::string name;
   units::System units = units::System::SI;
   PileModelKind pileModel = PileModelKind::Characteristics;  //!< the pile model of new analyses

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/AtomicFile.h"
+#include "record/ConditioningJson.h"
 #include "record/RecordError.h"
 #include "record/RecordReader.h"
 #include "record/RecordWriter.h"
@@ -231,7 +232,7 @@ class Parser {
 
   ProjectBlow blow(const json& b, const std::string& where) const {
     if (!b.is_object()) fail(0, where + ": expected an object");
-    allowOnly(b, where, {"record", "embedded_record", "markers", "notes", "solutions"});
+    allowOnly(b, where, {"record", "embedded_record", "markers", "notes", "solutions", "conditioning"});
     ProjectBlow out;
     if (!b.contains("record") || !b["record"].is_string()) fail(0, where + ".record: expected a path");
     out.recordPath = resolve(b["record"].get<std::string>());
@@ -257,6 +258,28 @@ class Parser {
       out.timeShift_s = optNumber(m, "time_shift_s", where + ".markers").value_or(0.0);
       out.useForceChannel = optSwitches(m, "use_force_channels", out.record.force_N.size(), where + ".markers");
       out.useMotionChannel = optSwitches(m, "use_motion_channels", out.record.motion.size(), where + ".markers");
+    }
+    if (b.contains("conditioning") && !b["conditioning"].is_null()) {
+      allowOnly(b["conditioning"], where + ".conditioning",
+                {"zero_line", "final_set_m", "strain_zero_after_blow", "force_calibration", "motion_calibration"});
+      ConditioningParams cp;
+      try {
+        driftOptionsFromJson(b["conditioning"], cp, where + ".conditioning");
+      } catch (const std::invalid_argument& e) {
+        fail(0, e.what());
+      }
+      const auto channelsMatch = [&](const std::vector<double>& f, std::size_t n, const char* what) {
+        if (!f.empty() && f.size() != n)
+          fail(0, where + ".conditioning." + what + ": " + std::to_string(f.size()) + " factors for " +
+                      std::to_string(n) + " channels");
+      };
+      channelsMatch(cp.forceCalibration, out.record.force_N.size(), "force_calibration");
+      channelsMatch(cp.motionCalibration, out.record.motion.size(), "motion_calibration");
+      out.zeroLine = cp.zeroLine;
+      out.finalSet_m = cp.finalSet_m;
+      out.strainZeroAfterBlow = cp.strainZeroAfterBlow;
+      out.forceCalibration = cp.forceCalibration;
+      out.motionCalibration = cp.motionCalibration;
     }
     if (b.contains("solutions")) {
       if (!b["solutions"].is_array()) fail(0, where + ".solutions: expected an array");
@@ -388,6 +411,8 @@ void ProjectFile::write(const Project& project, const std::string& path, bool em
     };
     if (!allOn(b.useForceChannel)) jb["markers"]["use_force_channels"] = b.useForceChannel;
     if (!allOn(b.useMotionChannel)) jb["markers"]["use_motion_channels"] = b.useMotionChannel;
+    if (const ConditioningParams cp = b.conditioning(); hasDriftCorrections(cp) || cp.finalSet_m)
+      jb["conditioning"] = driftOptionsToJson(cp);
     if (embedRecords) {
       std::ostringstream embedded;
       RecordWriter(b.record.sourceUnits).write(b.record, embedded);

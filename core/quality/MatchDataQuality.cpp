@@ -10,10 +10,10 @@
 namespace dm {
 
 MatchDataQuality MatchDataQuality::assess(const Record& record, const BlowSignals& blow, const Solution& solution,
-                                          int elements, const QualityLimits& limits) {
+                                          int elements, const QualityLimits& limits, const ScreenOptions& options) {
   const QualityScreen screen(limits);
   MatchDataQuality out;
-  out.report = screen.screen(record, blow);
+  out.report = screen.screen(record, blow, options);
   MatchScreenInput in;
   in.capacity_N = solution.capacity();
   in.fmx_N = PdaQuantities::compute(blow, nullptr).fmx_N;

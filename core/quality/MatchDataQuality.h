@@ -11,6 +11,7 @@
 #include "match/Solution.h"
 #include "quality/QualityLimits.h"
 #include "quality/QualityReport.h"
+#include "quality/ScreenOptions.h"
 #include "record/BlowSignals.h"
 #include "record/Record.h"
 
@@ -21,10 +22,10 @@ struct MatchDataQuality {
   QualityReport report;               //!< blow checks, then ru_over_fmx and mobilization
   std::vector<std::string> warnings;  //!< "clipping fail: ..." for every warned or failed check, worst first
 
-  //! Screens \p blow = condition(record) and judges \p solution (matched with \p elements soil elements):
-  //! R_o against FMX, and the toe displacement of one more analysis of the solution against its toe quake.
+  //! Screens \p blow = condition(record, options.conditioning) and judges \p solution (matched with \p elements soil
+  //! elements): R_o against FMX, and the toe displacement of one more analysis of the solution against its toe quake.
   static MatchDataQuality assess(const Record& record, const BlowSignals& blow, const Solution& solution, int elements,
-                                 const QualityLimits& limits = {});
+                                 const QualityLimits& limits = {}, const ScreenOptions& options = {});
   //! {"status", "checks": the warned and failed checks}.
   [[nodiscard]] nlohmann::json toJson() const;
   //! "data quality: fail (clipping A1, A2; ru_over_fmx)" or "data quality: pass".

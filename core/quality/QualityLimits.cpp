@@ -33,6 +33,7 @@ std::vector<std::pair<Entry, Pair*>> entries(Limits& l) {
           {{"samples_per_2L_c", Direction::TooSmall}, &l.samplesPerTwoLc},
           {{"length_after_impact_Lc", Direction::TooSmall}, &l.lengthAfterImpact_Lc},
           {{"wave_speed_ratio", Direction::TooLarge}, &l.waveSpeedRatio},
+          {{"calibration_factor_deviation", Direction::TooLarge}, &l.calibrationFactorDeviation},
           {{"ru_over_fmx", Direction::TooLarge}, &l.ruOverFmx},
           {{"toe_mobilization", Direction::TooSmall}, &l.toeMobilization}};
 }

@@ -50,6 +50,10 @@ struct QualityLimits {
   //! Smallest toe echo (departure of WU from its trend) as a fraction of the input wave peak for the
   //! wave-speed check to judge at all (a "clear reflection").
   double waveSpeedClarity = 0.15;
+  //! |replay calibration factor - 1| of any channel (ConditioningParams::forceCalibration and
+  //! motionCalibration): a factor outside 0.97 .. 1.03 is a correction larger than a transducer's stated
+  //! calibration accuracy, so the result rests on the user's correction.
+  LimitPair calibrationFactorDeviation{0.03, 0.25};
   //! R_o / FMX after a match (vendor guidance: > 1.3 unusual, > 1.6 very unlikely).
   LimitPair ruOverFmx{1.3, 1.6};
   //! Max toe displacement / toe quake after a match (too small is bad: below 1 the toe did not move

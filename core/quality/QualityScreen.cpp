@@ -603,6 +603,44 @@ QualityCheck waveSpeed(const Context& c) {
   return q;
 }
 
+//! The replay calibration factors of the conditioning: the one furthest from 1 against the limit.
+QualityCheck calibration(const Context& c, const ScreenOptions& options) {
+  QualityCheck q;
+  q.name = "calibration";
+  q.unit = "factor";
+  const ConditioningParams& p = options.conditioning;
+  double worst = 1.0;
+  std::string worstName;
+  std::string applied;
+  const auto scan = [&](const std::vector<double>& factors, const std::vector<std::string>& names) {
+    for (std::size_t k = 0; k < factors.size() && k < names.size(); ++k) {
+      if (factors[k] == 1.0) continue;
+      applied += (applied.empty() ? "" : ", ") + names[k] + fmt(" x %.3f", factors[k]);
+      if (std::fabs(factors[k] - 1.0) > std::fabs(worst - 1.0)) {
+        worst = factors[k];
+        worstName = names[k];
+      }
+    }
+  };
+  scan(p.forceCalibration, c.ch.forceNames);
+  scan(p.motionCalibration, c.ch.motionNames);
+  q.value = worst;
+  q.status = above(std::fabs(worst - 1.0), c.lim.calibrationFactorDeviation);
+  q.limit = 1.0 + (worst < 1.0 ? -1.0 : 1.0) * limitFor(q.status, c.lim.calibrationFactorDeviation);
+  if (applied.empty()) {
+    q.message = "No replay calibration factors: every channel is used at its recorded calibration.";
+  } else if (q.status == QualityStatus::Pass) {
+    q.message = "Replay calibration factors " + applied + ", within the transducers' calibration accuracy.";
+  } else {
+    q.channels = {worstName};
+    q.message = "Replay calibration factors " + applied + ": " + worstName +
+                fmt(" is corrected by %+.1f %%, more than a calibration accuracy; the result rests on that "
+                    "correction: state it in the report and check the transducer's calibration sheet.",
+                    100.0 * (worst - 1.0));
+  }
+  return q;
+}
+
 }  // namespace
 
 QualityScreen::QualityScreen(QualityLimits limits) : m_limits(std::move(limits)) { m_limits.validate(); }
@@ -630,6 +668,7 @@ QualityReport QualityScreen::screen(const Record& record, const BlowSignals& blo
   r.add(pretrigger(c));
   r.add(sampling(c));
   r.add(waveSpeed(c));
+  r.add(calibration(c, options));
   return r;
 }
 

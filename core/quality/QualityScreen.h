@@ -14,7 +14,8 @@ namespace dm {
 //! Runs the checks. Each check always appears in the report (pass with a NaN value and a message saying
 //! why when it cannot be judged, e.g. one strain channel only), in the order of the contract:
 //! proportionality, force_agreement, motion_agreement, velocity_drift, clipping, loose_gauge,
-//! pretrigger, sampling, wave_speed; addMatchChecks() appends ru_over_fmx and mobilization.
+//! pretrigger, sampling, wave_speed, then calibration (the replay factors of the conditioning, warned
+//! outside 0.97 .. 1.03); addMatchChecks() appends ru_over_fmx and mobilization.
 class QualityScreen {
  public:
   //! Validates the limits (std::invalid_argument).

@@ -16,12 +16,14 @@ struct BlowSignals {
   Eigen::VectorXd velocity;      //!< m/s, trapezoid integral of acceleration from the record start
   Eigen::VectorXd displacement;  //!< m, trapezoid integral of velocity
   PileModel pile;
-  double impactTime_s = 0.0;      //!< impact on the record's own time axis
-  double precompression_N = 0.0;  //!< S_p: force level at impact (App. B)
-  double tMaxVelocity_s = 0.0;    //!< t_m, time of maximum velocity after impact (t axis)
-  double impedance_Nspm = 0.0;    //!< EA/c at the gauges
-  double travelTime_s = 0.0;      //!< L/c
-  double timeShift_s = 0.0;       //!< force/velocity shift applied (App. B, Ch. IV.4)
+  double impactTime_s = 0.0;        //!< impact on the record's own time axis
+  double precompression_N = 0.0;    //!< S_p: force level at impact (App. B)
+  double tMaxVelocity_s = 0.0;      //!< t_m, time of maximum velocity after impact (t axis)
+  double impedance_Nspm = 0.0;      //!< EA/c at the gauges
+  double travelTime_s = 0.0;        //!< L/c
+  double timeShift_s = 0.0;         //!< force/velocity shift applied (App. B, Ch. IV.4)
+  double zeroLineShift_mps2 = 0.0;  //!< acceleration offset removed after impact (ZeroLine), m/s^2
+  double forceZero_N = 0.0;         //!< force zero subtracted before S_p (strainZeroAfterBlow), N
 
   [[nodiscard]] double twoLoverC() const { return 2.0 * travelTime_s; }
   [[nodiscard]] int size() const { return static_cast<int>(t.size()); }

@@ -69,16 +69,26 @@ Vec smooth(const Vec& y, int w) {
   return out;
 }
 
-Vec average(const std::vector<Vec>& channels, const std::vector<bool>& use, const char* what) {
+//! The selected channels, each times its replay factor (none given: 1), averaged.
+Vec average(const std::vector<Vec>& channels, const std::vector<bool>& use, const std::vector<double>& factors,
+            const char* what) {
   if (!use.empty() && use.size() != channels.size()) {
     throw std::invalid_argument(std::string(what) + " channel switches: " + std::to_string(use.size()) + " given for " +
                                 std::to_string(channels.size()) + " channels");
+  }
+  if (!factors.empty() && factors.size() != channels.size()) {
+    throw std::invalid_argument(std::string(what) + " calibration factors: " + std::to_string(factors.size()) +
+                                " given for " + std::to_string(channels.size()) + " channels");
   }
   Vec sum = Vec::Zero(channels.front().size());
   int count = 0;
   for (size_t k = 0; k < channels.size(); ++k) {
     if (!use.empty() && !use[k]) continue;
-    sum += channels[k];
+    if (factors.empty() || factors[k] == 1.0) {
+      sum += channels[k];
+    } else {
+      sum += factors[k] * channels[k];
+    }
     ++count;
   }
   if (count == 0) throw std::invalid_argument(std::string("no ") + what + " channel selected");
@@ -120,7 +130,34 @@ Vec shifted(ConstRef t, const Vec& y, double shift) {
   return out;
 }
 
+//! Mean of y over the samples with t >= t_end - window (at least the last 3 samples, or all).
+double endMean(ConstRef t, ConstRef y, double window) {
+  const int n = static_cast<int>(t.size());
+  int lo = firstAtOrAfter(t, t(n - 1) - window);
+  lo = std::min(lo, std::max(0, n - 3));
+  return y.segment(lo, n - lo).mean();
+}
+
 }  // namespace
+
+const char* zeroLineName(ZeroLine z) {
+  switch (z) {
+    case ZeroLine::None:
+      return "none";
+    case ZeroLine::VelocityZeroAtEnd:
+      return "velocity_zero_at_end";
+    case ZeroLine::FinalSet:
+      return "final_set";
+  }
+  return "none";
+}
+
+ZeroLine parseZeroLine(const std::string& name) {
+  for (ZeroLine z : {ZeroLine::None, ZeroLine::VelocityZeroAtEnd, ZeroLine::FinalSet})
+    if (name == zeroLineName(z)) return z;
+  throw std::invalid_argument("zero-line correction '" + name +
+                              "' is not one of none, velocity_zero_at_end, final_set");
+}
 
 void ConditioningParams::validate() const {
   if (impactTime_s) requireFinite(*impactTime_s, "impact time override");
@@ -137,6 +174,15 @@ void ConditioningParams::validate() const {
     throw std::invalid_argument("precompression guard must be >= 0");
   if (!(baselineGuard_s >= 0.0) || !std::isfinite(baselineGuard_s))
     throw std::invalid_argument("baseline guard must be >= 0");
+  if (finalSet_m) requireFinite(*finalSet_m, "final set");
+  if (zeroLine == ZeroLine::FinalSet && !finalSet_m)
+    throw std::invalid_argument("the zero-line correction 'final_set' needs the observed final set");
+  if (!(afterBlowWindow_s > 0.0) || !std::isfinite(afterBlowWindow_s))
+    throw std::invalid_argument("after-blow window must be positive");
+  for (const std::vector<double>* f : {&forceCalibration, &motionCalibration})
+    for (double x : *f)
+      if (!(x > 0.0) || !std::isfinite(x))
+        throw std::invalid_argument("calibration factors must be finite and positive, got " + std::to_string(x));
 }
 
 double detectImpact(ConstRef time_s, ConstRef force_N, double threshold) {
@@ -243,8 +289,10 @@ BlowSignals condition(const Record& record, const ConditioningParams& params) {
   const Vec& time = record.time_s;
   const int n = record.sampleCount();
 
-  Vec force = smooth(average(record.force_N, params.useForceChannel, "force"), params.smoothWindow);
-  const Vec motion = smooth(average(record.motion, params.useMotionChannel, "motion"), params.smoothWindow);
+  Vec force =
+      smooth(average(record.force_N, params.useForceChannel, params.forceCalibration, "force"), params.smoothWindow);
+  const Vec motion =
+      smooth(average(record.motion, params.useMotionChannel, params.motionCalibration, "motion"), params.smoothWindow);
 
   BlowSignals out;
   out.pile = record.pile;
@@ -264,6 +312,11 @@ BlowSignals condition(const Record& record, const ConditioningParams& params) {
   }
   const double ti = out.impactTime_s;
 
+  // Strain zero after the blow: the hammer is off the pile at the record end, so that is the force zero.
+  if (params.strainZeroAfterBlow) {
+    out.forceZero_N = endMean(time, force, params.afterBlowWindow_s);
+    force.array() -= out.forceZero_N;
+  }
   // App. B: S_p is applied "statically" before impact; the dynamic record is what remains.
   out.precompression_N = params.precompression_N ? *params.precompression_N
                                                  : preImpactLevel(time, force, ti, params.precompressionWindow_s,
@@ -284,6 +337,24 @@ BlowSignals condition(const Record& record, const ConditioningParams& params) {
     out.acceleration = derivative(time, out.velocity);
   }
   out.displacement = trapezoid(time, out.velocity);
+  if (params.zeroLine != ZeroLine::None) {
+    // The unit step at impact and its discrete integrals (the same trapezoid rule), so that the corrected
+    // record meets its end condition exactly: v - s H1 = 0, or u - s H2 = set, over the record-end window.
+    Vec step(n);
+    for (int i = 0; i < n; ++i) step(i) = time(i) >= ti ? 1.0 : 0.0;
+    const Vec h1 = trapezoid(time, step);
+    const Vec h2 = trapezoid(time, h1);
+    const double w = params.afterBlowWindow_s;
+    const double s = params.zeroLine == ZeroLine::VelocityZeroAtEnd
+                         ? endMean(time, out.velocity, w) / endMean(time, h1, w)
+                         : (endMean(time, out.displacement, w) - *params.finalSet_m) / endMean(time, h2, w);
+    if (!std::isfinite(s)) throw std::invalid_argument("zero-line correction: the record has no samples after impact");
+    out.zeroLineShift_mps2 = s;
+    out.velocity -= s * h1;
+    out.displacement -= s * h2;
+    out.acceleration = record.motionKind == MotionKind::Acceleration ? Vec(out.acceleration - s * step)
+                                                                     : derivative(time, out.velocity);
+  }
 
   out.t = time.array() - ti;
   out.force = params.timeShift_s != 0.0 ? shifted(out.t, force, params.timeShift_s) : force;

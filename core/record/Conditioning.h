@@ -3,12 +3,24 @@
 //! From a raw Record to BlowSignals: average, calibrate, integrate, find impact and S_p (App. B).
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "record/BlowSignals.h"
 #include "record/Record.h"
 
 namespace dm {
+
+//! Acceleration zero-line correction after impact (the accelerometer zero shift of field practice, which
+//! integrates into a velocity that does not return to zero): a constant acceleration offset s from impact
+//! to the record end is removed, chosen so that
+//! - VelocityZeroAtEnd: the velocity at the record end is zero (the pile is at rest again);
+//! - FinalSet: the displacement at the record end equals the observed set (ConditioningParams::finalSet_m).
+enum class ZeroLine { None, VelocityZeroAtEnd, FinalSet };
+//! "none", "velocity_zero_at_end", "final_set".
+const char* zeroLineName(ZeroLine z);
+//! Inverse of zeroLineName(); throws std::invalid_argument naming the accepted values.
+ZeroLine parseZeroLine(const std::string& name);
 
 //! Options of the conditioning step. validate() throws std::invalid_argument on bad values.
 struct ConditioningParams {
@@ -25,6 +37,17 @@ struct ConditioningParams {
   double precompressionGuard_s = 0.2e-3;
   //! The motion baseline is the mean over the record start up to this long before impact.
   double baselineGuard_s = 0.5e-3;
+  ZeroLine zeroLine = ZeroLine::None;  //!< acceleration zero-line correction after impact
+  std::optional<double> finalSet_m;    //!< observed permanent set of the blow (needed by ZeroLine::FinalSet)
+  //! Strain zero offset after the blow: the force zero is the mean force over the last afterBlowWindow_s of
+  //! the record (the hammer off the pile), not the pre-impact level; S_p is then the pre-impact level above
+  //! that zero. For a strain channel whose zero moved (strain_offset), or a record zeroed under load.
+  bool strainZeroAfterBlow = false;
+  double afterBlowWindow_s = 2.0e-3;  //!< record-end window of strainZeroAfterBlow
+  //! Replay calibration factors per channel, applied before averaging (empty = all 1). The quality screen
+  //! warns outside QualityLimits::calibrationFactor (0.97 .. 1.03).
+  std::vector<double> forceCalibration;
+  std::vector<double> motionCalibration;
   void validate() const;
 };
 
@@ -41,6 +64,10 @@ struct ConditioningParams {
 //! records give a by central differences (one-sided at the ends) and u by the trapezoid rule;
 //! t_m = time of the maximum velocity in [0, 2L/c] after impact (the whole post-impact record if that
 //! window holds no sample); optional force shift by linear interpolation (clamped at the ends).
+//! Drift and calibration options: each channel times its replay factor before averaging; with
+//! strainZeroAfterBlow the force zero comes from the record end; the zero-line correction (ZeroLine) removes
+//! a constant acceleration s from impact on, so that v(T) = 0 or u(T) = set, where T is the record end:
+//! s = v(T) / (T - t_i), or s = 2 (u(T) - set) / (T - t_i)^2; BlowSignals records s and the force zero.
 BlowSignals condition(const Record& record, const ConditioningParams& params = {});
 
 //! Automatic impact detection on the averaged force (record time axis): the onset of the steep rise.

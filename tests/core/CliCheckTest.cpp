@@ -36,8 +36,9 @@ TEST_F(CliCheck, WritesStatusChecksAndQuantitiesAndExitsZeroWhateverTheStatus) {
       EXPECT_EQ(c["status"], "fail");
     }
   }
-  EXPECT_EQ(names, (std::set<std::string>{"proportionality", "force_agreement", "motion_agreement", "velocity_drift",
-                                          "clipping", "loose_gauge", "pretrigger", "sampling", "wave_speed"}));
+  EXPECT_EQ(names,
+            (std::set<std::string>{"proportionality", "force_agreement", "motion_agreement", "velocity_drift",
+                                   "clipping", "loose_gauge", "pretrigger", "sampling", "wave_speed", "calibration"}));
   for (const char* key : {"FMX_N", "VMX_mps", "DMX_m", "DFN_m", "EMX_J", "CSX_Pa", "TSX_Pa", "BTA", "BTA_depth_m",
                           "RMX_N", "RSP_N", "CSB_Pa"})
     EXPECT_TRUE(j["quantities"].contains(key)) << key;
@@ -124,6 +125,43 @@ TEST_F(CliCheck, BatchCarriesDataQualityAndWarningsPerBlow) {
     EXPECT_TRUE(b["warnings"].is_array());
   }
   EXPECT_EQ(j["blows"][1]["data_quality"]["status"], "fail");
+}
+
+}  // namespace
+
+namespace {
+
+// The drift and calibration options (issue #15, 4) on match and check: the corrected record passes its
+// drift check, match --json echoes the correction, and inconsistent options are bad input (exit 2).
+TEST_F(CliCheck, DriftAndCalibrationOptionsCorrectTheRecordAndAreEchoed) {
+  const auto before = cli("check " + record("accel_zero_shift_conc16.csv"));
+  ASSERT_EQ(before.exitCode, 0) << before.err;
+  EXPECT_EQ(before.out.find("velocity_drift   pass"), std::string::npos) << before.out;
+  const auto after = cli("check " + record("accel_zero_shift_conc16.csv") + " --zero-line velocity_zero_at_end");
+  ASSERT_EQ(after.exitCode, 0) << after.err;
+  EXPECT_NE(after.out.find("velocity_drift   pass"), std::string::npos) << after.out;
+
+  const auto out = m_dir / "drift.json";
+  const auto m = cli("match " + record("accel_zero_shift_conc16.csv") +
+                     " --zero-line velocity_zero_at_end --force-calibration 1.0,0.95 --json \"" + out.string() + "\"");
+  ASSERT_EQ(m.exitCode, 0) << m.err;
+  EXPECT_NE(m.out.find("conditioning: zero line velocity_zero_at_end"), std::string::npos) << m.out;
+  const nlohmann::json j = nlohmann::json::parse(dm::test::slurp(out));
+  EXPECT_EQ(j["conditioning"]["zero_line"], "velocity_zero_at_end");
+  EXPECT_GT(std::abs(j["conditioning"]["zero_line_shift_mps2"].get<double>()), 0.0);
+  EXPECT_EQ(j["conditioning"]["force_calibration"], nlohmann::json::array({1.0, 0.95}));
+  bool calibrationWarned = false;
+  for (const auto& c : j["data_quality"]["checks"])
+    if (c["name"] == "calibration") calibrationWarned = c["status"] == "warn";
+  EXPECT_TRUE(calibrationWarned) << j["data_quality"].dump();
+
+  const auto noSet = cli("match " + record("clean_conc16.csv") + " --zero-line final_set");
+  EXPECT_EQ(noSet.exitCode, 2);
+  EXPECT_NE(noSet.err.find("final set"), std::string::npos) << noSet.err;
+  const auto wrongCount = cli("check " + record("clean_conc16.csv") + " --motion-calibration 1.0");
+  EXPECT_EQ(wrongCount.exitCode, 2);
+  EXPECT_NE(wrongCount.err.find("clean_conc16.csv"), std::string::npos) << wrongCount.err;
+  EXPECT_NE(wrongCount.err.find("1 given for 2 channels"), std::string::npos) << wrongCount.err;
 }
 
 }  // namespace

@@ -26,9 +26,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kChecks{"proportionality", "force_agreement", "motion_agreement",
-                                       "velocity_drift",  "clipping",        "loose_gauge",
-                                       "pretrigger",      "sampling",        "wave_speed"};
+const std::vector<std::string> kChecks{"proportionality", "force_agreement", "motion_agreement", "velocity_drift",
+                                       "clipping",        "loose_gauge",     "pretrigger",       "sampling",
+                                       "wave_speed",      "calibration"};
 
 nlohmann::json readJson(const fs::path& p) {
   std::ifstream in(p);
