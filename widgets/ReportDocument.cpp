@@ -13,6 +13,7 @@
 #include <QSaveFile>
 #include <QTextDocument>
 
+#include "record/ConditioningJson.h"
 #include "widgets/StandardFigures.h"
 
 namespace dm {
@@ -107,6 +108,8 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
   co += row(QStringLiteral("precompression S_p (App. B)"), f.force(b.precompression_N));
   co += row(QStringLiteral("t_m, time of maximum velocity"), Fmt::ms(b.tMaxVelocity_s, 3));
   co += row(QStringLiteral("force/velocity shift"), Fmt::ms(b.timeShift_s, 3));
+  co += row(QStringLiteral("drift and calibration"),  // issue #15, 4; one wording with the CLI (core)
+            esc(describeDriftCorrections(d.conditioning, b)));
   h += table(co);
 
   h += QStringLiteral("<h2>Method and settings</h2>");
