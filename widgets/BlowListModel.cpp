@@ -1,14 +1,34 @@
 #include "widgets/BlowListModel.h"
 
+#include <exception>
 #include <utility>
 
+#include <QColor>
 #include <QFileInfo>
+#include <QIcon>
+#include <QPainter>
+#include <QPixmap>
+
+#include "quality/QualityScreen.h"
+#include "record/Conditioning.h"
+#include "widgets/Palette.h"
 
 namespace dm {
 
 namespace {
 double forceUnit(units::System s) { return s == units::System::US ? units::kip : units::kN; }
 QString forceName(units::System s) { return s == units::System::US ? QStringLiteral("kip") : QStringLiteral("kN"); }
+
+QIcon lightIcon(const QColor& color) {
+  QPixmap pm(12, 12);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  p.setPen(QPen(palette::kBlack, 0.8));
+  p.setBrush(color);
+  p.drawEllipse(QRectF(1.5, 1.5, 9.0, 9.0));
+  return QIcon(pm);
+}
 }  // namespace
 
 BlowSummary BlowSummary::of(const ProjectBlow& blow, int index) {
@@ -26,6 +46,21 @@ BlowSummary BlowSummary::of(const ProjectBlow& blow, int index) {
     }
     s.maxDamping_N = p->maxDamping_N;
     s.quality = p->quality.quality;
+  }
+  // The screening is a few milliseconds per blow (QualityBench); a blow that cannot be conditioned is not
+  // screened (its markers are reported where it is shown).
+  try {
+    const ConditioningParams cp = blow.conditioning();
+    ScreenOptions so;
+    so.conditioning = cp;
+    so.finalSet_m = cp.finalSet_m;
+    const QualityReport r = QualityScreen().screen(blow.record, condition(blow.record, cp), so);
+    s.dataQuality = r.overall();
+    const std::string flagged = r.summary(r.overall());
+    s.dataQualityText = QString::fromStdString(toString(r.overall())) +
+                        (flagged.empty() ? QString() : QStringLiteral(" (%1)").arg(QString::fromStdString(flagged)));
+  } catch (const std::exception&) {
+    s.dataQuality.reset();
   }
   return s;
 }
@@ -57,7 +92,14 @@ QVariant BlowListModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::TextAlignmentRole)
     return index.column() == Id ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
                                 : QVariant(Qt::AlignRight | Qt::AlignVCenter);
-  if (index.column() == Id) return role == Qt::DisplayRole ? QVariant(b.id) : QVariant();
+  if (index.column() == Id) {
+    if (role == Qt::DisplayRole) return b.id;
+    const bool flagged = b.dataQuality && *b.dataQuality != QualityStatus::Pass;
+    if (role == Qt::DecorationRole && flagged)
+      return lightIcon(*b.dataQuality == QualityStatus::Fail ? palette::kRed : palette::kOrange);
+    if (role == Qt::ToolTipRole && b.dataQuality) return QStringLiteral("Data quality: %1").arg(b.dataQualityText);
+    return {};
+  }
   std::optional<double> v;
   int digits = 0;
   switch (index.column()) {

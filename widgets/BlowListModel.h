@@ -10,6 +10,7 @@
 #include <QString>
 
 #include "project/Project.h"
+#include "quality/QualityStatus.h"
 #include "units/Units.h"
 
 namespace dm {
@@ -23,13 +24,17 @@ struct BlowSummary {
   std::optional<double> maxDamping_N;  //!< max D of the preferred solution
   std::optional<double> quality;       //!< MQ of the preferred solution
   int solutions = 0;                   //!< number of solutions of the blow
+  //! Data-quality status of the blow (QualityScreen with its conditioning); none when it was not screened.
+  std::optional<QualityStatus> dataQuality;
+  QString dataQualityText;  //!< "fail (clipping A1, A2)"
 
   //! The summary of \p blow; \p index (0-based) names blows without an id.
   static BlowSummary of(const ProjectBlow& blow, int index);
 };
 
 //! Read-only table model; Qt::DisplayRole gives formatted text, Qt::UserRole the value in display
-//! units as a double (invalid when absent).
+//! units as a double (invalid when absent). A blow whose data quality warns or fails is marked in the Id
+//! column (Qt::DecorationRole: an orange or red light; Qt::ToolTipRole: the flagged checks).
 class BlowListModel : public QAbstractTableModel {
   Q_OBJECT
 

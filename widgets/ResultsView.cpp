@@ -27,6 +27,7 @@ const char* const kLabels[ResultsView::RowCount] = {
     "Phase III S_o",
     "Phase III max D",
     "Case RSP",
+    "Data quality",
 };
 const QString kDash = QStringLiteral("\u2014");
 }  // namespace
@@ -60,6 +61,12 @@ void ResultsView::setSolution(const std::optional<Solution>& solution) {
 void ResultsView::setPhases(const std::optional<PhaseSummary>& phases, double jc) {
   m_phases = phases;
   m_jc = jc;
+  redraw();
+}
+
+void ResultsView::setDataQuality(const QString& status, const QString& tip) {
+  m_quality = status;
+  m_qualityTip = tip;
   redraw();
 }
 
@@ -127,6 +134,7 @@ void ResultsView::redraw() {
   } else {
     for (int r = PhaseI; r <= Case; ++r) set(static_cast<Row>(r), kDash);
   }
+  set(DataQuality, m_quality.isEmpty() ? kDash : m_quality, m_qualityTip);
 }
 
 }  // namespace dm

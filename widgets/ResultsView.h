@@ -42,6 +42,7 @@ class ResultsView : public QWidget {
     PhaseIII,
     PhaseIIIDamping,
     Case,
+    DataQuality,
     RowCount
   };
 
@@ -52,6 +53,8 @@ class ResultsView : public QWidget {
   void setSolution(const std::optional<Solution>& solution);
   //! Shows the simplified methods of the blow with Case damping \p jc (none: dashes).
   void setPhases(const std::optional<PhaseSummary>& phases, double jc = 0.4);
+  //! The blow's data-quality status ("warn (velocity_drift)"), \p tip the longer text.
+  void setDataQuality(const QString& status, const QString& tip);
   //! Unit system of the forces.
   void setUnitSystem(units::System system);
   [[nodiscard]] units::System unitSystem() const { return m_system; }
@@ -72,6 +75,8 @@ class ResultsView : public QWidget {
   std::optional<PhaseSummary> m_phases;
   double m_jc = 0.4;
   units::System m_system = units::System::SI;
+  QString m_quality;
+  QString m_qualityTip;
 };
 
 }  // namespace dm

@@ -19,7 +19,9 @@
 
 #include "units/Units.h"
 #include "widgets/EigenSeriesData.h"
+#include "widgets/Palette.h"
 #include "widgets/ViewUnits.h"
+#include "widgets/WindowZoneItem.h"
 
 namespace dm {
 
@@ -122,6 +124,7 @@ void TraceView::setBlow(const BlowSignals& blow) {
   m_precompression_N = blow.precompression_N;
   m_travelTime_s = blow.travelTime_s;
   m_tMax_s = blow.tMaxVelocity_s;
+  clearFaultSpan();
   m_hasBlow = true;
   m_channelForce.clear();
   m_channelVelocity.clear();
@@ -189,7 +192,41 @@ void TraceView::syncLegend() {
   }
 }
 
+void TraceView::setFaultSpan(double start_s, double end_s, const QString& check) {
+  clearFaultSpan();
+  m_faultStart_s = std::min(start_s, end_s);
+  m_faultEnd_s = std::max(start_s, end_s);
+  m_faultCheck = check;
+  m_fault = new WindowZoneItem(QStringLiteral("!"), check, palette::kRed);
+  m_fault->attach(this);
+  placeFaultSpan();
+  replot();
+}
+
+void TraceView::clearFaultSpan() {
+  if (!m_fault) return;
+  delete m_fault;  // detaches itself
+  m_fault = nullptr;
+  m_faultCheck.clear();
+  replot();
+}
+
+std::optional<std::pair<double, double>> TraceView::faultSpan() const {
+  if (!m_fault) return std::nullopt;
+  return std::make_pair(m_faultStart_s, m_faultEnd_s);
+}
+
+void TraceView::placeFaultSpan() {
+  if (!m_fault) return;
+  // A point in time (one sample) is widened to 0.1 ms so that it can be seen.
+  constexpr double kMinWidth_s = 0.1e-3;
+  const double mid = 0.5 * (m_faultStart_s + m_faultEnd_s);
+  const double half = 0.5 * std::max(m_faultEnd_s - m_faultStart_s, kMinWidth_s);
+  m_fault->setInterval(displayX(mid - half), displayX(mid + half));
+}
+
 void TraceView::clear() {
+  clearFaultSpan();
   for (const QString& id : curveIds()) removeCurve(id);
   clearMarkers();
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
@@ -237,6 +274,7 @@ void TraceView::updateDerivedMarkers(double tMax_x) {
 
 bool TraceView::redrawTraces() {
   setAxisTitles();
+  placeFaultSpan();
   if (!m_hasBlow) {
     replot();
     return false;

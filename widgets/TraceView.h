@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,6 +18,8 @@
 #include "widgets/PlotView.h"
 
 namespace dm {
+
+class WindowZoneItem;
 
 //! Shows the conditioned signals of one blow: F (dynamic, S_p removed) and Z v in kN (or kip) against t in
 //! ms or in L/c units; optionally each force channel F1..F4 and each Z v1..Z v4 (setChannels()), which the
@@ -59,6 +62,14 @@ class TraceView : public PlotView {
   [[nodiscard]] bool channelVisible(const QString& id) const;
   //! Removes curves and markers.
   void clear();
+
+  //! Shades the part of the record at fault, t = \p start_s .. \p end_s (blow axis, s), tagged with the
+  //! data-quality check \p check; replaces an earlier one. setBlow() and clear() remove it.
+  void setFaultSpan(double start_s, double end_s, const QString& check);
+  void clearFaultSpan();
+  //! The shaded span (s) and its check; empty when none is shown.
+  [[nodiscard]] std::optional<std::pair<double, double>> faultSpan() const;
+  [[nodiscard]] const QString& faultCheck() const { return m_faultCheck; }
 
   //! Draws the measured force F + S_p and the S_p level marker as well.
   void setShowRawForce(bool on);
@@ -110,6 +121,12 @@ class TraceView : public PlotView {
   bool redrawTraces();
   [[nodiscard]] double interpolate(const Eigen::VectorXd& y, double t_s) const;
 
+  void placeFaultSpan();
+
+  WindowZoneItem* m_fault = nullptr;  // owned by the plot
+  double m_faultStart_s = 0.0;
+  double m_faultEnd_s = 0.0;
+  QString m_faultCheck;
   std::shared_ptr<const Eigen::VectorXd> m_t;
   std::shared_ptr<const Eigen::VectorXd> m_force;
   std::shared_ptr<const Eigen::VectorXd> m_velocity;

@@ -15,6 +15,7 @@
 #include "MainWindow.h"
 #include "ProjectController.h"
 #include "SolutionsController.h"
+#include "widgets/BlowListModel.h"
 #include "widgets/BlowNavigator.h"
 #include "widgets/CapacityByBlowView.h"
 #include "widgets/MatchRunner.h"
@@ -63,6 +64,11 @@ BlowController::BlowController(MainWindow* window, ProjectController* projects, 
   connect(m_matchAll, &QAction::triggered, this, &BlowController::matchAll);
   m_cancelAll = menu->addAction(QStringLiteral("&Cancel match all"));
   connect(m_cancelAll, &QAction::triggered, this, &BlowController::cancelMatchAll);
+  m_skipFailing = menu->addAction(QStringLiteral("&Skip blows whose data quality fails"));
+  m_skipFailing->setCheckable(true);
+  m_skipFailing->setToolTip(
+      QStringLiteral("Match all leaves out blows that fail a data-quality check; otherwise "
+                     "they are matched and stay marked in the navigator"));
   menu->addSeparator();
   menu->addAction(m_navigatorDock->toggleViewAction());
   menu->addAction(m_chartDock->toggleViewAction());
@@ -148,10 +154,14 @@ bool BlowController::goTo(int index) {
 bool BlowController::nextBlow() { return goTo(m_projects->currentBlow() + 1); }
 bool BlowController::previousBlow() { return m_projects->currentBlow() > 0 && goTo(m_projects->currentBlow() - 1); }
 
+void BlowController::setSkipFailingBlows(bool skip) { m_skipFailing->setChecked(skip); }
+bool BlowController::skipFailingBlows() const { return m_skipFailing->isChecked(); }
+
 bool BlowController::matchAll() {
   if (m_running || m_analysis->runner()->isRunning() || m_projects->project().blows.empty()) return false;
   m_running = true;
   m_requests.clear();
+  m_skipped.clear();
   m_matched = 0;
   m_warmFrom = -1;
   m_fraction = 0.0;
@@ -167,6 +177,17 @@ void BlowController::startBlow(int index) {
     return;
   }
   m_index = index;
+  if (skipFailingBlows()) {
+    const BlowSummary summary = BlowSummary::of(blows[static_cast<std::size_t>(index)], index);
+    if (summary.dataQuality && *summary.dataQuality == QualityStatus::Fail) {
+      m_skipped.push_back(index);
+      m_window->statusBar()->showMessage(
+          QStringLiteral("Blow %1 skipped: data quality %2").arg(index + 1).arg(summary.dataQualityText), 10000);
+      m_warmFrom = -1;
+      startBlow(index + 1);
+      return;
+    }
+  }
   QString error;
   if (!m_projects->showBlow(index, &error)) {
     m_window->statusBar()->showMessage(QStringLiteral("Blow %1 skipped: %2").arg(index + 1).arg(error), 10000);
@@ -210,9 +231,14 @@ void BlowController::finishBatch(bool cancelled) {
   const int total = static_cast<int>(m_projects->project().blows.size());
   m_navigator->setBatchProgress(false, m_matched, total, 1.0);
   updateNavigation();
+  const QString skipped =
+      m_skipped.empty()
+          ? QString()
+          : QStringLiteral(" %1 skipped for failing data quality.").arg(static_cast<int>(m_skipped.size()));
   m_window->statusBar()->showMessage(
-      cancelled ? QStringLiteral("Match all cancelled: %1 of %2 blows matched.").arg(m_matched).arg(total)
-                : QStringLiteral("Match all: %1 of %2 blows matched.").arg(m_matched).arg(total),
+      (cancelled ? QStringLiteral("Match all cancelled: %1 of %2 blows matched.").arg(m_matched).arg(total)
+                 : QStringLiteral("Match all: %1 of %2 blows matched.").arg(m_matched).arg(total)) +
+          skipped,
       10000);
   Q_EMIT batchFinished(m_matched, cancelled);
 }

@@ -40,6 +40,12 @@ class BlowController : public QObject {
   void cancelMatchAll();
   //! True while the batch runs.
   [[nodiscard]] bool batchRunning() const { return m_running; }
+  //! Match all skips the blows whose data quality fails (Blows \u2192 Skip blows whose data quality fails);
+  //! off by default: they are matched and keep their mark in the navigator.
+  void setSkipFailingBlows(bool skip);
+  [[nodiscard]] bool skipFailingBlows() const;
+  //! Blows skipped by the last batch for failing data quality (0-based indices).
+  [[nodiscard]] const std::vector<int>& skippedBlows() const { return m_skipped; }
   //! The request every blow of the batch starts from (tests may limit the optimizer).
   void setRequestTemplate(const MatchRequest& request);
   //! The requests of the last batch, one per blow started (to check the warm starts).
@@ -79,6 +85,8 @@ class BlowController : public QObject {
   QAction* m_previous = nullptr;
   QAction* m_matchAll = nullptr;
   QAction* m_cancelAll = nullptr;
+  QAction* m_skipFailing = nullptr;
+  std::vector<int> m_skipped;
   MatchRequest m_template;
   std::vector<MatchRequest> m_requests;
   bool m_running = false;

@@ -25,6 +25,7 @@
 #include "InspectionController.h"
 #include "MainToolBar.h"
 #include "ProjectController.h"
+#include "QualityController.h"
 #include "SolutionsController.h"
 #include "TraceController.h"
 #include "delta/DeltaCurves.h"
@@ -154,6 +155,7 @@ void MainWindow::createActions() {
   connect(m_projects, &ProjectController::fileUsed, m_recent, &RecentFiles::add);
   connect(this, &MainWindow::blowEdited, m_inspection, &InspectionController::refresh);
   m_traces = new TraceController(this, view);
+  m_quality = new QualityController(this, view);
   view->addSeparator();
   view->addAction(m_solutions->solutionsDock()->toggleViewAction());
   view->addAction(m_solutions->resultsDock()->toggleViewAction());
@@ -166,6 +168,7 @@ void MainWindow::createActions() {
   m_solutions->solutionsDock()->raise();
   tabifyDockWidget(m_solutions->resultsDock(), m_analysis->staticDock());
   tabifyDockWidget(m_solutions->resultsDock(), m_traces->dock());
+  tabifyDockWidget(m_solutions->resultsDock(), m_quality->dock());
   m_solutions->resultsDock()->raise();
   resizeDocks({m_solutions->solutionsDock()}, {430}, Qt::Horizontal);
 
@@ -183,6 +186,11 @@ void MainWindow::createActions() {
 }
 
 bool MainWindow::raiseView(const QString& name) {
+  if (name == QStringLiteral("quality")) {
+    m_tabs->setCurrentIndex(0);
+    m_quality->showWorst();
+    return true;
+  }
   QWidget* tab = name == QStringLiteral("traces")    ? m_tabs->widget(0)
                  : name == QStringLiteral("match")   ? static_cast<QWidget*>(m_inspection->matchView())
                  : name == QStringLiteral("editor")  ? static_cast<QWidget*>(m_inspection->editor())

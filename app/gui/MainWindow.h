@@ -23,6 +23,7 @@ class AnalysisController;
 class BlowController;
 class InspectionController;
 class ProjectController;
+class QualityController;
 class RecentFiles;
 class SolutionsController;
 class TraceController;
@@ -75,13 +76,16 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] BlowController* blows() const { return m_blows; }
   //! The match view, the resistance editor and the overlay of compared solutions.
   [[nodiscard]] InspectionController* inspection() const { return m_inspection; }
-  //! Brings a view to the front: "traces", "match", "editor" or "monitor"; false for another name.
+  //! Brings a view to the front: "traces", "match", "editor", "monitor" or "quality" (the Data quality dock,
+  //! with the worst check selected and shaded in the traces); false for another name.
   bool raiseView(const QString& name);
   //! File \u2192 Open recent.
   [[nodiscard]] RecentFiles* recentFiles() const { return m_recent; }
 
   //! The channels of the trace view and the Markers dock.
   [[nodiscard]] TraceController* traces() const { return m_traces; }
+  //! The Data quality dock and the blow's quality status.
+  [[nodiscard]] QualityController* quality() const { return m_quality; }
   //! Conditions the record again with \p params (marker drag, numeric entry, channel switches); on
   //! success the blow, S_p and the Delta curve update and blowEdited() is emitted, else a message box.
   void recondition(const ConditioningParams& params);
@@ -126,6 +130,7 @@ class MainWindow : public QMainWindow {
   BlowController* m_blows = nullptr;
   InspectionController* m_inspection = nullptr;
   TraceController* m_traces = nullptr;
+  QualityController* m_quality = nullptr;
   QTabWidget* m_tabs = nullptr;
   RecentFiles* m_recent = nullptr;
   QActionGroup* m_unitActions = nullptr;

@@ -94,7 +94,8 @@ int main(int argc, char* argv[]) {
                                        QStringLiteral("SYSTEM"));
   const QCommandLineOption showOption(
       QStringLiteral("show"),
-      QStringLiteral("Bring a view to the front: traces, match, editor (resistance editor) or monitor (run monitor)."),
+      QStringLiteral("Bring a view to the front: traces, match, editor (resistance editor), monitor (run monitor) or "
+                     "quality (the Data quality dock, the worst check shaded in the traces)."),
       QStringLiteral("VIEW"));
   parser.addOption(showOption);
   parser.addOption(matchOption);
@@ -134,9 +135,9 @@ int main(int argc, char* argv[]) {
 
   const QString show = parser.value(showOption);
   const QStringList views{QStringLiteral("traces"), QStringLiteral("match"), QStringLiteral("editor"),
-                          QStringLiteral("monitor")};
+                          QStringLiteral("monitor"), QStringLiteral("quality")};
   if (parser.isSet(showOption) && !views.contains(show)) {
-    printError(QStringLiteral("--show wants traces, match, editor or monitor, got '%1'").arg(show));
+    printError(QStringLiteral("--show wants traces, match, editor, monitor or quality, got '%1'").arg(show));
     return 2;
   }
   dm::MainWindow window;

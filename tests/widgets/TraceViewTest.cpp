@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_zoneitem.h>
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
 #include <QApplication>
@@ -246,3 +247,26 @@ TEST(TraceViewChannels, DraggingTheSpLevelEmitsTheNewPrecompression) {
 }
 
 }  // namespace
+
+// Issue #15: the part of a record at fault, shaded on the current time axis and removed with a new blow.
+TEST(TraceViewFaultSpan, FollowsTheTimeAxisAndGoesWithTheBlow) {
+  dm::TraceView view;
+  view.setBlow(dm::test::syntheticBlow());
+  EXPECT_FALSE(view.faultSpan());
+  view.setFaultSpan(2.0e-3, 1.0e-3, QStringLiteral("clipping"));
+  ASSERT_TRUE(view.faultSpan());
+  EXPECT_DOUBLE_EQ(view.faultSpan()->first, 1.0e-3);
+  EXPECT_DOUBLE_EQ(view.faultSpan()->second, 2.0e-3);
+  EXPECT_EQ(view.faultCheck(), QStringLiteral("clipping"));
+  const auto zones = view.itemList(QwtPlotItem::Rtti_PlotZone);
+  ASSERT_EQ(zones.size(), 1);
+  const auto* zone = static_cast<const QwtPlotZoneItem*>(zones.front());
+  EXPECT_DOUBLE_EQ(zone->interval().minValue(), 1.0);  // ms
+  view.setTimeAxis(dm::TraceView::TimeAxis::TravelTimes);
+  EXPECT_NEAR(zone->interval().maxValue(), view.displayX(2.0e-3), 1e-12);
+  view.setFaultSpan(3.0e-3, 3.0e-3, QStringLiteral("pretrigger"));  // one instant: widened to be seen
+  EXPECT_EQ(view.itemList(QwtPlotItem::Rtti_PlotZone).size(), 1) << "replaces the earlier span";
+  view.setBlow(dm::test::syntheticBlow());
+  EXPECT_FALSE(view.faultSpan());
+  EXPECT_TRUE(view.itemList(QwtPlotItem::Rtti_PlotZone).isEmpty());
+}

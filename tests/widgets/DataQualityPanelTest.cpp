@@ -1,0 +1,75 @@
+// The Data quality dock's panel (issue #15): one row per check with its light, status, value and limit in
+// display form; selecting a row explains the check and emits its name.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <QStringList>
+#include <QTableWidget>
+
+#include "widgets/DataQualityPanel.h"
+
+namespace {
+
+dm::QualityReport report() {
+  dm::QualityReport r;
+  dm::QualityCheck a;
+  a.name = "clipping";
+  a.status = dm::QualityStatus::Fail;
+  a.value = 18.0;
+  a.limit = 6.0;
+  a.unit = "samples";
+  a.channels = {"A1", "A2"};
+  a.message = "Both accelerometers saturate.";
+  a.faultStart_s = 1.0e-3;
+  a.faultEnd_s = 1.5e-3;
+  r.add(a);
+  dm::QualityCheck b;
+  b.name = "proportionality";
+  b.status = dm::QualityStatus::Pass;
+  b.value = 0.25e-3;
+  b.limit = 0.1e-3;
+  b.unit = "s";
+  b.message = "fine";
+  r.add(b);
+  dm::QualityCheck c;
+  c.name = "wave_speed";
+  c.value = std::nan("");
+  c.limit = std::nan("");
+  c.unit = "ratio";
+  c.message = "No clear tension echo.";
+  r.add(c);
+  return r;
+}
+
+TEST(DataQualityPanel, ListsEveryCheckWithStatusValueAndLimit) {
+  dm::DataQualityPanel panel;
+  panel.setReport(report(), QStringLiteral("blow 1: fail"));
+  QTableWidget* t = panel.table();
+  ASSERT_EQ(t->rowCount(), 3);
+  EXPECT_EQ(t->item(0, dm::DataQualityPanel::Check)->text(), QStringLiteral("clipping (A1, A2)"));
+  EXPECT_EQ(t->item(0, dm::DataQualityPanel::Status)->text(), QStringLiteral("fail"));
+  EXPECT_EQ(t->item(0, dm::DataQualityPanel::Value)->text(), QStringLiteral("18 samples"));
+  EXPECT_EQ(t->item(0, dm::DataQualityPanel::Limit)->text(), QStringLiteral("6 samples"));
+  EXPECT_FALSE(t->item(0, dm::DataQualityPanel::Light)->icon().isNull());
+  EXPECT_EQ(t->item(1, dm::DataQualityPanel::Value)->text(), QStringLiteral("0.25 ms"));
+  EXPECT_EQ(t->item(2, dm::DataQualityPanel::Status)->text(), QStringLiteral("not judged"));
+  EXPECT_EQ(t->item(2, dm::DataQualityPanel::Value)->text(), QStringLiteral("\u2014"));
+  EXPECT_EQ(dm::DataQualityPanel::valueText(12000.0, "Hz"), QStringLiteral("12 kHz"));
+  panel.clear();
+  EXPECT_EQ(panel.table()->rowCount(), 0);
+}
+
+TEST(DataQualityPanel, SelectingACheckExplainsItAndEmitsItsName) {
+  dm::DataQualityPanel panel;
+  panel.setReport(report(), QStringLiteral("blow 1"));
+  QStringList selected;
+  QObject::connect(&panel, &dm::DataQualityPanel::checkSelected, [&](const QString& name) { selected << name; });
+  ASSERT_TRUE(panel.selectCheck(QStringLiteral("clipping")));
+  EXPECT_EQ(selected, QStringList{QStringLiteral("clipping")});
+  EXPECT_TRUE(panel.messageText().contains(QStringLiteral("Both accelerometers saturate.")));
+  EXPECT_TRUE(panel.messageText().contains(QStringLiteral("1.00")));  // the time range at fault, ms
+  EXPECT_FALSE(panel.selectCheck(QStringLiteral("loose_gauge")));
+}
+
+}  // namespace
