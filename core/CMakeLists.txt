@@ -12,3 +12,10 @@ target_include_directories(dm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${
 target_link_libraries(dm_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${CSV_LIBRARY} dm_warnings)
 target_compile_features(dm_core PUBLIC cxx_std_20)
 set_target_properties(dm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The characteristics solver's skin-node loop is written as selects so that it vectorizes. GCC will only
+# if-convert it when FP operations may be assumed not to trap: -fno-trapping-math (Clang's default) changes no
+# value, rounding or NaN/Inf result (unlike -ffast-math, which is not used), only the FP exception flags.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solver/CharacteristicsSolver.cpp PROPERTIES
+                              COMPILE_OPTIONS -fno-trapping-math)
+endif()

@@ -42,6 +42,10 @@ class ElastoPlasticLaw final : public ResistanceLaw {
   [[nodiscard]] const ElastoPlasticParams& params() const { return m_params; }
   //! Plastic offset: the displacement at which the spring is unstressed.
   [[nodiscard]] double plasticOffset() const { return m_offset; }
+  //! The plastic offset reset() goes back to (set by setInitialForce, else 0).
+  [[nodiscard]] double initialOffset() const { return m_initialOffset; }
+  //! Spring stiffness S0/q, N/m (0 when S0 = 0).
+  [[nodiscard]] double stiffness() const { return m_stiffness; }
   //! Reciprocals of the node equation's slopes for one impedance and half step h (constant over a run).
   struct ImplicitCoefficients {
     double elastic = 0.0, plastic = 0.0;                  //!< 1/(Z + d + k h), 1/(Z + d)

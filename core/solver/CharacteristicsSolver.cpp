@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -16,6 +17,105 @@ namespace {
 
 constexpr double kDivergence = 1.0e4;  // |v| beyond this (m/s) means the run blew up
 constexpr int kCancelPollSteps = 64;
+
+//! The interior nodes fall into runs of one kind each: the standard skin law (ElastoPlasticLaw without the
+//! toe flag) in structure-of-arrays form, no soil, or the per-node path (any other law; a toe-flagged law).
+enum class RunKind { Skin, NoSoil, PerNode };
+struct NodeRun {
+  RunKind kind;
+  int begin, end;  // nodes begin..end-1
+};
+
+//! The standard skin laws of the run as arrays over the nodes: stiffness k, ultimate S0 (0 where k = 0, as
+//! the law ignores it then), S0/k, the reciprocal slopes of the node equation 1/(Z + d + k h) and 1/(Z + d)
+//! (ElastoPlasticLaw::implicitCoefficients), the damping d and the plastic offset (the state).
+struct SkinNodes {
+  const double* k = nullptr;
+  const double* ultimate = nullptr;
+  const double* ultimateOverK = nullptr;
+  const double* invElastic = nullptr;
+  const double* invPlastic = nullptr;
+  const double* damping = nullptr;
+  double* offset = nullptr;
+};
+
+//! One step of the standard skin law on nodes a..b-1 (interior: a cell above and below each): the exact branch
+//! solve of ElastoPlasticLaw::implicitVelocity, the offset update of ElastoPlasticLaw::commit (and, with
+//! Store, the force of ElastoPlasticLaw::trial) and the outgoing waves, as selects without branches so that
+//! the compiler vectorizes the loop. Node by node the same arithmetic as the law's, so the same results.
+//! Returns whether any |v| exceeds kDivergence or is NaN. The arrays never overlap (the caller's own buffers).
+template <bool Store>
+bool skinSpan(int a, int b, double h, const double* __restrict k, const double* __restrict ru,
+              const double* __restrict ruk, const double* __restrict invE, const double* __restrict invP,
+              const double* __restrict damping, double* __restrict off, const double* __restrict down,
+              const double* __restrict up, double* __restrict downNew, double* __restrict upNew,
+              const double* __restrict Z, double* __restrict u, double* __restrict v, const double* __restrict vOld,
+              double* __restrict rs, double* __restrict rd, double* __restrict fAbove, double* __restrict fBelow) {
+  double bad = 0.0;
+  for (int i = a; i < b; ++i) {
+    const double wd = down[i - 1], wu = up[i];
+    const double drive = 2.0 * (wd - wu);
+    const double uBase = u[i] + h * vOld[i];
+    const double kk = k[i], of = off[i], s0 = ru[i];
+    const double vElastic = (drive - kk * (uBase - of)) * invE[i];  // elastic branch
+    const double elastic = kk * (uBase + h * vElastic - of);
+    // Beyond +S0 the upper plastic branch (drive - S0) / (Z + d), below -S0 the lower one (drive - (-S0)):
+    // S0 takes the sign of the elastic force; |elastic| > S0 is false for NaN, as both of the law's tests are.
+    const double vPlastic = (drive - std::copysign(s0, elastic)) * invP[i];
+    const double vv = std::fabs(elastic) > s0 ? vPlastic : vElastic;
+    const double un = uBase + h * vv;
+    const double accepted = kk * (un - of);  // the spring force before the offset moves
+    if constexpr (Store) {
+      const double sf = std::fabs(accepted) > s0 ? std::copysign(s0, accepted) : accepted;
+      rs[i] = kk > 0.0 ? sf : 0.0;
+      rd[i] = damping[i] * vv;
+    }
+    // Plastic set downwards (elastic > S0: u - S0/k) or the skin slipping upwards (elastic < -S0:
+    // u + S0/k = u - (-S0/k), C.4); else the offset is kept.
+    const double moved = un - std::copysign(ruk[i], accepted);
+    off[i] = std::fabs(accepted) > s0 ? moved : of;
+    u[i] = un;
+    v[i] = vv;
+    bad = std::fabs(vv) <= kDivergence ? bad : 1.0;  // also NaN
+    const double fa = 2.0 * wd - Z[i - 1] * vv;
+    const double fb = 2.0 * wu + Z[i] * vv;
+    upNew[i - 1] = fa - wd;
+    downNew[i] = fb - wu;
+    if constexpr (Store) {
+      fAbove[i] = fa;
+      fBelow[i] = fb;
+    }
+  }
+  return bad != 0.0;
+}
+
+//! One step on nodes a..b-1 without soil: v = drive / (Z_a + Z_b) and the outgoing waves, the per-node
+//! path's arithmetic. Returns whether any |v| exceeds kDivergence or is NaN.
+template <bool Store>
+bool noSoilSpan(int a, int b, double h, const double* __restrict zNode, const double* __restrict down,
+                const double* __restrict up, double* __restrict downNew, double* __restrict upNew,
+                const double* __restrict Z, double* __restrict u, double* __restrict v, const double* __restrict vOld,
+                double* __restrict rs, double* __restrict rd, double* __restrict fAbove, double* __restrict fBelow) {
+  double bad = 0.0;
+  for (int i = a; i < b; ++i) {
+    const double wd = down[i - 1], wu = up[i];
+    const double vv = 2.0 * (wd - wu) / zNode[i];
+    u[i] += h * (vOld[i] + vv);
+    v[i] = vv;
+    bad = std::fabs(vv) <= kDivergence ? bad : 1.0;  // also NaN
+    const double fa = 2.0 * wd - Z[i - 1] * vv;
+    const double fb = 2.0 * wu + Z[i] * vv;
+    upNew[i - 1] = fa - wd;
+    downNew[i] = fb - wu;
+    if constexpr (Store) {
+      rs[i] = 0.0;
+      rd[i] = 0.0;
+      fAbove[i] = fa;
+      fBelow[i] = fb;
+    }
+  }
+  return bad != 0.0;
+}
 
 }  // namespace
 
@@ -40,32 +140,14 @@ SolverResult CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>&
 }
 
 void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
-                                const Eigen::Ref<const Eigen::VectorXd>& input, const SoilModel& soilIn,
+                                const Eigen::Ref<const Eigen::VectorXd>& input, const SoilModel& soil,
                                 SolverResult& res, const Progress* progress) const {
   validateSolverInput(t, input);
   const int cells = m_mesh.cells();
   const int n = cells + 1;  // nodes
-  if (soilIn.size() != 0 && soilIn.size() != n)
-    throw std::invalid_argument("soil model has " + std::to_string(soilIn.size()) + " elements, the pile has " +
+  if (soil.size() != 0 && soil.size() != n)
+    throw std::invalid_argument("soil model has " + std::to_string(soil.size()) + " elements, the pile has " +
                                 std::to_string(n) + " nodes");
-
-  SoilModel soil = soilIn;
-  soil.reset();
-  std::vector<ElastoPlasticLaw*> plain(static_cast<std::size_t>(n), nullptr);
-  std::vector<ResistanceLaw*> laws(static_cast<std::size_t>(n), nullptr);
-  for (int i = 0; i < soil.size(); ++i) {
-    laws[static_cast<std::size_t>(i)] = soil.law(i);
-    plain[static_cast<std::size_t>(i)] = dynamic_cast<ElastoPlasticLaw*>(soil.law(i));
-  }
-  // The standard laws as one contiguous array (the hot loop walks the nodes in order; the laws are this
-  // run's copies anyway, so their state lives here).
-  std::vector<ElastoPlasticLaw> standard;
-  standard.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
-    if (ElastoPlasticLaw* law = plain[static_cast<std::size_t>(i)]) standard.push_back(*law);
-  for (int i = 0, k = 0; i < n; ++i)
-    if (plain[static_cast<std::size_t>(i)])
-      plain[static_cast<std::size_t>(i)] = &standard[static_cast<std::size_t>(k++)];
 
   const double dt = m_mesh.dt;
   const double h = 0.5 * dt;
@@ -75,9 +157,66 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   const bool velocityTop = m_params.boundary == TopBoundary::Velocity;
   const bool store = m_params.storeHistories;
 
+  const Eigen::VectorXd& Z = m_mesh.cellImpedance;
+  // The node impedances (Z above + Z below; the top and toe have one cell): constant over the run.
+  Eigen::VectorXd zNode(n);
+  for (int i = 0; i < n; ++i) zNode(i) = (i > 0 ? Z(i - 1) : 0.0) + (i < cells ? Z(i) : 0.0);
+
+  // Interior nodes with the standard skin law go into structure-of-arrays form for skinSpan; their law objects
+  // are not copied: the state is the plastic offset, from the law's reset() value. Interior nodes without soil
+  // take noSoilSpan. The other nodes (the top, the toe, any other law) keep a copy of their law, reset, and take
+  // the per-node path. The copies live only for this run, so the caller's soil never changes.
+  enum Field { kK, kUltimate, kUltimateOverK, kInvElastic, kInvPlastic, kDamping, kOffset, kFields };
+  std::vector<double> skinData(static_cast<std::size_t>(kFields) * static_cast<std::size_t>(n), 0.0);
+  const auto field = [&](Field f) {
+    return skinData.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(n);
+  };
+  const SkinNodes skin{field(kK),          field(kUltimate), field(kUltimateOverK), field(kInvElastic),
+                       field(kInvPlastic), field(kDamping),  field(kOffset)};
+  std::vector<ElastoPlasticLaw> standard;               // the per-node path's standard laws (this run's copies)
+  std::vector<std::unique_ptr<ResistanceLaw>> generic;  // and its other laws
+  std::vector<ElastoPlasticLaw*> plain(static_cast<std::size_t>(n), nullptr);
+  std::vector<ResistanceLaw*> laws(static_cast<std::size_t>(n), nullptr);
+  std::vector<NodeRun> runs;  // the interior nodes 1..cells-1 in order
+  standard.reserve(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const auto idx = static_cast<std::size_t>(i);
+    const ResistanceLaw* law = soil.size() != 0 ? soil.law(i) : nullptr;
+    const auto* ep = dynamic_cast<const ElastoPlasticLaw*>(law);
+    RunKind kind = RunKind::PerNode;
+    if (i > 0 && i < cells) {
+      if (law == nullptr) kind = RunKind::NoSoil;
+      if (ep != nullptr && !ep->params().toe) kind = RunKind::Skin;
+      if (!runs.empty() && runs.back().kind == kind && runs.back().end == i)
+        ++runs.back().end;
+      else
+        runs.push_back({kind, i, i + 1});
+    }
+    if (kind == RunKind::Skin) {
+      const double k = ep->stiffness();
+      const ElastoPlasticLaw::ImplicitCoefficients c = ep->implicitCoefficients(zNode(i), h);
+      const auto at = [&](Field f) -> double& { return field(f)[idx]; };
+      at(kK) = k;
+      at(kUltimate) = k > 0.0 ? ep->params().ultimate_N : 0.0;  // the law ignores S0 where k = 0
+      at(kUltimateOverK) = k > 0.0 ? ep->params().ultimate_N / k : 0.0;
+      at(kInvElastic) = c.elastic;
+      at(kInvPlastic) = c.plastic;
+      at(kDamping) = ep->dampingCoefficient();
+      at(kOffset) = ep->initialOffset();  // reset()
+    } else if (kind == RunKind::PerNode && ep != nullptr) {
+      standard.push_back(*ep);
+      standard.back().reset();
+      plain[idx] = &standard.back();  // no reallocation: reserved for n
+      laws[idx] = plain[idx];
+    } else if (kind == RunKind::PerNode && law != nullptr) {
+      generic.push_back(law->clone());
+      generic.back()->reset();
+      laws[idx] = generic.back().get();
+    }
+  }
+
   res.start(n, steps, dt, store);
 
-  const Eigen::VectorXd& Z = m_mesh.cellImpedance;
   // Waves leaving each cell's ends at the last step: down(j) from node j into cell j, up(j) from node j+1
   // into cell j. They arrive at the far end of the cell one step later.
   Eigen::VectorXd down = Eigen::VectorXd::Zero(cells), up = down, downNew = down, upNew = down;
@@ -108,7 +247,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     return vIn(kIn) + lineIntegral(kIn, tt);
   };
 
-  // The resistance at node i for the accepted (u, v): committed to the law's history.
+  // The per-node path. The resistance at node i for the accepted (u, v): committed to the law's history.
   const auto acceptSoil = [&](int i, double tj) {
     const auto idx = static_cast<std::size_t>(i);
     if (ElastoPlasticLaw* law = plain[idx]) {
@@ -125,10 +264,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       rd(i) = 0.0;
     }
   };
-  // The node impedances (Z above + Z below; the top and toe have one cell) and, for the standard law, the
-  // reciprocals of its branch slopes: constant over the run.
-  Eigen::VectorXd zNode(n);
-  for (int i = 0; i < n; ++i) zNode(i) = (i > 0 ? Z(i - 1) : 0.0) + (i < cells ? Z(i) : 0.0);
+  // For the standard law, the reciprocals of its branch slopes: constant over the run.
   std::vector<ElastoPlasticLaw::ImplicitCoefficients> coeff(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
     if (const ElastoPlasticLaw* law = plain[static_cast<std::size_t>(i)])
@@ -143,6 +279,61 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       return solveNodeEquation(g, impedance, vOld(i));
     }
     return drive / impedance;
+  };
+  // An interior node or the toe on the per-node path; false when its velocity diverged.
+  const auto perNodeStep = [&](int i, double tj) {
+    const auto idx = static_cast<std::size_t>(i);
+    const double wd = down(i - 1);  // arriving from the cell above
+    const bool toe = i == cells;
+    const double wu = toe ? 0.0 : up(i);  // arriving from the cell below
+    const double za = Z(i - 1);
+    const double zb = toe ? 0.0 : Z(i);
+    const double drive = 2.0 * (wd - wu);
+    if (ElastoPlasticLaw* law = plain[idx]) {  // exact branch solve, then commit
+      const double uBase = u(i) + h * vOld(i);
+      v(i) = law->implicitVelocity(coeff[idx], drive, uBase, h);
+      u(i) = uBase + h * v(i);
+      const SoilForce sf = law->accept(u(i), v(i), tj);
+      rs(i) = sf.staticForce;
+      rd(i) = sf.dampingForce;
+    } else {
+      v(i) = nodeVelocity(i, za + zb, drive, tj);
+      u(i) += h * (vOld(i) + v(i));
+      acceptSoil(i, tj);
+    }
+    fAbove(i) = 2.0 * wd - za * v(i);
+    upNew(i - 1) = fAbove(i) - wd;
+    fBelow(i) = toe ? 0.0 : 2.0 * wu + zb * v(i);
+    if (!toe) downNew(i) = fBelow(i) - wu;
+    return std::fabs(v(i)) <= kDivergence;  // false for NaN too
+  };
+  // A run of interior nodes; true when a velocity diverged.
+  const auto runStep = [&](const NodeRun& run, double tj) {
+    const int a = run.begin, b = run.end;
+    switch (run.kind) {
+      case RunKind::Skin: {
+        const SkinNodes& s = skin;
+        return store
+                   ? skinSpan<true>(a, b, h, s.k, s.ultimate, s.ultimateOverK, s.invElastic, s.invPlastic, s.damping,
+                                    s.offset, down.data(), up.data(), downNew.data(), upNew.data(), Z.data(), u.data(),
+                                    v.data(), vOld.data(), rs.data(), rd.data(), fAbove.data(), fBelow.data())
+                   : skinSpan<false>(a, b, h, s.k, s.ultimate, s.ultimateOverK, s.invElastic, s.invPlastic, s.damping,
+                                     s.offset, down.data(), up.data(), downNew.data(), upNew.data(), Z.data(), u.data(),
+                                     v.data(), vOld.data(), rs.data(), rd.data(), fAbove.data(), fBelow.data());
+      }
+      case RunKind::NoSoil:
+        return store ? noSoilSpan<true>(a, b, h, zNode.data(), down.data(), up.data(), downNew.data(), upNew.data(),
+                                        Z.data(), u.data(), v.data(), vOld.data(), rs.data(), rd.data(), fAbove.data(),
+                                        fBelow.data())
+                     : noSoilSpan<false>(a, b, h, zNode.data(), down.data(), up.data(), downNew.data(), upNew.data(),
+                                         Z.data(), u.data(), v.data(), vOld.data(), rs.data(), rd.data(), fAbove.data(),
+                                         fBelow.data());
+      case RunKind::PerNode:
+        break;
+    }
+    bool bad = false;
+    for (int i = a; i < b; ++i) bad |= !perNodeStep(i, tj);
+    return bad;
   };
 
   const auto storeStep = [&](int j, double force) {
@@ -196,34 +387,10 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       fAbove(0) = fTop;
       downNew(0) = fBelow(0) - wu;
     }
-    // Interior nodes and the toe.
+    // The interior nodes run by run, then the toe.
     bool bad = !std::isfinite(fTop);
-    for (int i = 1; i < n; ++i) {
-      const auto idx = static_cast<std::size_t>(i);
-      const double wd = down(i - 1);  // arriving from the cell above
-      const bool toe = i == cells;
-      const double wu = toe ? 0.0 : up(i);  // arriving from the cell below
-      const double za = Z(i - 1);
-      const double zb = toe ? 0.0 : Z(i);
-      const double drive = 2.0 * (wd - wu);
-      if (ElastoPlasticLaw* law = plain[idx]) {  // the hot path: exact branch solve, then commit
-        const double uBase = u(i) + h * vOld(i);
-        v(i) = law->implicitVelocity(coeff[idx], drive, uBase, h);
-        u(i) = uBase + h * v(i);
-        const SoilForce sf = law->accept(u(i), v(i), tj);
-        rs(i) = sf.staticForce;
-        rd(i) = sf.dampingForce;
-      } else {
-        v(i) = nodeVelocity(i, za + zb, drive, tj);
-        u(i) += h * (vOld(i) + v(i));
-        acceptSoil(i, tj);
-      }
-      bad |= !(std::fabs(v(i)) <= kDivergence);  // also NaN
-      fAbove(i) = 2.0 * wd - za * v(i);
-      upNew(i - 1) = fAbove(i) - wd;
-      fBelow(i) = toe ? 0.0 : 2.0 * wu + zb * v(i);
-      if (!toe) downNew(i) = fBelow(i) - wu;
-    }
+    for (const NodeRun& run : runs) bad |= runStep(run, tj);
+    bad |= !perNodeStep(cells, tj);
     down.swap(downNew);
     up.swap(upNew);
     if (bad || !std::isfinite(v(0))) {
@@ -233,7 +400,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     }
     storeStep(j, fTop);
     lastGood = j;
-    vOld = v;
+    vOld.swap(v);  // every v is written in the next step
     if (progress && j % kCancelPollSteps == 0) {
       if (progress->cancelled()) {
         res.status = SolverStatus::Cancelled;
