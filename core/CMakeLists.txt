@@ -15,7 +15,11 @@ set_target_properties(dm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The characteristics solver's skin-node loop is written as selects so that it vectorizes. GCC will only
 # if-convert it when FP operations may be assumed not to trap: -fno-trapping-math (Clang's default) changes no
 # value, rounding or NaN/Inf result (unlike -ffast-math, which is not used), only the FP exception flags.
+# -ffp-contract=off: the loop's AVX2 build must round exactly as the baseline one (no fused multiply-adds).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solver/CharacteristicsSolver.cpp PROPERTIES
-                              COMPILE_OPTIONS -fno-trapping-math)
+                              COMPILE_OPTIONS "-fno-trapping-math;-ffp-contract=off")
+elseif(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/solver/CharacteristicsSolver.cpp PROPERTIES
+                              COMPILE_OPTIONS -ffp-contract=off)
 endif()

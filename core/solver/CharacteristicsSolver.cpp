@@ -18,6 +18,13 @@ namespace {
 constexpr double kDivergence = 1.0e4;  // |v| beyond this (m/s) means the run blew up
 constexpr int kCancelPollSteps = 64;
 
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
+#define DM_SKIN_AVX2 1
+const bool kHasAvx2 = __builtin_cpu_supports("avx2");
+#else
+#define DM_SKIN_AVX2 0
+#endif
+
 //! The interior nodes fall into runs of one kind each: the standard skin law (ElastoPlasticLaw without the
 //! toe flag) in structure-of-arrays form, no soil, or the per-node path (any other law; a toe-flagged law).
 enum class RunKind { Skin, NoSoil, PerNode };
@@ -43,14 +50,18 @@ struct SkinNodes {
 //! solve of ElastoPlasticLaw::implicitVelocity, the offset update of ElastoPlasticLaw::commit (and, with
 //! Store, the force of ElastoPlasticLaw::trial) and the outgoing waves, as selects without branches so that
 //! the compiler vectorizes the loop. Node by node the same arithmetic as the law's, so the same results.
-//! Returns whether any |v| exceeds kDivergence or is NaN. The arrays never overlap (the caller's own buffers).
+//! Returns whether any |v| exceeds kDivergence or is NaN. The arrays never overlap (the caller's own buffers);
+//! not inlined, so that the compiler keeps the __restrict promises and vectorizes without alias checks.
 template <bool Store>
-bool skinSpan(int a, int b, double h, const double* __restrict k, const double* __restrict ru,
-              const double* __restrict ruk, const double* __restrict invE, const double* __restrict invP,
-              const double* __restrict damping, double* __restrict off, const double* __restrict down,
-              const double* __restrict up, double* __restrict downNew, double* __restrict upNew,
-              const double* __restrict Z, double* __restrict u, double* __restrict v, const double* __restrict vOld,
-              double* __restrict rs, double* __restrict rd, double* __restrict fAbove, double* __restrict fBelow) {
+[[gnu::always_inline]] inline bool skinLoop(int a, int b, double h, const double* __restrict k,
+                                            const double* __restrict ru, const double* __restrict ruk,
+                                            const double* __restrict invE, const double* __restrict invP,
+                                            const double* __restrict damping, double* __restrict off,
+                                            const double* __restrict down, const double* __restrict up,
+                                            double* __restrict downNew, double* __restrict upNew,
+                                            const double* __restrict Z, double* __restrict u, double* __restrict v,
+                                            const double* __restrict vOld, double* __restrict rs, double* __restrict rd,
+                                            double* __restrict fAbove, double* __restrict fBelow) {
   double bad = 0.0;
   for (int i = a; i < b; ++i) {
     const double wd = down[i - 1], wu = up[i];
@@ -70,10 +81,11 @@ bool skinSpan(int a, int b, double h, const double* __restrict k, const double* 
       rs[i] = kk > 0.0 ? sf : 0.0;
       rd[i] = damping[i] * vv;
     }
-    // Plastic set downwards (elastic > S0: u - S0/k) or the skin slipping upwards (elastic < -S0:
-    // u + S0/k = u - (-S0/k), C.4); else the offset is kept.
-    const double moved = un - std::copysign(ruk[i], accepted);
-    off[i] = std::fabs(accepted) > s0 ? moved : of;
+    // Plastic set downwards (elastic > S0: u - S0/k) or the skin slipping upwards (elastic < -S0: u + S0/k,
+    // C.4); else the offset is kept.
+    const double q = ruk[i], lowered = un - q, raised = un + q;
+    const double set = accepted > s0 ? lowered : of;
+    off[i] = accepted < -s0 ? raised : set;
     u[i] = un;
     v[i] = vv;
     bad = std::fabs(vv) <= kDivergence ? bad : 1.0;  // also NaN
@@ -89,13 +101,42 @@ bool skinSpan(int a, int b, double h, const double* __restrict k, const double* 
   return bad != 0.0;
 }
 
+template <bool Store>
+[[gnu::noinline]] bool skinSpan(int a, int b, double h, const double* __restrict k, const double* __restrict ru,
+                                const double* __restrict ruk, const double* __restrict invE,
+                                const double* __restrict invP, const double* __restrict damping, double* __restrict off,
+                                const double* __restrict down, const double* __restrict up, double* __restrict downNew,
+                                double* __restrict upNew, const double* __restrict Z, double* __restrict u,
+                                double* __restrict v, const double* __restrict vOld, double* __restrict rs,
+                                double* __restrict rd, double* __restrict fAbove, double* __restrict fBelow) {
+  return skinLoop<Store>(a, b, h, k, ru, ruk, invE, invP, damping, off, down, up, downNew, upNew, Z, u, v, vOld, rs, rd,
+                         fAbove, fBelow);
+}
+
+#if DM_SKIN_AVX2
+//! The same loop built for AVX2 (4 nodes per instruction instead of 2; no FMA, so the same roundings), taken
+//! when the processor has it.
+template <bool Store>
+[[gnu::noinline, gnu::target("avx2")]] bool skinSpanAvx2(
+    int a, int b, double h, const double* __restrict k, const double* __restrict ru, const double* __restrict ruk,
+    const double* __restrict invE, const double* __restrict invP, const double* __restrict damping,
+    double* __restrict off, const double* __restrict down, const double* __restrict up, double* __restrict downNew,
+    double* __restrict upNew, const double* __restrict Z, double* __restrict u, double* __restrict v,
+    const double* __restrict vOld, double* __restrict rs, double* __restrict rd, double* __restrict fAbove,
+    double* __restrict fBelow) {
+  return skinLoop<Store>(a, b, h, k, ru, ruk, invE, invP, damping, off, down, up, downNew, upNew, Z, u, v, vOld, rs, rd,
+                         fAbove, fBelow);
+}
+#endif
+
 //! One step on nodes a..b-1 without soil: v = drive / (Z_a + Z_b) and the outgoing waves, the per-node
 //! path's arithmetic. Returns whether any |v| exceeds kDivergence or is NaN.
 template <bool Store>
-bool noSoilSpan(int a, int b, double h, const double* __restrict zNode, const double* __restrict down,
-                const double* __restrict up, double* __restrict downNew, double* __restrict upNew,
-                const double* __restrict Z, double* __restrict u, double* __restrict v, const double* __restrict vOld,
-                double* __restrict rs, double* __restrict rd, double* __restrict fAbove, double* __restrict fBelow) {
+[[gnu::noinline]] bool noSoilSpan(int a, int b, double h, const double* __restrict zNode, const double* __restrict down,
+                                  const double* __restrict up, double* __restrict downNew, double* __restrict upNew,
+                                  const double* __restrict Z, double* __restrict u, double* __restrict v,
+                                  const double* __restrict vOld, double* __restrict rs, double* __restrict rd,
+                                  double* __restrict fAbove, double* __restrict fBelow) {
   double bad = 0.0;
   for (int i = a; i < b; ++i) {
     const double wd = down[i - 1], wu = up[i];
@@ -233,18 +274,23 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     const double slope = (input(k + 1) - input(k)) / (t(k + 1) - t(k));
     return 0.5 * (tt - lo) * (input(k) + slope * (lo - t(k)) + input(k) + slope * (tt - t(k)));
   };
-  Eigen::VectorXd vIn;  // velocity at the input samples
-  if (velocityTop) {
-    vIn = Eigen::VectorXd::Zero(t.size());
-    for (Eigen::Index k = 1; k < t.size(); ++k) vIn(k) = vIn(k - 1) + lineIntegral(k - 1, t(k));
-  }
+  // The velocity at the input samples, summed as the top node walks through them (only as far as the run
+  // goes): vAtK at sample kIn.
   Eigen::Index kIn = 0;
+  double vAtK = 0.0;
+  const auto advanceInput = [&] {
+    vAtK += lineIntegral(kIn, t(kIn + 1));
+    ++kIn;
+  };
   const auto topVelocityAt = [&](double tt) {
     if (tt <= 0.0 || tt <= t(0)) return 0.0;
     const Eigen::Index last = t.size() - 1;
-    if (tt >= t(last)) return vIn(last) + input(last) * (tt - std::max(t(last), 0.0));
-    while (kIn + 1 < t.size() && t(kIn + 1) <= tt) ++kIn;
-    return vIn(kIn) + lineIntegral(kIn, tt);
+    if (tt >= t(last)) {
+      while (kIn < last) advanceInput();
+      return vAtK + input(last) * (tt - std::max(t(last), 0.0));
+    }
+    while (kIn + 1 < t.size() && t(kIn + 1) <= tt) advanceInput();
+    return vAtK + lineIntegral(kIn, tt);
   };
 
   // The per-node path. The resistance at node i for the accepted (u, v): committed to the law's history.
@@ -313,13 +359,15 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     switch (run.kind) {
       case RunKind::Skin: {
         const SkinNodes& s = skin;
-        return store
-                   ? skinSpan<true>(a, b, h, s.k, s.ultimate, s.ultimateOverK, s.invElastic, s.invPlastic, s.damping,
-                                    s.offset, down.data(), up.data(), downNew.data(), upNew.data(), Z.data(), u.data(),
-                                    v.data(), vOld.data(), rs.data(), rd.data(), fAbove.data(), fBelow.data())
-                   : skinSpan<false>(a, b, h, s.k, s.ultimate, s.ultimateOverK, s.invElastic, s.invPlastic, s.damping,
-                                     s.offset, down.data(), up.data(), downNew.data(), upNew.data(), Z.data(), u.data(),
-                                     v.data(), vOld.data(), rs.data(), rd.data(), fAbove.data(), fBelow.data());
+        const auto call = [&](auto span) {
+          return span(a, b, h, s.k, s.ultimate, s.ultimateOverK, s.invElastic, s.invPlastic, s.damping, s.offset,
+                      down.data(), up.data(), downNew.data(), upNew.data(), Z.data(), u.data(), v.data(), vOld.data(),
+                      rs.data(), rd.data(), fAbove.data(), fBelow.data());
+        };
+#if DM_SKIN_AVX2
+        if (kHasAvx2) return store ? call(&skinSpanAvx2<true>) : call(&skinSpanAvx2<false>);
+#endif
+        return store ? call(&skinSpan<true>) : call(&skinSpan<false>);
       }
       case RunKind::NoSoil:
         return store ? noSoilSpan<true>(a, b, h, zNode.data(), down.data(), up.data(), downNew.data(), upNew.data(),
@@ -351,9 +399,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
 
   // Step 0: at rest; a non-zero top force at t = 0 already enters the top cell.
   double f0 = 0.0;
-  if (velocityTop) {
-    (void)sampler.at(0.0);
-  } else {
+  if (!velocityTop) {
     f0 = sampler.at(0.0);
     v(0) = nodeVelocity(0, Z(0), f0, 0.0);
     acceptSoil(0, 0.0);
@@ -366,7 +412,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   int lastGood = 0;
   for (int j = 1; j < steps; ++j) {
     const double tj = j * dt;
-    const double prescribed = sampler.at(tj);
+    const double prescribed = velocityTop ? 0.0 : sampler.at(tj);  // the top force (Force boundary)
     double fTop = 0.0;
     // Top node: the upward wave up(0) arrives from cell 0.
     {
