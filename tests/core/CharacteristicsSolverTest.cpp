@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <functional>
+#include <memory>
+#include <random>
 
 #include "PhysicsFixtures.h"
 #include "TestHelpers.h"
@@ -19,6 +21,7 @@
 #include "soil/ExtendedSoilLaw.h"
 #include "solver/CharacteristicsSolver.h"
 #include "solver/FreePile.h"
+#include "solver/InputSampler.h"
 
 namespace {
 
@@ -268,6 +271,187 @@ TEST(CharacteristicsSolver, HalvingTheCellsChangesTheRecordMatchByLessThanOnePer
   std::printf("record-driven cells %d -> %d: top force changes by %.4f of peak\n", coarse.meshPoints() - 1,
               fine.meshPoints() - 1, change);
   EXPECT_LT(change, 0.01);
+}
+
+// The solver's structure-of-arrays skin loop against the per-node algorithm written out here with the law's
+// own implicitVelocity and accept (force at the top, no soil at the top node): a three-segment pile, skin laws
+// with and without S0, damping and initial forces, nodes without soil, a toe law; histories on and off.
+// Same arithmetic, so the same numbers.
+TEST(CharacteristicsSolver, SkinArraysGiveThePerNodeResults) {
+  std::vector<dm::PileSegment> segments;
+  for (const double scale : {1.0, 0.7, 1.3}) segments.push_back({6.0, 0.008 * scale, 2.0e11, 7850.0});
+  const dm::PileModel pile(segments);
+  const double lc = pile.travelTime();
+  const CharacteristicsMesh mesh = CharacteristicsMesh::build(pile, lc / 37.0);
+  const int n = mesh.nodes(), cells = mesh.cells();
+  const double Z0 = pile.impedanceAtTop();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0.0, 1.0);
+  std::vector<std::unique_ptr<dm::ElastoPlasticLaw>> laws(static_cast<std::size_t>(n));
+  for (int i = 1; i < n; ++i) {
+    const bool toe = i == n - 1;
+    if (!toe && i % 7 == 3) continue;  // no soil
+    dm::ElastoPlasticParams p;
+    p.ultimate_N = (!toe && i % 5 == 0) ? 0.0 : (toe ? 4.0e5 : 2.0e6 / n) * (0.5 + U(rng));
+    p.quake_m = 1.0e-3 + 3.0e-3 * U(rng);
+    p.damping_Nspm = (toe ? 0.5 * Z0 : 0.4 * Z0 / n) * U(rng);
+    p.toe = toe;
+    auto law = std::make_unique<dm::ElastoPlasticLaw>(p);
+    if (i % 4 == 1) law->setInitialForce((U(rng) - 0.3) * p.ultimate_N);
+    laws[static_cast<std::size_t>(i)] = std::move(law);
+  }
+  dm::SoilModel soil(n);
+  for (int i = 0; i < n; ++i)
+    if (laws[static_cast<std::size_t>(i)]) soil.set(i, laws[static_cast<std::size_t>(i)]->clone());
+
+  const int m = 2000;
+  const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(m, -1.0e-4, 6.0 * lc);
+  Eigen::VectorXd force(m);
+  for (int k = 0; k < m; ++k) {
+    const double s = t(k) / 1.5e-3;
+    force(k) = t(k) < 0.0 ? 0.0 : 4.0e6 * std::exp(2.0 * (1.0 - s)) * (2.0 * s - 2.0 * s * s);
+  }
+
+  // The per-node algorithm.
+  const Eigen::VectorXd& Z = mesh.cellImpedance;
+  const double dt = mesh.dt, h = 0.5 * dt;
+  const int steps = static_cast<int>(std::floor(6.0 * lc / dt + 1e-9)) + 1;
+  Eigen::MatrixXd refU(n, steps), refV(n, steps), refRs(n, steps), refRd(n, steps), refSpring(cells, steps);
+  {
+    std::vector<std::unique_ptr<dm::ElastoPlasticLaw>> state(static_cast<std::size_t>(n));
+    std::vector<dm::ElastoPlasticLaw::ImplicitCoefficients> coeff(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+      if (const auto& law = laws[static_cast<std::size_t>(i)]) {
+        state[static_cast<std::size_t>(i)] = std::make_unique<dm::ElastoPlasticLaw>(*law);
+        state[static_cast<std::size_t>(i)]->reset();
+        coeff[static_cast<std::size_t>(i)] = law->implicitCoefficients(Z(i - 1) + (i < cells ? Z(i) : 0.0), h);
+      }
+    Eigen::VectorXd down = Eigen::VectorXd::Zero(cells), up = down, downNew = down, upNew = down;
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(n), v = u, vOld = u, rs = u, rd = u, fAbove = u, fBelow = u;
+    const Eigen::Ref<const Eigen::VectorXd> tRef(t), forceRef(force);  // the sampler keeps references
+    dm::InputSampler sampler(tRef, forceRef);
+    const auto keep = [&](int j) {
+      refU.col(j) = u;
+      refV.col(j) = v;
+      refRs.col(j) = rs;
+      refRd.col(j) = rd;
+      for (int c = 0; c < cells; ++c) refSpring(c, j) = 0.5 * (fBelow(c) + fAbove(c + 1));
+    };
+    const double f0 = sampler.at(0.0);
+    v(0) = f0 / Z(0);
+    fBelow(0) = f0 - rs(0) - rd(0);
+    down(0) = fBelow(0) - 0.0;
+    keep(0);
+    vOld = v;
+    for (int j = 1; j < steps; ++j) {
+      const double tj = j * dt;
+      const double fTop = sampler.at(tj);
+      const double wu0 = up(0);
+      v(0) = (fTop - 2.0 * wu0) / Z(0);
+      u(0) += h * (vOld(0) + v(0));
+      fBelow(0) = fTop - rs(0) - rd(0);
+      fAbove(0) = fTop;
+      downNew(0) = fBelow(0) - wu0;
+      for (int i = 1; i < n; ++i) {
+        const double wd = down(i - 1);
+        const bool toe = i == cells;
+        const double wu = toe ? 0.0 : up(i);
+        const double za = Z(i - 1), zb = toe ? 0.0 : Z(i);
+        const double drive = 2.0 * (wd - wu);
+        if (dm::ElastoPlasticLaw* law = state[static_cast<std::size_t>(i)].get()) {
+          const double uBase = u(i) + h * vOld(i);
+          v(i) = law->implicitVelocity(coeff[static_cast<std::size_t>(i)], drive, uBase, h);
+          u(i) = uBase + h * v(i);
+          const dm::SoilForce sf = law->accept(u(i), v(i), tj);
+          rs(i) = sf.staticForce;
+          rd(i) = sf.dampingForce;
+        } else {
+          v(i) = drive / (za + zb);
+          u(i) += h * (vOld(i) + v(i));
+          rs(i) = 0.0;
+          rd(i) = 0.0;
+        }
+        fAbove(i) = 2.0 * wd - za * v(i);
+        upNew(i - 1) = fAbove(i) - wd;
+        fBelow(i) = toe ? 0.0 : 2.0 * wu + zb * v(i);
+        if (!toe) downNew(i) = fBelow(i) - wu;
+      }
+      down.swap(downNew);
+      up.swap(upNew);
+      keep(j);
+      vOld = v;
+    }
+  }
+
+  for (const bool histories : {true, false}) {
+    SolverParams params;
+    params.boundary = dm::TopBoundary::Force;
+    params.duration_s = 6.0 * lc;
+    params.storeHistories = histories;
+    const dm::SolverResult r = CharacteristicsSolver(mesh, params).run(t, force, soil);
+    ASSERT_TRUE(r.ok()) << r.message;
+    ASSERT_EQ(r.steps(), steps);
+    EXPECT_TRUE(r.topVelocity == refV.row(0).transpose()) << "histories " << histories;
+    EXPECT_TRUE(r.topDisplacement == refU.row(0).transpose()) << "histories " << histories;
+    if (!histories) continue;
+    EXPECT_TRUE(r.u == refU);
+    EXPECT_TRUE(r.v == refV);
+    EXPECT_TRUE(r.staticSoil == refRs);
+    EXPECT_TRUE(r.dampingSoil == refRd);
+    EXPECT_TRUE(r.springForce == refSpring);
+  }
+  // The soil took load, and some nodes pulled (initial forces, unloading).
+  EXPECT_GT(refRs.maxCoeff(), 0.0);
+  EXPECT_LT(refRs.minCoeff(), 0.0);
+}
+
+// The same standard laws through the generic per-node path (behind a forwarding law, so not recognised as the
+// standard law; its node equation is solved iteratively) on every third node, mixed with the skin arrays:
+// the top force and velocity agree with the all-standard run to within the iteration's tolerance.
+TEST(CharacteristicsSolver, GenericLawsMixedWithSkinArraysMatchTheStandardRun) {
+  class Forwarding final : public dm::ResistanceLaw {
+   public:
+    explicit Forwarding(const dm::ElastoPlasticLaw& law) : m_law(law) {}
+    [[nodiscard]] std::unique_ptr<dm::ResistanceLaw> clone() const override {
+      return std::make_unique<Forwarding>(m_law);
+    }
+    void reset() override { m_law.reset(); }
+    [[nodiscard]] dm::SoilForce trial(double u, double v, double t) const override { return m_law.trial(u, v, t); }
+    void commit(double u, double v, double t) override { m_law.commit(u, v, t); }
+    [[nodiscard]] double ultimate() const override { return m_law.ultimate(); }
+    [[nodiscard]] std::string describe() const override { return "forwarding " + m_law.describe(); }
+
+   private:
+    dm::ElastoPlasticLaw m_law;
+  };
+  const dm::PileModel pile = dm::test::f60Pile();
+  const CharacteristicsMesh mesh = CharacteristicsMesh::build(pile, pile.travelTime() / 60.0);
+  const int n = mesh.nodes();
+  const double Z = pile.impedanceAtTop();
+  dm::SoilModel standard(n), mixed(n);
+  for (int i = 1; i < n; ++i) {
+    dm::ElastoPlasticParams p;
+    p.toe = i == n - 1;
+    p.ultimate_N = p.toe ? 4.0e5 : 1.2e6 / n;
+    p.quake_m = 2.5e-3;
+    p.damping_Nspm = p.toe ? 0.4 * Z : 0.2 * Z / n;
+    const dm::ElastoPlasticLaw law(p);
+    standard.set(i, law.clone());
+    if (i % 3 == 0)
+      mixed.set(i, std::make_unique<Forwarding>(law));
+    else
+      mixed.set(i, law.clone());
+  }
+  const ThesisPulse hammer;
+  const dm::test::SampledPulse in = dm::test::samplePulse(hammer, 6.0 * pile.travelTime(), 1e-6);
+  const CharacteristicsSolver solver(mesh, SolverParams{});
+  const dm::SolverResult a = solver.run(in.t, in.a, standard), b = solver.run(in.t, in.a, mixed);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a.steps(), b.steps());
+  const double fPeak = a.topForce.cwiseAbs().maxCoeff(), vPeak = a.topVelocity.cwiseAbs().maxCoeff();
+  EXPECT_LT((a.topForce - b.topForce).cwiseAbs().maxCoeff(), 1e-8 * fPeak);
+  EXPECT_LT((a.topVelocity - b.topVelocity).cwiseAbs().maxCoeff(), 1e-8 * vPeak);
+  EXPECT_LT((a.staticSoil - b.staticSoil).cwiseAbs().maxCoeff(), 1e-8 * a.staticSoil.cwiseAbs().maxCoeff());
 }
 
 }  // namespace
