@@ -20,7 +20,14 @@ constexpr int kCancelPollSteps = 64;
 
 #if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
 #define DM_SKIN_AVX2 1
-const bool kHasAvx2 = __builtin_cpu_supports("avx2");
+//! Whether the processor (and the OS) run AVX2; detected once.
+bool hasAvx2() {
+  static const bool yes = [] {
+    __builtin_cpu_init();  // safe whenever this first runs, even from a static constructor
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return yes;
+}
 #else
 #define DM_SKIN_AVX2 0
 #endif
@@ -35,7 +42,8 @@ struct NodeRun {
 
 //! The standard skin laws of the run as arrays over the nodes: stiffness k, ultimate S0 (0 where k = 0, as
 //! the law ignores it then), S0/k, the reciprocal slopes of the node equation 1/(Z + d + k h) and 1/(Z + d)
-//! (ElastoPlasticLaw::implicitCoefficients), the damping d and the plastic offset (the state).
+//! (ElastoPlasticLaw::implicitCoefficients), the damping d, the plastic offset and u + h v (the state; u and v
+//! themselves only with histories).
 struct SkinNodes {
   const double* k = nullptr;
   const double* ultimate = nullptr;
@@ -44,6 +52,7 @@ struct SkinNodes {
   const double* invPlastic = nullptr;
   const double* damping = nullptr;
   double* offset = nullptr;
+  double* next = nullptr;  // u + h v: the next step's base displacement (the state besides the offset)
 };
 
 //! One step of the standard skin law on nodes a..b-1 (interior: a cell above and below each): the exact branch
@@ -60,13 +69,13 @@ template <bool Store>
                                             const double* __restrict down, const double* __restrict up,
                                             double* __restrict downNew, double* __restrict upNew,
                                             const double* __restrict Z, double* __restrict u, double* __restrict v,
-                                            const double* __restrict vOld, double* __restrict rs, double* __restrict rd,
+                                            double* __restrict next, double* __restrict rs, double* __restrict rd,
                                             double* __restrict fAbove, double* __restrict fBelow) {
   double bad = 0.0;
   for (int i = a; i < b; ++i) {
     const double wd = down[i - 1], wu = up[i];
     const double drive = 2.0 * (wd - wu);
-    const double uBase = u[i] + h * vOld[i];
+    const double uBase = next[i];  // u + h v of the last step
     const double kk = k[i], of = off[i], s0 = ru[i];
     const double vElastic = (drive - kk * (uBase - of)) * invE[i];  // elastic branch
     const double elastic = kk * (uBase + h * vElastic - of);
@@ -86,14 +95,15 @@ template <bool Store>
     const double q = ruk[i], lowered = un - q, raised = un + q;
     const double set = accepted > s0 ? lowered : of;
     off[i] = accepted < -s0 ? raised : set;
-    u[i] = un;
-    v[i] = vv;
+    next[i] = un + h * vv;
     bad = std::fabs(vv) <= kDivergence ? bad : 1.0;  // also NaN
     const double fa = 2.0 * wd - Z[i - 1] * vv;
     const double fb = 2.0 * wu + Z[i] * vv;
     upNew[i - 1] = fa - wd;
     downNew[i] = fb - wu;
     if constexpr (Store) {
+      u[i] = un;
+      v[i] = vv;
       fAbove[i] = fa;
       fBelow[i] = fb;
     }
@@ -107,9 +117,9 @@ template <bool Store>
                                 const double* __restrict invP, const double* __restrict damping, double* __restrict off,
                                 const double* __restrict down, const double* __restrict up, double* __restrict downNew,
                                 double* __restrict upNew, const double* __restrict Z, double* __restrict u,
-                                double* __restrict v, const double* __restrict vOld, double* __restrict rs,
+                                double* __restrict v, double* __restrict next, double* __restrict rs,
                                 double* __restrict rd, double* __restrict fAbove, double* __restrict fBelow) {
-  return skinLoop<Store>(a, b, h, k, ru, ruk, invE, invP, damping, off, down, up, downNew, upNew, Z, u, v, vOld, rs, rd,
+  return skinLoop<Store>(a, b, h, k, ru, ruk, invE, invP, damping, off, down, up, downNew, upNew, Z, u, v, next, rs, rd,
                          fAbove, fBelow);
 }
 
@@ -122,9 +132,9 @@ template <bool Store>
     const double* __restrict invE, const double* __restrict invP, const double* __restrict damping,
     double* __restrict off, const double* __restrict down, const double* __restrict up, double* __restrict downNew,
     double* __restrict upNew, const double* __restrict Z, double* __restrict u, double* __restrict v,
-    const double* __restrict vOld, double* __restrict rs, double* __restrict rd, double* __restrict fAbove,
+    double* __restrict next, double* __restrict rs, double* __restrict rd, double* __restrict fAbove,
     double* __restrict fBelow) {
-  return skinLoop<Store>(a, b, h, k, ru, ruk, invE, invP, damping, off, down, up, downNew, upNew, Z, u, v, vOld, rs, rd,
+  return skinLoop<Store>(a, b, h, k, ru, ruk, invE, invP, damping, off, down, up, downNew, upNew, Z, u, v, next, rs, rd,
                          fAbove, fBelow);
 }
 #endif
@@ -207,13 +217,13 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   // are not copied: the state is the plastic offset, from the law's reset() value. Interior nodes without soil
   // take noSoilSpan. The other nodes (the top, the toe, any other law) keep a copy of their law, reset, and take
   // the per-node path. The copies live only for this run, so the caller's soil never changes.
-  enum Field { kK, kUltimate, kUltimateOverK, kInvElastic, kInvPlastic, kDamping, kOffset, kFields };
+  enum Field { kK, kUltimate, kUltimateOverK, kInvElastic, kInvPlastic, kDamping, kOffset, kNext, kFields };
   std::vector<double> skinData(static_cast<std::size_t>(kFields) * static_cast<std::size_t>(n), 0.0);
   const auto field = [&](Field f) {
     return skinData.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(n);
   };
   const SkinNodes skin{field(kK),          field(kUltimate), field(kUltimateOverK), field(kInvElastic),
-                       field(kInvPlastic), field(kDamping),  field(kOffset)};
+                       field(kInvPlastic), field(kDamping),  field(kOffset),        field(kNext)};
   std::vector<ElastoPlasticLaw> standard;               // the per-node path's standard laws (this run's copies)
   std::vector<std::unique_ptr<ResistanceLaw>> generic;  // and its other laws
   std::vector<ElastoPlasticLaw*> plain(static_cast<std::size_t>(n), nullptr);
@@ -353,6 +363,9 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     if (!toe) downNew(i) = fBelow(i) - wu;
     return std::fabs(v(i)) <= kDivergence;  // false for NaN too
   };
+#if DM_SKIN_AVX2
+  const bool avx2 = hasAvx2();
+#endif
   // A run of interior nodes; true when a velocity diverged.
   const auto runStep = [&](const NodeRun& run, double tj) {
     const int a = run.begin, b = run.end;
@@ -361,11 +374,11 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
         const SkinNodes& s = skin;
         const auto call = [&](auto span) {
           return span(a, b, h, s.k, s.ultimate, s.ultimateOverK, s.invElastic, s.invPlastic, s.damping, s.offset,
-                      down.data(), up.data(), downNew.data(), upNew.data(), Z.data(), u.data(), v.data(), vOld.data(),
+                      down.data(), up.data(), downNew.data(), upNew.data(), Z.data(), u.data(), v.data(), s.next,
                       rs.data(), rd.data(), fAbove.data(), fBelow.data());
         };
 #if DM_SKIN_AVX2
-        if (kHasAvx2) return store ? call(&skinSpanAvx2<true>) : call(&skinSpanAvx2<false>);
+        if (avx2) return store ? call(&skinSpanAvx2<true>) : call(&skinSpanAvx2<false>);
 #endif
         return store ? call(&skinSpan<true>) : call(&skinSpan<false>);
       }
@@ -446,7 +459,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     }
     storeStep(j, fTop);
     lastGood = j;
-    vOld.swap(v);  // every v is written in the next step
+    vOld.swap(v);  // every v read is written in the next step (skin nodes keep u + h v themselves)
     if (progress && j % kCancelPollSteps == 0) {
       if (progress->cancelled()) {
         res.status = SolverStatus::Cancelled;
