@@ -4,6 +4,17 @@
 // the nodes: 60 % skin on every node, 40 % toe, quake 2.5 mm, skin damping 0.1 Z in total, toe 0.4 Z.
 // Run: dm_bench --benchmark_filter='Characteristics|ElasticLoop' --benchmark_repetitions=5
 //      --benchmark_report_aggregates_only=true
+//
+// Measured (median of 5, CPU time, Release, GCC 12.2, Debian 12, 2-core AMD EPYC VM at 2.1 GHz shared with
+// other jobs, load average 7; both loops in this binary), ns per node-step:
+//                      cells 40   cells 160
+//   before (c2599d9)     9.82       8.21      (elastic loop 0.77 / 0.70: 12.8x / 11.7x)
+//   skin arrays          3.62       1.94      (elastic loop 0.76 / 0.69:  4.8x /  2.8x)
+// With 160 cells the forward run is within the 3x target (2.6x to 3.1x over several loaded runs); with 40 the
+// per-run and per-step costs that the elastic loop leaves out (input checks, the exact input integral over
+// the 4000 samples, the top and toe nodes on the per-node path) dominate and it is about 4.7x. The solver's
+// skin loop runs its AVX2 build where the processor has one (runtime dispatch, same roundings); the elastic
+// loop is built for the baseline x86-64 (SSE2) like the rest of this binary.
 
 #include <benchmark/benchmark.h>
 
