@@ -6,7 +6,7 @@
 //      --benchmark_report_aggregates_only=true
 //
 // Measured (median of 5, CPU time, Release, GCC 12.2, Debian 12, 2-core AMD EPYC VM at 2.1 GHz shared with
-// other jobs, load average 7; both loops in this binary), ns per node-step:
+// other jobs, load average about 3 before and 7 after; both loops in this binary), ns per node-step:
 //                      cells 40   cells 160
 //   before (c2599d9)     9.82       8.21      (elastic loop 0.77 / 0.70: 12.8x / 11.7x)
 //   skin arrays          3.62       1.94      (elastic loop 0.76 / 0.69:  4.8x /  2.8x)
