@@ -27,6 +27,8 @@ void MatchRequest::validate() const {
   optimizer.validate();
   thesis.validate();
   if (start && start->size() != elements) throw std::invalid_argument("warm start has the wrong number of elements");
+  if (lumpedPileMasses != 0 && (lumpedPileMasses < 2 || lumpedPileMasses > 2000))
+    throw std::invalid_argument("lumped pile masses must be 0 (default) or in [2, 2000]");
 }
 
 namespace {
@@ -64,6 +66,7 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
   fp.pileModel = PileModelKind::Lumped;
   const ForwardModel thesisModel(blow, fp);  // the thesis routine's C and E matrices are lumped (App. A1)
   fp.pileModel = request.method == MatchMethod::Thesis ? PileModelKind::Lumped : request.pileModel;
+  if (request.method == MatchMethod::Auto && request.lumpedPileMasses > 0) fp.minPileMasses = request.lumpedPileMasses;
   const ForwardModel matchModel(blow, fp);
   const ForwardModel& model = request.method == MatchMethod::Thesis ? thesisModel : matchModel;
   MatchReport rep;

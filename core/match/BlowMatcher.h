@@ -27,6 +27,11 @@ struct MatchRequest {
   //! the lumped-mass model the thesis prescribes for its C and E matrices (App. A1, A3.58-A3.87), and so
   //! does the final analysis of method thesis.
   PileModelKind pileModel = PileModelKind::Characteristics;
+  //! Lumped pile masses at least, for the lumped model of method auto (ForwardModelParams::minPileMasses;
+  //! 0 = its default, 40). 40 masses still move resistance from the shaft to the toe by numerical dispersion
+  //! (recovery study: mean toe error +10.6 % at 40, +4.2 % at 160 masses); the cost of a forward run grows
+  //! with the square of the masses. The thesis routine keeps its own 40 masses whatever this says.
+  int lumpedPileMasses = 0;
   std::optional<SoilParameters> start;  //!< warm start (e.g. the previous blow's solution); auto only
   double caseDamping = 0.4;             //!< J_c for the Case RSP reported with the phases
   OptimizerParams optimizer;

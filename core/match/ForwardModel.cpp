@@ -57,7 +57,7 @@ double characteristicsCellTime(const BlowSignals& blow) {
   const double lc = blow.travelTime_s;
   double cell = 2.0 * blow.sampleInterval();
   if (blow.tMaxVelocity_s > 0.0) cell = std::min(cell, blow.tMaxVelocity_s / 8.0);
-  if (lc > 0.0) cell = std::min(cell, lc / 24.0);
+  if (lc > 0.0) cell = std::min(cell, lc / kMinCellsPerTravelTime);
   return cell;
 }
 

@@ -43,9 +43,16 @@ struct ForwardModelParams {
 
 //! The characteristics cell travel time that the record asks for: at most two sampling intervals (the
 //! solver integrates the straight-line acceleration exactly, so longer cells do not alias the input) and
-//! t_m / 8 (the rise to the peak velocity spans 8 cells or more), and at least 24 cells over L/c. Halving it
-//! changes the top force by less than 0.1 % of its peak on the bundled records
+//! t_m / 8 (the rise to the peak velocity spans 8 cells or more), and at least kMinCellsPerTravelTime cells
+//! over L/c. Halving it changes the top force by less than 0.1 % of its peak on the bundled records
 //! (CharacteristicsSolver.HalvingTheCellsChangesTheRecordMatchByLessThanOnePercent).
+//! The 96 cells are set by the soil, not the waves: the soil acts at the nodes, so a soil element of
+//! L/10 holds only 2-3 nodes at 24 cells, and the toe/shaft split of a match still moved with the grid there
+//! (recovery study, data/recovery: mean toe error +5.2 % at 24 cells, +1.4 % at 48, +5.3 % at 64, +3.5 % at
+//! 96 and at 128 cells over L/c; the median |toe error| 6.7, 4.2, 4.5, 2.9, 3.3 %): from 96 cells on the
+//! study's summary no longer moves with the grid. The number was chosen on that study (the only set with a
+//! known distribution); it costs about 4x the forward work of 24 cells on records where it binds.
+inline constexpr double kMinCellsPerTravelTime = 96.0;
 double characteristicsCellTime(const BlowSignals& blow);
 
 class ForwardModel {

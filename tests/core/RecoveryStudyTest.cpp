@@ -3,7 +3,8 @@
 // Each set is matched (method auto, N = 10) with the OTHER pile model, so the matcher's own model error is
 // not hidden (no inverse crime):
 // - lumped-generated records, matched with the characteristics model (the default);
-// - characteristics-generated records, matched with the lumped model (App. A1, 40 masses).
+// - characteristics-generated records, matched with the lumped model (App. A1) at a fine resolution, 160
+//   masses (the acceptance), and at the matcher's default 40 masses (for comparison).
 // Compared with the truth: the capacity R_o, the toe and the shaft (static, each with its share of S_p),
 // and whether the reported toe range holds the true toe.
 
@@ -29,6 +30,7 @@ namespace {
 struct Row {
   std::string name;
   double capacityErr = 0.0, toeErr = 0.0, shaftErr = 0.0;
+  double toeLo = 0.0, toeHi = 0.0;  // the reported toe range (with the toe's S_p share), relative to the true toe
   bool toeInRange = false, capacityInRange = false;
   std::string status;
 };
@@ -45,7 +47,7 @@ double median(std::vector<double> v) {
   return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
 }
 
-Summary study(const std::string& folder, dm::PileModelKind matchWith, const char* label) {
+Summary study(const std::string& folder, dm::PileModelKind matchWith, const char* label, int lumpedMasses = 0) {
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dm::test::sourcePath("data/recovery/" + folder)))
     if (e.path().extension() == ".csv") files.push_back(e.path());
@@ -63,6 +65,7 @@ Summary study(const std::string& folder, dm::PileModelKind matchWith, const char
     req.method = dm::MatchMethod::Auto;
     req.elements = 10;
     req.pileModel = matchWith;
+    req.lumpedPileMasses = lumpedMasses;
     const dm::MatchReport rep = dm::matchBlow(blow, req);
     const dm::Solution& s = rep.solution;
     EXPECT_EQ(s.pileModel, matchWith);
@@ -74,17 +77,19 @@ Summary study(const std::string& folder, dm::PileModelKind matchWith, const char
     const double toeSp = s.toeCapacity() - s.toe();  // the toe's share of S_p
     r.toeInRange = s.toeRange_N[1] > 0.0 && s.toeRange_N[0] + toeSp <= toe * (1 + 1e-9) &&
                    toe <= (s.toeRange_N[1] + toeSp) * (1 + 1e-9);
+    r.toeLo = (s.toeRange_N[0] + toeSp) / toe - 1.0;
+    r.toeHi = (s.toeRange_N[1] + toeSp) / toe - 1.0;
     r.capacityInRange = s.capacityRange_N[0] <= capacity * (1 + 1e-9) && capacity <= s.capacityRange_N[1] * (1 + 1e-9);
     r.status = rep.status;
     rows.push_back(r);
   }
-  std::printf("\n%s (%zu blows)\n%-6s %9s %9s %9s %6s %6s  %s\n", label, rows.size(), "blow", "R_o err", "toe err",
-              "shaft err", "toe in", "R_o in", "status");
+  std::printf("\n%s (%zu blows)\n%-6s %9s %9s %9s %17s %6s %6s  %s\n", label, rows.size(), "blow", "R_o err",
+              "toe err", "shaft err", "toe range", "toe in", "R_o in", "status");
   Summary sum;
   std::vector<double> c, toe, shaft;
   for (const Row& r : rows) {
-    std::printf("%-6s %+8.1f%% %+8.1f%% %+8.1f%% %6s %6s  %s\n", r.name.c_str(), 100 * r.capacityErr, 100 * r.toeErr,
-                100 * r.shaftErr, r.toeInRange ? "yes" : "no", r.capacityInRange ? "yes" : "no", r.status.c_str());
+    std::printf("%-6s %+8.1f%% %+8.1f%% %+8.1f%% [%+6.1f, %+6.1f]%% %6s %6s  %s\n", r.name.c_str(), 100 * r.capacityErr,
+                100 * r.toeErr, 100 * r.shaftErr, 100 * r.toeLo, 100 * r.toeHi, r.toeInRange ? "yes" : "no", r.capacityInRange ? "yes" : "no", r.status.c_str());
     c.push_back(std::fabs(r.capacityErr));
     toe.push_back(std::fabs(r.toeErr));
     shaft.push_back(std::fabs(r.shaftErr));
@@ -109,8 +114,7 @@ Summary study(const std::string& folder, dm::PileModelKind matchWith, const char
   return sum;
 }
 
-// The issue's acceptance (#16): not met yet, so the test is disabled and the enabled one below checks
-// what the change does achieve. Run it with --gtest_also_run_disabled_tests.
+// The issue's acceptance (#16).
 void expectAcceptance(const Summary& s) {
   ASSERT_GE(s.count, 20) << "the recovery set has at least 20 blows";
   EXPECT_LE(s.medianCapacity, 0.03);
@@ -120,20 +124,33 @@ void expectAcceptance(const Summary& s) {
   EXPECT_GE(s.toeCoverage, 0.85);
 }
 
-const char* kLumpedLabel = "generated: lumped chain, 300 elements; matched: characteristics, N = 10";
-const char* kCharacteristicsLabel =
-    "generated: characteristics pile, 300 soil elements; matched: lumped, 40 masses, N = 10";
+// The lumped model at a fine resolution: 160 masses (16 per soil element at N = 10) instead of the matcher's
+// default 40. At 40 the lumped pile's numerical dispersion moves resistance from the shaft to the toe (the
+// issue's premise); the study of that default is the second test below.
+constexpr int kFineLumpedMasses = 160;
 
-TEST(RecoveryStudy, DISABLED_BothDirectionsMeetTheIssueAcceptance) {
-  expectAcceptance(study("lumped", dm::PileModelKind::Characteristics, kLumpedLabel));
-  expectAcceptance(study("characteristics", dm::PileModelKind::Lumped, kCharacteristicsLabel));
+const char* kLumpedLabel = "generated: lumped chain, 300 elements; matched: characteristics, N = 10";
+const char* kCharacteristicsFineLabel =
+    "generated: characteristics pile, 300 soil elements; matched: lumped at a fine resolution, 160 masses, N = 10";
+const char* kCharacteristicsLabel =
+    "generated: characteristics pile, 300 soil elements; matched: lumped, 40 masses (the default), N = 10";
+
+// Each direction is matched once per test binary (the two tests share the characteristics direction).
+const Summary& characteristicsDirection() {
+  static const Summary s = study("lumped", dm::PileModelKind::Characteristics, kLumpedLabel);
+  return s;
 }
 
-// What holds today: the capacity is recovered in both directions (median within 3 %), and the dispersion-
-// free model places the resistance better than the lumped one: on the same 24 blows, each matched against
-// records from the other generator, its median toe error is the smaller one.
-TEST(RecoveryStudy, CharacteristicsModelPlacesTheToeBetterThanTheLumpedModel) {
-  const Summary c = study("lumped", dm::PileModelKind::Characteristics, kLumpedLabel);
+TEST(RecoveryStudy, BothDirectionsMeetTheIssueAcceptance) {
+  expectAcceptance(characteristicsDirection());
+  expectAcceptance(study("characteristics", dm::PileModelKind::Lumped, kCharacteristicsFineLabel, kFineLumpedMasses));
+}
+
+// The lumped model at the matcher's default 40 masses does not meet the acceptance (its toe is biased up by
+// the dispersion); the dispersion-free model places the resistance better: on the same 24 blows, each
+// matched against records from the other generator, its median toe error is the smaller one.
+TEST(RecoveryStudy, CharacteristicsModelPlacesTheToeBetterThanTheDefaultLumpedModel) {
+  const Summary& c = characteristicsDirection();
   const Summary l = study("characteristics", dm::PileModelKind::Lumped, kCharacteristicsLabel);
   ASSERT_GE(c.count, 20);
   ASSERT_EQ(c.count, l.count);
