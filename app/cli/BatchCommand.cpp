@@ -73,6 +73,7 @@ void registerBatch(CLI::App& app) {
   auto elements = std::make_shared<int>(10);
   auto json = std::make_shared<std::string>();
   auto pileModel = std::make_shared<std::string>("characteristics");
+  auto lumpedMasses = std::make_shared<int>(0);
   cmd->add_option("RECORD", *records, "deltamatch-record CSV files, in blow order")->required();
   cmd->add_option("--jobs", *jobs, "parallel runs (default 1)")->check(CLI::Range(1, 64));
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
@@ -80,6 +81,10 @@ void registerBatch(CLI::App& app) {
   cmd->add_option("--json", *json, "output JSON")->required();
   cmd->add_option("--pile-model", *pileModel, "characteristics (default: no numerical dispersion) or lumped (App. A1)")
       ->check(CLI::IsMember({"characteristics", "lumped"}));
+  cmd->add_option("--lumped-masses", *lumpedMasses,
+                  "lumped pile masses at least, for --pile-model lumped with method auto (default 40; 160 removes "
+                  "most of the numerical dispersion at about 16x the run time)")
+      ->check(CLI::Range(2, 2000));
   cmd->callback([=] {
     // Read and condition everything first: a bad file stops the batch before any work (exit 2).
     std::vector<BlowInput> inputs;
@@ -100,6 +105,7 @@ void registerBatch(CLI::App& app) {
         req.method = parseMatchMethod(*method);
         req.elements = *elements;
         req.pileModel = parsePileModelKind(*pileModel);
+        req.lumpedPileMasses = *lumpedMasses;
         req.optimizer.threads = 1;  // one core per run: --jobs decides the parallelism
         if (i > begin &&
             !samePile(inputs[static_cast<std::size_t>(i)].blow.pile, inputs[static_cast<std::size_t>(i - 1)].blow.pile))

@@ -97,12 +97,17 @@ void registerMatch(CLI::App& app) {
   auto effects = std::make_shared<std::vector<std::string>>();
   auto fitEffects = std::make_shared<bool>(false);
   auto pileModel = std::make_shared<std::string>("characteristics");
+  auto lumpedMasses = std::make_shared<int>(0);
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
   cmd->add_option("--json", *json, "write the result as JSON (keys in README)");
   cmd->add_option("--pile-model", *pileModel, "characteristics (default: no numerical dispersion) or lumped (App. A1)")
       ->check(CLI::IsMember({"characteristics", "lumped"}));
+  cmd->add_option("--lumped-masses", *lumpedMasses,
+                  "lumped pile masses at least, for --pile-model lumped with method auto (default 40; 160 removes "
+                  "most of the numerical dispersion at about 16x the run time)")
+      ->check(CLI::Range(2, 2000));
   cmd->add_option("--load-test", *loadTest,
                   "field static load test (deltamatch-loadtest CSV): adds R_d and the bounds of (3.4)");
   cmd->add_option("--effect", *effects,
@@ -118,6 +123,7 @@ void registerMatch(CLI::App& app) {
     req.method = parseMatchMethod(*method);
     req.elements = *elements;
     req.pileModel = parsePileModelKind(*pileModel);
+    req.lumpedPileMasses = *lumpedMasses;
     ModelEffects added;
     for (const std::string& e : *effects) added.add(parseEffectOption(e));
     if (!added.empty() && req.method != MatchMethod::Auto) throw InputError("--effect needs --method auto");

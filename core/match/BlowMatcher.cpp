@@ -29,6 +29,9 @@ void MatchRequest::validate() const {
   if (start && start->size() != elements) throw std::invalid_argument("warm start has the wrong number of elements");
   if (lumpedPileMasses != 0 && (lumpedPileMasses < 2 || lumpedPileMasses > 2000))
     throw std::invalid_argument("lumped pile masses must be 0 (default) or in [2, 2000]");
+  if (embedment_m && !(*embedment_m > 0.0 && std::isfinite(*embedment_m)))
+    throw std::invalid_argument("embedment must be a positive length");
+  if (embedment_m && method != MatchMethod::Auto) throw std::invalid_argument("an embedment needs method auto");
 }
 
 namespace {
@@ -67,6 +70,7 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
   const ForwardModel thesisModel(blow, fp);  // the thesis routine's C and E matrices are lumped (App. A1)
   fp.pileModel = request.method == MatchMethod::Thesis ? PileModelKind::Lumped : request.pileModel;
   if (request.method == MatchMethod::Auto && request.lumpedPileMasses > 0) fp.minPileMasses = request.lumpedPileMasses;
+  if (request.embedment_m) fp.soilTop_m = std::max(0.0, blow.pile.length() - *request.embedment_m);
   const ForwardModel matchModel(blow, fp);
   const ForwardModel& model = request.method == MatchMethod::Thesis ? thesisModel : matchModel;
   MatchReport rep;
@@ -86,7 +90,12 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
       // The optimizer starts from the thesis routine (issue contract) plus its seeded restarts.
       start = ThesisRoutine(thesisModel, request.thesis).run(progress).solution.soil;
     }
-    const OptimizerResult opt = Optimizer(model, request.optimizer).run(start, progress);
+    OptimizerParams op = request.optimizer;
+    if (request.embedment_m) {
+      op.parameterization.firstSoilElement = model.firstSoilElement();
+      for (int e = 0; e < model.firstSoilElement(); ++e) start.ultimate_N(e) = 0.0;  // above the soil
+    }
+    const OptimizerResult opt = Optimizer(model, op).run(start, progress);
     rep.solution = opt.solution;
     rep.iterations = opt.iterations;
     rep.cancelled = opt.status == OptimizerStatus::Cancelled;
@@ -123,7 +132,9 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
       if (share.sum() > 0.0) share *= Sp / share.sum();
     }
     // Back to soil elements (the inverse of the pile-mesh mapping).
-    const Eigen::VectorXd elementShare = model.subdivisions() == 1 ? share : model.elementMap().gather(share);
+    const Eigen::VectorXd elementShare = model.subdivisions() == 1 && model.params().soilTop_m < 0.0
+                                               ? share
+                                               : model.elementMap().gather(share);
     rep.solution.precompressionShare_N = elementShare;
     SoilParameters staticSoil = mesh;
     staticSoil.ultimate_N += share;

@@ -32,6 +32,12 @@ struct MatchRequest {
   //! (recovery study: mean toe error +10.6 % at 40, +4.2 % at 160 masses); the cost of a forward run grows
   //! with the square of the masses. The thesis routine keeps its own 40 masses whatever this says.
   int lumpedPileMasses = 0;
+  //! Length of the pile in the soil, m (method auto). Not given: the soil elements of the thesis (the top
+  //! element carries none, A3.6). Given: the soil starts L - embedment below the gauges; each element's soil
+  //! acts over the embedded part of its range, and the top element carries soil where the embedment reaches
+  //! into it (a pile whose skin friction starts at the gauges: embedment >= L). The thesis routine that
+  //! gives auto its start keeps its own rule.
+  std::optional<double> embedment_m;
   std::optional<SoilParameters> start;  //!< warm start (e.g. the previous blow's solution); auto only
   double caseDamping = 0.4;             //!< J_c for the Case RSP reported with the phases
   OptimizerParams optimizer;

@@ -65,19 +65,23 @@ ElementMap ElementMap::lumped(int elements, int subdivisions, const LumpedPile& 
   return m;
 }
 
-ElementMap ElementMap::byDepth(int elements, const LumpedPile& mesh) {
+ElementMap ElementMap::byDepth(int elements, const LumpedPile& mesh, double soilTop_m) {
   const int points = mesh.size();
   checkSizes(elements, points);
   const int toe = points - 1;
   const double L = mesh.depth_m(toe);
+  if (soilTop_m >= L) throw std::invalid_argument("element map: the soil starts below the toe");
   ElementMap m;
   m.m_members.resize(elements);
   m.m_parts.resize(elements);
+  m.m_firstSoil = elements - 1;
   for (int e = 0; e + 1 < elements; ++e) {
-    const double a = e * L / elements;
+    const double range = e * L / elements;  // the element's upper end
     const double b = (e == elements - 2) ? L : (e + 1) * L / elements;
+    const double a = std::min(std::max(range, soilTop_m), b);  // the soil acts below soilTop_m only
     m.m_top.push_back(a);
     m.m_bottom.push_back(b);
+    if (b - a > 0.0) m.m_firstSoil = std::min(m.m_firstSoil, e);
     double total = 0.0;
     std::vector<std::pair<int, double>> raw;
     for (int j = 0; j < points; ++j) {
@@ -87,18 +91,19 @@ ElementMap ElementMap::byDepth(int elements, const LumpedPile& mesh) {
       if (overlap <= 0.0) continue;
       const int target = (j == toe) ? toe - 1 : j;  // the toe point carries the toe law only
       raw.emplace_back(target, overlap);
-      m.m_parts[e].emplace_back(j, overlap / (hi - lo));
+      m.m_parts[e].emplace_back(j, overlap / (hi - std::max(lo, std::min(soilTop_m, hi))));  // of its soil part
       total += overlap;
     }
     // Merge duplicates (the toe's share joined the point above).
     std::sort(raw.begin(), raw.end());
     for (const auto& [j, w] : raw) {
+      if (!(total > 0.0)) break;
       if (!m.m_members[e].empty() && m.m_members[e].back().first == j)
         m.m_members[e].back().second += w / total;
       else
         m.m_members[e].emplace_back(j, w / total);
     }
-    const double mid = 0.5 * (a + b);
+    const double mid = 0.5 * (range + b);
     int rep = 0;
     while (rep + 1 < toe && mesh.depth_m(rep) < mid) ++rep;
     m.m_representative.push_back(rep);

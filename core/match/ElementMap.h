@@ -27,7 +27,10 @@ class ElementMap {
   static ElementMap lumped(int elements, int subdivisions, const LumpedPile& mesh);
   //! Skin element e spans depths [e L/n, (e+1) L/n] below the gauges, the lowest skin element down to L;
   //! mesh points share by tributary length (mesh.depth_m is the lower end of each point's tributary).
-  static ElementMap byDepth(int elements, const LumpedPile& mesh);
+  //! \p soilTop_m >= 0 (the embedment): the soil starts at that depth, so each skin element's soil acts over
+  //! the part of its range below it, and an element wholly above it has none (no mesh points, top = bottom).
+  //! < 0: not given, the ranges above (the top element then carries no soil through the parameterization).
+  static ElementMap byDepth(int elements, const LumpedPile& mesh, double soilTop_m = -1.0);
 
   [[nodiscard]] int elements() const { return static_cast<int>(m_members.size()); }
   [[nodiscard]] int points() const { return static_cast<int>(m_owner.size()); }
@@ -38,6 +41,8 @@ class ElementMap {
   //! Depths below the gauges over which element \p e's soil acts (the toe element: L, L).
   [[nodiscard]] double topDepth(int e) const { return m_top.at(e); }
   [[nodiscard]] double bottomDepth(int e) const { return m_bottom.at(e); }
+  //! The first element whose range reaches into the soil (0 without a soil top).
+  [[nodiscard]] int firstSoilElement() const { return m_firstSoil; }
   //! The mesh point whose history stands for element \p e (the middle of its range; the toe's last).
   [[nodiscard]] int representativePoint(int e) const { return m_representative.at(e); }
 
@@ -56,6 +61,7 @@ class ElementMap {
   std::vector<int> m_owner;
   std::vector<double> m_top, m_bottom;
   std::vector<int> m_representative;
+  int m_firstSoil = 0;
 };
 
 }  // namespace dm

@@ -18,6 +18,7 @@ void ForwardModelParams::validate() const {
   if (subdivisions < 0 || subdivisions > 20) throw std::invalid_argument("subdivisions must be in [0, 20]");
   if (minPileMasses < 2 || minPileMasses > 2000) throw std::invalid_argument("minPileMasses must be in [2, 2000]");
   if (!(windowEnd_Lc >= 4.0) || windowEnd_Lc > 20.0) throw std::invalid_argument("windowEnd_Lc must be in [4, 20]");
+  if (!std::isfinite(soilTop_m)) throw std::invalid_argument("soilTop_m must be finite (< 0: not given)");
   if (!(cellTime_s >= 0.0) || !std::isfinite(cellTime_s))
     throw std::invalid_argument("cellTime_s must be >= 0 (0: from the record)");
   SolverParams s;
@@ -68,7 +69,8 @@ ForwardModel::ForwardModel(const BlowSignals& blow, ForwardModelParams params)
     m_pile = blow.pile.discretize(params.elements * m_sub);
     m_solver = std::make_shared<LumpedMassSolver>(m_pile, solverParams(params, duration, true));
     m_forceOnlySolver = std::make_shared<LumpedMassSolver>(m_pile, solverParams(params, duration, false));
-    m_map = ElementMap::lumped(params.elements, m_sub, m_pile);
+    m_map = params.soilTop_m < 0.0 ? ElementMap::lumped(params.elements, m_sub, m_pile)
+                                   : ElementMap::byDepth(params.elements, m_pile, params.soilTop_m);
   } else {
     m_sub = 0;
     const double cell = params.cellTime_s > 0.0 ? params.cellTime_s : characteristicsCellTime(blow);
@@ -78,7 +80,7 @@ ForwardModel::ForwardModel(const BlowSignals& blow, ForwardModelParams params)
     m_pile = mesh.asLumpedPile();
     m_solver = std::make_shared<CharacteristicsSolver>(mesh, solverParams(params, duration, true));
     m_forceOnlySolver = std::make_shared<CharacteristicsSolver>(mesh, solverParams(params, duration, false));
-    m_map = ElementMap::byDepth(params.elements, m_pile);
+    m_map = ElementMap::byDepth(params.elements, m_pile, params.soilTop_m);
   }
   m_start = -analysisLead(blow, params);
   m_inputTime = blow.t.array() - m_start;
@@ -108,7 +110,7 @@ SoilParameters ForwardModel::pileMeshParameters(const SoilParameters& soil) cons
   if (soil.size() != m_params.elements)
     throw std::invalid_argument("soil parameters have " + std::to_string(soil.size()) + " elements, the model " +
                                 std::to_string(m_params.elements));
-  if (m_sub == 1) return soil;  // the thesis's own model
+  if (m_sub == 1 && m_params.soilTop_m < 0.0) return soil;  // the thesis's own model
   return m_map.spread(soil);
 }
 

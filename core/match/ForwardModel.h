@@ -38,6 +38,11 @@ struct ForwardModelParams {
   //! End of the matching window in L/c after t_m. The thesis stops at 4L/c (A3.75); matching the
   //! unloading that follows separates toe from skin resistance (the toe carries no tension, C.5).
   double windowEnd_Lc = 4.0;
+  //! Depth below the gauges where the soil starts (from the embedment: L - embedded length), m. < 0: not
+  //! given, today's rule (skin elements [e L/n, (e+1) L/n], the top element without soil, A3.6). Given, the
+  //! soil elements act over the embedded part of their ranges only (ElementMap::byDepth), the lumped model
+  //! included, and the top element carries soil where the embedment reaches into it.
+  double soilTop_m = -1.0;
   void validate() const;  //!< throws std::invalid_argument
 };
 
@@ -71,6 +76,9 @@ class ForwardModel {
   [[nodiscard]] PileModelKind pileModel() const { return m_params.pileModel; }
   //! Soil elements on the mesh points: the one place of that rule.
   [[nodiscard]] const ElementMap& elementMap() const { return m_map; }
+  //! The first soil element the parameterization may load: 1 without a soil top (A3.6), else the first
+  //! element reaching into the soil.
+  [[nodiscard]] int firstSoilElement() const { return m_params.soilTop_m < 0.0 ? 1 : m_map.firstSoilElement(); }
   [[nodiscard]] const ForwardModelParams& params() const { return m_params; }
   [[nodiscard]] const PileSolver& solver() const { return *m_solver; }
   //! Windows with t_f at the end of the matching window; see windowsFor() for (A3.75).

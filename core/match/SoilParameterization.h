@@ -31,6 +31,8 @@ struct ParameterizationOptions {
   bool freeQuakes = false;       //!< lift the cap (to 5x) when the user frees the quakes
   double quakeMin_m = 0.1e-3;
   bool topSoil = false;  //!< soil on the top element (A3.6 says none)
+  //! >= 0: the first element with soil unknowns (the embedment's; overrides topSoil); < 0: by topSoil.
+  int firstSoilElement = -1;
   void validate() const;
 };
 
