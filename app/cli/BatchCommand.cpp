@@ -1,4 +1,5 @@
-// deltamatch-cli batch RECORD... [--jobs K] [--method auto|thesis] [--elements N] [--pile-model M] --json OUT
+// deltamatch-cli batch RECORD... [--jobs K] [--method auto|thesis] [--elements N] [--pile-model M] [--lumped-masses M]
+// [--embedment-m E | --embedment-ft E] --json OUT
 //
 // Blows are matched in the order given, each starting from the previous blow's solution. With --jobs K
 // the list is cut into K contiguous runs matched in parallel (one core each); the first blow of every
@@ -74,6 +75,8 @@ void registerBatch(CLI::App& app) {
   auto json = std::make_shared<std::string>();
   auto pileModel = std::make_shared<std::string>("characteristics");
   auto lumpedMasses = std::make_shared<int>(0);
+  auto embedmentM = std::make_shared<double>(0.0);
+  auto embedmentFt = std::make_shared<double>(0.0);
   cmd->add_option("RECORD", *records, "deltamatch-record CSV files, in blow order")->required();
   cmd->add_option("--jobs", *jobs, "parallel runs (default 1)")->check(CLI::Range(1, 64));
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
@@ -85,7 +88,15 @@ void registerBatch(CLI::App& app) {
                   "lumped pile masses at least, for --pile-model lumped with method auto (default 40; 160 removes "
                   "most of the numerical dispersion at about 16x the run time)")
       ->check(CLI::Range(2, 2000));
+  auto* embM = cmd->add_option("--embedment-m", *embedmentM,
+                               "length of the pile in the soil, m (method auto): the soil elements act over the "
+                               "embedded part only, the top element carries soil where it reaches (default: not "
+                               "given, no soil on the top element)")
+                   ->check(CLI::PositiveNumber);
+  cmd->add_option("--embedment-ft", *embedmentFt, "the same in ft")->check(CLI::PositiveNumber)->excludes(embM);
   cmd->callback([=] {
+    if ((*embedmentM > 0.0 || *embedmentFt > 0.0) && parseMatchMethod(*method) != MatchMethod::Auto)
+      throw InputError("--embedment-m/-ft needs --method auto");
     // Read and condition everything first: a bad file stops the batch before any work (exit 2).
     std::vector<BlowInput> inputs;
     for (const std::string& p : *records) {
@@ -106,6 +117,8 @@ void registerBatch(CLI::App& app) {
         req.elements = *elements;
         req.pileModel = parsePileModelKind(*pileModel);
         req.lumpedPileMasses = *lumpedMasses;
+        if (*embedmentM > 0.0) req.embedment_m = *embedmentM;
+        if (*embedmentFt > 0.0) req.embedment_m = *embedmentFt * 0.3048;
         req.optimizer.threads = 1;  // one core per run: --jobs decides the parallelism
         if (i > begin &&
             !samePile(inputs[static_cast<std::size_t>(i)].blow.pile, inputs[static_cast<std::size_t>(i - 1)].blow.pile))

@@ -132,9 +132,8 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
       if (share.sum() > 0.0) share *= Sp / share.sum();
     }
     // Back to soil elements (the inverse of the pile-mesh mapping).
-    const Eigen::VectorXd elementShare = model.subdivisions() == 1 && model.params().soilTop_m < 0.0
-                                               ? share
-                                               : model.elementMap().gather(share);
+    const Eigen::VectorXd elementShare =
+        model.subdivisions() == 1 && model.params().soilTop_m < 0.0 ? share : model.elementMap().gather(share);
     rep.solution.precompressionShare_N = elementShare;
     SoilParameters staticSoil = mesh;
     staticSoil.ultimate_N += share;

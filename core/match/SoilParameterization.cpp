@@ -20,7 +20,11 @@ void ParameterizationOptions::validate() const {
 
 SoilParameterization::SoilParameterization(int elements, double forceScale_N, double impedance_Nspm,
                                            ParameterizationOptions options)
-    : m_n(elements), m_first(options.firstSoilElement >= 0 ? options.firstSoilElement : (options.topSoil ? 0 : 1)), m_z(impedance_Nspm), m_forceScale(forceScale_N), m_opt(options) {
+    : m_n(elements),
+      m_first(options.firstSoilElement >= 0 ? options.firstSoilElement : (options.topSoil ? 0 : 1)),
+      m_z(impedance_Nspm),
+      m_forceScale(forceScale_N),
+      m_opt(options) {
   m_opt.validate();
   if (elements < 3) throw std::invalid_argument("parameterization needs at least 3 elements");
   if (m_first >= elements - 1) throw std::invalid_argument("parameterization needs a skin element in the soil");

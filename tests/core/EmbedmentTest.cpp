@@ -44,9 +44,10 @@ TEST(Embedment, NotGivenKeepsTheThesisElements) {
   EXPECT_EQ(a.firstSoilElement(), 1);
   for (int e = 0; e < a.elements(); ++e) {
     EXPECT_DOUBLE_EQ(a.elementMap().topDepth(e), b.elementMap().topDepth(e));
-    EXPECT_DOUBLE_EQ(a.elementDepth(e), e + 1 < a.elements() ? (e == a.elements() - 2 ? blow.pile.length()
-                                                                                       : (e + 1) * blow.pile.length() / 10)
-                                                             : blow.pile.length());
+    EXPECT_DOUBLE_EQ(a.elementDepth(e),
+                     e + 1 < a.elements()
+                         ? (e == a.elements() - 2 ? blow.pile.length() : (e + 1) * blow.pile.length() / 10)
+                         : blow.pile.length());
   }
 }
 
@@ -100,8 +101,8 @@ TEST(Embedment, ShaftFromTheSurfaceMatchesBetterWithTheEmbedment) {
                             std::fabs(without.solution.shaftCapacity() / shaft - 1.0);
     const double eWith =
         std::fabs(with.solution.toeCapacity() / t.toe - 1.0) + std::fabs(with.solution.shaftCapacity() / shaft - 1.0);
-    std::printf("%s: |toe err| + |shaft err| without embedment %.1f %%, with %.1f %%\n", name.c_str(),
-                100 * eWithout, 100 * eWith);
+    std::printf("%s: |toe err| + |shaft err| without embedment %.1f %%, with %.1f %%\n", name.c_str(), 100 * eWithout,
+                100 * eWith);
     errWithout += eWithout;
     errWith += eWith;
   }

@@ -83,13 +83,14 @@ Summary study(const std::string& folder, dm::PileModelKind matchWith, const char
     r.status = rep.status;
     rows.push_back(r);
   }
-  std::printf("\n%s (%zu blows)\n%-6s %9s %9s %9s %17s %6s %6s  %s\n", label, rows.size(), "blow", "R_o err",
-              "toe err", "shaft err", "toe range", "toe in", "R_o in", "status");
+  std::printf("\n%s (%zu blows)\n%-6s %9s %9s %9s %17s %6s %6s  %s\n", label, rows.size(), "blow", "R_o err", "toe err",
+              "shaft err", "toe range", "toe in", "R_o in", "status");
   Summary sum;
   std::vector<double> c, toe, shaft;
   for (const Row& r : rows) {
     std::printf("%-6s %+8.1f%% %+8.1f%% %+8.1f%% [%+6.1f, %+6.1f]%% %6s %6s  %s\n", r.name.c_str(), 100 * r.capacityErr,
-                100 * r.toeErr, 100 * r.shaftErr, 100 * r.toeLo, 100 * r.toeHi, r.toeInRange ? "yes" : "no", r.capacityInRange ? "yes" : "no", r.status.c_str());
+                100 * r.toeErr, 100 * r.shaftErr, 100 * r.toeLo, 100 * r.toeHi, r.toeInRange ? "yes" : "no",
+                r.capacityInRange ? "yes" : "no", r.status.c_str());
     c.push_back(std::fabs(r.capacityErr));
     toe.push_back(std::fabs(r.toeErr));
     shaft.push_back(std::fabs(r.shaftErr));
