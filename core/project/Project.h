@@ -37,6 +37,9 @@ struct ProjectBlow {
   std::vector<bool> useMotionChannel;      //!< motion channels averaged (empty = all), markers.use_motion_channels
   std::vector<ProjectSolution> solutions;
   std::string notes;
+  //! Length of the pile in the soil, m (MatchRequest::embedment_m), since v5; not given: the thesis's soil
+  //! elements (no soil on the top element).
+  std::optional<double> embedment_m;
   //! The preferred solution, or nullptr when none is marked.
   [[nodiscard]] const ProjectSolution* preferredSolution() const;
   //! Conditioning parameters with the marker overrides.
@@ -47,9 +50,10 @@ struct ProjectBlow {
 struct Project {
   //! Schema version written by this build. 1: the first schema. 2: markers.time_shift_s (the
   //! force/velocity shift). 3: full solutions (S_p, quality, max D, ranges, preferred flag). 4: the pile
-  //! model, of the project (new analyses) and of each solution (v3 solutions were lumped). Older files are
-  //! migrated on reading (ProjectFile).
-  static constexpr int kVersion = 4;
+  //! model, of the project (new analyses) and of each solution (v3 solutions were lumped). 5: the blow's
+  //! embedment_m (written only when given; a v4 blow has none, so its migration adds nothing). Older files
+  //! are migrated on reading (ProjectFile).
+  static constexpr int kVersion = 5;
   std::string name;
   units::System units = units::System::SI;
   PileModelKind pileModel = PileModelKind::Characteristics;  //!< the pile model of new analyses

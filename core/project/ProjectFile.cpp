@@ -124,6 +124,7 @@ class Parser {
         for (json& sol : b["solutions"])
           if (sol.is_object()) sol["pile_model"] = "lumped";
       }
+    // v4 -> v5: the optional blow key embedment_m; a v4 blow has none (not given), nothing to add.
     j["version"] = Project::kVersion;
   }
 
@@ -231,7 +232,7 @@ class Parser {
 
   ProjectBlow blow(const json& b, const std::string& where) const {
     if (!b.is_object()) fail(0, where + ": expected an object");
-    allowOnly(b, where, {"record", "embedded_record", "markers", "notes", "solutions"});
+    allowOnly(b, where, {"record", "embedded_record", "markers", "notes", "solutions", "embedment_m"});
     ProjectBlow out;
     if (!b.contains("record") || !b["record"].is_string()) fail(0, where + ".record: expected a path");
     out.recordPath = resolve(b["record"].get<std::string>());
@@ -247,6 +248,8 @@ class Parser {
       fail(0, where + ".record: '" + out.recordPath + "' not found and no embedded copy");
     }
     out.notes = optString(b, "notes", "", where);
+    out.embedment_m = optNumber(b, "embedment_m", where);
+    if (out.embedment_m && !(*out.embedment_m > 0.0)) fail(0, where + ".embedment_m: expected a length > 0 or null");
     if (b.contains("markers") && !b["markers"].is_null()) {
       const json& m = b["markers"];
       if (!m.is_object()) fail(0, where + ".markers: expected an object");
@@ -388,6 +391,7 @@ void ProjectFile::write(const Project& project, const std::string& path, bool em
     };
     if (!allOn(b.useForceChannel)) jb["markers"]["use_force_channels"] = b.useForceChannel;
     if (!allOn(b.useMotionChannel)) jb["markers"]["use_motion_channels"] = b.useMotionChannel;
+    if (b.embedment_m) jb["embedment_m"] = *b.embedment_m;  // only when given
     if (embedRecords) {
       std::ostringstream embedded;
       RecordWriter(b.record.sourceUnits).write(b.record, embedded);

@@ -176,3 +176,35 @@ TEST_F(ProjectSchema, ReaderIsStrictAboutSolutions) {
 }
 
 }  // namespace
+
+// Schema 5: the blow's embedment (issue #16), written only when given; a file without it (v4 and older)
+// reads as "not given".
+TEST_F(ProjectSchema, VersionFiveEmbedmentRoundTripsAndIsAbsentWhenNotGiven) {
+  const fs::path dir = m_dir;
+  dm::Project p;
+  p.name = "schema 5";
+  dm::ProjectBlow b;
+  b.recordPath = dm::test::sourcePath("data/steel10_toe.csv");
+  b.record = dm::RecordReader().readFile(b.recordPath);
+  p.blows.push_back(b);
+  const fs::path none = dir / "none.dmproj";
+  dm::ProjectFile::write(p, none.string());
+  EXPECT_EQ(slurp(none).find("embedment_m"), std::string::npos) << "not given: not written";
+  EXPECT_FALSE(dm::ProjectFile::read(none.string()).blows[0].embedment_m.has_value());
+  p.blows[0].embedment_m = 9.75;
+  const fs::path given = dir / "given.dmproj";
+  dm::ProjectFile::write(p, given.string());
+  const dm::Project q = dm::ProjectFile::read(given.string());
+  ASSERT_TRUE(q.blows[0].embedment_m.has_value());
+  EXPECT_EQ(*q.blows[0].embedment_m, 9.75);
+  const dm::Project old = dm::ProjectFile::read(dm::test::sourcePath("tests/data/projects/v2_restrike3.dmproj"));
+  for (const auto& blow : old.blows) EXPECT_FALSE(blow.embedment_m.has_value());
+  std::string text = slurp(given);
+  const std::string key = "\"embedment_m\": 9.75";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "\"embedment_m\": -1.0");
+  const fs::path bad = dir / "bad.dmproj";
+  std::ofstream(bad, std::ios::binary) << text;
+  EXPECT_THROW((void)dm::ProjectFile::read(bad.string()), dm::RecordError);
+}
