@@ -3,6 +3,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -172,3 +173,38 @@ TEST_F(CliMatch, BatchOfTwentyRecordsShowsProgressAndSummary) {
 }
 
 }  // namespace
+
+// --embedment-m / --embedment-ft (issue #16): the soil starts L - E below the gauges; elements_detail says
+// where each element's soil acts. Skin friction from the gauges down (rs19 of data/recovery/lumped): with
+// E >= L the top element carries soil. The same length in ft gives the same depths. With method thesis: exit 2.
+TEST_F(CliMatch, EmbedmentPutsSoilOnTheTopElementAndSetsTheDepths) {
+  const std::string rec = "\"" + dm::test::sourcePath("data/recovery/lumped/rs19.csv") + "\"";
+  const fs::path none = m_dir / "none.json", metres = m_dir / "m.json", feet = m_dir / "ft.json";
+  ASSERT_EQ(cli("match " + rec + " --json \"" + none.string() + "\"").exitCode, 0);
+  const CliResult r = cli("match " + rec + " --embedment-m 12 --json \"" + metres.string() + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  ASSERT_EQ(cli("match " + rec + " --embedment-ft " + std::to_string(12 / 0.3048) + " --json \"" + feet.string() + "\"")
+                .exitCode,
+            0);
+  const nlohmann::json a = nlohmann::json::parse(slurp(none));
+  const nlohmann::json m = nlohmann::json::parse(slurp(metres));
+  const nlohmann::json f = nlohmann::json::parse(slurp(feet));
+  EXPECT_EQ(a["elements_detail"][0]["S0_N"].get<double>(), 0.0);
+  EXPECT_EQ(a["elements_detail"][0]["depth_top_m"].get<double>(), 0.0);
+  const double L = a["elements_detail"].back()["depth_m"].get<double>();
+  const double soilTop = L - 12.0;
+  for (std::size_t e = 0; e + 1 < m["elements_detail"].size(); ++e) {
+    const auto& d = m["elements_detail"][e];
+    // above the soil: an empty range at the element's lower end
+    EXPECT_GE(d["depth_top_m"].get<double>(), std::min(soilTop, d["depth_m"].get<double>()) - 1e-9) << e;
+    if (d["depth_m"].get<double>() <= soilTop) {
+      EXPECT_EQ(d["S0_N"].get<double>(), 0.0) << e;
+    }
+    EXPECT_NEAR(d["depth_top_m"].get<double>(), f["elements_detail"][e]["depth_top_m"].get<double>(), 1e-6) << e;
+  }
+  const fs::path whole = m_dir / "whole.json";
+  ASSERT_EQ(cli("match " + rec + " --embedment-m 30 --json \"" + whole.string() + "\"").exitCode, 0);
+  EXPECT_GT(nlohmann::json::parse(slurp(whole))["elements_detail"][0]["S0_N"].get<double>(), 0.0);
+  EXPECT_EQ(cli("match " + rec + " --method thesis --embedment-m 12").exitCode, 2);
+  EXPECT_EQ(cli("match " + rec + " --embedment-m 12 --embedment-ft 40").exitCode, 2);
+}
