@@ -38,14 +38,27 @@ struct ForwardModelParams {
   //! End of the matching window in L/c after t_m. The thesis stops at 4L/c (A3.75); matching the
   //! unloading that follows separates toe from skin resistance (the toe carries no tension, C.5).
   double windowEnd_Lc = 4.0;
+  //! Depth below the gauges where the soil starts (from the embedment: L - embedded length), m. < 0: not
+  //! given, today's rule (skin elements [e L/n, (e+1) L/n], the top element without soil, A3.6). Given, the
+  //! soil elements act over the embedded part of their ranges only (ElementMap::byDepth), the lumped model
+  //! included, and the top element carries soil where the embedment reaches into it.
+  double soilTop_m = -1.0;
   void validate() const;  //!< throws std::invalid_argument
 };
 
 //! The characteristics cell travel time that the record asks for: at most two sampling intervals (the
 //! solver integrates the straight-line acceleration exactly, so longer cells do not alias the input) and
-//! t_m / 8 (the rise to the peak velocity spans 8 cells or more), and at least 24 cells over L/c. Halving it
-//! changes the top force by less than 0.1 % of its peak on the bundled records
+//! t_m / 8 (the rise to the peak velocity spans 8 cells or more), and at least kMinCellsPerTravelTime cells
+//! over L/c. Halving it changes the top force by less than 0.1 % of its peak on the bundled records
 //! (CharacteristicsSolver.HalvingTheCellsChangesTheRecordMatchByLessThanOnePercent).
+//! The 96 cells are set by the soil, not the waves: the soil acts at the nodes, so a soil element of
+//! L/10 holds only 2-3 nodes at 24 cells, and the toe/shaft split of a match still moved with the grid there
+//! (recovery study, data/recovery: mean toe error +5.2 % at 24 cells, +1.4 % at 48, +5.3 % at 64, +3.5 % at
+//! 96 and at 128 cells over L/c; the median |toe error| 6.7, 4.2, 4.5, 2.9, 3.3 %): from 96 cells on the
+//! study's summary no longer moves with the grid. The number was chosen on that study (the only set with a
+//! known distribution). Where it binds it costs 4x the cells and 4x the steps of 24 cells: method auto took
+//! 0.9-1.7 s per blow instead of about 0.25 s on three bundled records (f60_mixed, steel10_toe, rs05).
+inline constexpr double kMinCellsPerTravelTime = 96.0;
 double characteristicsCellTime(const BlowSignals& blow);
 
 class ForwardModel {
@@ -64,6 +77,9 @@ class ForwardModel {
   [[nodiscard]] PileModelKind pileModel() const { return m_params.pileModel; }
   //! Soil elements on the mesh points: the one place of that rule.
   [[nodiscard]] const ElementMap& elementMap() const { return m_map; }
+  //! The first soil element the parameterization may load: 1 without a soil top (A3.6), else the first
+  //! element reaching into the soil.
+  [[nodiscard]] int firstSoilElement() const { return m_params.soilTop_m < 0.0 ? 1 : m_map.firstSoilElement(); }
   [[nodiscard]] const ForwardModelParams& params() const { return m_params; }
   [[nodiscard]] const PileSolver& solver() const { return *m_solver; }
   //! Windows with t_f at the end of the matching window; see windowsFor() for (A3.75).

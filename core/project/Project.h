@@ -43,6 +43,9 @@ struct ProjectBlow {
   std::vector<double> motionCalibration;  //!< replay factors per motion channel (empty = 1)
   std::vector<ProjectSolution> solutions;
   std::string notes;
+  //! Length of the pile in the soil, m (MatchRequest::embedment_m), since v5; not given: the thesis's soil
+  //! elements (no soil on the top element).
+  std::optional<double> embedment_m;
   //! The preferred solution, or nullptr when none is marked.
   [[nodiscard]] const ProjectSolution* preferredSolution() const;
   //! Conditioning parameters with the marker overrides.
@@ -53,9 +56,10 @@ struct ProjectBlow {
 struct Project {
   //! Schema version written by this build. 1: the first schema. 2: markers.time_shift_s (the
   //! force/velocity shift). 3: full solutions (S_p, quality, max D, ranges, preferred flag). 4: the pile
-  //! model, of the project (new analyses) and of each solution (v3 solutions were lumped). 5: a blow's drift
-  //! and calibration options ("conditioning"; absent = none, as every older file). Older files are migrated
-  //! on reading (ProjectFile).
+  //! model, of the project (new analyses) and of each solution (v3 solutions were lumped). 5: the blow's
+  //! embedment_m (written only when given) and its drift and calibration options ("conditioning", written
+  //! when there are any); a v4 blow has neither, so its migration adds nothing. Older files are migrated on
+  //! reading (ProjectFile).
   static constexpr int kVersion = 5;
   std::string name;
   units::System units = units::System::SI;
