@@ -146,20 +146,26 @@ clone_into "$root"
 
 case "$mode" in
   example)
+    set +e  # the command's failure is reported below with the wall time, not by set -e
     in_root "$root" 'cd /src/deltamatch && QT_QPA_PLATFORM=offscreen bash app/run-example.sh --headless --out /tmp/example' \
       2>&1 | tee "$out/example.log"
     rc=${PIPESTATUS[0]}
+    set -e
     rm -rf "$out/example" && cp -r "$root/tmp/example" "$out/example" 2>/dev/null || true
     ;;
   tests)
+    set +e
     in_root "$root" 'cd /src/deltamatch && bash tests/run-all.sh' 2>&1 | tee "$out/tests.log"
     rc=${PIPESTATUS[0]}
+    set -e
     ;;
   package)
+    set +e
     in_root "$root" 'cd /src/deltamatch && bash .ci/install-deps.sh &&
       cmake -S . -B /tmp/pkg -G Ninja -DCMAKE_BUILD_TYPE=Release -DDM_BUILD_TESTS=OFF -DDM_BUILD_BENCH=OFF >/dev/null &&
       cmake --build /tmp/pkg -j "$(nproc)" && cd /tmp/pkg && cpack -G DEB' 2>&1 | tee "$out/package-build.log"
     rc=${PIPESTATUS[0]}
+    set -e
     ((rc == 0)) || die "building the package failed (see $out/package-build.log)"
     deb=$(ls "$root"/tmp/pkg/deltamatch_*_amd64.deb 2>/dev/null | head -n 1)
     [ -n "$deb" ] || die "cpack made no deltamatch_*_amd64.deb"
@@ -168,6 +174,7 @@ case "$mode" in
     debname=$(basename "$deb")
     # A second fresh root, with no build tools: only the package and what apt resolves for it.
     new_root
+    set +e
     user=$fresh
     cp "$deb" "$user/tmp/"
     cp "$repo/data/f60_mixed.csv" "$user/tmp/"
@@ -180,6 +187,7 @@ case "$mode" in
       QT_QPA_PLATFORM=offscreen deltamatch /tmp/f60_mixed.csv --match auto --screenshot /tmp/package-screenshot.png --size 1600x1000 &&
       test -s /tmp/package-screenshot.png" 2>&1 | tee "$out/package.log"
     rc=${PIPESTATUS[0]}
+    set -e
     cp "$user/tmp/package-screenshot.png" "$out/" 2>/dev/null || true
     ;;
 esac
