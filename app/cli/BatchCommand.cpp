@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "CliCommands.h"
+#include "PileModelOptions.h"
 #include "match/BlowMatcher.h"
 #include "match/MatchReportJson.h"
 #include "quality/MatchDataQuality.h"
@@ -74,9 +75,7 @@ void registerBatch(CLI::App& app) {
   auto elements = std::make_shared<int>(10);
   auto json = std::make_shared<std::string>();
   auto pileModel = std::make_shared<std::string>("characteristics");
-  auto lumpedMasses = std::make_shared<int>(0);
-  auto embedmentM = std::make_shared<double>(0.0);
-  auto embedmentFt = std::make_shared<double>(0.0);
+  auto pileOptions = std::make_shared<PileModelOptions>();
   cmd->add_option("RECORD", *records, "deltamatch-record CSV files, in blow order")->required();
   cmd->add_option("--jobs", *jobs, "parallel runs (default 1)")->check(CLI::Range(1, 64));
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
@@ -84,19 +83,13 @@ void registerBatch(CLI::App& app) {
   cmd->add_option("--json", *json, "output JSON")->required();
   cmd->add_option("--pile-model", *pileModel, "characteristics (default: no numerical dispersion) or lumped (App. A1)")
       ->check(CLI::IsMember({"characteristics", "lumped"}));
-  cmd->add_option("--lumped-masses", *lumpedMasses,
-                  "lumped pile masses at least, for --pile-model lumped with method auto (default 40; 160 removes "
-                  "most of the numerical dispersion at about 16x the run time)")
-      ->check(CLI::Range(2, 2000));
-  auto* embM = cmd->add_option("--embedment-m", *embedmentM,
-                               "length of the pile in the soil, m (method auto): the soil elements act over the "
-                               "embedded part only, the top element carries soil where it reaches (default: not "
-                               "given, no soil on the top element)")
-                   ->check(CLI::PositiveNumber);
-  cmd->add_option("--embedment-ft", *embedmentFt, "the same in ft")->check(CLI::PositiveNumber)->excludes(embM);
+  pileOptions->addTo(cmd);
   cmd->callback([=] {
-    if ((*embedmentM > 0.0 || *embedmentFt > 0.0) && parseMatchMethod(*method) != MatchMethod::Auto)
-      throw InputError("--embedment-m/-ft needs --method auto");
+    MatchRequest base;  // every blow's request, checked here: bad options stop the batch before any work
+    base.method = parseMatchMethod(*method);
+    base.elements = *elements;
+    base.pileModel = parsePileModelKind(*pileModel);
+    pileOptions->applyTo(base);
     // Read and condition everything first: a bad file stops the batch before any work (exit 2).
     std::vector<BlowInput> inputs;
     for (const std::string& p : *records) {
@@ -112,13 +105,7 @@ void registerBatch(CLI::App& app) {
     auto runChunk = [&](int begin, int end) {
       std::optional<SoilParameters> previous;
       for (int i = begin; i < end; ++i) {
-        MatchRequest req;
-        req.method = parseMatchMethod(*method);
-        req.elements = *elements;
-        req.pileModel = parsePileModelKind(*pileModel);
-        req.lumpedPileMasses = *lumpedMasses;
-        if (*embedmentM > 0.0) req.embedment_m = *embedmentM;
-        if (*embedmentFt > 0.0) req.embedment_m = *embedmentFt * 0.3048;
+        MatchRequest req = base;
         req.optimizer.threads = 1;  // one core per run: --jobs decides the parallelism
         if (i > begin &&
             !samePile(inputs[static_cast<std::size_t>(i)].blow.pile, inputs[static_cast<std::size_t>(i - 1)].blow.pile))

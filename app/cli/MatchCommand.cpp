@@ -14,6 +14,7 @@
 
 #include "CliCommands.h"
 #include "ConditioningOptions.h"
+#include "PileModelOptions.h"
 #include "diagnose/EffectMatch.h"
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
@@ -102,25 +103,14 @@ void registerMatch(CLI::App& app) {
   auto fitEffects = std::make_shared<bool>(false);
   auto pileModel = std::make_shared<std::string>("characteristics");
   auto conditioning = std::make_shared<ConditioningOptions>();
-  auto lumpedMasses = std::make_shared<int>(0);
-  auto embedmentM = std::make_shared<double>(0.0);
-  auto embedmentFt = std::make_shared<double>(0.0);
+  auto pileOptions = std::make_shared<PileModelOptions>();
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
   cmd->add_option("--json", *json, "write the result as JSON (keys in README)");
   cmd->add_option("--pile-model", *pileModel, "characteristics (default: no numerical dispersion) or lumped (App. A1)")
       ->check(CLI::IsMember({"characteristics", "lumped"}));
-  cmd->add_option("--lumped-masses", *lumpedMasses,
-                  "lumped pile masses at least, for --pile-model lumped with method auto (default 40; 160 removes "
-                  "most of the numerical dispersion at about 16x the run time)")
-      ->check(CLI::Range(2, 2000));
-  auto* embM = cmd->add_option("--embedment-m", *embedmentM,
-                               "length of the pile in the soil, m (method auto): the soil elements act over the "
-                               "embedded part only, the top element carries soil where it reaches (default: not "
-                               "given, no soil on the top element)")
-                   ->check(CLI::PositiveNumber);
-  cmd->add_option("--embedment-ft", *embedmentFt, "the same in ft")->check(CLI::PositiveNumber)->excludes(embM);
+  pileOptions->addTo(cmd);
   cmd->add_option("--load-test", *loadTest,
                   "field static load test (deltamatch-loadtest CSV): adds R_d and the bounds of (3.4)");
   cmd->add_option("--effect", *effects,
@@ -145,13 +135,10 @@ void registerMatch(CLI::App& app) {
     req.method = parseMatchMethod(*method);
     req.elements = *elements;
     req.pileModel = parsePileModelKind(*pileModel);
-    req.lumpedPileMasses = *lumpedMasses;
-    if (*embedmentM > 0.0) req.embedment_m = *embedmentM;
-    if (*embedmentFt > 0.0) req.embedment_m = *embedmentFt * 0.3048;
+    pileOptions->applyTo(req);
     ModelEffects added;
     for (const std::string& e : *effects) added.add(parseEffectOption(e));
     if (!added.empty() && req.method != MatchMethod::Auto) throw InputError("--effect needs --method auto");
-    if (req.embedment_m && req.method != MatchMethod::Auto) throw InputError("--embedment-m/-ft needs --method auto");
     if (req.embedment_m && !added.empty()) throw InputError("--embedment-m/-ft does not combine with --effect yet");
     MatchReport rep = matchBlow(blow, req);
     if (!added.empty()) {
