@@ -45,7 +45,7 @@ std::string valueText(double v, const std::string& unit) {
   } else if (unit == "Hz") {
     std::snprintf(buf, sizeof(buf), "%.3g kHz", v * 1e-3);
   } else {
-    std::snprintf(buf, sizeof(buf), "%.3g %s", v, unit == "ratio" ? "" : unit.c_str());
+    std::snprintf(buf, sizeof(buf), "%.3g %s", v, unit == "ratio" || unit == "factor" ? "" : unit.c_str());
   }
   return buf;
 }
