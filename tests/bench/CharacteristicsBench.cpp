@@ -132,5 +132,5 @@ void BM_ElasticLoopReference(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_CharacteristicsForward)->Arg(40)->Arg(160)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ElasticLoopReference)->Arg(40)->Arg(160)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CharacteristicsForward)->Arg(40)->Arg(96)->Arg(160)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ElasticLoopReference)->Arg(40)->Arg(96)->Arg(160)->Unit(benchmark::kMicrosecond);
