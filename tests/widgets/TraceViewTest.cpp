@@ -2,8 +2,8 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
-#include <qwt_plot_curve.h>
 #include <qwt_interval.h>
+#include <qwt_plot_curve.h>
 #include <qwt_plot_zoneitem.h>
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
