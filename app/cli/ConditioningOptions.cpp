@@ -12,8 +12,8 @@ void ConditioningOptions::addTo(CLI::App* cmd) {
                   "acceleration zero-line correction after impact: none (default), velocity_zero_at_end, or "
                   "final_set (needs --set-mm or --set-in)")
       ->check(CLI::IsMember({"none", "velocity_zero_at_end", "final_set"}));
-  auto* mm = cmd->add_option("--set-mm", m_set_mm, "observed permanent set of the blow, mm");
-  auto* in = cmd->add_option("--set-in", m_set_in, "observed permanent set of the blow, in");
+  auto* mm = cmd->add_option("--set-mm", m_setMm, "observed permanent set of the blow, mm");
+  auto* in = cmd->add_option("--set-in", m_setIn, "observed permanent set of the blow, in");
   mm->excludes(in);
   cmd->add_flag("--strain-zero-after-blow", m_strainZeroAfterBlow,
                 "take the force zero from the record end (hammer off the pile), not from before impact");
@@ -26,8 +26,8 @@ void ConditioningOptions::addTo(CLI::App* cmd) {
 }
 
 std::optional<double> ConditioningOptions::finalSet_m() const {
-  if (m_set_mm) return *m_set_mm * 1e-3;
-  if (m_set_in) return *m_set_in * units::inch;
+  if (m_setMm) return *m_setMm * 1e-3;
+  if (m_setIn) return *m_setIn * units::inch;
   return std::nullopt;
 }
 

@@ -25,8 +25,8 @@ class ConditioningOptions {
 
  private:
   std::string m_zeroLine = "none";
-  std::optional<double> m_set_mm;
-  std::optional<double> m_set_in;
+  std::optional<double> m_setMm;
+  std::optional<double> m_setIn;
   bool m_strainZeroAfterBlow = false;
   std::vector<double> m_forceCalibration;
   std::vector<double> m_motionCalibration;

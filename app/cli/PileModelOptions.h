@@ -17,8 +17,8 @@ class PileModelOptions {
 
  private:
   int m_lumpedMasses = 0;
-  double m_embedment_m = 0.0;
-  double m_embedment_ft = 0.0;
+  double m_embedmentM = 0.0;
+  double m_embedmentFt = 0.0;
 };
 
 }  // namespace dm::cli

@@ -217,13 +217,13 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   // are not copied: the state is the plastic offset, from the law's reset() value. Interior nodes without soil
   // take noSoilSpan. The other nodes (the top, the toe, any other law) keep a copy of their law, reset, and take
   // the per-node path. The copies live only for this run, so the caller's soil never changes.
-  enum Field { kK, kUltimate, kUltimateOverK, kInvElastic, kInvPlastic, kDamping, kOffset, kNext, kFields };
-  std::vector<double> skinData(static_cast<std::size_t>(kFields) * static_cast<std::size_t>(n), 0.0);
+  enum Field { Stiffness, Ultimate, UltimateOverK, InvElastic, InvPlastic, Damping, Offset, Next, FieldCount };
+  std::vector<double> skinData(static_cast<std::size_t>(FieldCount) * static_cast<std::size_t>(n), 0.0);
   const auto field = [&](Field f) {
     return skinData.data() + static_cast<std::size_t>(f) * static_cast<std::size_t>(n);
   };
-  const SkinNodes skin{field(kK),          field(kUltimate), field(kUltimateOverK), field(kInvElastic),
-                       field(kInvPlastic), field(kDamping),  field(kOffset),        field(kNext)};
+  const SkinNodes skin{field(Stiffness),  field(Ultimate), field(UltimateOverK), field(InvElastic),
+                       field(InvPlastic), field(Damping),  field(Offset),        field(Next)};
   std::vector<ElastoPlasticLaw> standard;               // the per-node path's standard laws (this run's copies)
   std::vector<std::unique_ptr<ResistanceLaw>> generic;  // and its other laws
   std::vector<ElastoPlasticLaw*> plain(static_cast<std::size_t>(n), nullptr);
@@ -247,13 +247,13 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       const double k = ep->stiffness();
       const ElastoPlasticLaw::ImplicitCoefficients c = ep->implicitCoefficients(zNode(i), h);
       const auto at = [&](Field f) -> double& { return field(f)[idx]; };
-      at(kK) = k;
-      at(kUltimate) = k > 0.0 ? ep->params().ultimate_N : 0.0;  // the law ignores S0 where k = 0
-      at(kUltimateOverK) = k > 0.0 ? ep->params().ultimate_N / k : 0.0;
-      at(kInvElastic) = c.elastic;
-      at(kInvPlastic) = c.plastic;
-      at(kDamping) = ep->dampingCoefficient();
-      at(kOffset) = ep->initialOffset();  // reset()
+      at(Stiffness) = k;
+      at(Ultimate) = k > 0.0 ? ep->params().ultimate_N : 0.0;  // the law ignores S0 where k = 0
+      at(UltimateOverK) = k > 0.0 ? ep->params().ultimate_N / k : 0.0;
+      at(InvElastic) = c.elastic;
+      at(InvPlastic) = c.plastic;
+      at(Damping) = ep->dampingCoefficient();
+      at(Offset) = ep->initialOffset();  // reset()
     } else if (kind == RunKind::PerNode && ep != nullptr) {
       standard.push_back(*ep);
       standard.back().reset();
