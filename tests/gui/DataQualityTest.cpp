@@ -60,7 +60,8 @@ TEST_F(DataQualityGui, TheDockShowsTheChecksOfAFaultyRecordAndShadesThePartAtFau
   ASSERT_GE(clippingRow, 0);
   EXPECT_EQ(panel->table()->item(clippingRow, dm::DataQualityPanel::Status)->text(), QStringLiteral("fail"));
   EXPECT_NE(panel->table()->item(clippingRow, dm::DataQualityPanel::Value)->text(), QStringLiteral("\u2014"));
-  EXPECT_TRUE(quality()->statusLabel()->text().contains(QStringLiteral("Data quality: fail (clipping")))
+  EXPECT_TRUE(quality()->statusLabel()->text().contains(QStringLiteral("Data quality: fail (")) &&
+              quality()->statusLabel()->text().contains(QStringLiteral("clipping A1, A2")))
       << quality()->statusLabel()->text().toStdString();
   EXPECT_TRUE(m_window->solutions()->results()->text(dm::ResultsView::DataQuality).startsWith(QStringLiteral("fail")));
 
@@ -106,7 +107,7 @@ TEST_F(DataQualityGui, TheNavigatorMarksFaultyBlowsAndMatchAllCanSkipThem) {
   EXPECT_TRUE(model->data(model->index(0, dm::BlowListModel::Id), Qt::DecorationRole).isValid()) << "clipped blow";
   EXPECT_TRUE(model->data(model->index(0, dm::BlowListModel::Id), Qt::ToolTipRole)
                   .toString()
-                  .contains(QStringLiteral("fail (clipping")));
+                  .contains(QStringLiteral("clipping A1, A2")));
   EXPECT_FALSE(model->data(model->index(1, dm::BlowListModel::Id), Qt::DecorationRole).isValid()) << "clean blow";
 
   dm::MatchRequest quick;
