@@ -56,8 +56,8 @@ struct ForwardModelParams {
 //! (recovery study, data/recovery: mean toe error +5.2 % at 24 cells, +1.4 % at 48, +5.3 % at 64, +3.5 % at
 //! 96 and at 128 cells over L/c; the median |toe error| 6.7, 4.2, 4.5, 2.9, 3.3 %): from 96 cells on the
 //! study's summary no longer moves with the grid. The number was chosen on that study (the only set with a
-//! known distribution). Where it binds it costs 4x the cells and 4x the steps of 24 cells: method auto took
-//! 0.9-1.7 s per blow instead of about 0.25 s on three bundled records (f60_mixed, steel10_toe, rs05).
+//! known distribution). Where it binds it costs 4x the cells and 4x the steps of 24 cells; with the solver's
+//! vectorized skin loop BM_AutoMatch/10 is still faster than at 34d4395 (README, "Pile models").
 inline constexpr double kMinCellsPerTravelTime = 96.0;
 double characteristicsCellTime(const BlowSignals& blow);
 
