@@ -108,6 +108,28 @@ std::unique_ptr<PlotView> recordFigure(const BlowReportData& d, const Units& u) 
   return p;
 }
 
+//! The waves at the gauges (issue #15): WD = (F + Z v)/2 travels down, WU = (F - Z v)/2 comes back up with
+//! the soil's and the toe's reflections; the solution's computed WU (from its computed force) beside the
+//! measured one shows where the match misses.
+std::unique_ptr<PlotView> wavesFigure(const BlowReportData& d, const Units& u) {
+  auto p = std::make_unique<PlotView>();
+  const BlowSignals& b = d.blow;
+  p->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("WD, WU"), u.forceName);
+  const Eigen::VectorXd zv = b.impedance_Nspm * b.velocity;
+  line(*p, QStringLiteral("WD"), QStringLiteral("WD = (F + Z\u00b7v)/2"), b.t, 0.5 * (b.force + zv), Units::ms(), u.f(),
+       QPen(kBlue, 1.5));
+  line(*p, QStringLiteral("WU"), QStringLiteral("WU = (F \u2212 Z\u00b7v)/2 measured"), b.t, 0.5 * (b.force - zv),
+       Units::ms(), u.f(), QPen(kRed, 1.5));
+  const SolutionSignals& s = d.signals;
+  if (s.t.size() > 0 && s.computedForce_N.size() == s.t.size() && s.measuredZv_N.size() == s.t.size())
+    line(*p, QStringLiteral("WU_computed"), QStringLiteral("WU computed"), s.t,
+         0.5 * (s.computedForce_N - s.measuredZv_N), Units::ms(), u.f(), QPen(kOrange, 1.5, Qt::DashLine));
+  p->setVerticalMarker(QStringLiteral("impact"), 0.0, QStringLiteral("impact"), kBlack, false,
+                       Qt::AlignBottom | Qt::AlignLeft);
+  timeMarkers(*p, b);
+  return p;
+}
+
 std::unique_ptr<PlotView> forceMatchFigure(const BlowReportData& d, const Units& u) {
   auto p = std::make_unique<PlotView>();
   const SolutionSignals& s = d.signals;
@@ -298,6 +320,7 @@ std::unique_ptr<PlotView> capacityFigure(const std::vector<const BlowReportData*
 const std::vector<StandardFigureInfo>& standardFigures() {
   static const std::vector<StandardFigureInfo> all = {
       {StandardFigure::Record, "record", "Pile-top record: F and Z\u00b7v"},
+      {StandardFigure::Waves, "waves", "Waves down and up at the gauges"},
       {StandardFigure::ForceMatch, "force_match", "Measured and computed top force"},
       {StandardFigure::DeltaCurves, "delta_curves", "Measured and Reduced Delta curves"},
       {StandardFigure::ErrorDelta, "error_delta", "Error Delta curves by iteration cycle"},
@@ -327,6 +350,9 @@ std::unique_ptr<PlotView> makeStandardFigure(StandardFigure id, const std::vecto
   switch (id) {
     case StandardFigure::Record:
       p = recordFigure(d, u);
+      break;
+    case StandardFigure::Waves:
+      p = wavesFigure(d, u);
       break;
     case StandardFigure::ForceMatch:
       p = forceMatchFigure(d, u);

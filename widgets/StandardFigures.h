@@ -18,6 +18,7 @@ namespace dm {
 //! The figures of a report.
 enum class StandardFigure {
   Record,          //!< F and Z v with impact, S_p, t_m and 2L/c (Fig. 2.1)
+  Waves,           //!< waves down and up at the gauges, WD = (F + Z v)/2, WU = (F - Z v)/2, and computed WU
   ForceMatch,      //!< measured and computed top force with Z v (Figs. 3.2 ff.)
   DeltaCurves,     //!< Measured and Reduced Delta curves with the t_i guides (Fig. A3.7, A3.65)
   ErrorDelta,      //!< Error Delta curves by iteration cycle with the CR1-CR3 bands (Fig. A3.8, A3.74)

@@ -40,6 +40,8 @@ constexpr double kEmptyEnd_ms = 40.0;
 constexpr double kPickPixels = 6.0;  // the S_p level can be grabbed this close
 const QString kForceCurve = QStringLiteral("F");
 const QString kZvCurve = QStringLiteral("Zv");
+const QString kWaveDownCurve = QStringLiteral("WD");
+const QString kWaveUpCurve = QStringLiteral("WU");
 const QString kRawForceCurve = QStringLiteral("Fraw");
 
 const QColor kForceColor(0, 80, 190);
@@ -139,6 +141,7 @@ void TraceView::setBlow(const BlowSignals& blow) {
   setVerticalMarker(kTMax, displayX(m_tMax_s), QStringLiteral("t_m"), kTMaxColor, true, Qt::AlignTop | Qt::AlignRight);
   updateDerivedMarkers(displayX(m_tMax_s));
   updateRawForce();
+  updateWaves();
   syncLegend();
   rescale();
 }
@@ -240,6 +243,31 @@ void TraceView::clear() {
   replot();
 }
 
+void TraceView::setShowWaves(bool on) {
+  if (on == m_showWaves) return;
+  m_showWaves = on;
+  if (!m_hasBlow) return;
+  updateWaves();
+  syncLegend();
+  rescale();
+}
+
+void TraceView::updateWaves() {
+  if (!m_showWaves || !m_hasBlow) {
+    removeCurve(kWaveDownCurve);
+    removeCurve(kWaveUpCurve);
+    return;
+  }
+  const double toDisplay = 1.0 / ViewUnits(m_system).force;
+  const Eigen::VectorXd zv = m_impedance_Nspm * *m_velocity;
+  setCurve(kWaveDownCurve, QStringLiteral("WD = (F + Z\u00B7v)/2"),
+           new EigenSeriesData(*m_t, 0.5 * (*m_force + zv), {xScale(), 0.0}, {toDisplay, 0.0}),
+           QPen(palette::kTeal, 1.4, Qt::DashDotLine));
+  setCurve(kWaveUpCurve, QStringLiteral("WU = (F \u2212 Z\u00B7v)/2"),
+           new EigenSeriesData(*m_t, 0.5 * (*m_force - zv), {xScale(), 0.0}, {toDisplay, 0.0}),
+           QPen(palette::kPurple, 1.4, Qt::DashDotLine));
+}
+
 void TraceView::setShowRawForce(bool on) {
   if (on == m_showRawForce) return;
   m_showRawForce = on;
@@ -282,6 +310,7 @@ bool TraceView::redrawTraces() {
   drawCurves();
   drawChannels();
   updateRawForce();
+  updateWaves();
   return true;
 }
 

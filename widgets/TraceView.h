@@ -75,6 +75,10 @@ class TraceView : public PlotView {
   void setShowRawForce(bool on);
   //! Whether the raw force and S_p are drawn.
   [[nodiscard]] bool showRawForce() const { return m_showRawForce; }
+  //! Draws the waves at the gauges as well: WD = (F + Z v)/2 (down) and WU = (F - Z v)/2 (up), curve ids
+  //! "WD" and "WU" (issue #15; View \u2192 Waves down and up).
+  void setShowWaves(bool on);
+  [[nodiscard]] bool showWaves() const { return m_showWaves; }
 
   //! Time of a vertical marker in seconds (blow time axis, 0 at impact); empty for unknown names.
   [[nodiscard]] std::optional<double> markerTime(const QString& name) const;
@@ -112,6 +116,7 @@ class TraceView : public PlotView {
   [[nodiscard]] double xScale() const;
   void updateDerivedMarkers(double tMax_x);
   void updateRawForce();
+  void updateWaves();
   void drawCurves();
   void drawChannels();
   void syncLegend();
@@ -143,6 +148,7 @@ class TraceView : public PlotView {
   double m_tMax_s = 0.0;
   bool m_hasBlow = false;
   bool m_showRawForce = false;
+  bool m_showWaves = false;
   bool m_draggingLevel = false;
   units::System m_system = units::System::SI;
   TimeAxis m_axis = TimeAxis::Milliseconds;

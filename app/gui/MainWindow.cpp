@@ -124,6 +124,10 @@ void MainWindow::createActions() {
   m_rawForceAction = view->addAction(QStringLiteral("Measured force and S_p"));
   m_rawForceAction->setCheckable(true);
   connect(m_rawForceAction, &QAction::toggled, m_trace, &TraceView::setShowRawForce);
+  QAction* waves = view->addAction(QStringLiteral("Waves down and up (WD, WU)"));
+  waves->setObjectName(QStringLiteral("actionWaves"));
+  waves->setCheckable(true);
+  connect(waves, &QAction::toggled, m_trace, &TraceView::setShowWaves);
   m_guidesAction = view->addAction(QStringLiteral("t_i guides at L/4, L/2, 3L/4"));
   m_guidesAction->setCheckable(true);
   connect(m_guidesAction, &QAction::toggled, m_delta, &DeltaView::setShowGuides);

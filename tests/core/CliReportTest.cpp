@@ -26,8 +26,8 @@ TEST_F(CliReport, BundledRecordGivesEveryFigureAndTheReport) {
 #ifdef DM_CLI_HAS_FIGURES
   ASSERT_EQ(r.exitCode, 0) << r.err;
   // The single-blow figures of StandardFigures.h, each as png, svg and pdf; regression needs three blows.
-  const std::set<std::string> keys{"record",      "force_match",   "delta_curves", "error_delta",     "static",
-                                   "pile_forces", "displacements", "resistance",   "capacity_by_blow"};
+  const std::set<std::string> keys{"record", "waves",       "force_match",   "delta_curves", "error_delta",
+                                   "static", "pile_forces", "displacements", "resistance",   "capacity_by_blow"};
   std::set<std::string> listed;
   std::istringstream lines(r.out);
   for (std::string line; std::getline(lines, line);)

@@ -90,8 +90,7 @@ TEST_F(DataSet12, AutomaticThenByInspectionKeepsBothWithCapacitiesAndOverlay) {
 //! the pixels may differ by more than 40 per channel (anti-aliasing, font hinting), not more.
 void expectGolden(QWidget& w, const char* name, const QString& diffDir) {
   const QImage image = w.grab().toImage();
-  const auto r = dm::test::compareToGolden(
-      image, QString::fromStdString(dm::test::sourcePath(std::string("tests/data/golden/") + name)), diffDir);
+  const auto r = dm::test::compareToGolden(image, dm::test::goldenPath(QString::fromLatin1(name)), diffDir);
   std::printf("golden %s: %s\n", name, qPrintable(r.message));
   EXPECT_TRUE(r.ok) << r.message.toStdString();
 }

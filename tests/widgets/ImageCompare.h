@@ -14,8 +14,17 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QString>
+#include <QtGlobal>
 
 namespace dm::test {
+
+//! The committed golden image \p name: tests/data/golden/NAME for Qt 5 (what CI builds), and
+//! tests/data/golden/qt6/NAME for Qt 6, whose default offscreen font (9 pt against 12 pt) and Qwt 6.2 lay
+//! the same figure out differently (README "Building against Qt 6"). Each set is held to the same tolerance.
+inline QString goldenPath(const QString& name) {
+  return QString::fromUtf8(DM_SOURCE_DIR) + QStringLiteral("/tests/data/golden/") +
+         (QT_VERSION_MAJOR >= 6 ? QStringLiteral("qt6/") : QString()) + name;
+}
 
 struct ImageCompareResult {
   bool ok = false;

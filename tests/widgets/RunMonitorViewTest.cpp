@@ -144,8 +144,10 @@ TEST(RunMonitorView, ThesisRunThroughMatchRunnerShowsLiveSnapshotsBeforeFinished
 }
 
 TEST(RunMonitorView, AutoRunShowsSnapshotsWhileRunning) {
-  // Method auto: the thesis routine, then about a second of optimizer steps (their snapshots carry only
-  // the soil; the monitor analyses the ones it draws).
+  // Method auto: the thesis routine, then optimizer steps (their snapshots carry only the soil; the monitor
+  // analyses the ones it draws). The run must last several replot intervals for this test to mean anything:
+  // with the vectorized characteristics solver the default 3 restarts take only about 0.1 s here, so the test
+  // asks for 24 (several tenths of a second).
   const auto& blow = dm::test::toledoBlow();
   dm::MatchRunner runner;
   RunMonitorView view;
@@ -160,6 +162,7 @@ TEST(RunMonitorView, AutoRunShowsSnapshotsWhileRunning) {
   dm::MatchRequest req;
   req.method = dm::MatchMethod::Auto;
   req.elements = 10;
+  req.optimizer.restarts = 24;
   ASSERT_TRUE(runner.start(blow, req));
   ASSERT_TRUE(waitFor(runner));
   EXPECT_GE(thesis, 3);

@@ -98,7 +98,7 @@ TEST(StandardFigures, EveryFigureRendersToPngSvgAndPdf) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   const auto blows = projectPointers();
-  ASSERT_EQ(dm::standardFigures().size(), 10U);
+  ASSERT_EQ(dm::standardFigures().size(), 11U);
   for (const auto& info : dm::standardFigures()) {
     SCOPED_TRACE(info.key);
     QString why;
@@ -202,7 +202,8 @@ TEST(StandardFigures, GoldenImages) {
     auto fig = dm::makeStandardFigure(id, {&f60()}, dm::units::System::SI);
     const QString png = dir.filePath(QString::fromLatin1(info.key) + ".png");
     ASSERT_EQ(dm::FigureExporter::renderTo(fig.get(), png, QSize(800, 500), 96), dm::FigureExporter::Status::Ok);
-    const auto r = dm::test::compareToGolden(QImage(png), source("tests/data/golden/") + info.key + ".png", dir.path());
+    const auto r = dm::test::compareToGolden(QImage(png), dm::test::goldenPath(QString::fromLatin1(info.key) + ".png"),
+                                             dir.path());
     std::printf("golden %s: %s\n", info.key, qPrintable(r.message));
     EXPECT_TRUE(r.ok) << r.message.toStdString();
   }
@@ -222,11 +223,42 @@ TEST(ImageCompare, DetectsAChangedFigureAndWritesADiff) {
   QImage changed(png);
   for (int y = 100; y < 160; ++y)
     for (int x = 100; x < 200; ++x) changed.setPixel(x, y, qRgb(0, 0, 0));  // 6000 px = 1.5 %
-  const auto r = dm::test::compareToGolden(changed, source("tests/data/golden/record.png"), dir.path());
+  const auto r = dm::test::compareToGolden(changed, dm::test::goldenPath(QStringLiteral("record.png")), dir.path());
   EXPECT_FALSE(r.ok);
   EXPECT_GE(r.mismatches, 5000);
   EXPECT_TRUE(QFile::exists(dir.filePath(QStringLiteral("record-diff.png")))) << r.message.toStdString();
   EXPECT_TRUE(r.message.contains(QStringLiteral("pixels differ")));
+}
+
+}  // namespace
+
+namespace {
+
+// Issue #15: the waves figure. WD + WU is the force and WD - WU is Z v, sample by sample (kN); the computed
+// WU is the solution's (F computed - Z v)/2.
+TEST(StandardFigures, WavesAddUpToTheForceAndDifferByZv) {
+  const auto blows = projectPointers();
+  const dm::BlowReportData& d = *blows.front();
+  auto fig = dm::makeStandardFigure(dm::StandardFigure::Waves, blows, dm::units::System::SI);
+  ASSERT_TRUE(fig);
+  const QwtPlotCurve* wd = fig->curve(QStringLiteral("WD"));
+  const QwtPlotCurve* wu = fig->curve(QStringLiteral("WU"));
+  const QwtPlotCurve* wuc = fig->curve(QStringLiteral("WU_computed"));
+  ASSERT_TRUE(wd && wu && wuc);
+  ASSERT_EQ(wd->dataSize(), static_cast<size_t>(d.blow.size()));
+  double worstSum = 0.0, worstDiff = 0.0;
+  for (int i = 0; i < d.blow.size(); ++i) {
+    const double f_kN = d.blow.force(i) / 1e3, zv_kN = d.blow.impedance_Nspm * d.blow.velocity(i) / 1e3;
+    worstSum = std::max(worstSum, std::fabs(wd->sample(i).y() + wu->sample(i).y() - f_kN));
+    worstDiff = std::max(worstDiff, std::fabs(wd->sample(i).y() - wu->sample(i).y() - zv_kN));
+    EXPECT_NEAR(wd->sample(i).x(), d.blow.t(i) * 1e3, 1e-9);
+  }
+  EXPECT_LT(worstSum, 1e-9);
+  EXPECT_LT(worstDiff, 1e-9);
+  const dm::SolutionSignals& s = d.signals;
+  ASSERT_EQ(wuc->dataSize(), static_cast<size_t>(s.t.size()));
+  const int k = static_cast<int>(s.t.size()) / 2;
+  EXPECT_NEAR(wuc->sample(k).y(), 0.5 * (s.computedForce_N(k) - s.measuredZv_N(k)) / 1e3, 1e-9);
 }
 
 }  // namespace

@@ -271,3 +271,26 @@ TEST(TraceViewFaultSpan, FollowsTheTimeAxisAndGoesWithTheBlow) {
   EXPECT_FALSE(view.faultSpan());
   EXPECT_TRUE(view.itemList(QwtPlotItem::Rtti_PlotZone).isEmpty());
 }
+
+// Issue #15: the waves toggle draws WD = (F + Z v)/2 and WU = (F - Z v)/2 in the force units.
+TEST(TraceViewWaves, AddUpToTheForceAndFollowTheToggle) {
+  const dm::BlowSignals blow = dm::test::syntheticBlow();
+  dm::TraceView view;
+  view.setBlow(blow);
+  EXPECT_EQ(view.curve(QStringLiteral("WD")), nullptr);
+  view.setShowWaves(true);
+  const QwtPlotCurve* wd = view.curve(QStringLiteral("WD"));
+  const QwtPlotCurve* wu = view.curve(QStringLiteral("WU"));
+  ASSERT_TRUE(wd && wu);
+  ASSERT_EQ(wd->dataSize(), static_cast<size_t>(blow.size()));
+  for (int i = 0; i < blow.size(); i += 7) {
+    EXPECT_NEAR(wd->sample(i).y() + wu->sample(i).y(), blow.force(i) / 1e3, 1e-9);
+    EXPECT_NEAR(wd->sample(i).y() - wu->sample(i).y(), blow.impedance_Nspm * blow.velocity(i) / 1e3, 1e-9);
+  }
+  view.setUnitSystem(dm::units::System::US);  // kip
+  EXPECT_NEAR(view.curve(QStringLiteral("WD"))->sample(10).y(),
+              0.5 * (blow.force(10) + blow.impedance_Nspm * blow.velocity(10)) / dm::units::kip, 1e-9);
+  view.setShowWaves(false);
+  EXPECT_EQ(view.curve(QStringLiteral("WD")), nullptr);
+  EXPECT_EQ(view.curve(QStringLiteral("WU")), nullptr);
+}
