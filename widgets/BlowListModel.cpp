@@ -3,15 +3,11 @@
 #include <exception>
 #include <utility>
 
-#include <QColor>
 #include <QFileInfo>
-#include <QIcon>
-#include <QPainter>
-#include <QPixmap>
 
 #include "quality/QualityScreen.h"
 #include "record/Conditioning.h"
-#include "widgets/Palette.h"
+#include "widgets/StatusLight.h"
 
 namespace dm {
 
@@ -19,16 +15,6 @@ namespace {
 double forceUnit(units::System s) { return s == units::System::US ? units::kip : units::kN; }
 QString forceName(units::System s) { return s == units::System::US ? QStringLiteral("kip") : QStringLiteral("kN"); }
 
-QIcon lightIcon(const QColor& color) {
-  QPixmap pm(12, 12);
-  pm.fill(Qt::transparent);
-  QPainter p(&pm);
-  p.setRenderHint(QPainter::Antialiasing);
-  p.setPen(QPen(palette::kBlack, 0.8));
-  p.setBrush(color);
-  p.drawEllipse(QRectF(1.5, 1.5, 9.0, 9.0));
-  return QIcon(pm);
-}
 }  // namespace
 
 BlowSummary BlowSummary::of(const ProjectBlow& blow, int index) {
@@ -95,8 +81,7 @@ QVariant BlowListModel::data(const QModelIndex& index, int role) const {
   if (index.column() == Id) {
     if (role == Qt::DisplayRole) return b.id;
     const bool flagged = b.dataQuality && *b.dataQuality != QualityStatus::Pass;
-    if (role == Qt::DecorationRole && flagged)
-      return lightIcon(*b.dataQuality == QualityStatus::Fail ? palette::kRed : palette::kOrange);
+    if (role == Qt::DecorationRole && flagged) return statusLight(statusColor(*b.dataQuality), 12);
     if (role == Qt::ToolTipRole && b.dataQuality) return QStringLiteral("Data quality: %1").arg(b.dataQualityText);
     return {};
   }

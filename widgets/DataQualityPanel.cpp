@@ -3,43 +3,20 @@
 #include <cmath>
 
 #include <QHeaderView>
-#include <QIcon>
 #include <QLabel>
-#include <QPainter>
-#include <QPixmap>
 #include <QSignalBlocker>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
 #include "widgets/Palette.h"
+#include "widgets/StatusLight.h"
 
 namespace dm {
 
 namespace {
 
-QColor lightColor(QualityStatus s) {
-  switch (s) {
-    case QualityStatus::Pass:
-      return palette::kGreen;
-    case QualityStatus::Warn:
-      return palette::kOrange;
-    case QualityStatus::Fail:
-      return palette::kRed;
-  }
-  return palette::kGrey;
-}
-
 //! A round traffic light; grey when the check could not judge (NaN value).
-QIcon light(QualityStatus s, bool judged) {
-  QPixmap pm(14, 14);
-  pm.fill(Qt::transparent);
-  QPainter p(&pm);
-  p.setRenderHint(QPainter::Antialiasing);
-  p.setPen(QPen(palette::kBlack, 0.8));
-  p.setBrush(judged ? lightColor(s) : palette::kGrey);
-  p.drawEllipse(QRectF(1.5, 1.5, 11.0, 11.0));
-  return QIcon(pm);
-}
+QIcon light(QualityStatus s, bool judged) { return statusLight(judged ? statusColor(s) : palette::kGrey, 14); }
 
 }  // namespace
 
@@ -105,7 +82,7 @@ void DataQualityPanel::setReport(const QualityReport& report, const QString& tit
     auto* status =
         new QTableWidgetItem(judged || c.status != QualityStatus::Pass ? QString::fromStdString(toString(c.status))
                                                                        : QStringLiteral("not judged"));
-    status->setForeground(judged ? lightColor(c.status) : palette::kGrey);
+    status->setForeground(judged ? statusColor(c.status) : palette::kGrey);
     m_table->setItem(row, Status, status);
     auto* value = new QTableWidgetItem(valueText(c.value, c.unit));
     value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

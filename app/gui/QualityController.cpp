@@ -11,8 +11,8 @@
 #include "SolutionsController.h"
 #include "quality/QualityScreen.h"
 #include "widgets/DataQualityPanel.h"
-#include "widgets/Palette.h"
 #include "widgets/ResultsView.h"
+#include "widgets/StatusLight.h"
 #include "widgets/TraceView.h"
 
 namespace dm {
@@ -68,9 +68,7 @@ void QualityController::blowShown() {
                r.blow.empty() ? QString() : QStringLiteral(", blow ") + QString::fromStdString(r.blow).toHtmlEscaped(),
                text.toHtmlEscaped()));
   const QualityStatus overall = m_report.overall();
-  const QColor color = overall == QualityStatus::Fail   ? palette::kRed
-                       : overall == QualityStatus::Warn ? palette::kOrange
-                                                        : palette::kGreen;
+  const QColor color = statusColor(overall);
   m_status->setText(
       QStringLiteral("<span style=\"color:%1\">\u25CF</span> %2").arg(color.name(), text.toHtmlEscaped()));
   m_status->setToolTip(QStringLiteral("Data-quality screening of this blow (View \u2192 Data quality)"));
