@@ -19,7 +19,7 @@ echo "== core and CLI tests under ASan + UBSan"
 # property cases, the doctor on its 19-record set and two CLI diagnoses) take about 30 CPU minutes under
 # the sanitizers and repeat code paths that the other
 # tests already drive (generator, matcher, CLI).
-slow='RecoveryStudy\.|ThesisTwinsCli\.|CliMatch\.BatchOfTwentyRecords|MatchRecovery\.AutoRecovers|Property\.ThesisRoutine|DoctorRecovery\.|CliDiagnose\.(Writes|Screens)|CliEffect\.MatchWith'
+slow='RecoveryStudy\.|ThesisTwinsCli\.|PileModels/ThesisTwinsBatch\.|CliMatch\.BatchOfTwentyRecords|MatchRecovery\.AutoRecovers|Property\.ThesisRoutine|DoctorRecovery\.|DoctorCancel\.|CliDiagnose\.(Writes|Screens)|CliEffect\.MatchWith'
 (cd "$build" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest -L core -E "$slow" --output-on-failure -j "$jobs" --timeout 900)
 echo "== fuzz smoke (${DM_FUZZ_SECONDS:-60} s per harness)"

@@ -49,12 +49,13 @@ void registerDiagnose(CLI::App& app) {
   auto unitsText = std::make_shared<std::string>("si");
   auto curves = std::make_shared<bool>(false);
   auto candidates = std::make_shared<std::string>();
-  auto pileModel = std::make_shared<std::string>("lumped");  // DiagnoseParams' default, see there
+  auto pileModel = std::make_shared<std::string>("characteristics");  // DiagnoseParams' default, see there
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--json", *json, "write the diagnosis as JSON (keys in README)");
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 100));
   cmd->add_option("--units", *unitsText, "units of the printed summary: si (default) or us");
-  cmd->add_option("--pile-model", *pileModel, "lumped (default for the doctor, App. A1) or characteristics")
+  cmd->add_option("--pile-model", *pileModel,
+                  "characteristics (default, 48 cells over L/c) or lumped (App. A1, 60 masses)")
       ->check(CLI::IsMember({"characteristics", "lumped"}));
   cmd->add_flag("--curves", *curves, "add the overlay curves (measured, baseline, final force) to the JSON");
   cmd->add_option("--candidates", *candidates,

@@ -1,5 +1,6 @@
 #include "AnalysisController.h"
 
+#include <algorithm>
 #include <exception>
 #include <stdexcept>
 #include <utility>
@@ -83,6 +84,10 @@ AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QM
     m_pileModelActions->addAction(a);
     connect(a, &QAction::triggered, this, [this, k = kind] { setPileModel(k); });
   }
+  QAction* embedment = analysis->addAction(QStringLiteral("&Embedment\u2026"));
+  embedment->setObjectName(QStringLiteral("actionEmbedment"));
+  embedment->setStatusTip(QStringLiteral("Length of the pile in the soil, for automatic matches"));
+  connect(embedment, &QAction::triggered, this, &AnalysisController::editEmbedmentWithDialog);
   analysis->addSeparator();
   QAction* loadTest = analysis->addAction(QStringLiteral("Open field &load test\u2026"));
   connect(loadTest, &QAction::triggered, this, &AnalysisController::openLoadTestWithDialog);
@@ -128,6 +133,7 @@ AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QM
 AnalysisController::~AnalysisController() = default;
 
 void AnalysisController::setUnitSystem(units::System system) {
+  m_units = system;
   m_static->setUnitSystem(system);
   m_monitor->setUnitSystem(system);
   m_doctor->setUnitSystem(system);
@@ -150,6 +156,30 @@ void AnalysisController::setBlow(const Record& record, const QString& path, cons
 void AnalysisController::setPileModel(PileModelKind kind) {
   for (QAction* a : m_pileModelActions->actions()) a->setChecked(a->data().toInt() == static_cast<int>(kind));
   m_pileModel = kind;
+  DiagnoseParams doctor = m_doctor->params();  // the doctor follows the same setting
+  doctor.pileModel = kind;
+  m_doctor->setParams(doctor);
+}
+
+void AnalysisController::setEmbedment(std::optional<double> embedment_m) { m_embedment_m = embedment_m; }
+
+void AnalysisController::editEmbedmentWithDialog() {
+  const bool us = m_units == units::System::US;
+  const double unit = us ? units::ft : 1.0;
+  const double length = m_blow ? m_blow->pile.length() : 0.0;
+  bool ok = false;
+  const double value =
+      QInputDialog::getDouble(m_window, QStringLiteral("Embedment"),
+                              QStringLiteral("Length of the pile in the soil (%1; pile below the gauges: %2 %1).\n"
+                                             "0: not given, the soil acts from the second element down (thesis, A3.6).")
+                                  .arg(us ? QStringLiteral("ft") : QStringLiteral("m"))
+                                  .arg(length / unit, 0, 'f', 2),
+                              m_embedment_m.value_or(0.0) / unit, 0.0, 1e4, 2, &ok);
+  if (!ok) return;
+  const std::optional<double> e = value > 0.0 ? std::optional<double>(value * unit) : std::nullopt;
+  if (e == m_embedment_m) return;
+  m_embedment_m = e;
+  Q_EMIT embedmentEdited(e);
 }
 
 bool AnalysisController::startMatch(const QString& method) {
@@ -160,6 +190,8 @@ bool AnalysisController::startMatch(const QString& method) {
   } catch (const std::invalid_argument&) {
     return false;
   }
+  // The embedment shapes the optimizer's soil (BlowMatcher); the thesis routine keeps the thesis's soil.
+  if (request.method == MatchMethod::Auto) request.embedment_m = m_embedment_m;
   return startMatch(request);
 }
 
@@ -175,6 +207,7 @@ bool AnalysisController::startMatch(const MatchRequest& request) {
     ForwardModelParams fp;
     fp.elements = request.elements;
     fp.pileModel = request.method == MatchMethod::Thesis ? PileModelKind::Lumped : request.pileModel;
+    if (request.embedment_m) fp.soilTop_m = std::max(0.0, m_blow->pile.length() - *request.embedment_m);
     m_monitor->setBlow(*m_blow, fp);
   } catch (const std::invalid_argument& e) {
     m_window->statusBar()->showMessage(QStringLiteral("Cannot match: %1").arg(e.what()));

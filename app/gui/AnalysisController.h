@@ -68,6 +68,11 @@ class AnalysisController : public QObject {
   //! The pile model of new automatic matches and diagnoses (Analysis \u2192 Pile model; saved in the project).
   [[nodiscard]] PileModelKind pileModel() const { return m_pileModel; }
   void setPileModel(PileModelKind kind);
+  //! The embedment of the current blow (ProjectBlow::embedment_m; not given: the thesis's soil, A3.6),
+  //! used by automatic matches (MatchRequest::embedment_m). Set by the project when a blow is shown;
+  //! Analysis \u2192 Embedment edits it (embedmentEdited).
+  [[nodiscard]] const std::optional<double>& embedment() const { return m_embedment_m; }
+  void setEmbedment(std::optional<double> embedment_m);
   //! The static view in the dock.
   [[nodiscard]] StaticView* staticView() const { return m_static; }
   //! The dock holding the static view.
@@ -87,11 +92,14 @@ class AnalysisController : public QObject {
   void matchStarted();
   //! A match finished and its results are shown.
   void matchShown();
+  //! The user set the current blow's embedment (Analysis \u2192 Embedment).
+  void embedmentEdited(std::optional<double> embedment_m);
 
  private:
   void showReport(const MatchReport& report);
   void updateActions();
   void openLoadTestWithDialog();
+  void editEmbedmentWithDialog();
   void showCalculators();
   void exportFigureWithDialog();
   void exportReportWithDialog();
@@ -123,6 +131,8 @@ class AnalysisController : public QObject {
   QString m_loadTestPath;
   PileModelKind m_pileModel = PileModelKind::Characteristics;
   QActionGroup* m_pileModelActions = nullptr;
+  std::optional<double> m_embedment_m;
+  units::System m_units = units::System::SI;
   std::shared_ptr<const MatchReport> m_report;
 };
 

@@ -207,6 +207,7 @@ void BlowController::startBlow(int index) {
   MatchRequest request = m_template;
   request.method = MatchMethod::Auto;  // the warm start applies to the optimizer only
   request.start = start;
+  request.embedment_m = blows[static_cast<std::size_t>(index)].embedment_m;  // each blow's own
   m_requests.push_back(request);
   const int total = static_cast<int>(blows.size());
   m_fraction = std::max(m_fraction, static_cast<double>(index) / total);

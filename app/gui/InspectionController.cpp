@@ -50,11 +50,7 @@ InspectionController::InspectionController(MainWindow* window, SolutionsControll
 }
 
 ForwardModelParams InspectionController::forwardParams(const Solution& s) {
-  // As matched: the defaults of matching with the solution's element count.
-  ForwardModelParams fp;
-  fp.elements = s.soil.size();
-  fp.pileModel = s.pileModel;  // re-analysed on the model it was found with
-  return fp;
+  return forwardParamsOf(s);  // as matched: its pile model and soil top
 }
 
 void InspectionController::setUnitSystem(units::System system) {

@@ -157,6 +157,14 @@ void MainWindow::createActions() {
   m_blows = new BlowController(this, m_projects, m_analysis, m_solutions);
   m_inspection = new InspectionController(this, m_solutions, m_tabs, edit);
   connect(m_projects, &ProjectController::fileUsed, m_recent, &RecentFiles::add);
+  // The shown blow's embedment reaches new automatic matches; edits go back into the project.
+  connect(m_projects, &ProjectController::currentBlowChanged, m_analysis, [this](int index) {
+    const auto& blows = m_projects->project().blows;
+    m_analysis->setEmbedment(index >= 0 && index < static_cast<int>(blows.size())
+                                 ? blows[static_cast<std::size_t>(index)].embedment_m
+                                 : std::nullopt);
+  });
+  connect(m_analysis, &AnalysisController::embedmentEdited, m_projects, &ProjectController::setEmbedment);
   connect(this, &MainWindow::blowEdited, m_inspection, &InspectionController::refresh);
   m_traces = new TraceController(this, view);
   m_quality = new QualityController(this, view);

@@ -139,6 +139,14 @@ void ProjectController::setSolutions(int index, std::vector<ProjectSolution> sol
   Q_EMIT solutionsChanged(index);
 }
 
+void ProjectController::setEmbedment(std::optional<double> embedment_m) {
+  if (m_current < 0 || m_current >= static_cast<int>(m_project.blows.size())) return;
+  std::optional<double>& e = m_project.blows[static_cast<std::size_t>(m_current)].embedment_m;
+  if (e == embedment_m) return;
+  e = embedment_m;
+  markModified();
+}
+
 Project ProjectController::savedProject() const {
   Project p = m_project;
   if (p.name.empty()) p.name = QFileInfo(m_window->recordPath()).completeBaseName().toStdString();

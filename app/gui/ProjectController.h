@@ -4,6 +4,7 @@
 //! opened on its own as a one-blow project, the shown blow, solutions per blow, save and save as
 //! (atomic), and an autosave timer writing the recovery file (core/project/ProjectAutosave).
 
+#include <optional>
 #include <vector>
 
 #include <QObject>
@@ -57,6 +58,9 @@ class ProjectController : public QObject {
   [[nodiscard]] int currentBlow() const { return m_current; }
   //! Replaces the solutions of blow \p index; \p userEdit marks the project modified.
   void setSolutions(int index, std::vector<ProjectSolution> solutions, bool userEdit = true);
+  //! Sets the embedment of the shown blow (ProjectBlow::embedment_m; nullopt: not given) and marks the
+  //! project modified.
+  void setEmbedment(std::optional<double> embedment_m);
   //! The project file being edited (empty: none yet).
   [[nodiscard]] const QString& projectPath() const { return m_path; }
   //! Unsaved changes since the last open or save.

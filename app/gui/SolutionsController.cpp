@@ -71,9 +71,7 @@ bool SolutionsController::evaluateMissing(std::vector<ProjectSolution>& solution
   for (ProjectSolution& s : solutions) {
     if (s.hasResults || !m_window->hasRecord()) continue;
     try {
-      ForwardModelParams fp;
-      fp.elements = s.soil.size();
-      fp.pileModel = s.pileModel;
+      const ForwardModelParams fp = forwardParamsOf(s);
       s.precompression_N = m_window->blow().precompression_N;
       const SolutionSignals sig = simulateSolution(m_window->blow(), s, fp);
       s.quality = sig.quality;

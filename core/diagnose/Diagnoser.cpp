@@ -206,11 +206,18 @@ std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
   if (d.chosen.empty()) {
     const CandidateResult* best =
         d.rounds.empty() || d.rounds.front().candidates.empty() ? nullptr : &d.rounds.front().candidates.front();
-    s << "No effect of the catalogue improves the match significantly";
-    if (best)
-      s << " (best: " << toString(best->effect.kind) << ", removing " << percent(best->roundImprovement)
-        << " of the gap with a BIC gain of " << best->score << "; needed " << p.minScore << " and "
-        << percent(p.minImprovement) << ")";
+    if (d.windows.empty()) {
+      s << "No effect is chosen where the model agrees with the measurement within the noise";
+      if (best)
+        s << " (best: " << toString(best->effect.kind) << ", removing " << percent(best->roundImprovement)
+          << " of the gap with a BIC gain of " << best->score << ")";
+    } else {
+      s << "No effect of the catalogue improves the match significantly";
+      if (best)
+        s << " (best: " << toString(best->effect.kind) << ", removing " << percent(best->roundImprovement)
+          << " of the gap with a BIC gain of " << best->score << "; needed " << p.minScore << " and "
+          << percent(p.minImprovement) << ")";
+    }
     s << ": the thesis's model suffices for this blow.";
     return s.str();
   }
@@ -262,6 +269,8 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
   fp.elements = params.elements;
   fp.minPileMasses = params.pileMasses;
   fp.pileModel = params.pileModel;
+  if (params.pileModel == PileModelKind::Characteristics && params.characteristicsCells > 0.0)
+    fp.cellTime_s = characteristicsCellTime(blow, params.characteristicsCells);
   const ForwardModel model(blow, fp);
   fp.pileModel = PileModelKind::Lumped;
   fp.minPileMasses = ForwardModelParams{}.minPileMasses;
@@ -326,7 +335,9 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
       if (std::find(chosenKinds.begin(), chosenKinds.end(), k) == chosenKinds.end()) todo.push_back(k);
     if (todo.empty()) break;
     std::vector<Fit> fits(todo.size());
-    std::vector<bool> done(todo.size(), false);
+    // One byte per candidate: std::vector<bool> packs them into shared words, and the workers write them
+    // concurrently (a data race, issue #17; DiagnoseTest.ScreeningThreadsKeepEveryFinishedCandidate).
+    std::vector<unsigned char> done(todo.size(), 0);
     auto work = [&](std::size_t first, std::size_t stride) {
       for (std::size_t i = first; i < todo.size(); i += stride) {
         if (cancelled()) return;
@@ -336,7 +347,7 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
                                                            params.scanPoints, d.windows, params.starts);
         fits[i] =
             multiStartRefit(model, kinds, current, starts, params.startIterations, params.fitIterations, progress);
-        done[i] = true;
+        done[i] = 1;
       }
     };
     const auto nt = static_cast<std::size_t>(std::min<int>(threads, static_cast<int>(todo.size())));
@@ -360,7 +371,11 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
       const double extra = std::max<double>(1.0, static_cast<double>(effectInfo(c.effect.kind).parameters.size()));
       c.score = kEff * std::log(current.rss / std::max(fits[i].rss, 1e-300)) - extra * std::log(kEff);
       c.material = c.effect.material(blow.pile.length());
-      c.significant = c.score > params.minScore && c.roundImprovement >= params.minImprovement && c.material;
+      // Only where the model disagrees beyond the noise: with no disagreement window the gap is noise that a
+      // flexible effect can fit too (f60_mixed on the characteristics model: hardening, BIC gain 11, 55 %
+      // of a gap of MQ 0.005 with the Error Delta curve inside its noise everywhere).
+      c.significant =
+          c.score > params.minScore && c.roundImprovement >= params.minImprovement && c.material && !d.windows.empty();
       r.candidates.push_back(c);
     }
     std::sort(r.candidates.begin(), r.candidates.end(),

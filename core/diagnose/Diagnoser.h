@@ -23,10 +23,16 @@ struct DiagnoseParams {
   //! The cost grows with the square of the masses (the time step shrinks with them).
   int pileMasses = 60;
   //! The pile model of the base fit, the screening and the refits (the thesis routine's prediction is
-  //! lumped, as in matching). pileMasses applies to the lumped model only. Lumped by default for now: the
-  //! screening thresholds were set on it, and on the characteristics model the hidden-effect set named 9
-  //! of 12 effects first (10 on the lumped model) with one false positive (issue #16 keeps this open).
-  PileModelKind pileModel = PileModelKind::Lumped;
+  //! lumped, as in matching). pileMasses applies to the lumped model only. Characteristics by default, as
+  //! matching: on data/doctor/ (generated lumped at 300 elements, so another model) it names 10 of the 12
+  //! hidden effects first with no false positive, as the lumped doctor does on its own model family
+  //! (DoctorRecovery, README "The doctor").
+  PileModelKind pileModel = PileModelKind::Characteristics;
+  //! Characteristics model: cells over L/c at least (characteristicsCellTime); 0: matching's 96. The
+  //! doctor refits the model some 200 times per blow, and 48 cells (5 nodes per soil element at N = 10)
+  //! keep it within its 10 s budget (DiagnoseBench): on data/doctor/ 48 and 96 cells name the same
+  //! effects, and the recovery study of matching found 48 cells no worse for the split (ForwardModel.h).
+  double characteristicsCells = 48.0;
   int maxRounds = 3;
   //! A candidate is significant when its BIC gain exceeds minScore ("strong evidence", Kass and Raftery)
   //! and it removes at least minImprovement of the round's gap (MQ).

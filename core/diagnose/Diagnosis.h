@@ -22,7 +22,8 @@ struct CandidateResult {
   double roundImprovement = 0.0;  //!< fraction of this round's starting gap removed
   double score = 0.0;             //!< BIC gain over the round's model (> 0 is better)
   bool material = true;           //!< the fitted effect is larger than its negligible range (EffectParameter)
-  bool significant = false;       //!< score > minScore, roundImprovement >= minImprovement and material
+  bool significant = false;       //!< score > minScore, roundImprovement >= minImprovement, material, and the
+                                  //!< baseline disagrees somewhere beyond the noise (a window)
   Solution solution;              //!< the refitted soil
 };
 

@@ -13,7 +13,9 @@ std::optional<ForwardModel> changedPileModel(const ForwardModel& base, const Mod
   if (!effects.has(EffectKind::ImpedanceChange)) return std::nullopt;
   BlowSignals blow = base.blow();
   blow.pile = effects.pile(base.blow().pile);  // Z and L/c of the record stay the nominal ones
-  return ForwardModel(blow, base.params());
+  ForwardModelParams params = base.params();
+  params.blendSegmentBoundaries = true;  // x is fitted: the model must move with it
+  return ForwardModel(blow, params);
 }
 
 SoilModel effectSoil(const ForwardModel& fm, const SoilParameters& soil, const ModelEffects& effects) {

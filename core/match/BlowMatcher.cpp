@@ -102,6 +102,7 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
     rep.status = opt.stopReason;
   }
   rep.solution.pileModel = model.pileModel();
+  rep.solution.soilTop_m = model.params().soilTop_m;
   rep.elementDepth_m.resize(static_cast<std::size_t>(request.elements));
   rep.elementTopDepth_m.resize(static_cast<std::size_t>(request.elements));
   for (int e = 0; e < request.elements; ++e) {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "match/Solution.h"
 #include "pile/CharacteristicsMesh.h"
 #include "solver/CharacteristicsSolver.h"
 #include "solver/FreePile.h"
@@ -54,11 +55,19 @@ double analysisEnd(const BlowSignals& blow, double windowEndLc = 4.0) {
 }
 }  // namespace
 
-double characteristicsCellTime(const BlowSignals& blow) {
+ForwardModelParams forwardParamsOf(const Solution& solution) {
+  ForwardModelParams fp;
+  fp.elements = solution.soil.size();
+  fp.pileModel = solution.pileModel;
+  fp.soilTop_m = solution.soilTop_m;
+  return fp;
+}
+
+double characteristicsCellTime(const BlowSignals& blow, double minCells) {
   const double lc = blow.travelTime_s;
   double cell = 2.0 * blow.sampleInterval();
   if (blow.tMaxVelocity_s > 0.0) cell = std::min(cell, blow.tMaxVelocity_s / 8.0);
-  if (lc > 0.0) cell = std::min(cell, lc / kMinCellsPerTravelTime);
+  if (lc > 0.0 && minCells > 0.0) cell = std::min(cell, lc / minCells);
   return cell;
 }
 
@@ -74,9 +83,9 @@ ForwardModel::ForwardModel(const BlowSignals& blow, ForwardModelParams params)
   } else {
     m_sub = 0;
     const double cell = params.cellTime_s > 0.0 ? params.cellTime_s : characteristicsCellTime(blow);
-    CharacteristicsMesh mesh = CharacteristicsMesh::build(blow.pile, cell);
-    if (mesh.nodes() < 2 * params.elements)
-      mesh = CharacteristicsMesh::build(blow.pile, mesh.travelTime() / (2 * params.elements));
+    const auto build = params.blendSegmentBoundaries ? &CharacteristicsMesh::buildBlended : &CharacteristicsMesh::build;
+    CharacteristicsMesh mesh = build(blow.pile, cell);
+    if (mesh.nodes() < 2 * params.elements) mesh = build(blow.pile, mesh.travelTime() / (2 * params.elements));
     m_pile = mesh.asLumpedPile();
     m_solver = std::make_shared<CharacteristicsSolver>(mesh, solverParams(params, duration, true));
     m_forceOnlySolver = std::make_shared<CharacteristicsSolver>(mesh, solverParams(params, duration, false));

@@ -35,6 +35,11 @@ struct ForwardModelParams {
   PileModelKind pileModel = PileModelKind::Characteristics;
   //! Characteristics cell travel time, s; 0 takes it from the record (characteristicsCellTime()).
   double cellTime_s = 0.0;
+  //! Characteristics only: segment boundaries at their exact travel time, a cell across one blended
+  //! (CharacteristicsMesh::buildBlended), so that the model moves smoothly with a boundary's depth. Set
+  //! for the doctor's impedance_change, whose depth x is fitted: on build()'s grid the fit cannot move
+  //! x within a cell (a zero difference quotient).
+  bool blendSegmentBoundaries = false;
   //! End of the matching window in L/c after t_m. The thesis stops at 4L/c (A3.75); matching the
   //! unloading that follows separates toe from skin resistance (the toe carries no tension, C.5).
   double windowEnd_Lc = 4.0;
@@ -59,7 +64,14 @@ struct ForwardModelParams {
 //! known distribution). Where it binds it costs 4x the cells and 4x the steps of 24 cells; with the solver's
 //! vectorized skin loop BM_AutoMatch/10 is still faster than at 34d4395 (README, "Pile models").
 inline constexpr double kMinCellsPerTravelTime = 96.0;
-double characteristicsCellTime(const BlowSignals& blow);
+//! \p minCells: the cells over L/c at least (matching's kMinCellsPerTravelTime unless a caller states why).
+double characteristicsCellTime(const BlowSignals& blow, double minCells = kMinCellsPerTravelTime);
+
+struct Solution;
+//! The forward model that re-analyses \p solution as it was found: its element count, pile model and soil
+//! top (an embedment), the other settings at matching's defaults. The one place of that rule (editor,
+//! solutions list, report, CLI).
+ForwardModelParams forwardParamsOf(const Solution& solution);
 
 class ForwardModel {
  public:

@@ -18,6 +18,9 @@ struct Solution {
   std::string method;  //!< "auto", "thesis", "inspection"
   //! The pile model the solution was found and evaluated with (re-analyses use the same).
   PileModelKind pileModel = PileModelKind::Characteristics;
+  //! Depth below the gauges where its soil starts (ForwardModelParams::soilTop_m, from an embedment), m;
+  //! < 0: not given (A3.6). Re-analyses use the same (forwardParamsOf).
+  double soilTop_m = -1.0;
   SoilParameters soil;
   double precompression_N = 0.0;
   MatchQuality quality;

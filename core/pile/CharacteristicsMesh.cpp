@@ -47,6 +47,63 @@ CharacteristicsMesh CharacteristicsMesh::build(const PileModel& pile, double max
   return m;
 }
 
+CharacteristicsMesh CharacteristicsMesh::buildBlended(const PileModel& pile, double maxCellTime_s) {
+  if (pile.empty()) throw std::invalid_argument("characteristics mesh: empty pile model");
+  if (!(maxCellTime_s > 0.0) || !std::isfinite(maxCellTime_s))
+    throw std::invalid_argument("characteristics mesh: the cell travel time must be positive");
+  const double travel = pile.travelTime();
+  const long cells = std::max(1L, std::lround(travel / maxCellTime_s));
+  if (cells > 20000)
+    throw std::invalid_argument("characteristics mesh: more than 20000 cells (cell time " +
+                                std::to_string(maxCellTime_s) + " s)");
+  const int total = static_cast<int>(cells);
+  const auto& segs = pile.segments();
+  CharacteristicsMesh m;
+  m.dt = travel / total;
+  m.cellLength_m.resize(total);
+  m.cellImpedance.resize(total);
+  m.cellWaveSpeed.resize(total);
+  m.cellArea_m2.resize(total);
+  m.cellModulus_Pa.resize(total);
+  m.nodeDepth_m.resize(total + 1);
+  m.nodeDepth_m(0) = 0.0;
+  std::size_t k = 0;
+  double segTop_s = 0.0;  // travel time to the top of segment k
+  for (int j = 0; j < total; ++j) {
+    const double a = j * m.dt;
+    const double b = j + 1 == total ? travel : (j + 1) * m.dt;
+    double length = 0.0, zTime = 0.0, eaTime = 0.0;
+    // Segments overlapping [a, b] in travel time; k only moves down.
+    while (k + 1 < segs.size() && segTop_s + segs[k].length_m / segs[k].waveSpeed() <= a) {
+      segTop_s += segs[k].length_m / segs[k].waveSpeed();
+      ++k;
+    }
+    std::size_t q = k;
+    double top = segTop_s;
+    while (q < segs.size()) {
+      const double bottom = q + 1 == segs.size() ? travel : top + segs[q].length_m / segs[q].waveSpeed();
+      const double part = std::min(b, bottom) - std::max(a, top);
+      if (part > 0.0) {
+        length += segs[q].waveSpeed() * part;
+        zTime += segs[q].impedance() * part;
+        eaTime += segs[q].modulus_Pa * segs[q].area_m2 * part;
+      }
+      if (bottom >= b) break;
+      top = bottom;
+      ++q;
+    }
+    const double span = b - a;
+    m.cellLength_m(j) = length;
+    m.cellImpedance(j) = zTime / span;
+    m.cellWaveSpeed(j) = length / span;
+    m.cellModulus_Pa(j) = segs[k].modulus_Pa;  // stresses use the area below; EA is what matters
+    m.cellArea_m2(j) = eaTime / span / m.cellModulus_Pa(j);
+    m.nodeDepth_m(j + 1) = m.nodeDepth_m(j) + length;
+  }
+  m.nodeDepth_m(total) = pile.length();
+  return m;
+}
+
 LumpedPile CharacteristicsMesh::asLumpedPile() const {
   const int n = nodes();
   LumpedPile p;

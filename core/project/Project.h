@@ -58,9 +58,10 @@ struct Project {
   //! force/velocity shift). 3: full solutions (S_p, quality, max D, ranges, preferred flag). 4: the pile
   //! model, of the project (new analyses) and of each solution (v3 solutions were lumped). 5: the blow's
   //! embedment_m (written only when given) and its drift and calibration options ("conditioning", written
-  //! when there are any); a v4 blow has neither, so its migration adds nothing. Older files are migrated on
-  //! reading (ProjectFile).
-  static constexpr int kVersion = 5;
+  //! when there are any); a v4 blow has neither, so its migration adds nothing. 6: each solution's
+  //! soil_top_m (Solution::soilTop_m, written only when given). Older files are migrated on reading
+  //! (ProjectFile).
+  static constexpr int kVersion = 6;
   std::string name;
   units::System units = units::System::SI;
   PileModelKind pileModel = PileModelKind::Characteristics;  //!< the pile model of new analyses

@@ -126,6 +126,8 @@ class Parser {
           if (sol.is_object()) sol["pile_model"] = "lumped";
       }
     // v4 -> v5: the optional blow key embedment_m; a v4 blow has none (not given), nothing to add.
+    // v5 -> v6: the optional solution key soil_top_m (its soil top from an embedment); a v5 solution has
+    // none: matched without an embedment, as the GUI did then.
     j["version"] = Project::kVersion;
   }
 
@@ -290,7 +292,9 @@ class Parser {
         const std::string w = where + ".solutions[" + std::to_string(k) + "]";
         const json& s = b["solutions"][k];
         if (!s.is_object()) fail(0, w + ": expected an object");
-        allowOnly(s, w, {"name", "method", "preferred", "S0_N", "quake_m", "damping_Nspm", "results", "pile_model"});
+        allowOnly(
+            s, w,
+            {"name", "method", "preferred", "S0_N", "quake_m", "damping_Nspm", "results", "pile_model", "soil_top_m"});
         ProjectSolution sol;
         sol.name = optString(s, "name", "solution " + std::to_string(k + 1), w);
         sol.method = optString(s, "method", "inspection", w);
@@ -298,6 +302,10 @@ class Parser {
           sol.pileModel = parsePileModelKind(optString(s, "pile_model", "characteristics", w));
         } catch (const std::invalid_argument& e) {
           fail(0, w + ".pile_model: " + e.what());
+        }
+        if (const std::optional<double> top = optNumber(s, "soil_top_m", w)) {
+          if (!(*top >= 0.0)) fail(0, w + ".soil_top_m: expected a depth >= 0 or null");
+          sol.soilTop_m = *top;
         }
         if (!s.contains("preferred") || !s["preferred"].is_boolean()) fail(0, w + ".preferred: expected true or false");
         sol.preferred = s["preferred"].get<bool>();
@@ -346,14 +354,16 @@ json solutionJson(const ProjectSolution& s) {
                {"iterations", s.iterations},
                {"runtime_s", s.runtime_s}};
   }
-  return {{"name", s.name},
-          {"method", s.method},
-          {"pile_model", toString(s.pileModel)},
-          {"preferred", s.preferred},
-          {"S0_N", arr(s.soil.ultimate_N)},
-          {"quake_m", arr(s.soil.quake_m)},
-          {"damping_Nspm", arr(s.soil.damping_Nspm)},
-          {"results", results}};
+  json out = {{"name", s.name},
+              {"method", s.method},
+              {"pile_model", toString(s.pileModel)},
+              {"preferred", s.preferred},
+              {"S0_N", arr(s.soil.ultimate_N)},
+              {"quake_m", arr(s.soil.quake_m)},
+              {"damping_Nspm", arr(s.soil.damping_Nspm)},
+              {"results", results}};
+  if (s.soilTop_m >= 0.0) out["soil_top_m"] = s.soilTop_m;  // only when given
+  return out;
 }
 
 //! A path as stored: relative to \p folder (also with ".."), so that a project folder can move together

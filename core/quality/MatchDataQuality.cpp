@@ -19,7 +19,7 @@ MatchDataQuality MatchDataQuality::assess(const Record& record, const BlowSignal
   in.fmx_N = PdaQuantities::compute(blow, nullptr).fmx_N;
   if (solution.soil.size() > 0) {
     in.toeQuake_m = solution.soil.quake_m(solution.soil.size() - 1);
-    ForwardModelParams fp;
+    ForwardModelParams fp = forwardParamsOf(solution);  // the toe moved as in the solution's own model
     fp.elements = elements;
     const SolutionSignals sig = simulateSolution(blow, solution, fp);
     if (sig.toeDisplacement_m.size() > 0) in.maxToeDisplacement_m = sig.toeDisplacement_m.maxCoeff();

@@ -16,9 +16,8 @@ BlowReportData completeBlowReport(const Record& record, const std::string& recor
   d.delta = measuredDelta(blow);
   d.request = request;
   d.match = match;
-  ForwardModelParams fp;
+  ForwardModelParams fp = forwardParamsOf(match.solution);
   fp.elements = request.elements;
-  fp.pileModel = match.solution.pileModel;
   d.signals = simulateSolution(blow, match.solution, fp);
   fp.pileModel = PileModelKind::Lumped;  // the thesis routine's own model (App. A1)
   const ForwardModel model(blow, fp);

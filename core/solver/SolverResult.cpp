@@ -1,5 +1,6 @@
 #include "solver/SolverResult.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace dm {
@@ -21,9 +22,16 @@ const char* toString(SolverStatus status) {
 void validateSolverInput(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::VectorXd>& input) {
   if (t.size() != input.size()) throw std::invalid_argument("solver input: time and value sizes differ");
   if (t.size() < 2) throw std::invalid_argument("solver input needs at least 2 samples");
-  if (!t.allFinite() || !input.allFinite()) throw std::invalid_argument("solver input contains NaN or Inf");
-  for (Eigen::Index k = 1; k < t.size(); ++k)
-    if (!(t(k) > t(k - 1))) throw std::invalid_argument("solver input time must be strictly increasing");
+  // One pass without branches (the matcher checks the same input on every run), then the rule that failed.
+  const Eigen::Index n = t.size();
+  bool finite = std::isfinite(t(0)) && std::isfinite(input(0));
+  bool increasing = true;
+  for (Eigen::Index k = 1; k < n; ++k) {
+    finite &= std::isfinite(input(k)) && std::isfinite(t(k));
+    increasing &= t(k) > t(k - 1);
+  }
+  if (!finite) throw std::invalid_argument("solver input contains NaN or Inf");
+  if (!increasing) throw std::invalid_argument("solver input time must be strictly increasing");
 }
 
 void SolverResult::start(int points, int stepCount, double step, bool histories) {

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "PhysicsFixtures.h"
 #include "TestHelpers.h"
@@ -246,6 +247,48 @@ TEST(CharacteristicsMesh, RoundsSegmentsToTheCellTimeKeepingLengthAndTravelTime)
   EXPECT_NEAR(lp.mass.sum(), pile.mass(), 1e-9 * pile.mass());
   EXPECT_THROW((void)CharacteristicsMesh::build(pile, 0.0), std::invalid_argument);
   EXPECT_THROW((void)CharacteristicsMesh::build(pile, 1e-9), std::invalid_argument);
+}
+
+// The blended mesh of the doctor's impedance_change (issue #16 regression: on build()'s grid the depth x of
+// the change could not move within a cell, so imp_conc20 was fitted with a zero derivative in x and missed).
+TEST(CharacteristicsMesh, BlendedBoundaryMovesContinuouslyAndKeepsMassLengthAndTravelTime) {
+  const dm::PileSegment upper{8.0, 0.1225, 3.5e10, 2450.0};
+  const dm::PileModel uniform({dm::PileSegment{20.0, 0.1225, 3.5e10, 2450.0}});
+  const double cell = uniform.travelTime() / 48.0;
+  // A uniform pile: the same mesh as build().
+  const CharacteristicsMesh a = CharacteristicsMesh::build(uniform, cell);
+  const CharacteristicsMesh b = CharacteristicsMesh::buildBlended(uniform, cell);
+  ASSERT_EQ(a.cells(), b.cells());
+  for (int j = 0; j < a.cells(); ++j) {
+    EXPECT_NEAR(b.cellLength_m(j), a.cellLength_m(j), 1e-12);
+    EXPECT_NEAR(b.cellImpedance(j), a.cellImpedance(j), 1e-9 * a.cellImpedance(j));
+  }
+  // A section change at x (area x 1.4 below): mass, length and L/c exact for every x, and the cells'
+  // impedances follow x linearly, within a cell too; build() keeps the boundary on the grid, so its
+  // impedances do not move until x crosses half a cell.
+  auto changed = [&](double x) {
+    dm::PileSegment top = upper, bottom = upper;
+    top.length_m = x;
+    bottom.length_m = 20.0 - x;
+    bottom.area_m2 *= 1.4;
+    return dm::PileModel({top, bottom});
+  };
+  auto meshMass = [](const CharacteristicsMesh& m) { return (m.cellImpedance.array() * m.dt).sum(); };
+  const double dx = 20.0 / 48.0;
+  std::vector<double> blended, rounded;
+  for (double x : {8.0, 8.0 + 0.25 * dx, 8.0 + 0.5 * dx}) {
+    const dm::PileModel pile = changed(x);
+    const CharacteristicsMesh m = CharacteristicsMesh::buildBlended(pile, cell);
+    EXPECT_EQ(m.cells(), 48);
+    EXPECT_NEAR(m.length(), pile.length(), 1e-12);
+    EXPECT_NEAR(m.travelTime(), pile.travelTime(), 1e-15);
+    EXPECT_NEAR(meshMass(m), pile.mass(), 1e-9 * pile.mass());
+    blended.push_back(meshMass(m));
+    rounded.push_back(CharacteristicsMesh::build(pile, cell).cellImpedance.sum());
+  }
+  EXPECT_LT(blended[1], blended[0]) << "a deeper change leaves less of the heavier section";
+  EXPECT_NEAR(blended[0] - blended[1], blended[1] - blended[2], 1e-9 * blended[0]);
+  EXPECT_EQ(rounded[0], rounded[1]) << "build() rounds the boundary to the grid";
 }
 
 TEST(CharacteristicsSolver, HalvingTheCellsChangesTheRecordMatchByLessThanOnePercent) {

@@ -10,6 +10,7 @@
 
 #include "CliTestFixture.h"
 #include "TestHelpers.h"
+#include "match/ForwardModel.h"
 #include "project/ProjectFile.h"
 #include "record/RecordError.h"
 #include "record/RecordReader.h"
@@ -84,6 +85,7 @@ class ProjectSchema : public dm::test::CliTestFixture {
     EXPECT_EQ(a.iterations, b.iterations);
     EXPECT_EQ(a.runtime_s, b.runtime_s);
     EXPECT_EQ(a.capacity(), b.capacity());
+    EXPECT_EQ(a.soilTop_m, b.soilTop_m);
   }
   std::string errorOf(const std::string& text) const {
     const fs::path f = m_dir / "bad.dmproj";
@@ -207,4 +209,28 @@ TEST_F(ProjectSchema, VersionFiveEmbedmentRoundTripsAndIsAbsentWhenNotGiven) {
   const fs::path bad = dir / "bad.dmproj";
   std::ofstream(bad, std::ios::binary) << text;
   EXPECT_THROW((void)dm::ProjectFile::read(bad.string()), dm::RecordError);
+}
+
+// Schema 6: each solution's soil top (from an embedment), written only when given; re-analyses take it
+// (forwardParamsOf). A v5 solution has none.
+TEST_F(ProjectSchema, VersionSixSolutionSoilTopRoundTripsAndReachesReanalyses) {
+  dm::Project p = sample();
+  p.blows[0].solutions[1].soilTop_m = 1.25;
+  const fs::path f = m_dir / "soil-top.dmproj";
+  dm::ProjectFile::write(p, f.string());
+  const std::string text = slurp(f);
+  EXPECT_EQ(text.find("soil_top_m"), text.rfind("soil_top_m")) << "written for the one solution that has it";
+  const dm::Project q = dm::ProjectFile::read(f.string());
+  EXPECT_LT(q.blows[0].solutions[0].soilTop_m, 0.0);
+  EXPECT_EQ(q.blows[0].solutions[1].soilTop_m, 1.25);
+  const dm::ForwardModelParams fp = dm::forwardParamsOf(q.blows[0].solutions[1]);
+  EXPECT_EQ(fp.soilTop_m, 1.25);
+  EXPECT_EQ(fp.elements, 10);
+  EXPECT_EQ(fp.pileModel, q.blows[0].solutions[1].pileModel);
+  std::string bad = text;
+  const std::string key = "\"soil_top_m\": 1.25";
+  const auto at = bad.find(key);
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, key.size(), "\"soil_top_m\": -2.0");
+  EXPECT_NE(errorOf(bad).find("soil_top_m"), std::string::npos);
 }

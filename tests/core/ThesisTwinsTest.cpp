@@ -116,8 +116,16 @@ TEST_F(ThesisTwinsCli, BundledTwinsAreWhatTheGeneratorMakes) {
               dm::test::slurp(dm::test::sourcePath("data/twins/twins.dmproj")));
 }
 
-TEST_F(ThesisTwinsCli, BatchOverTheTwinsReproducesTheChapterIIIRegression) {
-  std::string args = "batch --jobs 2 --json \"" + (m_dir / "batch.json").string() + "\"";
+// The twins are generated with the lumped-mass model at 300 elements (data/twins/README.md). Matched with
+// the characteristics model (batch's default) the study has no inverse crime; matched with the lumped
+// model at 40 masses it is the same model family at another resolution, kept and labelled as such.
+class ThesisTwinsBatch : public dm::test::CliTestFixture, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(ThesisTwinsBatch, BatchOverTheTwinsReproducesTheChapterIIIRegression) {
+  const std::string pileModel = GetParam();
+  std::printf("twins (generated: lumped, 300 elements) matched with --pile-model %s: %s\n", pileModel.c_str(),
+              pileModel == "lumped" ? "same model family (40 masses)" : "other model (no inverse crime)");
+  std::string args = "batch --jobs 2 --pile-model " + pileModel + " --json \"" + (m_dir / "batch.json").string() + "\"";
   const auto specs = bundledSpecs();
   for (const auto& s : specs) args += " \"" + dm::test::sourcePath("data/twins/" + stem(s.dataSet) + ".csv") + "\"";
   const auto r = cli(args);
@@ -152,5 +160,8 @@ TEST_F(ThesisTwinsCli, BatchOverTheTwinsReproducesTheChapterIIIRegression) {
   EXPECT_GE(fit.slope(), 0.9);
   EXPECT_LE(fit.slope(), 1.1);
 }
+
+INSTANTIATE_TEST_SUITE_P(PileModels, ThesisTwinsBatch, ::testing::Values("characteristics", "lumped"),
+                         [](const ::testing::TestParamInfo<const char*>& p) { return std::string(p.param); });
 
 }  // namespace
