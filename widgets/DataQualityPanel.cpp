@@ -8,6 +8,7 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "quality/QualityCheckText.h"
 #include "widgets/Palette.h"
 #include "widgets/StatusLight.h"
 
@@ -17,6 +18,20 @@ namespace {
 
 //! A round traffic light; grey when the check could not judge (NaN value).
 QIcon light(QualityStatus s, bool judged) { return statusLight(judged ? statusColor(s) : palette::kGrey, 14); }
+
+//! What the limit column means for this check.
+QString limitToolTip(const QualityCheck& c) {
+  const QString which = c.status == QualityStatus::Fail ? QStringLiteral("fail") : QStringLiteral("warn");
+  switch (c.rule) {
+    case LimitRule::AtMost:
+      return QStringLiteral("The %1 limit: the value may be at most this.").arg(which);
+    case LimitRule::AtLeast:
+      return QStringLiteral("The %1 limit: the value must be at least this.").arg(which);
+    case LimitRule::Within:
+      return QStringLiteral("The %1 band: the value must lie within it.").arg(which);
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -44,14 +59,6 @@ DataQualityPanel::DataQualityPanel(QWidget* parent) : QWidget(parent) {
   layout->addWidget(m_message);
   connect(m_table, &QTableWidget::itemSelectionChanged, this, &DataQualityPanel::rowSelected);
   clear();
-}
-
-QString DataQualityPanel::valueText(double value, const std::string& unit) {
-  if (!std::isfinite(value)) return QStringLiteral("\u2014");
-  if (unit == "s") return QStringLiteral("%1 ms").arg(value * 1e3, 0, 'g', 3);
-  if (unit == "Hz") return QStringLiteral("%1 kHz").arg(value * 1e-3, 0, 'g', 3);
-  if (unit == "ratio" || unit == "factor") return QString::number(value, 'g', 3);
-  return QStringLiteral("%1 %2").arg(value, 0, 'g', 3).arg(QString::fromStdString(unit));
 }
 
 void DataQualityPanel::clear() {
@@ -84,10 +91,12 @@ void DataQualityPanel::setReport(const QualityReport& report, const QString& tit
                                                                        : QStringLiteral("not judged"));
     status->setForeground(judged ? statusColor(c.status) : palette::kGrey);
     m_table->setItem(row, Status, status);
-    auto* value = new QTableWidgetItem(valueText(c.value, c.unit));
+    // One wording with `deltamatch-cli check` and the report: value and limit are the same kind of number.
+    auto* value = new QTableWidgetItem(QString::fromStdString(checkValueText(c)));
     value->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     m_table->setItem(row, Value, value);
-    auto* limit = new QTableWidgetItem(valueText(c.limit, c.unit));
+    auto* limit = new QTableWidgetItem(QString::fromStdString(checkLimitText(c)));
+    limit->setToolTip(limitToolTip(c));
     limit->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
     m_table->setItem(row, Limit, limit);
     ++row;

@@ -1,7 +1,8 @@
 #pragma once
 //! \file DataQualityPanel.h
 //! The Data quality dock's contents (issue #15): one row per check of a blow's QualityReport with a traffic
-//! light, the value and the limit, and the selected check's sentence below the table.
+//! light, the value and the limit (core QualityCheckText: "1.51" against "0.8 \u2013 1.2", as the CLI and the
+//! report show them), and the selected check's sentence below the table.
 
 #include <QString>
 #include <QWidget>
@@ -34,8 +35,6 @@ class DataQualityPanel : public QWidget {
   [[nodiscard]] QString messageText() const;
   //! Selects the row of check \p name; false when the report has no such check.
   bool selectCheck(const QString& name);
-  //! "1.23 ms", "0.95", "18 samples": a check value in display form (times in ms, rates in kHz).
-  [[nodiscard]] static QString valueText(double value, const std::string& unit);
 
  Q_SIGNALS:
   //! The user selected the row of check \p name.

@@ -16,6 +16,7 @@
 #include "CliCommands.h"
 #include "ConditioningOptions.h"
 #include "quality/PdaQuantities.h"
+#include "quality/QualityCheckText.h"
 #include "quality/QualityScreen.h"
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
@@ -36,18 +37,12 @@ struct CheckOptions {
   std::optional<double> ratedEnergy_kJ;
 };
 
-//! A check value in the printed units: times in ms, everything else as computed.
-std::string valueText(double v, const std::string& unit) {
-  if (!std::isfinite(v)) return "-";
-  char buf[64];
-  if (unit == "s") {
-    std::snprintf(buf, sizeof(buf), "%.3g ms", v * 1e3);
-  } else if (unit == "Hz") {
-    std::snprintf(buf, sizeof(buf), "%.3g kHz", v * 1e-3);
-  } else {
-    std::snprintf(buf, sizeof(buf), "%.3g %s", v, unit == "ratio" || unit == "factor" ? "" : unit.c_str());
-  }
-  return buf;
+//! \p text padded on the left to \p width columns (UTF-8: continuation bytes take no column).
+std::string padLeft(const std::string& text, std::size_t width) {
+  std::size_t columns = 0;
+  for (const char ch : text)
+    if ((static_cast<unsigned char>(ch) & 0xC0U) != 0x80U) ++columns;
+  return columns >= width ? text : std::string(width - columns, ' ') + text;
 }
 
 void printQuantities(const PdaQuantities& q, bool us) {
@@ -110,8 +105,9 @@ void runCheck(const CheckOptions& o) {
     std::printf("%s%s%s: data quality %s\n", path.c_str(), rec.name.empty() ? "" : "  ", rec.name.c_str(),
                 toString(report.overall()).c_str());
     for (const QualityCheck& c : report.checks()) {
-      std::printf("  %-16s %-4s %12s  (limit %s)  %s\n", c.name.c_str(), toString(c.status).c_str(),
-                  valueText(c.value, c.unit).c_str(), valueText(c.limit, c.unit).c_str(), c.message.c_str());
+      // Value and limit in one wording with the Data quality dock and the report (core QualityCheckText).
+      std::printf("  %-16s %-4s %s  (limit %s)  %s\n", c.name.c_str(), toString(c.status).c_str(),
+                  padLeft(checkValueText(c), 12).c_str(), checkLimitText(c).c_str(), c.message.c_str());
     }
     printQuantities(q, us);
 

@@ -2,10 +2,12 @@
 //! \file QualityCheck.h
 //! One data-quality check of one blow: what was measured, against which limit, and what it means.
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "quality/LimitRule.h"
 #include "quality/QualityStatus.h"
 
 namespace dm {
@@ -17,8 +19,14 @@ struct QualityCheck {
   std::string name;
   QualityStatus status = QualityStatus::Pass;
   double value = 0.0;  //!< the measured quantity (NaN when the check could not be evaluated)
-  double limit = 0.0;  //!< the limit the value was held against (the fail limit when failed, else warn)
-  std::string unit;    //!< unit of value and limit ("ratio", "ms", "samples", ...), SI
+  //! The limit the value was held against, the same kind of number as the value (the fail limit when failed,
+  //! else the warn limit). For LimitRule::Within the band edge on the value's side (bandLow or bandHigh).
+  double limit = 0.0;
+  LimitRule rule = LimitRule::AtMost;  //!< how value is held against limit; the status follows from it
+  //! LimitRule::Within: the allowed band of the value (the fail band when failed, else the warn band).
+  double bandLow = std::numeric_limits<double>::quiet_NaN();
+  double bandHigh = std::numeric_limits<double>::quiet_NaN();  //!< see bandLow
+  std::string unit;  //!< unit of value, limit and band ("ratio", "s", "samples", ...), SI
   //! One sentence: what the value means and what to do in the field.
   std::string message;
   std::vector<std::string> channels;   //!< channels at fault ("F1", "A2"), empty when none or all

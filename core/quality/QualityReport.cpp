@@ -56,6 +56,10 @@ nlohmann::json toJson(const QualityCheck& check) {
   nlohmann::json j{{"name", check.name},           {"status", toString(check.status)},
                    {"value", number(check.value)}, {"limit", number(check.limit)},
                    {"unit", check.unit},           {"message", check.message}};
+  // How value is held against limit (issue #15, C): both are the same kind of number; a band gives both ends.
+  j["rule"] = toString(check.rule);
+  if (check.rule == LimitRule::Within)
+    j["band"] = nlohmann::json::array({number(check.bandLow), number(check.bandHigh)});
   if (!check.channels.empty()) j["channels"] = check.channels;
   if (check.faultStart_s) j["fault_start_s"] = *check.faultStart_s;
   if (check.faultEnd_s) j["fault_end_s"] = *check.faultEnd_s;

@@ -26,7 +26,8 @@ class QualityReport {
   [[nodiscard]] std::optional<double> faultEnd_s() const;
   //! "clipping A1, A2; proportionality": the non-passing checks of status \p atLeast or worse.
   [[nodiscard]] std::string summary(QualityStatus atLeast = QualityStatus::Warn) const;
-  //! {"status", "checks": [{name, status, value, limit, unit, message, channels?, fault_start_s?, ...}]};
+  //! {"status", "checks": [{name, status, value, limit, rule, band?, unit, message, channels?, fault_start_s?,
+  //! ...}]} (rule "at_most", "at_least" or "within"; band [low, high] with "within");
   //! with \p onlyFlagged only the warned and failed checks are listed.
   [[nodiscard]] nlohmann::json toJson(bool onlyFlagged = false) const;
 
@@ -34,7 +35,8 @@ class QualityReport {
   std::vector<QualityCheck> m_checks;
 };
 
-//! The JSON object of one check (NaN values as null).
+//! The JSON object of one check (NaN values as null): name, status, value, limit, rule, band (rule "within"),
+//! unit, message and where they apply channels, fault_start_s, fault_end_s.
 nlohmann::json toJson(const QualityCheck& check);
 
 }  // namespace dm

@@ -42,11 +42,50 @@ QualityStatus below(double value, const LimitPair& l) {
 
 double limitFor(QualityStatus s, const LimitPair& l) { return s == QualityStatus::Fail ? l.fail : l.warn; }
 
-QualityCheck notJudged(const std::string& name, const std::string& unit, const std::string& why) {
+//! Status of \p value by \p rule against \p l; for LimitRule::Within the bands are centre -+ l.warn and
+//! centre -+ l.fail (so a ratio that should be 1 is held against 1 -+ l, not its deviation against l).
+QualityStatus statusOf(double value, LimitRule rule, const LimitPair& l, double centre = 0.0) {
+  switch (rule) {
+    case LimitRule::AtMost:
+      return above(value, l);
+    case LimitRule::AtLeast:
+      return below(value, l);
+    case LimitRule::Within:
+      if (!std::isfinite(value)) return QualityStatus::Pass;
+      if (value < centre - l.fail || value > centre + l.fail) return QualityStatus::Fail;
+      if (value < centre - l.warn || value > centre + l.warn) return QualityStatus::Warn;
+      return QualityStatus::Pass;
+  }
+  return QualityStatus::Pass;
+}
+
+//! Sets the rule and the limit of \p q (and its band for LimitRule::Within) for its status and value: the
+//! fail limit when failed, else the warn limit, as the same kind of number as the value.
+void setLimit(QualityCheck& q, LimitRule rule, const LimitPair& l, double centre = 0.0) {
+  q.rule = rule;
+  const double lim = limitFor(q.status, l);
+  if (rule != LimitRule::Within) {
+    q.limit = lim;
+    return;
+  }
+  q.bandLow = centre - lim;
+  q.bandHigh = centre + lim;
+  q.limit = q.value < centre ? q.bandLow : q.bandHigh;
+}
+
+//! Judges q.value: its status by \p rule against \p l and the limit that goes with it.
+void judge(QualityCheck& q, LimitRule rule, const LimitPair& l, double centre = 0.0) {
+  q.status = statusOf(q.value, rule, l, centre);
+  setLimit(q, rule, l, centre);
+}
+
+QualityCheck notJudged(const std::string& name, const std::string& unit, const std::string& why,
+                       LimitRule rule = LimitRule::AtMost) {
   QualityCheck c;
   c.name = name;
   c.value = kNaN;
   c.limit = kNaN;
+  c.rule = rule;
   c.unit = unit;
   c.message = why;
   return c;
@@ -111,15 +150,16 @@ QualityCheck proportionality(const Context& c) {
   }
   if (!(svv > 0.0) || !(zvPeak > 0.0) || !(b.force(c.iPeak) > 0.0))
     return notJudged("proportionality", "ratio",
-                     "No rise of force and velocity at impact to compare; check the record.");
+                     "No rise of force and velocity at impact to compare; check the record.", LimitRule::Within);
   const double ratio = sfv / svv;
   // Rise times at half the first peak: a positive shift means the force is late against Z v.
   const double tF = crossing(b, b.force, c.i0, c.iPeak, 0.5 * b.force(c.iPeak));
   Vec zvSig = z * b.velocity;
   const double tV = crossing(b, zvSig, c.i0 > 0 ? c.i0 - 1 : 0, c.iPeak, 0.5 * zvPeak);
   const double shift = (std::isfinite(tF) && std::isfinite(tV)) ? tF - tV : kNaN;
-  const QualityStatus sRatio = above(std::fabs(ratio - 1.0), c.lim.proportionalityRatio);
-  const QualityStatus sShift = above(std::fabs(shift), c.lim.proportionalityShift_s);
+  // F/Zv within 1 -+ l and the shift within -+ l: the value shown is the ratio (or the shift), never a deviation.
+  const QualityStatus sRatio = statusOf(ratio, LimitRule::Within, c.lim.proportionalityRatio, 1.0);
+  const QualityStatus sShift = statusOf(shift, LimitRule::Within, c.lim.proportionalityShift_s, 0.0);
   QualityCheck q;
   q.name = "proportionality";
   q.faultStart_s = 0.0;
@@ -128,7 +168,7 @@ QualityCheck proportionality(const Context& c) {
     q.status = sShift;
     q.value = shift;
     q.unit = "s";
-    q.limit = limitFor(sShift, c.lim.proportionalityShift_s);
+    setLimit(q, LimitRule::Within, c.lim.proportionalityShift_s, 0.0);
     q.message = std::string("Force ") + (shift > 0 ? "lags" : "leads") +
                 fmt(" Z v by %.3g ms at impact (F/Zv = %.3f): check the time alignment of the channels and the "
                     "signal conditioner before using the record.",
@@ -138,7 +178,7 @@ QualityCheck proportionality(const Context& c) {
   q.status = sRatio;
   q.value = ratio;
   q.unit = "ratio";
-  q.limit = limitFor(sRatio, c.lim.proportionalityRatio);
+  setLimit(q, LimitRule::Within, c.lim.proportionalityRatio, 1.0);
   if (sRatio == QualityStatus::Pass) {
     q.message = fmt("F and Z v are proportional at impact (F/Zv = %.3f, shift %.3g ms).", ratio,
                     std::isfinite(shift) ? shift * 1e3 : 0.0);
@@ -148,7 +188,7 @@ QualityCheck proportionality(const Context& c) {
     q.message =
         fmt("F/Zv = %.3f at impact, more than %.0f %% from 1: check the strain and accelerometer "
             "calibrations and the pile area, modulus and wave speed entered.",
-            ratio, 100.0 * q.limit);
+            ratio, 100.0 * limitFor(sRatio, c.lim.proportionalityRatio));
   }
   return q;
 }
@@ -177,9 +217,8 @@ QualityCheck forceAgreement(const Context& c) {
   const double bendingStress = worst / (2.0 * area);
   QualityCheck q;
   q.name = "force_agreement";
-  q.status = above(ratio, c.lim.forceAgreementRatio);
   q.value = ratio;
-  q.limit = limitFor(q.status, c.lim.forceAgreementRatio);
+  judge(q, LimitRule::AtMost, c.lim.forceAgreementRatio);
   q.unit = "ratio";
   if (q.status == QualityStatus::Pass) {
     q.message = fmt("The strain channels agree (largest difference %.1f %% of FMX, bending stress %.3g MPa).",
@@ -199,7 +238,8 @@ QualityCheck forceAgreement(const Context& c) {
 QualityCheck motionAgreement(const Context& c) {
   const auto& v = c.ch.velocity_mps;
   if (v.size() < 2)
-    return notJudged("motion_agreement", "ratio", "Only one motion channel: its calibration cannot be cross-checked.");
+    return notJudged("motion_agreement", "ratio", "Only one motion channel: its calibration cannot be cross-checked.",
+                     LimitRule::Within);
   double worstDev = -1.0;
   double worstRatio = 1.0;
   std::size_t wa = 0;
@@ -220,12 +260,12 @@ QualityCheck motionAgreement(const Context& c) {
         wb = bb;
       }
     }
-  if (worstDev < 0.0) return notJudged("motion_agreement", "ratio", "No velocity after impact to compare.");
+  if (worstDev < 0.0)
+    return notJudged("motion_agreement", "ratio", "No velocity after impact to compare.", LimitRule::Within);
   QualityCheck q;
   q.name = "motion_agreement";
-  q.status = above(worstDev, c.lim.motionAgreementRatio);
   q.value = worstRatio;
-  q.limit = limitFor(q.status, c.lim.motionAgreementRatio);
+  judge(q, LimitRule::Within, c.lim.motionAgreementRatio, 1.0);
   q.unit = "ratio";
   const std::string pair = c.ch.motionNames[wa] + "/" + c.ch.motionNames[wb];
   if (q.status == QualityStatus::Pass) {
@@ -255,21 +295,20 @@ QualityCheck velocityDrift(const Context& c, const ScreenOptions& opt) {
   const double dChange = b.displacement(last) - b.displacement(from);
   QualityCheck q;
   q.name = "velocity_drift";
-  q.status = above(ratio, c.lim.endVelocityRatio);
   q.value = ratio;
-  q.limit = limitFor(q.status, c.lim.endVelocityRatio);
+  judge(q, LimitRule::AtMost, c.lim.endVelocityRatio);
   q.unit = "ratio";
   q.message = fmt("Mean velocity over the last 4L/c %.1f %% of VMX (the displacement changes %.3g mm there)",
                   100.0 * ratio, dChange * 1e3);
   if (opt.finalSet_m) {
     const double setRatio = std::fabs(dfn - *opt.finalSet_m) / std::max(std::fabs(*opt.finalSet_m), 2.5e-3);
-    const QualityStatus s = above(setRatio, c.lim.finalSetRatio);
+    const QualityStatus s = statusOf(setRatio, LimitRule::AtMost, c.lim.finalSetRatio);
     q.message +=
         fmt("; final displacement %.3g mm against an observed set of %.3g mm", dfn * 1e3, *opt.finalSet_m * 1e3);
     if (s > q.status) {
       q.status = s;
       q.value = setRatio;
-      q.limit = limitFor(s, c.lim.finalSetRatio);
+      setLimit(q, LimitRule::AtMost, c.lim.finalSetRatio);
       q.unit = "ratio (set)";
     }
   }
@@ -319,8 +358,7 @@ QualityCheck clipping(const Context& c) {
   for (std::size_t k = 0; k < c.record.force_N.size(); ++k) scan(c.record.force_N[k], c.ch.forceNames[k]);
   for (std::size_t k = 0; k < c.record.motion.size(); ++k) scan(c.record.motion[k], c.ch.motionNames[k]);
   q.value = worstRun;
-  q.status = above(worstRun, c.lim.clippingRun_samples);
-  q.limit = limitFor(q.status, c.lim.clippingRun_samples);
+  judge(q, LimitRule::AtMost, c.lim.clippingRun_samples);
   if (q.status == QualityStatus::Pass) {
     q.message = fmt("No channel sits at its extreme for more than %.0f samples.", worstRun);
   } else {
@@ -386,8 +424,7 @@ QualityCheck looseGauge(const Context& c) {
   QualityCheck q;
   q.name = "loose_gauge";
   q.value = worst;
-  q.status = above(worst, c.lim.looseGaugeRatio);
-  q.limit = limitFor(q.status, c.lim.looseGaugeRatio);
+  judge(q, LimitRule::AtMost, c.lim.looseGaugeRatio);
   q.unit = "ratio";
   if (q.status == QualityStatus::Pass) {
     q.message = fmt("No strain channel rings on its own (high-frequency difference %.2f times the noise).", worst);
@@ -410,6 +447,7 @@ QualityCheck pretrigger(const Context& c) {
     q.status = QualityStatus::Warn;
     q.value = end;
     q.limit = 10;
+    q.rule = LimitRule::AtLeast;
     q.unit = "samples";
     q.message = fmt("Only %.0f samples before impact: raise the pretrigger so offsets and noise can be checked.", end);
     return q;
@@ -468,7 +506,7 @@ QualityCheck pretrigger(const Context& c) {
   if (sNoise > sOffset) {
     q.status = sNoise;
     q.value = worstNoise;
-    q.limit = limitFor(sNoise, c.lim.pretriggerNoiseRatio);
+    setLimit(q, LimitRule::AtMost, c.lim.pretriggerNoiseRatio);
     q.channels = {noiseName};
     q.message = noiseName + fmt(" is noisy before impact (sd %.1f %% of its peak): check cables, connectors and "
                                 "grounding, and keep the gauges away from the hammer's electrical noise.",
@@ -477,7 +515,7 @@ QualityCheck pretrigger(const Context& c) {
   }
   q.status = sOffset;
   q.value = worstOffset;
-  q.limit = limitFor(sOffset, c.lim.pretriggerOffsetRatio);
+  setLimit(q, LimitRule::AtMost, c.lim.pretriggerOffsetRatio);
   if (sOffset == QualityStatus::Pass) {
     q.faultStart_s.reset();
     q.faultEnd_s.reset();
@@ -506,7 +544,7 @@ QualityCheck sampling(const Context& c) {
     q.status = sLen;
     q.value = afterLc;
     q.unit = "L/c";
-    q.limit = limitFor(sLen, c.lim.lengthAfterImpact_Lc);
+    setLimit(q, LimitRule::AtLeast, c.lim.lengthAfterImpact_Lc);
     q.message =
         fmt("The record ends %.2f L/c after impact; signal matching needs at least 4 L/c: record longer "
             "(raise the record length or lower the pretrigger).",
@@ -515,13 +553,13 @@ QualityCheck sampling(const Context& c) {
     q.status = sPer;
     q.value = per2Lc;
     q.unit = "samples";
-    q.limit = limitFor(sPer, c.lim.samplesPerTwoLc);
+    setLimit(q, LimitRule::AtLeast, c.lim.samplesPerTwoLc);
     q.message = fmt("Only %.0f samples per 2L/c: sample faster so the toe reflection is resolved.", per2Lc);
   } else {
     q.status = sRate;
     q.value = rate;
     q.unit = "Hz";
-    q.limit = limitFor(sRate, c.lim.samplingRate_Hz);
+    setLimit(q, LimitRule::AtLeast, c.lim.samplingRate_Hz);
     q.message =
         sRate == QualityStatus::Pass
             ? fmt("Sampling %.3g kHz, %.0f samples per 2L/c, record %.2f L/c after impact.", rate * 1e-3, per2Lc,
@@ -542,8 +580,8 @@ QualityCheck waveSpeed(const Context& c) {
   const int m0 = c.i0 + static_cast<int>(std::floor(0.8 * k2L));
   const int e = c.i0 + static_cast<int>(std::ceil(1.3 * k2L));
   if (e >= c.n || m0 - a < 3)
-    return notJudged("wave_speed", "ratio",
-                     "The record does not reach 1.3 x 2L/c after impact: wave speed not judged.");
+    return notJudged("wave_speed", "ratio", "The record does not reach 1.3 x 2L/c after impact: wave speed not judged.",
+                     LimitRule::Within);
   // The toe echo of the impact in the upward wave: the largest departure of WU after 0.8 x 2L/c from
   // its trend over 0.6..0.8 x 2L/c (shaft resistance), either sign (a toe that acts free reflects
   // tension first). Its onset is found as the impact is: by dm::detectImpact on the departure.
@@ -575,7 +613,7 @@ QualityCheck waveSpeed(const Context& c) {
   // An onset before 0.8 x 2L/c lies in the trend window: something above the toe reflects, not judged.
   if (std::isfinite(onset) && onset < b.t(m0)) onset = kNaN;
   if (!std::isfinite(onset)) {
-    QualityCheck q = notJudged("wave_speed", "ratio", "");
+    QualityCheck q = notJudged("wave_speed", "ratio", "", LimitRule::Within);
     q.message = std::string("No clear tension echo of the toe (") + (sign < 0.0 ? "tension" : "compression") +
                 fmt(" echo %.2f of the input wave): the wave speed is not judged from the record.", clarity);
     return q;
@@ -585,8 +623,7 @@ QualityCheck waveSpeed(const Context& c) {
   q.name = "wave_speed";
   q.value = ratio;
   q.unit = "ratio";
-  q.status = above(std::fabs(ratio - 1.0), c.lim.waveSpeedRatio);
-  q.limit = limitFor(q.status, c.lim.waveSpeedRatio);
+  judge(q, LimitRule::Within, c.lim.waveSpeedRatio, 1.0);
   const double cGiven = b.pile.waveSpeedAtTop();
   if (q.status == QualityStatus::Pass) {
     q.message =
@@ -625,8 +662,7 @@ QualityCheck calibration(const Context& c, const ScreenOptions& options) {
   scan(p.forceCalibration, c.ch.forceNames);
   scan(p.motionCalibration, c.ch.motionNames);
   q.value = worst;
-  q.status = above(std::fabs(worst - 1.0), c.lim.calibrationFactorDeviation);
-  q.limit = 1.0 + (worst < 1.0 ? -1.0 : 1.0) * limitFor(q.status, c.lim.calibrationFactorDeviation);
+  judge(q, LimitRule::Within, c.lim.calibrationFactorDeviation, 1.0);
   if (applied.empty()) {
     q.message = "No replay calibration factors: every channel is used at its recorded calibration.";
   } else if (q.status == QualityStatus::Pass) {
@@ -677,8 +713,7 @@ void QualityScreen::addMatchChecks(QualityReport& report, const MatchScreenInput
   ru.name = "ru_over_fmx";
   ru.unit = "ratio";
   ru.value = match.fmx_N > 0.0 ? match.capacity_N / match.fmx_N : kNaN;
-  ru.status = above(ru.value, m_limits.ruOverFmx);
-  ru.limit = limitFor(ru.status, m_limits.ruOverFmx);
+  judge(ru, LimitRule::AtMost, m_limits.ruOverFmx);
   if (ru.status == QualityStatus::Pass) {
     ru.message = fmt("R_o / FMX = %.2f is plausible.", ru.value);
   } else if (ru.status == QualityStatus::Warn) {
@@ -697,14 +732,14 @@ void QualityScreen::addMatchChecks(QualityReport& report, const MatchScreenInput
   QualityCheck mob;
   mob.name = "mobilization";
   mob.unit = "ratio";
+  mob.rule = LimitRule::AtLeast;
   if (!match.maxToeDisplacement_m || !(match.toeQuake_m > 0.0)) {
     mob.value = kNaN;
     mob.limit = kNaN;
     mob.message = "Toe displacement or quake unknown: mobilization not judged.";
   } else {
     mob.value = *match.maxToeDisplacement_m / match.toeQuake_m;
-    mob.status = below(mob.value, m_limits.toeMobilization);
-    mob.limit = limitFor(mob.status, m_limits.toeMobilization);
+    judge(mob, LimitRule::AtLeast, m_limits.toeMobilization);
     mob.message = mob.status == QualityStatus::Pass
                       ? fmt("The toe moved %.2f times its quake: the toe resistance was mobilized.", mob.value)
                       : fmt("The toe moved only %.2f times its quake: the toe resistance was not fully mobilized, so "

@@ -47,6 +47,45 @@ TEST_F(CliCheck, WritesStatusChecksAndQuantitiesAndExitsZeroWhateverTheStatus) {
   EXPECT_NE(r.out.find("kN"), std::string::npos);
 }
 
+// Issue #15, C: in the JSON and the printed summary a check's value and limit are the same kind of number
+// (F/Zv = 1.23 against the band 0.8 - 1.2, not against the deviation 0.2), and "rule" says how the status
+// follows from them.
+TEST_F(CliCheck, ValueAndLimitAreComparableByTheRuleOfEachCheck) {
+  const auto out = m_dir / "both.json";
+  const auto r = cli("check " + record("strain_calibration_both_conc16.csv") + " " +
+                     record("accel_calibration_conc24.csv") + " --json \"" + out.string() + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("proportionality  fail         1.23  (limit 0.8 \u2013 1.2)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("motion_agreement fail         1.24  (limit 0.85 \u2013 1.15)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(limit \u2264 3 samples)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(limit \u2265 10 kHz)"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(dm::test::slurp(out));
+  int judged = 0;
+  for (const auto& rec : j["records"])
+    for (const auto& c : rec["checks"]) {
+      ASSERT_TRUE(c.contains("rule")) << c.dump();
+      if (c["value"].is_null()) continue;
+      ++judged;
+      const double v = c["value"].get<double>();
+      const double l = c["limit"].get<double>();
+      bool beyond = false;
+      if (c["rule"] == "at_most") {
+        beyond = v > l;
+      } else if (c["rule"] == "at_least") {
+        beyond = v < l;
+      } else {
+        ASSERT_EQ(c["rule"], "within") << c.dump();
+        ASSERT_TRUE(c["band"].is_array() && c["band"].size() == 2) << c.dump();
+        const double lo = c["band"][0].get<double>();
+        const double hi = c["band"][1].get<double>();
+        EXPECT_TRUE(l == lo || l == hi) << c.dump();
+        beyond = v < lo || v > hi;
+      }
+      EXPECT_EQ(beyond, c["status"] != "pass") << c.dump();
+    }
+  EXPECT_GE(judged, 16);
+}
+
 TEST_F(CliCheck, StrictExitsThreeOnAFailAndZeroOnACleanRecord) {
   EXPECT_EQ(cli("check " + record("clipping_steel18.csv") + " --strict").exitCode, 3);
   const auto clean = cli("check " + record("clean_conc16.csv") + " --strict --units us");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "TestHelpers.h"
+#include "quality/QualityCheckText.h"
 #include "quality/QualityLimits.h"
 #include "quality/QualityScreen.h"
 #include "record/Conditioning.h"
@@ -56,6 +58,47 @@ dm::QualityReport screenFile(const fs::path& p) {
 
 char letter(dm::QualityStatus s) {
   return s == dm::QualityStatus::Pass ? '.' : (s == dm::QualityStatus::Warn ? 'W' : 'F');
+}
+
+//! Value and limit are the same kind of number (issue #15, C: not a ratio of 1.51 beside a deviation of 0.2):
+//! the status follows from holding the value against the limit by the check's own rule, the limit of a band
+//! is the band's end on the value's side, and the limit's text names the same number as the limit.
+void expectValueAndLimitComparable(const dm::QualityCheck& q, const std::string& where,
+                                   std::set<std::string>* seen = nullptr) {
+  const std::string what = where + ": " + q.name + " " + dm::toString(q.status) + " value " + std::to_string(q.value) +
+                           " limit " + std::to_string(q.limit) + " (" + dm::toString(q.rule) + "): " + q.message;
+  if (!std::isfinite(q.value)) {
+    EXPECT_EQ(q.status, dm::QualityStatus::Pass) << what;  // not judged
+    EXPECT_EQ(dm::checkValueText(q), "\u2014") << what;
+    return;
+  }
+  ASSERT_TRUE(std::isfinite(q.limit)) << what;
+  bool beyond = false;
+  switch (q.rule) {
+    case dm::LimitRule::AtMost:
+      beyond = q.value > q.limit;
+      EXPECT_EQ(dm::checkLimitText(q), "\u2264 " + dm::qualityQuantityText(q.limit, q.unit)) << what;
+      break;
+    case dm::LimitRule::AtLeast:
+      beyond = q.value < q.limit;
+      EXPECT_EQ(dm::checkLimitText(q), "\u2265 " + dm::qualityQuantityText(q.limit, q.unit)) << what;
+      break;
+    case dm::LimitRule::Within: {
+      ASSERT_TRUE(std::isfinite(q.bandLow) && std::isfinite(q.bandHigh)) << what;
+      ASSERT_LT(q.bandLow, q.bandHigh) << what;
+      EXPECT_TRUE(q.limit == q.bandLow || q.limit == q.bandHigh) << what;
+      const double centre = 0.5 * (q.bandLow + q.bandHigh);
+      if (std::fabs(q.value - centre) > 1e-9 * std::max(1.0, std::fabs(centre))) {
+        EXPECT_EQ(q.limit, q.value < centre ? q.bandLow : q.bandHigh) << what;
+      }
+      beyond = q.value < q.bandLow || q.value > q.bandHigh;
+      // The ratios are banded about 1, the shift about 0: value and band are the same kind of number.
+      EXPECT_TRUE(q.bandLow <= 1.0 && q.bandHigh >= 1.0 ? q.unit != "s" : q.unit == "s") << what;
+      break;
+    }
+  }
+  EXPECT_EQ(beyond, q.status != dm::QualityStatus::Pass) << what;
+  if (seen) seen->insert(q.name + " " + dm::toString(q.rule) + " " + dm::toString(q.status));
 }
 
 TEST(QualityScreen, EveryFaultIsFlaggedByItsCheckAndCleanRecordsRaiseNothing) {
@@ -202,6 +245,99 @@ TEST(QualityScreen, PostMatchChecksFollowTheVendorRatiosAndTheToeQuake) {
   dm::QualityReport r;
   screen.addMatchChecks(r, {1.0e6, 1.0e6, 0.0020, 0.0025});
   EXPECT_NE(r.find("mobilization")->message.find("lower bound"), std::string::npos);
+}
+
+TEST(QualityScreen, ValueAndLimitAreTheSameKindOfNumberAndTheStatusFollowsFromThem) {
+  std::vector<fs::path> files = recordsIn("data/faults");
+  for (const char* folder : {"data", "data/doctor"}) {
+    const auto more = recordsIn(folder);
+    files.insert(files.end(), more.begin(), more.end());
+  }
+  std::set<std::string> seen;
+  const dm::QualityScreen screen;
+  for (const auto& f : files) {
+    const dm::Record rec = dm::RecordReader().readFile(f.string());
+    const dm::BlowSignals blow = dm::condition(rec);
+    const dm::QualityReport r = screen.screen(rec, blow);
+    for (const auto& q : r.checks()) expectValueAndLimitComparable(q, f.filename().string(), &seen);
+  }
+  // Replay factors (banded about 1 on both sides), an observed set, a short record, the post-match checks.
+  const fs::path clean = dm::test::sourcePath("data/faults/clean_conc16.csv");
+  const dm::Record rec = dm::RecordReader().readFile(clean.string());
+  for (const std::vector<double>& factors :
+       {std::vector<double>{1.0, 0.9}, std::vector<double>{1.02, 1.0}, std::vector<double>{1.5, 1.0}}) {
+    dm::ScreenOptions o;
+    o.conditioning.forceCalibration = factors;
+    o.finalSet_m = 0.1e-3;
+    const dm::BlowSignals blow = dm::condition(rec, o.conditioning);
+    const dm::QualityReport r = screen.screen(rec, blow, o);
+    for (const auto& q : r.checks()) expectValueAndLimitComparable(q, "factors", &seen);
+  }
+  // A force late against Z v by a few samples: the time shift (banded about 0 s) is the value shown.
+  for (const int lag : {2, 3, 4, 6}) {
+    dm::Record late = rec;
+    for (auto& f : late.force_N) {
+      const Eigen::VectorXd head = f.head(f.size() - lag);
+      f.tail(f.size() - lag) = head;
+    }
+    const dm::BlowSignals blow = dm::condition(late);
+    const dm::QualityReport r = screen.screen(late, blow);
+    const dm::QualityCheck* p = r.find("proportionality");
+    std::printf("  lag %d samples: %s %s %s limit %s\n", lag, dm::toString(p->status).c_str(), p->unit.c_str(),
+                dm::checkValueText(*p).c_str(), dm::checkLimitText(*p).c_str());
+    expectValueAndLimitComparable(*p, "lag " + std::to_string(lag), &seen);
+    EXPECT_EQ(p->unit, "s");
+    EXPECT_EQ(p->status, lag == 6 ? dm::QualityStatus::Fail : dm::QualityStatus::Warn);
+  }
+  for (const auto& in :
+       {dm::MatchScreenInput{1.2e6, 1.0e6, 0.01, 0.0025}, dm::MatchScreenInput{1.4e6, 1.0e6, 0.002, 0.0025},
+        dm::MatchScreenInput{1.7e6, 1.0e6, 0.0, 0.0025}}) {
+    dm::QualityReport r;
+    screen.addMatchChecks(r, in);
+    for (const auto& q : r.checks()) expectValueAndLimitComparable(q, "match", &seen);
+  }
+  for (const auto& k : seen) std::printf("  seen %s\n", k.c_str());
+  // The checks whose value is a ratio about 1 are held against a band about 1, warned and failed.
+  for (const char* k :
+       {"proportionality within fail", "proportionality within warn", "motion_agreement within fail",
+        "wave_speed within fail", "calibration within warn", "calibration within fail", "clipping at_most fail",
+        "sampling at_least pass", "mobilization at_least warn", "ru_over_fmx at_most fail"})
+    EXPECT_EQ(seen.count(k), 1U) << k;
+
+  // The case of the issue: F/Zv = 1.23 (both strain gauges 18 % high) beside its band, not beside 0.2.
+  const dm::QualityReport r = screenFile(dm::test::sourcePath("data/faults/strain_calibration_both_conc16.csv"));
+  const dm::QualityCheck* p = r.find("proportionality");
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(p->status, dm::QualityStatus::Fail);
+  EXPECT_EQ(p->rule, dm::LimitRule::Within);
+  EXPECT_NEAR(p->value, 1.23, 0.01);
+  EXPECT_DOUBLE_EQ(p->limit, 1.2);
+  EXPECT_DOUBLE_EQ(p->bandLow, 0.8);
+  EXPECT_EQ(dm::checkValueText(*p), "1.23");
+  EXPECT_EQ(dm::checkLimitText(*p), "0.8 \u2013 1.2");
+  const nlohmann::json j = dm::toJson(*p);
+  EXPECT_EQ(j["rule"], "within");
+  EXPECT_EQ(j["band"], nlohmann::json::array({0.8, 1.2}));
+  EXPECT_DOUBLE_EQ(j["limit"].get<double>(), 1.2);
+}
+
+TEST(QualityCheckText, TimesInMsRatesInKhzBandsAboutZeroAsPlusMinus) {
+  dm::QualityCheck q;
+  q.unit = "s";
+  q.value = -0.3e-3;
+  q.rule = dm::LimitRule::Within;
+  q.bandLow = -0.25e-3;
+  q.bandHigh = 0.25e-3;
+  q.limit = q.bandLow;
+  EXPECT_EQ(dm::checkValueText(q), "-0.3 ms");
+  EXPECT_EQ(dm::checkLimitText(q), "\u00b10.25 ms");
+  EXPECT_EQ(dm::qualityQuantityText(12000.0, "Hz"), "12 kHz");
+  EXPECT_EQ(dm::qualityQuantityText(18.0, "samples"), "18 samples");
+  EXPECT_EQ(dm::qualityQuantityText(std::nan(""), "ratio"), "\u2014");
+  q.rule = dm::LimitRule::AtLeast;
+  q.unit = "Hz";
+  q.limit = 10000.0;
+  EXPECT_EQ(dm::checkLimitText(q), "\u2265 10 kHz");
 }
 
 TEST(QualityLimits, RoundTripsThroughJsonAndRejectsBadLimits) {
