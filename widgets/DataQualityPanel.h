@@ -1,7 +1,7 @@
 #pragma once
 //! \file DataQualityPanel.h
 //! The Data quality dock's contents (issue #15): one row per check of a blow's QualityReport with a traffic
-//! light, the value and the limit (core QualityCheckText: "1.51" against "0.8 \u2013 1.2", as the CLI and the
+//! light, the value and the limit (core QualityCheckText: "1.510" against "0.80 \u2013 1.20", as the CLI and the
 //! report show them), and the selected check's sentence below the table.
 
 #include <QString>

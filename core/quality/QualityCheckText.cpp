@@ -1,7 +1,9 @@
 #include "quality/QualityCheckText.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace dm {
 
@@ -28,6 +30,22 @@ std::string number(double v) {
   return buf;
 }
 
+//! A ratio held against a band about 1: three decimals, so 1.002 does not read as 1.
+bool bandedRatio(const QualityCheck& c) {
+  return c.rule == LimitRule::Within && (c.unit == "ratio" || c.unit == "factor");
+}
+
+//! A band end with the fewest decimals (2 to 4) that show it exactly: 0.90, 0.975.
+std::string bandEnd(double v) {
+  char buf[32];
+  for (int decimals = 2; decimals < 4; ++decimals) {
+    std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+    if (std::fabs(std::strtod(buf, nullptr) - v) <= 1e-9 * std::max(1.0, std::fabs(v))) return buf;
+  }
+  std::snprintf(buf, sizeof(buf), "%.4f", v);
+  return buf;
+}
+
 }  // namespace
 
 std::string qualityQuantityText(double value, const std::string& unit) {
@@ -37,7 +55,14 @@ std::string qualityQuantityText(double value, const std::string& unit) {
   return number(value * d.scale) + d.suffix;
 }
 
-std::string checkValueText(const QualityCheck& check) { return qualityQuantityText(check.value, check.unit); }
+std::string checkValueText(const QualityCheck& check) {
+  if (bandedRatio(check) && std::isfinite(check.value)) {
+    char buf[32];
+    std::snprintf(buf, sizeof(buf), "%.3f", check.value);
+    return buf;
+  }
+  return qualityQuantityText(check.value, check.unit);
+}
 
 std::string checkLimitText(const QualityCheck& check) {
   const DisplayUnit d = displayUnit(check.unit);
@@ -50,6 +75,7 @@ std::string checkLimitText(const QualityCheck& check) {
       if (!std::isfinite(check.bandLow) || !std::isfinite(check.bandHigh)) return kDash;
       // A band about zero (a time shift) reads best as +-; one about 1 (a ratio) as its two ends.
       if (check.bandLow == -check.bandHigh) return "\u00b1" + number(check.bandHigh * d.scale) + d.suffix;
+      if (bandedRatio(check)) return bandEnd(check.bandLow) + " \u2013 " + bandEnd(check.bandHigh);
       return number(check.bandLow * d.scale) + " \u2013 " + number(check.bandHigh * d.scale) + d.suffix;
   }
   return kDash;

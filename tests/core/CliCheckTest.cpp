@@ -55,8 +55,8 @@ TEST_F(CliCheck, ValueAndLimitAreComparableByTheRuleOfEachCheck) {
   const auto r = cli("check " + record("strain_calibration_both_conc16.csv") + " " +
                      record("accel_calibration_conc24.csv") + " --json \"" + out.string() + "\"");
   ASSERT_EQ(r.exitCode, 0) << r.err;
-  EXPECT_NE(r.out.find("proportionality  fail         1.23  (limit 0.8 \u2013 1.2)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("motion_agreement fail         1.24  (limit 0.85 \u2013 1.15)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("proportionality  fail        1.232  (limit 0.80 \u2013 1.20)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("motion_agreement fail        1.236  (limit 0.85 \u2013 1.15)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(limit \u2264 3 samples)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("(limit \u2265 10 kHz)"), std::string::npos) << r.out;
   const nlohmann::json j = nlohmann::json::parse(dm::test::slurp(out));

@@ -313,8 +313,8 @@ TEST(QualityScreen, ValueAndLimitAreTheSameKindOfNumberAndTheStatusFollowsFromTh
   EXPECT_NEAR(p->value, 1.23, 0.01);
   EXPECT_DOUBLE_EQ(p->limit, 1.2);
   EXPECT_DOUBLE_EQ(p->bandLow, 0.8);
-  EXPECT_EQ(dm::checkValueText(*p), "1.23");
-  EXPECT_EQ(dm::checkLimitText(*p), "0.8 \u2013 1.2");
+  EXPECT_EQ(dm::checkValueText(*p), "1.232");
+  EXPECT_EQ(dm::checkLimitText(*p), "0.80 \u2013 1.20");
   const nlohmann::json j = dm::toJson(*p);
   EXPECT_EQ(j["rule"], "within");
   EXPECT_EQ(j["band"], nlohmann::json::array({0.8, 1.2}));

@@ -66,8 +66,8 @@ TEST(DataQualityPanel, ListsEveryCheckWithStatusValueAndLimit) {
   EXPECT_EQ(t->item(0, dm::DataQualityPanel::Limit)->text(), QStringLiteral("\u2264 6 samples"));
   EXPECT_FALSE(t->item(0, dm::DataQualityPanel::Light)->icon().isNull());
   // Value and limit are the same kind of number (issue #15, C): the ratio beside its band, not beside 0.2.
-  EXPECT_EQ(t->item(1, dm::DataQualityPanel::Value)->text(), QStringLiteral("1.51"));
-  EXPECT_EQ(t->item(1, dm::DataQualityPanel::Limit)->text(), QStringLiteral("0.8 \u2013 1.2"));
+  EXPECT_EQ(t->item(1, dm::DataQualityPanel::Value)->text(), QStringLiteral("1.510"));
+  EXPECT_EQ(t->item(1, dm::DataQualityPanel::Limit)->text(), QStringLiteral("0.80 \u2013 1.20"));
   EXPECT_TRUE(t->item(1, dm::DataQualityPanel::Limit)->toolTip().contains(QStringLiteral("fail band")));
   EXPECT_EQ(t->item(2, dm::DataQualityPanel::Status)->text(), QStringLiteral("not judged"));
   EXPECT_EQ(t->item(2, dm::DataQualityPanel::Value)->text(), QStringLiteral("\u2014"));
