@@ -13,8 +13,10 @@
 #include <QSaveFile>
 #include <QTextDocument>
 
+#include "quality/QualityCheckText.h"
 #include "record/ConditioningJson.h"
 #include "widgets/StandardFigures.h"
+#include "widgets/StatusLight.h"
 
 namespace dm {
 
@@ -59,6 +61,20 @@ struct Fmt {
     return us ? QStringLiteral("%1 ft/s").arg(mps / units::ft, 0, 'f', 0)
               : QStringLiteral("%1 m/s").arg(mps, 0, 'f', 0);
   }
+  [[nodiscard]] QString velocity(double mps) const {
+    return QStringLiteral("%1 %2")
+        .arg(mps / (us ? units::ft : 1.0), 0, 'f', 2)
+        .arg(us ? QStringLiteral("ft/s") : QStringLiteral("m/s"));
+  }
+  //! The units of `deltamatch-cli check`: kJ or kip-ft, MPa or ksi.
+  [[nodiscard]] QString energy(double j) const {
+    return us ? QStringLiteral("%1 kip\u00b7ft").arg(j / (units::kip * units::ft), 0, 'f', 2)
+              : QStringLiteral("%1 kJ").arg(j / 1e3, 0, 'f', 2);
+  }
+  [[nodiscard]] QString stress(double pa) const {
+    return us ? QStringLiteral("%1 ksi").arg(pa / units::ksi, 0, 'f', 2)
+              : QStringLiteral("%1 MPa").arg(pa / 1e6, 0, 'f', 1);
+  }
   [[nodiscard]] static QString ms(double s, int digits = 2) {
     return QStringLiteral("%1 ms").arg(s / units::ms, 0, 'f', digits);
   }
@@ -73,6 +89,72 @@ QString table(const QString& rows) {
 }
 QString esc(const std::string& s) { return QString::fromStdString(s).toHtmlEscaped(); }
 
+//! "fail" in the colour of the Data quality dock's light.
+QString statusHtml(QualityStatus status, bool judged = true) {
+  if (!judged) return QStringLiteral("<font color=\"%1\">not judged</font>").arg(palette::kGrey.name());
+  return QStringLiteral("<font color=\"%1\"><b>%2</b></font>").arg(statusColor(status).name(), esc(toString(status)));
+}
+
+//! The blow's data-quality table (issue #15): every check with status, value and limit in the wording of the
+//! dock and `check` (core QualityCheckText), the channels at fault and the check's sentence.
+QString qualityHtml(const QualityReport& r) {
+  const QualityStatus overall = r.overall();
+  const std::string flagged = r.summary(overall);
+  QString h = QStringLiteral(
+                  "<h2>Data quality</h2><p>Overall: %1%2. Screened as deltamatch-cli check and the "
+                  "Data quality dock do, with the blow's conditioning and the default limits; a value "
+                  "passes when it lies within its limit.</p>")
+                  .arg(statusHtml(overall), flagged.empty() ? QString() : QStringLiteral(" (%1)").arg(esc(flagged)));
+  QString rows = QStringLiteral(
+      "<tr><th>check</th><th>status</th><th>value</th><th>limit</th><th align=\"left\">what it means</th></tr>");
+  for (const QualityCheck& c : r.checks()) {
+    QString name = esc(c.name);
+    for (std::size_t i = 0; i < c.channels.size(); ++i)
+      name += (i == 0 ? QStringLiteral(" (") : QStringLiteral(", ")) + esc(c.channels[i]);
+    if (!c.channels.empty()) name += QLatin1Char(')');
+    const bool judged = std::isfinite(c.value) || c.status != QualityStatus::Pass;
+    rows +=
+        QStringLiteral(
+            "<tr><td>%1</td><td>%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
+            "<td><small>%5</small></td></tr>")
+            .arg(name, statusHtml(c.status, judged), esc(checkValueText(c)), esc(checkLimitText(c)), esc(c.message));
+  }
+  return h + QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"2\" width=\"100%\">") + rows +
+         QStringLiteral("</table>");
+}
+
+//! The standard quantities of dynamic testing (PDA) of the blow, in the report's units.
+QString pdaHtml(const PdaQuantities& q, const Fmt& f) {
+  const QString none = QStringLiteral("\u2014");
+  const auto optForce = [&](const std::optional<double>& v) { return v ? f.force(*v) : none; };
+  QString rows = QStringLiteral("<tr><th>quantity</th><th>value</th><th align=\"left\">meaning</th></tr>");
+  const auto add = [&](const char* name, const QString& value, const QString& meaning) {
+    rows += QStringLiteral("<tr><td><b>%1</b></td><td align=\"right\">%2</td><td>%3</td></tr>")
+                .arg(QLatin1String(name), value, meaning);
+  };
+  add("FMX", f.force(q.fmx_N), QStringLiteral("max force at the gauges after impact (F + S_p)"));
+  add("VMX", f.velocity(q.vmx_mps), QStringLiteral("max velocity"));
+  add("DMX", f.small(q.dmx_m), QStringLiteral("max displacement"));
+  add("DFN", f.small(q.dfn_m), QStringLiteral("displacement at the record end"));
+  add("EMX", f.energy(q.emx_J), QStringLiteral("max transferred energy (\u222b F\u00b7v dt)"));
+  add("ETR", q.etr ? QString::number(*q.etr, 'f', 2) : none,
+      q.etr ? QStringLiteral("EMX / rated hammer energy") : QStringLiteral("EMX / rated hammer energy (not given)"));
+  add("CSX", f.stress(q.csx_Pa), QStringLiteral("max compression stress at the gauges (FMX / A)"));
+  add("CSI", f.stress(q.csi_Pa), QStringLiteral("max compression stress of a single strain gauge"));
+  add("CSB", f.stress(q.csb_Pa), QStringLiteral("compression stress at the toe (without shaft resistance)"));
+  add("TSX", f.stress(q.tsx_Pa), QStringLiteral("max tension stress along the pile"));
+  add("BTA", QString::number(q.bta, 'f', 2),
+      q.btaDepth_m ? QStringLiteral("integrity factor \u03b2 (1 = uniform), drop at %1 below the gauges")
+                         .arg(f.length(*q.btaDepth_m))
+                   : QStringLiteral("integrity factor \u03b2 (1 = uniform, no drop of WU before 2L/c)"));
+  add("RSP", optForce(q.rsp_N), QStringLiteral("Case capacity at t_m (J_c = %1)").arg(q.caseDamping, 0, 'f', 2));
+  add("RMX", optForce(q.rmx_N), QStringLiteral("max Case capacity (J_c = %1)").arg(q.caseDamping, 0, 'f', 2));
+  return QStringLiteral(
+             "<h2>Standard quantities (PDA)</h2>"
+             "<table border=\"1\" cellspacing=\"0\" cellpadding=\"2\" width=\"100%\">") +
+         rows + QStringLiteral("</table>");
+}
+
 QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
   const Solution& s = d.match.solution;
   const BlowSignals& b = d.blow;
@@ -83,6 +165,10 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
            "DeltaMatch 0.1.0 (Rausche 1970)</p>")
            .arg(esc(d.record.name.empty() ? d.recordPath : d.record.name), esc(d.record.blow), esc(d.recordPath),
                 esc(d.date));
+
+  // Issue #15: is the record fit to match, and the field quantities, first on the blow's page.
+  h += qualityHtml(d.quality);
+  h += pdaHtml(d.pda, f);
 
   h += QStringLiteral("<h2>Pile and record</h2>");
   QString pr;

@@ -12,7 +12,8 @@
 
 namespace dm {
 
-//! Builds and renders the report: per blow a text part (title block, pile and record, conditioning,
+//! Builds and renders the report: per blow a text part (title block, the data-quality table with the blow's
+//! overall status, the standard PDA quantities, pile and record, conditioning,
 //! method and settings, the result table with E1-E3, the per-element table, Phase and Case results and
 //! the load-test correlation) and then the standard figures, two per page, drawn as vectors.
 class ReportDocument {

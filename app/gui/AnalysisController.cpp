@@ -128,6 +128,7 @@ AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QM
 AnalysisController::~AnalysisController() = default;
 
 void AnalysisController::setUnitSystem(units::System system) {
+  m_units = system;
   m_static->setUnitSystem(system);
   m_monitor->setUnitSystem(system);
   m_doctor->setUnitSystem(system);
@@ -279,7 +280,7 @@ const BlowReportData* AnalysisController::reportData(QString* error) {
 bool AnalysisController::exportReport(const QString& path, QString* error) {
   const BlowReportData* d = reportData(error);
   if (!d) return false;
-  ReportDocument doc({d});
+  ReportDocument doc({d}, m_units);  // the report in the units the window shows (View \u2192 Units)
   const auto status = doc.renderPdf(path);
   if (status != ReportDocument::Status::Ok) {
     if (error) *error = path + QStringLiteral(": ") + ReportDocument::statusText(status);

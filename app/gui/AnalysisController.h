@@ -79,7 +79,7 @@ class AnalysisController : public QObject {
   //! The model doctor (Analysis \u2192 Diagnose) of the current blow and its dock.
   [[nodiscard]] DoctorView* doctor() const { return m_doctor; }
   [[nodiscard]] QDockWidget* doctorDock() const { return m_doctorDock; }
-  //! Unit system of the static view, the run monitor and the doctor.
+  //! Unit system of the static view, the run monitor, the doctor and the exported report.
   void setUnitSystem(units::System system);
 
  Q_SIGNALS:
@@ -122,6 +122,7 @@ class AnalysisController : public QObject {
   std::optional<LoadTestCurve> m_loadTest;
   QString m_loadTestPath;
   PileModelKind m_pileModel = PileModelKind::Characteristics;
+  units::System m_units = units::System::SI;  //!< View \u2192 Units, for the report
   QActionGroup* m_pileModelActions = nullptr;
   std::shared_ptr<const MatchReport> m_report;
 };

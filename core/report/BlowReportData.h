@@ -1,8 +1,8 @@
 #pragma once
 //! \file BlowReportData.h
 //! Everything the standard figures and the report of one blow show, computed once by the engine:
-//! the conditioned blow, the match, the final analysis of the solution, the thesis routine's curves
-//! and, with a field load test, R_d (Ch. III.1).
+//! the conditioned blow, its data-quality screening and PDA quantities, the match, the final analysis of
+//! the solution, the thesis routine's curves and, with a field load test, R_d (Ch. III.1).
 
 #include <optional>
 #include <string>
@@ -12,6 +12,8 @@
 #include "match/BlowMatcher.h"
 #include "match/SolutionSignals.h"
 #include "match/ThesisRoutine.h"
+#include "quality/PdaQuantities.h"
+#include "quality/QualityReport.h"
 #include "record/BlowSignals.h"
 #include "record/Conditioning.h"
 #include "record/Record.h"
@@ -27,6 +29,10 @@ struct BlowReportData {
   ConditioningParams conditioning;
   BlowSignals blow;     //!< conditioned
   MeasuredDelta delta;  //!< Measured Delta curve (Ch. II)
+  //! The screening of the blow (QualityScreen with the blow's conditioning and observed set, default limits, as
+  //! the Data quality dock and `check`) and the post-match checks ru_over_fmx and mobilization of the solution.
+  QualityReport quality;
+  PdaQuantities pda;  //!< the standard quantities of the blow, RSP and RMX with request.caseDamping
   MatchRequest request;
   MatchReport match;        //!< the result (method of the request)
   SolutionSignals signals;  //!< final analysis of match.solution
@@ -37,7 +43,8 @@ struct BlowReportData {
 };
 
 //! The report data of a blow that is already conditioned and matched (the GUI's current result): re-runs
-//! the solution and the thesis routine and, with \p loadTest, correlates.
+//! the solution and the thesis routine, screens the blow and computes its PDA quantities and, with
+//! \p loadTest, correlates.
 BlowReportData completeBlowReport(const Record& record, const std::string& recordPath,
                                   const ConditioningParams& conditioning, const BlowSignals& blow,
                                   const MatchRequest& request, const MatchReport& match,

@@ -15,6 +15,7 @@
 #include <QXmlStreamReader>
 
 #include "ImageCompare.h"
+#include "quality/QualityCheckText.h"
 #include "record/RecordReader.h"
 #include "report/BlowReportData.h"
 #include "statics/FieldLoadTestReader.h"
@@ -189,6 +190,80 @@ TEST(ReportDocument, PdfHasTheExpectedPagesAndTheCapacity) {
   dm::ReportDocument empty({});
   EXPECT_EQ(empty.renderPdf(path), dm::ReportDocument::Status::NoBlows);
   EXPECT_EQ(doc.renderPdf(QStringLiteral("/nonexistent-dir/x.pdf")), dm::ReportDocument::Status::WriteFailed);
+}
+
+//! A record whose strain gauges both read 18 % high, matched by the thesis routine: proportionality fails.
+const dm::BlowReportData& miscalibrated() {
+  static const dm::BlowReportData d = [] {
+    dm::MatchRequest req;
+    req.method = dm::MatchMethod::Thesis;
+    const char* path = "data/faults/strain_calibration_both_conc16.csv";
+    return dm::prepareBlowReport(dm::RecordReader().readFile(source(path).toStdString()), path, req, std::nullopt,
+                                 "2026-01-01");
+  }();
+  return d;
+}
+
+// Issue #15: each blow's first report page has the blow's data-quality table (every check with status,
+// value and limit as the dock and `check` word them, and the overall status) and the standard PDA
+// quantities in the report's units.
+TEST(ReportDocument, EachBlowsPageHasItsDataQualityTableAndPdaQuantities) {
+  QTemporaryDir dir;
+  const QString path = dir.filePath(QStringLiteral("blows.pdf"));
+  const std::vector<const dm::BlowReportData*> blows{&f60(), &miscalibrated()};
+  ASSERT_EQ(f60().quality.overall(), dm::QualityStatus::Pass);
+  ASSERT_EQ(miscalibrated().quality.overall(), dm::QualityStatus::Fail);
+  for (const dm::units::System system : {dm::units::System::SI, dm::units::System::US}) {
+    const bool us = system == dm::units::System::US;
+    SCOPED_TRACE(us ? "US" : "SI");
+    dm::ReportDocument doc(blows, system);
+    ASSERT_EQ(doc.renderPdf(path), dm::ReportDocument::Status::Ok);
+    const QString text = run(QStringLiteral("pdftotext"), {path, QStringLiteral("-")});
+    ASSERT_FALSE(text.isEmpty()) << "pdftotext (poppler-utils) is needed";
+    // The first page of each blow: the pages that open with the title block, in blow order.
+    QStringList first;
+    for (const QString& page : text.split(QLatin1Char('\f')))
+      if (page.contains(QStringLiteral("DeltaMatch report"))) first << page;
+    ASSERT_EQ(first.size(), 2);
+    for (std::size_t k = 0; k < blows.size(); ++k) {
+      const dm::BlowReportData& d = *blows[k];
+      const QString& page = first[static_cast<int>(k)];
+      SCOPED_TRACE(d.recordPath);
+      EXPECT_TRUE(page.contains(QString::fromStdString(d.recordPath)));
+      EXPECT_TRUE(page.contains(QStringLiteral("Data quality")));
+      EXPECT_TRUE(
+          page.contains(QStringLiteral("Overall: %1").arg(QString::fromStdString(toString(d.quality.overall())))))
+          << page.toStdString();
+      ASSERT_EQ(d.quality.checks().size(), 12U);  // the blow's checks and ru_over_fmx, mobilization
+      for (const dm::QualityCheck& c : d.quality.checks()) {
+        EXPECT_TRUE(page.contains(QString::fromStdString(c.name))) << c.name;
+        EXPECT_TRUE(page.contains(QString::fromStdString(dm::checkValueText(c))))
+            << c.name << " " << dm::checkValueText(c);
+        EXPECT_TRUE(page.contains(QString::fromStdString(dm::checkLimitText(c))))
+            << c.name << " " << dm::checkLimitText(c);
+      }
+      // The PDA quantities, in kN/MPa/kJ or kip/ksi/kip-ft.
+      const dm::PdaQuantities& q = d.pda;
+      for (const char* name :
+           {"FMX", "VMX", "DMX", "DFN", "EMX", "ETR", "CSX", "CSI", "CSB", "TSX", "BTA", "RSP", "RMX"})
+        EXPECT_TRUE(page.contains(QString::fromLatin1(name))) << name;
+      const QString fmx = us ? QStringLiteral("%1 kip").arg(q.fmx_N / dm::units::kip, 0, 'f', 1)
+                             : QStringLiteral("%1 kN").arg(q.fmx_N / dm::units::kN, 0, 'f', 1);
+      const QString csx = us ? QStringLiteral("%1 ksi").arg(q.csx_Pa / dm::units::ksi, 0, 'f', 2)
+                             : QStringLiteral("%1 MPa").arg(q.csx_Pa / 1e6, 0, 'f', 1);
+      const QString emx =
+          us ? QStringLiteral("%1 kip\u00b7ft").arg(q.emx_J / (dm::units::kip * dm::units::ft), 0, 'f', 2)
+             : QStringLiteral("%1 kJ").arg(q.emx_J / 1e3, 0, 'f', 2);
+      const QString vmx = us ? QStringLiteral("%1 ft/s").arg(q.vmx_mps / dm::units::ft, 0, 'f', 2)
+                             : QStringLiteral("%1 m/s").arg(q.vmx_mps, 0, 'f', 2);
+      ASSERT_TRUE(q.rmx_N.has_value());
+      const QString rmx = us ? QStringLiteral("%1 kip").arg(*q.rmx_N / dm::units::kip, 0, 'f', 1)
+                             : QStringLiteral("%1 kN").arg(*q.rmx_N / dm::units::kN, 0, 'f', 1);
+      for (const QString& v : {fmx, csx, emx, vmx, rmx}) EXPECT_TRUE(page.contains(v)) << v.toStdString();
+    }
+    // The failed check of the second blow is named in its overall line.
+    EXPECT_TRUE(first[1].contains(QStringLiteral("Overall: fail (proportionality)"))) << first[1].toStdString();
+  }
 }
 
 // Golden images at a fixed size and resolution (800 x 500 px, 96 dpi). The thesis routine is
