@@ -338,6 +338,15 @@ TEST(QualityCheckText, TimesInMsRatesInKhzBandsAboutZeroAsPlusMinus) {
   q.unit = "Hz";
   q.limit = 10000.0;
   EXPECT_EQ(dm::checkLimitText(q), "\u2265 10 kHz");
+  // A ratio banded about 1: three decimals for the value, the band's ends as exact as they are.
+  q.rule = dm::LimitRule::Within;
+  q.unit = "factor";
+  q.value = 1.0;
+  q.bandLow = 1.0 - 0.025;
+  q.bandHigh = 1.0 + 0.025;
+  q.limit = q.bandHigh;
+  EXPECT_EQ(dm::checkValueText(q), "1.000");
+  EXPECT_EQ(dm::checkLimitText(q), "0.975 \u2013 1.025");
 }
 
 TEST(QualityLimits, RoundTripsThroughJsonAndRejectsBadLimits) {
