@@ -194,7 +194,9 @@ void MatchView::setUnitSystem(units::System system) {
 
 void MatchView::setAxisLabels() {
   const ViewUnits u(m_system);
-  m_force->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("F, Z\u00b7v"), u.forceName);
+  m_force->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"),
+                             m_showWaves ? QStringLiteral("F, Z\u00b7v, WU") : QStringLiteral("F, Z\u00b7v"),
+                             u.forceName);
   m_profilePlot->setAxisQuantities(QStringLiteral("force in the pile"), u.forceName,
                                    QStringLiteral("depth below gauges"), u.depthName);
   m_displacement->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("displacement"),
@@ -222,6 +224,7 @@ void MatchView::rebuild() {
                                           member(m_overlay, &SolutionSignals::computedForce_N), ms, u.forceMap()),
                       QPen(kPurple, 1.5, Qt::DashDotLine));
   }
+  updateWaves();
   const MatchWindows& w = s->windows;
   for (PlotView* p : {m_force, m_displacement}) {
     p->setVerticalMarker(QStringLiteral("t_m"), w.tm / units::ms, QStringLiteral("t_m"), kGreen, false,
@@ -268,6 +271,37 @@ void MatchView::rebuild() {
   m_force->rescale();
   m_displacement->rescale();
   m_profilePlot->rescale();
+}
+
+void MatchView::setShowWaves(bool on) {
+  if (on == m_showWaves) return;
+  m_showWaves = on;
+  setAxisLabels();
+  if (!m_sig) return;
+  updateWaves();
+  m_force->rescale();
+}
+
+void MatchView::updateWaves() {
+  static const QString kMeasured = QStringLiteral("WU_measured");
+  static const QString kComputed = QStringLiteral("WU_computed");
+  if (!m_showWaves || !m_sig || m_sig->t.size() == 0) {
+    m_force->removeCurve(kMeasured);
+    m_force->removeCurve(kComputed);
+    return;
+  }
+  const ViewUnits u(m_system);
+  const Shared t = member(m_sig, &SolutionSignals::t);
+  // Measured WU in the traces' WU colour (solid: the overlay is dash-dotted), computed WU dashed as in the
+  // 'waves' figure.
+  m_force->setCurve(kMeasured, QStringLiteral("WU = (F \u2212 Z\u00b7v)/2 measured"),
+                    new EigenSeriesData(t, std::make_shared<const Eigen::VectorXd>(m_sig->measuredWaveUp_N()),
+                                        ViewUnits::msMap(), u.forceMap()),
+                    QPen(kPurple, 1.4));
+  m_force->setCurve(kComputed, QStringLiteral("WU computed"),
+                    new EigenSeriesData(t, std::make_shared<const Eigen::VectorXd>(m_sig->computedWaveUp_N()),
+                                        ViewUnits::msMap(), u.forceMap()),
+                    QPen(kOrange, 1.5, Qt::DashLine));
 }
 
 void MatchView::setTimeIndex(int k) {

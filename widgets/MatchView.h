@@ -24,7 +24,8 @@ class QSlider;
 namespace dm {
 
 //! Three PlotViews and a time slider over one analysed solution (SolutionSignals, SI inside).
-//! Force plot curve ids: "measured", "computed", "Zv", "overlay"; displacement plot: "top", "middle", "toe";
+//! Force plot curve ids: "measured", "computed", "Zv", "overlay" and, with setShowWaves(), "WU_measured" and
+//! "WU_computed"; displacement plot: "top", "middle", "toe";
 //! profile plot: "force" (pile force at the picked time), "maxCompression", "maxTension". The picked time is
 //! the vertical marker kPicked in the force and displacement plots (draggable in the force plot).
 class MatchView : public QWidget {
@@ -55,6 +56,13 @@ class MatchView : public QWidget {
   void clearOverlay();
   //! Name of the overlaid solution (empty when none).
   [[nodiscard]] const QString& overlayName() const { return m_overlayName; }
+
+  //! Draws the upward waves in the force plot as well (issue #15; View \u2192 Waves down and up, as
+  //! TraceView::setShowWaves): measured WU = (F - Z v)/2 and the solution's computed WU = (F computed - Z v)/2
+  //! (SolutionSignals::measuredWaveUp_N, computedWaveUp_N), curve ids "WU_measured" and "WU_computed". Where
+  //! they part, the soil model sends back a different reflection than the pile did.
+  void setShowWaves(bool on);
+  [[nodiscard]] bool showWaves() const { return m_showWaves; }
 
   //! Picks sample \p k of the signals (clamped); moves the slider, the markers and the profile.
   void setTimeIndex(int k);
@@ -93,6 +101,7 @@ class MatchView : public QWidget {
 
  private:
   void rebuild();
+  void updateWaves();
   void updatePicked();
   void setAxisLabels();
 
@@ -109,6 +118,7 @@ class MatchView : public QWidget {
   double m_length_m = 0.0;
   int m_index = 0;
   units::System m_system = units::System::SI;
+  bool m_showWaves = false;
 };
 
 }  // namespace dm

@@ -12,6 +12,7 @@
 #include <QColor>
 #include <QFont>
 
+#include "record/TravellingWaves.h"
 #include "widgets/CorrelationView.h"
 #include "widgets/EigenSeriesData.h"
 #include "widgets/Palette.h"
@@ -116,14 +117,14 @@ std::unique_ptr<PlotView> wavesFigure(const BlowReportData& d, const Units& u) {
   const BlowSignals& b = d.blow;
   p->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("WD, WU"), u.forceName);
   const Eigen::VectorXd zv = b.impedance_Nspm * b.velocity;
-  line(*p, QStringLiteral("WD"), QStringLiteral("WD = (F + Z\u00b7v)/2"), b.t, 0.5 * (b.force + zv), Units::ms(), u.f(),
-       QPen(kBlue, 1.5));
-  line(*p, QStringLiteral("WU"), QStringLiteral("WU = (F \u2212 Z\u00b7v)/2 measured"), b.t, 0.5 * (b.force - zv),
+  line(*p, QStringLiteral("WD"), QStringLiteral("WD = (F + Z\u00b7v)/2"), b.t, waveDown(b.force, zv), Units::ms(),
+       u.f(), QPen(kBlue, 1.5));
+  line(*p, QStringLiteral("WU"), QStringLiteral("WU = (F \u2212 Z\u00b7v)/2 measured"), b.t, waveUp(b.force, zv),
        Units::ms(), u.f(), QPen(kRed, 1.5));
   const SolutionSignals& s = d.signals;
   if (s.t.size() > 0 && s.computedForce_N.size() == s.t.size() && s.measuredZv_N.size() == s.t.size())
-    line(*p, QStringLiteral("WU_computed"), QStringLiteral("WU computed"), s.t,
-         0.5 * (s.computedForce_N - s.measuredZv_N), Units::ms(), u.f(), QPen(kOrange, 1.5, Qt::DashLine));
+    line(*p, QStringLiteral("WU_computed"), QStringLiteral("WU computed"), s.t, s.computedWaveUp_N(), Units::ms(),
+         u.f(), QPen(kOrange, 1.5, Qt::DashLine));
   p->setVerticalMarker(QStringLiteral("impact"), 0.0, QStringLiteral("impact"), kBlack, false,
                        Qt::AlignBottom | Qt::AlignLeft);
   timeMarkers(*p, b);

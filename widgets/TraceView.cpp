@@ -17,6 +17,7 @@
 #include <QFont>
 #include <QMouseEvent>
 
+#include "record/TravellingWaves.h"
 #include "units/Units.h"
 #include "widgets/EigenSeriesData.h"
 #include "widgets/Palette.h"
@@ -261,10 +262,10 @@ void TraceView::updateWaves() {
   const double toDisplay = 1.0 / ViewUnits(m_system).force;
   const Eigen::VectorXd zv = m_impedance_Nspm * *m_velocity;
   setCurve(kWaveDownCurve, QStringLiteral("WD = (F + Z\u00B7v)/2"),
-           new EigenSeriesData(*m_t, 0.5 * (*m_force + zv), {xScale(), 0.0}, {toDisplay, 0.0}),
+           new EigenSeriesData(*m_t, waveDown(*m_force, zv), {xScale(), 0.0}, {toDisplay, 0.0}),
            QPen(palette::kTeal, 1.4, Qt::DashDotLine));
   setCurve(kWaveUpCurve, QStringLiteral("WU = (F \u2212 Z\u00B7v)/2"),
-           new EigenSeriesData(*m_t, 0.5 * (*m_force - zv), {xScale(), 0.0}, {toDisplay, 0.0}),
+           new EigenSeriesData(*m_t, waveUp(*m_force, zv), {xScale(), 0.0}, {toDisplay, 0.0}),
            QPen(palette::kPurple, 1.4, Qt::DashDotLine));
 }
 

@@ -127,6 +127,7 @@ void MainWindow::createActions() {
   QAction* waves = view->addAction(QStringLiteral("Waves down and up (WD, WU)"));
   waves->setObjectName(QStringLiteral("actionWaves"));
   waves->setCheckable(true);
+  waves->setStatusTip(QStringLiteral("Traces: WD and WU; Match: measured and computed WU"));
   connect(waves, &QAction::toggled, m_trace, &TraceView::setShowWaves);
   m_guidesAction = view->addAction(QStringLiteral("t_i guides at L/4, L/2, 3L/4"));
   m_guidesAction->setCheckable(true);
@@ -156,6 +157,8 @@ void MainWindow::createActions() {
   m_solutions = new SolutionsController(this, m_projects, m_analysis);
   m_blows = new BlowController(this, m_projects, m_analysis, m_solutions);
   m_inspection = new InspectionController(this, m_solutions, m_tabs, edit);
+  // One toggle for the waves in the traces and in the match view (issue #15).
+  connect(waves, &QAction::toggled, m_inspection->matchView(), &MatchView::setShowWaves);
   connect(m_projects, &ProjectController::fileUsed, m_recent, &RecentFiles::add);
   connect(this, &MainWindow::blowEdited, m_inspection, &InspectionController::refresh);
   m_traces = new TraceController(this, view);

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "record/TravellingWaves.h"
+
 namespace dm {
 
 namespace {
@@ -14,6 +16,10 @@ Eigen::VectorXd sampleRow(const ForwardModel& m, const Eigen::MatrixXd& rows, in
   return out;
 }
 }  // namespace
+
+Eigen::VectorXd SolutionSignals::measuredWaveUp_N() const { return waveUp(measuredForce_N, measuredZv_N); }
+
+Eigen::VectorXd SolutionSignals::computedWaveUp_N() const { return waveUp(computedForce_N, measuredZv_N); }
 
 SolutionSignals simulateSolution(const BlowSignals& blow, const Solution& solution, const ForwardModelParams& params) {
   if (solution.soil.size() != params.elements)

@@ -31,6 +31,12 @@ struct SolutionSignals {
   Eigen::VectorXd maxTension_N;
   MatchWindows windows;  //!< with t_f per (A3.75) for this analysis
   MatchQuality quality;  //!< of this analysis
+
+  //! Measured WU = (F - Z v)/2 at the gauges on t (TravellingWaves.h).
+  [[nodiscard]] Eigen::VectorXd measuredWaveUp_N() const;
+  //! Computed WU = (F computed - Z v)/2: the upward wave of the solution for the measured input, so that it
+  //! differs from the measured WU by half the force misfit.
+  [[nodiscard]] Eigen::VectorXd computedWaveUp_N() const;
 };
 
 //! Runs the solution once more on the forward model of \p blow (as matched: \p params) and collects

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "record/TravellingWaves.h"
 #include "simplified/SimplifiedMethods.h"
 
 namespace dm {
@@ -53,8 +54,9 @@ PdaQuantities PdaQuantities::compute(const BlowSignals& b, const ChannelSignals*
       q.csi_Pa =
           std::max(q.csi_Pa, (channels->force_N[k].tail(n - i0).maxCoeff() + channels->precompression_N[k]) / area);
 
-  const Vec wd = 0.5 * (f + z * b.velocity);
-  const Vec wu = 0.5 * (f - z * b.velocity);
+  const Vec zv = z * b.velocity;
+  const Vec wd = waveDown(f, zv);
+  const Vec wu = waveUp(f, zv);
   const double dt = b.sampleInterval();
   const double k2L = b.twoLoverC() / dt;
   const int kL = static_cast<int>(std::lround(b.travelTime_s / dt));

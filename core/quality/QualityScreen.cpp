@@ -10,6 +10,7 @@
 
 #include "quality/ChannelSignals.h"
 #include "record/Conditioning.h"
+#include "record/TravellingWaves.h"
 
 namespace dm {
 
@@ -573,8 +574,9 @@ QualityCheck waveSpeed(const Context& c) {
   const BlowSignals& b = c.blow;
   const double z = b.impedance_Nspm;
   const double dt = b.sampleInterval();
-  const Vec wd = 0.5 * (b.force + z * b.velocity);
-  const Vec wu = 0.5 * (b.force - z * b.velocity);
+  const Vec zv = z * b.velocity;
+  const Vec wd = waveDown(b.force, zv);
+  const Vec wu = waveUp(b.force, zv);
   const double k2L = b.twoLoverC() / dt;
   const int a = c.i0 + static_cast<int>(std::floor(0.6 * k2L));
   const int m0 = c.i0 + static_cast<int>(std::floor(0.8 * k2L));

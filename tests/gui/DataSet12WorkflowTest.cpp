@@ -4,6 +4,7 @@
 // computes them; moving S0 keeps S_o, so they are equal) and that the overlay shows both computed forces.
 // Also the golden images of the main window after that automatic match and of the resistance editor.
 
+#include <QAction>
 #include <QFontMetrics>
 #include <QHeaderView>
 #include <QImage>
@@ -22,6 +23,7 @@
 #include "widgets/ResistanceEditor.h"
 #include "widgets/SolutionListModel.h"
 #include "widgets/SolutionsPanel.h"
+#include "widgets/TraceView.h"
 
 namespace {
 
@@ -107,6 +109,35 @@ TEST_F(DataSet12, GoldenMainWindowAndResistanceEditorAfterTheAutomaticMatch) {
   ASSERT_TRUE(m_window->raiseView(QStringLiteral("editor")));
   QCoreApplication::processEvents();
   expectGolden(*m_window->inspection()->editor(), "gui_resistance_editor.png", m_tmp.path());
+}
+
+// Issue #15: View -> Waves down and up is one toggle for the traces (WD, WU) and the match view (measured and
+// computed WU of the solution shown).
+TEST_F(DataSet12, TheWavesToggleShowsTheWavesInTheTracesAndTheMatchView) {
+  ASSERT_TRUE(openToledo());
+  m_window->show();
+  ASSERT_EQ(match(QStringLiteral("thesis")), 0);
+  auto* waves = m_window->findChild<QAction*>(QStringLiteral("actionWaves"));
+  ASSERT_NE(waves, nullptr);
+  dm::MatchView* view = m_window->inspection()->matchView();
+  ASSERT_NE(view->solutionSignals(), nullptr);
+  EXPECT_EQ(view->forcePlot()->curve(QStringLiteral("WU_measured")), nullptr);
+  waves->setChecked(true);
+  EXPECT_TRUE(view->showWaves());
+  EXPECT_TRUE(m_window->traceView()->showWaves());
+  EXPECT_NE(m_window->traceView()->curve(QStringLiteral("WU")), nullptr);
+  const dm::SolutionSignals& s = *view->solutionSignals();
+  const std::vector<double> computed = curveY(view->forcePlot(), QStringLiteral("WU_computed"));
+  ASSERT_EQ(computed.size(), static_cast<size_t>(s.t.size()));
+  for (Eigen::Index k = 0; k < s.t.size(); k += 13)
+    EXPECT_NEAR(computed[static_cast<size_t>(k)], 0.5 * (s.computedForce_N(k) - s.measuredZv_N(k)) / 1e3, 1e-9);
+  EXPECT_EQ(curveY(view->forcePlot(), QStringLiteral("WU_measured")).size(), computed.size());
+  ASSERT_TRUE(m_window->raiseView(QStringLiteral("match")));
+  QCoreApplication::processEvents();
+  waves->setChecked(false);
+  QCoreApplication::processEvents();
+  EXPECT_EQ(view->forcePlot()->curve(QStringLiteral("WU_measured")), nullptr);
+  EXPECT_EQ(m_window->traceView()->curve(QStringLiteral("WU")), nullptr);
 }
 
 // Regression: the Solutions table cut the MQ column to "0..." at 1600 x 1000 once a run had finished (its

@@ -152,6 +152,48 @@ TEST(MatchView, OverlayDrawsTheSecondSolutionsComputedForce) {
   EXPECT_TRUE(view.overlayName().isEmpty());
 }
 
+// Issue #15: the waves toggle adds measured WU = (F - Z v)/2 and the solution's computed WU =
+// (F computed - Z v)/2 to the force plot in the force units (the 'waves' figure's curves); they survive a
+// unit switch and an overlay, and go with the toggle.
+TEST(MatchView, WavesToggleShowsMeasuredAndComputedWaveUp) {
+  const auto& blow = dm::test::toledoBlow();
+  const dm::Solution& sol = dm::test::toledoAutoMatch().solution;
+  MatchView view;
+  view.setShowWaves(true);  // before any solution: nothing to draw yet, the setting is kept
+  EXPECT_EQ(view.forcePlot()->curve("WU_measured"), nullptr);
+  view.setSolution(blow, sol, dm::test::tenElements());
+  EXPECT_TRUE(view.showWaves());
+  const dm::SolutionSignals s = dm::simulateSolution(blow, sol, dm::test::tenElements());
+  const Eigen::VectorXd wuMeasured = 0.5 * (s.measuredForce_N - s.measuredZv_N);
+  const Eigen::VectorXd wuComputed = 0.5 * (s.computedForce_N - s.measuredZv_N);
+  const int before = static_cast<int>(view.forcePlot()->curveIds().size());
+  expectCurveEquals(view.forcePlot()->curve("WU_measured"), s.t, wuMeasured, 1e3, 1e-3);
+  expectCurveEquals(view.forcePlot()->curve("WU_computed"), s.t, wuComputed, 1e3, 1e-3);
+  // Measured and computed F differ by twice the WU difference: the waves show the misfit where it returns.
+  const QwtPlotCurve* m = view.forcePlot()->curve("WU_measured");
+  const QwtPlotCurve* c = view.forcePlot()->curve("WU_computed");
+  for (size_t k = 0; k < m->dataSize(); k += 11)
+    EXPECT_NEAR(
+        2.0 * (m->data()->sample(k).y() - c->data()->sample(k).y()),
+        (s.measuredForce_N(static_cast<Eigen::Index>(k)) - s.computedForce_N(static_cast<Eigen::Index>(k))) * 1e-3,
+        1e-9);
+  EXPECT_NE(m->pen().color(), c->pen().color());
+  EXPECT_TRUE(view.forcePlot()->axisTitle(QwtPlot::yLeft).text().contains(QStringLiteral("WU")));
+
+  view.setUnitSystem(dm::units::System::US);
+  expectCurveEquals(view.forcePlot()->curve("WU_computed"), s.t, wuComputed, 1e3, 1.0 / dm::units::kip);
+  view.setOverlay("again", s);
+  EXPECT_NE(view.forcePlot()->curve("WU_measured"), nullptr);
+  EXPECT_EQ(static_cast<int>(view.forcePlot()->curveIds().size()), before + 1);  // + overlay
+
+  view.setShowWaves(false);
+  EXPECT_EQ(view.forcePlot()->curve("WU_measured"), nullptr);
+  EXPECT_EQ(view.forcePlot()->curve("WU_computed"), nullptr);
+  EXPECT_EQ(static_cast<int>(view.forcePlot()->curveIds().size()), before + 1 - 2);
+  EXPECT_FALSE(view.forcePlot()->axisTitle(QwtPlot::yLeft).text().contains(QStringLiteral("WU")));
+  EXPECT_NE(view.forcePlot()->curve("computed"), nullptr);
+}
+
 TEST(MatchView, PrecomputedSignalsShowTheEnvelopesWithoutAProfile) {
   const auto& blow = dm::test::toledoBlow();
   MatchView view;
