@@ -312,7 +312,7 @@ const BlowReportData* AnalysisController::reportData(QString* error) {
 bool AnalysisController::exportReport(const QString& path, QString* error) {
   const BlowReportData* d = reportData(error);
   if (!d) return false;
-  ReportDocument doc({d});
+  ReportDocument doc({d}, m_units);  // the report in the units the window shows (View \u2192 Units)
   const auto status = doc.renderPdf(path);
   if (status != ReportDocument::Status::Ok) {
     if (error) *error = path + QStringLiteral(": ") + ReportDocument::statusText(status);
