@@ -33,7 +33,7 @@ struct CheckOptions {
   std::string units = "si";
   bool strict = false;
   ConditioningOptions conditioning;
-  double jc = 0.5;
+  double jc = kDefaultCaseDamping;
   std::optional<double> ratedEnergy_kJ;
 };
 
@@ -142,7 +142,7 @@ void registerCheck(CLI::App& app) {
   cmd->add_option("--units", opt->units, "units of the printed summary: si (default) or us");
   cmd->add_flag("--strict", opt->strict, "exit 3 when any record fails a check");
   opt->conditioning.addTo(cmd);  // --set-mm / --set-in: the final set, also checked against DFN
-  cmd->add_option("--jc", opt->jc, "Case damping J_c of RSP and RMX (default 0.5)");
+  cmd->add_option("--jc", opt->jc, "Case damping J_c of RSP and RMX (default 0.4, as match)");
   cmd->add_option("--rated-energy-kJ", opt->ratedEnergy_kJ, "rated hammer energy, kJ (gives ETR)");
   cmd->callback([opt]() { runCheck(*opt); });
 }

@@ -130,10 +130,9 @@ class AnalysisController : public QObject {
   std::optional<LoadTestCurve> m_loadTest;
   QString m_loadTestPath;
   PileModelKind m_pileModel = PileModelKind::Characteristics;
-  units::System m_units = units::System::SI;  //!< View \u2192 Units, for the report
+  units::System m_units = units::System::SI;  //!< View \u2192 Units, for the report and the embedment dialog
   QActionGroup* m_pileModelActions = nullptr;
   std::optional<double> m_embedment_m;
-  units::System m_units = units::System::SI;
   std::shared_ptr<const MatchReport> m_report;
 };
 

@@ -18,7 +18,7 @@
 namespace dm {
 
 namespace {
-constexpr double kCaseDamping = 0.4;  // MatchRequest's default J_c
+constexpr double kCaseDamping = kDefaultCaseDamping;  // as MatchRequest's
 
 QString solutionName(MatchMethod m) {
   return m == MatchMethod::Thesis ? QStringLiteral("thesis routine") : QStringLiteral("automatic");

@@ -11,6 +11,7 @@
 #include "match/Solution.h"
 #include "match/ThesisRoutine.h"
 #include "record/BlowSignals.h"
+#include "simplified/SimplifiedMethods.h"
 #include "solver/PileSolver.h"
 #include "statics/StaticCurve.h"
 
@@ -38,8 +39,8 @@ struct MatchRequest {
   //! into it (a pile whose skin friction starts at the gauges: embedment >= L). The thesis routine that
   //! gives auto its start keeps its own rule.
   std::optional<double> embedment_m;
-  std::optional<SoilParameters> start;  //!< warm start (e.g. the previous blow's solution); auto only
-  double caseDamping = 0.4;             //!< J_c for the Case RSP reported with the phases
+  std::optional<SoilParameters> start;       //!< warm start (e.g. the previous blow's solution); auto only
+  double caseDamping = kDefaultCaseDamping;  //!< J_c for the Case RSP reported with the phases
   OptimizerParams optimizer;
   ThesisRoutineParams thesis;
   void validate() const;

@@ -8,15 +8,16 @@
 
 #include "quality/ChannelSignals.h"
 #include "record/BlowSignals.h"
+#include "simplified/SimplifiedMethods.h"
 
 namespace dm {
 
 //! What the user gives for the PDA quantities.
 struct PdaOptions {
-  double caseDamping = 0.5;             //!< J_c of RSP and RMX, [0, 1.5]
-  double rmxWindow_s = 0.030;           //!< window of t_1 for RMX after t_m
-  std::optional<double> ratedEnergy_J;  //!< rated hammer energy, for ETR
-  void validate() const;                //!< throws std::invalid_argument
+  double caseDamping = kDefaultCaseDamping;  //!< J_c of RSP and RMX, [0, 1.5]
+  double rmxWindow_s = 0.030;                //!< window of t_1 for RMX after t_m
+  std::optional<double> ratedEnergy_J;       //!< rated hammer energy, for ETR
+  void validate() const;                     //!< throws std::invalid_argument
 };
 
 //! Per-blow quantities. Forces are TOTAL pile-top forces F + S_p (as the Case Method, SimplifiedMethods.h);

@@ -67,6 +67,9 @@ PhaseIIIForces phaseIIIFromDelta(double deltaAtIntersection_N, double deltaAtTmP
 
 //! Largest allowed Case damping factor J_c (dimensionless).
 inline constexpr double kMaxCaseDamping = 1.5;
+//! The default J_c of every surface (match, check, info, the report and the GUI), so that RSP and RMX of
+//! one blow read the same everywhere; users set their own (--jc, MatchRequest::caseDamping).
+inline constexpr double kDefaultCaseDamping = 0.4;
 
 //! Case Method static resistance RSP at \p t1 (standard Case Method formulation, Goble, Rausche and
 //! Likins; not part of the thesis). With total forces F_i = F(t_i) + S_p, v_i = v(t_i), t_2 = t1 + 2L/c:

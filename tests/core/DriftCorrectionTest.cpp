@@ -188,7 +188,7 @@ TEST(DriftCorrection, TheOptionsAreSavedInTheProject) {
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_FALSE(j["blows"][0].contains("conditioning"));
-  EXPECT_EQ(j["version"], 5);
+  EXPECT_GE(j["version"], 5);  // conditioning came with schema 5
 }
 
 // The acceptance: data/faults/accel_zero_shift_*; the reference is the same model (pile, soil, hammer,
