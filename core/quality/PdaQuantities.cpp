@@ -89,17 +89,24 @@ PdaQuantities PdaQuantities::compute(const BlowSignals& b, const ChannelSignals*
     const int lo = ip + rise;
     const int hi = std::min(n - 1, i0 + static_cast<int>(std::floor(0.97 * k2L)));
     double worst = 0.0;
-    int at = -1;
+    int at = -1, from = -1;
     for (int i = lo; i <= hi; ++i) {
-      const double recentMax = wus.segment(i - rise, rise + 1).maxCoeff();
+      Eigen::Index km = 0;
+      const double recentMax = wus.segment(i - rise, rise + 1).maxCoeff(&km);
       const double drop = recentMax - wus(i);
       if (drop > worst) {
         worst = drop;
         at = i;
+        from = i - rise + static_cast<int>(km);
       }
     }
-    if (at >= 0 && worst > 4.0 * noise && wd(ip) > 0.0) {
-      const double r = -worst / wd(ip);
+    // Rausche and Goble's correction for the resistance above the drop: the wave arriving there is the
+    // input less half of that resistance, which shows at the top as the rise of WU from the input peak to
+    // the start of the drop. Resistance and damping below it still fill part of the drop, so beta reads
+    // high where the shaft is strong (the README says so).
+    const double above = from >= 0 ? std::max(0.0, wus(from) - wus(ip)) : 0.0;
+    if (at >= 0 && worst > 4.0 * noise && wd(ip) - above > 0.0) {
+      const double r = -worst / (wd(ip) - above);
       q.bta = (1.0 + r) / (1.0 - r);
       q.btaDepth_m = b.pile.waveSpeedAtTop() * (b.t(at) - b.t(ip)) / 2.0;
     }

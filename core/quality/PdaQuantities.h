@@ -37,9 +37,11 @@ struct PdaQuantities {
   //! TSX: max tension stress along the pile, max over t and 0 <= x <= L of -(WD(t - x/c) + WU(t + x/c)) / A
   //! (uniform pile, soil neglected), 0 when no tension.
   double tsx_Pa = 0.0;
-  //! BTA: beta = (1 + r) / (1 - r), r = the largest drop of WU (5-sample average) within one rise time
-  //! before 0.97 x 2L/c, over WD at the first peak (Rausche and Goble 1979 without their correction for
-  //! the resistance above the damage); 1 when no drop exceeds 4 times the pre-impact noise of WU.
+  //! BTA: beta = (1 + r) / (1 - r), r = - (the largest drop of WU, 5-sample average, within one rise time
+  //! before 0.97 x 2L/c) / (WD at the first peak - the resistance above the drop, as the rise of WU from
+  //! that peak to the drop's start): Rausche and Goble 1979 with their correction for the resistance
+  //! above the damage; 1 when no drop exceeds 4 times the pre-impact noise of WU. Exact for an impedance
+  //! step without soil; resistance below the step fills part of the drop, so beta then reads high.
   double bta = 1.0;
   std::optional<double> btaDepth_m;  //!< depth of the drop, c (t_drop - t_peak) / 2
   std::optional<double> rsp_N;       //!< Case RSP at t_m with J_c (nullopt when the record is too short)

@@ -158,13 +158,26 @@ TEST(PdaQuantities, BtaFindsAnImpedanceReductionAndItsDepth) {
   const dm::BlowSignals blow = dm::condition(res.record);
   const dm::PdaQuantities q = dm::PdaQuantities::compute(blow, nullptr);
   std::printf("BTA %.3f at %.2f m (true 0.75 at 10 m)\n", q.bta, q.btaDepth_m.value_or(-1.0));
-  // beta flags the reduction; without Rausche and Goble's correction for the resistance above it, and
-  // with the input peak sharper than the drop it causes, the simplified beta reads high (0.84 here).
+  // beta flags the reduction. With the shaft's resistance and damping below 10 m filling part of the drop,
+  // it reads high (0.83 here, with the correction for the resistance above).
   EXPECT_LT(q.bta, 0.9);
   EXPECT_GT(q.bta, 0.7);
   ASSERT_TRUE(q.btaDepth_m);
   // Within one element of a 20-element match model.
   EXPECT_NEAR(*q.btaDepth_m, 10.0, 16.0 / 20.0);
+
+  // The closed form: without soil, the drop is the reflection of the input at the step,
+  // r = (Z2 - Z1) / (Z2 + Z1), and beta = Z2 / Z1 = 0.75 within 1 %.
+  m["soil"]["shaft"]["ultimate_kN"] = 0;
+  m["soil"]["shaft"]["damping_Z"] = 0;
+  m["soil"]["toe"]["ultimate_kN"] = 0;
+  m["soil"]["toe"]["damping_Z"] = 0;
+  const dm::BlowSignals free = dm::condition(dm::RecordGenerator(dm::SynthModel::fromJson(m)).generate().record);
+  const dm::PdaQuantities f = dm::PdaQuantities::compute(free, nullptr);
+  std::printf("BTA without soil %.4f at %.2f m (true 0.75 at 10 m)\n", f.bta, f.btaDepth_m.value_or(-1.0));
+  EXPECT_NEAR(f.bta, 0.75, 0.0075);
+  ASSERT_TRUE(f.btaDepth_m);
+  EXPECT_NEAR(*f.btaDepth_m, 10.0, 16.0 / 20.0);
 }
 
 }  // namespace
