@@ -10,6 +10,12 @@
 //                      cells 40   cells 160
 //   before (c2599d9)     9.82       8.21      (elastic loop 0.77 / 0.70: 12.8x / 11.7x)
 //   skin arrays          3.62       1.94      (elastic loop 0.76 / 0.69:  4.8x /  2.8x)
+// 2026-12-17 (b2dbb7f+, median of 5, load average 2-3), ns per node-step, forward / elastic loop:
+//                      cells 40     cells 48     cells 96     cells 160
+//   input 140 kHz      3.48/1.10    2.97/0.77    2.33/0.90    2.33/0.86   (noisy: a build ran beside it)
+//   input  20 kHz      2.85/0.77    2.59/0.74    2.06/0.70    1.99/0.77   (3.7x, 3.5x, 2.9x, 2.6x)
+// At matching's 96 cells and above the target holds on a record-rate input; at 40 and 48 cells (the
+// doctor's grid) the per-step and per-sample costs keep it at 3.5-3.7x.
 // With 160 cells the forward run is within the 3x target (2.6x to 3.1x over several loaded runs); with 40 the
 // per-run and per-step costs that the elastic loop leaves out (input checks, the exact input integral over
 // the 4000 samples, the top and toe nodes on the per-node path) dominate and it is about 4.7x. The solver's
@@ -37,10 +43,12 @@ struct Input {
   Eigen::VectorXd t, a;
 };
 
-Input pulse(double lc) {
+//! The input over 8L/c sampled at \p rate_Hz (the per-sample work of the exact input integral and of the
+//! input check grows with it; the bundled records are sampled at 20 kHz).
+Input pulse(double lc, double rate_Hz) {
   const double V = 9.1 * dm::units::ft;
   const double tau = 1.64e-3;
-  const int m = 4000;
+  const int m = static_cast<int>(std::lround(8.0 * lc * rate_Hz));
   Input in{Eigen::VectorXd::LinSpaced(m, 0.0, 8.0 * lc), Eigen::VectorXd(m)};
   for (int i = 0; i < m; ++i) {
     const double s = in.t(i) / tau;
@@ -78,7 +86,7 @@ void BM_CharacteristicsForward(benchmark::State& state) {
   params.duration_s = 8.0 * lc;
   params.storeHistories = false;
   const dm::CharacteristicsSolver solver(mesh, params);
-  const Input in = pulse(lc);
+  const Input in = pulse(lc, 1e3 * static_cast<double>(state.range(1)));
   dm::SolverResult r;
   for (auto _ : state) {
     solver.run(in.t, in.a, soil, r);
@@ -96,7 +104,7 @@ void BM_ElasticLoopReference(benchmark::State& state) {
   const int cells = mesh.cells();
   const double dt = mesh.dt;
   const int steps = static_cast<int>(std::floor(8.0 * lc / dt + 1e-9)) + 1;
-  const Input in = pulse(lc);
+  const Input in = pulse(lc, 1e3 * static_cast<double>(state.range(1)));
   const Eigen::VectorXd& Z = mesh.cellImpedance;
   Eigen::VectorXd down(cells), up(cells), downNew(cells), upNew(cells), v(cells + 1), force(steps);
   for (auto _ : state) {
@@ -132,5 +140,13 @@ void BM_ElasticLoopReference(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_CharacteristicsForward)->Arg(40)->Arg(96)->Arg(160)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ElasticLoopReference)->Arg(40)->Arg(96)->Arg(160)->Unit(benchmark::kMicrosecond);
+// Arguments: cells over L/c, input sampling rate in kHz (140: 4000 samples over 8L/c, as measured before;
+// 20: the bundled records' rate).
+BENCHMARK(BM_CharacteristicsForward)
+    ->ArgsProduct({{40, 48, 96, 160}, {140, 20}})
+    ->ArgNames({"cells", "kHz"})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ElasticLoopReference)
+    ->ArgsProduct({{40, 48, 96, 160}, {140, 20}})
+    ->ArgNames({"cells", "kHz"})
+    ->Unit(benchmark::kMicrosecond);
