@@ -7,6 +7,7 @@
 #include <future>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -415,8 +416,10 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Eigen::VectorX
     res.stopReason = "cancelled by the user; the last accepted parameters are kept";
   } else if (stoppedEarly) {
     res.status = OptimizerStatus::TimeLimit;
-    res.stopReason = "time limit of " + std::to_string(static_cast<int>(m_params.timeLimit_s)) +
-                     " s reached before convergence: no capacity, toe or shaft range is given";
+    std::ostringstream limit;
+    limit << m_params.timeLimit_s;
+    res.stopReason =
+        "time limit of " + limit.str() + " s reached before convergence: no capacity, toe or shaft range is given";
   } else if (!best.converged) {
     res.status = OptimizerStatus::IterationLimit;
     res.stopReason = "iteration limit reached";

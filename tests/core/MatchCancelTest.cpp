@@ -9,9 +9,12 @@
 #include <chrono>
 #include <future>
 #include <mutex>
+#include <string>
 
 #include "TestHelpers.h"
+#include "match/BlowMatcher.h"
 #include "match/ForwardModel.h"
+#include "match/MatchReportJson.h"
 #include "match/Optimizer.h"
 #include "match/ThesisRoutine.h"
 #include "record/Conditioning.h"
@@ -68,6 +71,31 @@ TEST(MatchCancel, OptimizerStopsQuicklyWithTheLastAcceptedParameters) {
   const auto snap = std::any_cast<dm::OptimizerSnapshot>(last);
   EXPECT_TRUE(result.solution.soil.ultimate_N.isApprox(snap.soil.ultimate_N, 1e-12));
   EXPECT_TRUE(result.solution.soil.damping_Nspm.isApprox(snap.soil.damping_Nspm, 1e-12));
+}
+
+// Issue #16 defect: a fit stopped by its time limit gave a capacity range collapsed to a point, which
+// excluded the truth. An unconverged fit says so in its status and gives no range (null in the JSON).
+TEST(MatchCancel, TimeLimitSaysUnconvergedAndGivesNoRange) {
+  const dm::BlowSignals b = blow();
+  const dm::ForwardModel model(b);
+  const dm::SoilParameters start = dm::ThesisRoutine(model).run().solution.soil;
+  dm::OptimizerParams p;
+  p.timeLimit_s = 0.02;  // a few forward runs
+  const dm::OptimizerResult r = dm::Optimizer(model, p).run(start);
+  EXPECT_EQ(r.status, dm::OptimizerStatus::TimeLimit);
+  EXPECT_NE(r.stopReason.find("time limit of 0.02 s reached before convergence"), std::string::npos) << r.stopReason;
+  EXPECT_EQ(r.solution.capacityRange_N[0], 0.0);
+  EXPECT_EQ(r.solution.capacityRange_N[1], 0.0);
+  EXPECT_EQ(r.solution.toeRange_N[1], 0.0);
+  EXPECT_EQ(r.solution.shaftRange_N[1], 0.0);
+  EXPECT_GT(r.solution.capacity(), 0.0) << "the best parameters so far are kept";
+  dm::MatchRequest req;
+  req.optimizer.timeLimit_s = 0.02;
+  const dm::MatchReport rep = dm::matchBlow(b, req);
+  EXPECT_NE(rep.status.find("before convergence"), std::string::npos) << rep.status;
+  const nlohmann::json j = dm::matchReportToJson(rep, b);
+  EXPECT_TRUE(j.at("capacity_range_N").is_null());
+  EXPECT_TRUE(j.at("toe_range_N").is_null());
 }
 
 TEST(MatchCancel, ThesisRoutineStopsQuicklyWithACompleteState) {
