@@ -361,7 +361,8 @@ QualityCheck clipping(const Context& c) {
   q.value = worstRun;
   judge(q, LimitRule::AtMost, c.lim.clippingRun_samples);
   if (q.status == QualityStatus::Pass) {
-    q.message = fmt("No channel sits at its extreme for more than %.0f samples.", worstRun);
+    q.message = worstRun <= 1.0 ? std::string("No channel sits at its extreme for more than one sample.")
+                                : fmt("No channel sits at its extreme for more than %.0f samples.", worstRun);
   } else {
     q.channels = clipped;
     q.faultStart_s = worstStart;
