@@ -7,6 +7,24 @@
 
 namespace dm {
 
+namespace {
+
+//! A mesh of \p cells cells of travel time \p dt, its arrays sized, the gauge node at depth 0.
+CharacteristicsMesh sized(int cells, double dt) {
+  CharacteristicsMesh m;
+  m.dt = dt;
+  m.cellLength_m.resize(cells);
+  m.cellImpedance.resize(cells);
+  m.cellWaveSpeed.resize(cells);
+  m.cellArea_m2.resize(cells);
+  m.cellModulus_Pa.resize(cells);
+  m.nodeDepth_m.resize(cells + 1);
+  m.nodeDepth_m(0) = 0.0;
+  return m;
+}
+
+}  // namespace
+
 CharacteristicsMesh CharacteristicsMesh::build(const PileModel& pile, double maxCellTime_s) {
   if (pile.empty()) throw std::invalid_argument("characteristics mesh: empty pile model");
   if (!(maxCellTime_s > 0.0) || !std::isfinite(maxCellTime_s))
@@ -22,15 +40,7 @@ CharacteristicsMesh CharacteristicsMesh::build(const PileModel& pile, double max
       throw std::invalid_argument("characteristics mesh: more than 20000 cells (cell time " +
                                   std::to_string(maxCellTime_s) + " s)");
   }
-  CharacteristicsMesh m;
-  m.dt = pile.travelTime() / total;
-  m.cellLength_m.resize(total);
-  m.cellImpedance.resize(total);
-  m.cellWaveSpeed.resize(total);
-  m.cellArea_m2.resize(total);
-  m.cellModulus_Pa.resize(total);
-  m.nodeDepth_m.resize(total + 1);
-  m.nodeDepth_m(0) = 0.0;
+  CharacteristicsMesh m = sized(total, pile.travelTime() / total);
   int j = 0;
   for (std::size_t k = 0; k < segs.size(); ++k) {
     const double dx = segs[k].length_m / count[k];
@@ -58,15 +68,7 @@ CharacteristicsMesh CharacteristicsMesh::buildBlended(const PileModel& pile, dou
                                 std::to_string(maxCellTime_s) + " s)");
   const int total = static_cast<int>(cells);
   const auto& segs = pile.segments();
-  CharacteristicsMesh m;
-  m.dt = travel / total;
-  m.cellLength_m.resize(total);
-  m.cellImpedance.resize(total);
-  m.cellWaveSpeed.resize(total);
-  m.cellArea_m2.resize(total);
-  m.cellModulus_Pa.resize(total);
-  m.nodeDepth_m.resize(total + 1);
-  m.nodeDepth_m(0) = 0.0;
+  CharacteristicsMesh m = sized(total, travel / total);
   std::size_t k = 0;
   double segTop_s = 0.0;  // travel time to the top of segment k
   for (int j = 0; j < total; ++j) {
