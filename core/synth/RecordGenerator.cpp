@@ -142,8 +142,9 @@ SynthResult RecordGenerator::generate() const {
     if (d > 0.0) dtMax = std::min(dtMax, 0.2 * nodeMass / d);
   }
   // The precompression ramp lasts at least 6 periods of the lowest mode of helmet, pile and elastic
-  // soil: a cycloidal ramp of n periods leaves a free vibration of at most 1 / (pi n (n^2 - 1)) of the
-  // static response, so at impact the soil springs carry S_p in static equilibrium (App. B).
+  // soil (more for a ramp still steepening at impact, minimumRampPeriods): a cycloidal ramp of n periods
+  // leaves a free vibration of at most 1 / (pi n (n^2 - 1)) of the static response, so at impact the soil
+  // springs carry S_p in static equilibrium (App. B).
   double rampTime = m.precompressionRamp_Lc * pile.travelTime();
   if (m.precompression_N > 0.0) {
     const int off = separateHelmet ? 1 : 0;
@@ -161,7 +162,8 @@ SynthResult RecordGenerator::generate() const {
     }
     if (m.soil.toeUltimate_N > 0.0) modeGround(off + n) += m.soil.toeUltimate_N / m.soil.toeQuake_m;
     const double omega1 = lowestFrequency(modeMass, modeK, modeGround);
-    if (omega1 > 0.0) rampTime = std::max(rampTime, 6.0 * 2.0 * kPi / omega1);
+    const double periods = minimumRampPeriods(m.precompressionRampShape);
+    if (omega1 > 0.0) rampTime = std::max(rampTime, periods * 2.0 * kPi / omega1);
   }
   const double Ts = 1.0 / m.record.sampling_Hz;
   const long sub = std::max(1L, static_cast<long>(std::ceil(Ts / dtMax - 1e-9)));
@@ -177,12 +179,10 @@ SynthResult RecordGenerator::generate() const {
   if (m.precompression_N > 0.0) kStart = std::min(kStart, -static_cast<long>(std::ceil(rampTime / dt)));
   const long kEnd = nPost * sub;
   const double Sp = m.precompression_N;
+  const RampShape rampShape = m.precompressionRampShape;
   auto precompression = [&](double tRel) {
     if (Sp <= 0.0) return 0.0;
-    const double s = (tRel + rampTime) / rampTime;
-    if (s <= 0.0) return 0.0;
-    if (s >= 1.0) return Sp;
-    return Sp * (s - std::sin(2.0 * kPi * s) / (2.0 * kPi));  // cycloidal: rate rises and falls smoothly
+    return Sp * rampFraction(rampShape, (tRel + rampTime) / rampTime);
   };
 
   std::vector<double> maxD(static_cast<std::size_t>(n) + 1, 0.0);

@@ -23,9 +23,10 @@
 //!   fall on steps. Not the project's Newmark solver, so data and matcher are independent.
 //! - Precompression S_p (App. B, Diesel hammers): a force on the helmet (on the pile top without a
 //!   pile cushion) rising over a ramp that ends at impact, then constant through the blow. The ramp
-//!   is cycloidal, S_p (s - sin(2 pi s) / (2 pi)) with s = 0..1, so its rate starts and ends at zero,
-//!   and lasts ramp_Lc L/c but at least 6 periods of the lowest mode of helmet, pile and elastic soil
-//!   (a cycloidal ramp of n periods leaves at most 1 / (pi n (n^2 - 1)) of the static response as free
+//!   is S_p rampFraction(shape, s) with s = 0..1 (PrecompressionRamp.h; the default cycloidal one,
+//!   S_p (s - sin(2 pi s) / (2 pi)), has a rate that starts and ends at zero), and lasts ramp_Lc L/c but
+//!   at least minimumRampPeriods(shape) periods of the lowest mode of helmet, pile and elastic soil (a
+//!   cycloidal ramp of n periods leaves at most 1 / (pi n (n^2 - 1)) of the static response as free
 //!   vibration). The simulation starts at the ramp start, so at impact the soil springs carry S_p in
 //!   static equilibrium and the pile is at rest. At impact the ram starts at v_h on an unstressed cushion.
 //! - Gauges: 2 force and 2 acceleration channels = gain * true + offset (accel only) + Gaussian noise

@@ -349,6 +349,13 @@ SynthModel SynthModel::fromJson(const nlohmann::json& j) {
     Obj pc = o.child("precompression");
     m.precompression_N = pc.quantity("force", kForce, 0.0);
     m.precompressionRamp_Lc = pc.number("ramp_Lc", m.precompressionRamp_Lc);
+    if (pc.has("shape")) {
+      try {
+        m.precompressionRampShape = parseRampShape(pc.string("shape"));
+      } catch (const std::invalid_argument& e) {
+        Obj::failAt(pc.at("shape"), e.what());
+      }
+    }
     pc.finish();
   }
   if (!o.has("soil")) o.fail("missing \"soil\"");
@@ -427,6 +434,8 @@ nlohmann::json SynthModel::toJson() const {
   if (hammer.pileCushion) h["pile_cushion"] = cushion(*hammer.pileCushion);
   j["hammer"] = h;
   j["precompression"] = {{"force_N", precompression_N}, {"ramp_Lc", precompressionRamp_Lc}};
+  // Only a shape other than the default, so that models without one keep their canonical JSON.
+  if (precompressionRampShape != RampShape::Cycloidal) j["precompression"]["shape"] = toString(precompressionRampShape);
   json shaft{{"ultimate_N", soil.shaftUltimate_N},
              {"shape", toString(soil.shape)},
              {"quake_m", soil.skinQuake_m},

@@ -13,6 +13,7 @@
 #include "pile/PileModel.h"
 #include "solver/PileSolver.h"
 #include "synth/HammerParams.h"
+#include "synth/PrecompressionRamp.h"
 #include "synth/SynthEffect.h"
 #include "synth/SynthFault.h"
 #include "synth/SynthRecordParams.h"
@@ -37,6 +38,7 @@ struct SynthModel {
   double precompression_N = 0.0;  //!< S_p (App. B); 0 = none
   double precompressionRamp_Lc =
       10.0;  //!< ramp duration before impact, L/c units (lengthened if needed, RecordGenerator.h)
+  RampShape precompressionRampShape = RampShape::Cycloidal;  //!< how S_p builds up over the ramp
   SynthSoil soil;
   SynthRecordParams record;
   std::vector<std::shared_ptr<const SynthEffect>> effects;  //!< applied in order

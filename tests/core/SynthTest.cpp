@@ -22,6 +22,7 @@
 #include "record/RecordReader.h"
 #include "record/RecordWriter.h"
 #include "solver/FreePile.h"
+#include "synth/PrecompressionRamp.h"
 #include "synth/RecordGenerator.h"
 
 namespace {
@@ -233,6 +234,46 @@ TEST(Synth, ForceStartsRisingAtTheTruthImpactTime) {
     // Conditioning's detector on the noisy record agrees within 0.1 ms.
     const double detected = dm::condition(r.record).impactTime_s;
     EXPECT_NEAR(detected, r.truth.impactTime_s, 0.1e-3);
+  }
+}
+
+TEST(Synth, PrecompressionRampShapesEndAtSpAndTheGaugeFollowsThem) {
+  for (const dm::RampShape shape :
+       {dm::RampShape::Cycloidal, dm::RampShape::Linear, dm::RampShape::Exponential, dm::RampShape::Compression}) {
+    SCOPED_TRACE(dm::toString(shape));
+    EXPECT_EQ(dm::parseRampShape(dm::toString(shape)), shape);
+    EXPECT_EQ(dm::rampFraction(shape, 0.0), 0.0);
+    EXPECT_EQ(dm::rampFraction(shape, 1.0), 1.0);
+    for (double s = 0.05; s < 1.0; s += 0.05) EXPECT_GT(dm::rampFraction(shape, s), dm::rampFraction(shape, s - 0.05));
+    json j = baseModel();
+    j["precompression"]["shape"] = dm::toString(shape);
+    j["record"] = {{"force_noise", 0.0}, {"accel_noise", 0.0}};
+    const auto r = generate(j);
+    const double Sp = r.truth.precompression_N;
+    // The ramp lasts at least the shape's minimum number of periods (the cycloidal one as before).
+    EXPECT_GE(r.truth.precompressionRamp_s, 10.0 * r.truth.pile.travelTime() * (1.0 - 1e-12));
+    // The gauge force follows S_p f(s) before impact and is S_p at impact (static equilibrium).
+    const int i0 = impactIndex(r);
+    EXPECT_NEAR(r.signals.force_N(i0), Sp, 0.002 * Sp);
+    for (int i = 0; i < i0; ++i) {
+      const double s = 1.0 + (r.signals.time_s(i) - r.truth.impactTime_s) / r.truth.precompressionRamp_s;
+      EXPECT_NEAR(r.signals.force_N(i), Sp * dm::rampFraction(shape, s), 0.005 * Sp) << i;
+    }
+    // The canonical JSON names the shape only when it is not the default; it round-trips.
+    const dm::SynthModel m = dm::SynthModel::fromJson(j);
+    EXPECT_EQ(m.toJson()["precompression"].contains("shape"), shape != dm::RampShape::Cycloidal);
+    EXPECT_EQ(dm::SynthModel::fromJson(m.toJson()).precompressionRampShape, shape);
+  }
+  EXPECT_EQ(dm::minimumRampPeriods(dm::RampShape::Cycloidal), 6.0);
+  EXPECT_GT(dm::minimumRampPeriods(dm::RampShape::Compression), 20.0);
+  json bad = baseModel();
+  bad["precompression"]["shape"] = "sinusoidal";
+  try {
+    (void)dm::SynthModel::fromJson(bad);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("precompression.shape"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("cycloidal, linear, exponential, compression"), std::string::npos) << e.what();
   }
 }
 
