@@ -365,7 +365,7 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Eigen::VectorX
 
   // Capacity, toe and shaft ranges over near-equivalent matches: multi-start solutions and profiles.
   const double threshold = best.misfit * (1.0 + m_params.rangeTolerance);
-  const double sp = sol.precompression_N;
+  const double sp = sol.staticPrecompression();
   std::array<double, 2> total{sol.shearTotal(), sol.shearTotal()};
   std::array<double, 2> toe{sol.toe(), sol.toe()};
   std::array<double, 2> shaft{sol.shaft(), sol.shaft()};

@@ -2,6 +2,7 @@
 //! \file Solution.h
 //! A named set of soil parameters for one blow, with what it yields.
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -34,7 +35,10 @@ struct Solution {
   [[nodiscard]] double shearTotal() const { return soil.totalUltimate(); }  //!< S_o
   [[nodiscard]] double toe() const { return soil.size() ? soil.ultimate_N(soil.size() - 1) : 0.0; }
   [[nodiscard]] double shaft() const { return shearTotal() - toe(); }
-  [[nodiscard]] double capacity() const { return shearTotal() + precompression_N; }  //!< R_o = S_o + S_p
+  //! S_p as the static load before impact: a negative pick (zero-line noise about a zero S_p, or a strain
+  //! offset the conditioning took off the record) loads nothing, as in the static curve (BlowMatcher).
+  [[nodiscard]] double staticPrecompression() const { return std::max(0.0, precompression_N); }
+  [[nodiscard]] double capacity() const { return shearTotal() + staticPrecompression(); }  //!< R_o = S_o + S_p
   //! Static toe capacity: the dynamic toe plus its share of S_p.
   [[nodiscard]] double toeCapacity() const {
     if (precompressionShare_N.size() == soil.size() && soil.size() > 0)

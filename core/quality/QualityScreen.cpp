@@ -546,7 +546,8 @@ QualityCheck waveSpeed(const Context& c) {
                      "The record does not reach 1.3 x 2L/c after impact: wave speed not judged.");
   // The toe echo of the impact in the upward wave: the largest departure of WU after 0.8 x 2L/c from
   // its trend over 0.6..0.8 x 2L/c (shaft resistance), either sign (a toe that acts free reflects
-  // tension first). Its onset is found as the impact is: by dm::detectImpact on the departure.
+  // tension first). Its onset is found as the impact is: by dm::detectImpact on the departure, whose trend
+  // is already removed, so with a 1 ms baseline (a longer one would bend with the shaft's reflections).
   const Vec tt = b.t.segment(a, m0 - a);
   const Vec yy = wu.segment(a, m0 - a);
   const double tm = tt.mean();
@@ -567,7 +568,7 @@ QualityCheck waveSpeed(const Context& c) {
   // tension.
   if (sign < 0.0 && clarity >= c.lim.waveSpeedClarity && iFar - a >= 4) {
     try {
-      onset = detectImpact(b.t.segment(a, iFar - a + 1), sign * dep.head(iFar - a + 1));
+      onset = detectImpact(b.t.segment(a, iFar - a + 1), sign * dep.head(iFar - a + 1), 0.02, 1.0e-3);
     } catch (const std::invalid_argument&) {
       onset = kNaN;
     }

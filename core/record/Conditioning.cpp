@@ -13,6 +13,9 @@ namespace {
 using Vec = Eigen::VectorXd;
 using ConstRef = const Eigen::Ref<const Eigen::VectorXd>&;
 
+// The shortest pre-impact trend window tried.
+constexpr double kMinTrendWindow_s = 1.0e-3;
+
 void requireFinite(double v, const char* what) {
   if (!std::isfinite(v)) throw std::invalid_argument(std::string(what) + " must be finite");
 }
@@ -43,16 +46,93 @@ Line fitLine(ConstRef t, ConstRef y, int lo, int hi, double at) {
   return {ym + slope * (at - tm), slope};
 }
 
-//! Linear fit of y over [at - guard - window, at - guard] evaluated at \p at, with the fallbacks
-//! documented on condition(): wider pre-\p at windows when that one holds fewer than 3 samples.
-double preImpactLevel(ConstRef t, ConstRef y, double at, double window, double guard) {
-  const int hi = firstAtOrAfter(t, at - guard + 1e-12 * std::fabs(at));
-  const int lo = firstAtOrAfter(t, at - guard - window);
-  if (hi - lo >= 3) return fitLine(t, y, lo, hi, at).value;
-  if (hi >= 3) return fitLine(t, y, 0, hi, at).value;
-  const int before = firstAtOrAfter(t, at);
-  if (before >= 1) return fitLine(t, y, 0, before, at).value;
-  return y(0);
+//! Noise sd of y over samples [lo, hi) from its first differences: sqrt(mean square / 2). A slow trend
+//! barely changes first differences, so this is the noise of the gauges even on a precompression ramp.
+//! 0 with fewer than 3 samples.
+double noiseSd(ConstRef y, int lo, int hi) {
+  if (hi - lo < 3) return 0.0;
+  double sum = 0.0;
+  for (int i = lo + 1; i < hi; ++i) sum += (y(i) - y(i - 1)) * (y(i) - y(i - 1));
+  return std::sqrt(sum / (2.0 * (hi - lo - 1)));
+}
+
+//! The force trend before impact (the precompression ramp): a line through samples [lo, hi), its value
+//! at `at` and its slope.
+struct Trend {
+  double value = 0.0;
+  double slope = 0.0;
+  double at = 0.0;
+  int lo = 0;
+  int hi = 0;
+  double sd = 0.0;  //!< residual sd of the fit (the noise)
+  [[nodiscard]] double operator()(double t) const { return value + slope * (t - at); }
+};
+
+//! Standard error, in units of the noise sd, of a line through samples [lo, hi) evaluated at \p at.
+double lineError(ConstRef t, int lo, int hi, double at) {
+  const int n = hi - lo;
+  const double tm = t.segment(lo, n).mean();
+  const double sxx = (t.segment(lo, n).array() - tm).square().sum();
+  return std::sqrt(1.0 / n + (sxx > 0.0 ? (at - tm) * (at - tm) / sxx : 0.0));
+}
+
+//! The trend of y before sample \p hi (exclusive), evaluated at \p at >= t(hi - 1): lines fitted over
+//! windows ending at hi that grow by 1.5 x from minWindow (at least 10 samples) up to maxWindow or the
+//! record start; the longest window whose value at \p at agrees with that of every shorter window within
+//! 2 standard errors (the intersection-of-confidence-intervals rule, noise sd from noiseSd) is used, and
+//! its slope only where it exceeds one standard error, else the window's mean. A straight ramp is followed
+//! over the whole window, where the noise averages out most; a curved one, or the foot of a ramp that
+//! starts inside the record, ends the window before its bias shows. Fewer than 3 samples before hi: the
+//! mean of what there is (the first sample at worst).
+Trend preImpactTrend(ConstRef t, ConstRef y, int hi, double at, double minWindow, double maxWindow) {
+  constexpr double kIci = 2.0;
+  Trend best;
+  best.at = at;
+  if (hi < 3) {
+    const int n = std::max(hi, 1);
+    best.value = y.head(n).mean();
+    best.hi = n;
+    return best;
+  }
+  const double sigma = noiseSd(y, 0, hi);
+  const double dt = (t(hi - 1) - t(0)) / std::max(hi - 1, 1);
+  double window = std::max(minWindow, 9.5 * dt);
+  double lower = -std::numeric_limits<double>::infinity();
+  double upper = std::numeric_limits<double>::infinity();
+  int lastLo = hi;
+  for (;;) {
+    const int lo = std::max(0, firstAtOrAfter(t, t(hi - 1) - window - 1e-9 * window));
+    if (hi - lo >= 3 && lo != lastLo) {
+      const Line line = fitLine(t, y, lo, hi, at);
+      const double e = kIci * sigma * lineError(t, lo, hi, at);
+      lower = std::max(lower, line.value - e);
+      upper = std::min(upper, line.value + e);
+      if (lower > upper && best.hi > 0) break;  // this window disagrees with a shorter one
+      best = {line.value, line.slope, at, lo, hi, 0.0};
+      lastLo = lo;
+    }
+    if (lo == 0 || window >= maxWindow) break;
+    window = std::min(1.5 * window, maxWindow);
+  }
+  // A slope below one standard error (where it would lower the adjusted R^2) is dropped: the window's
+  // mean has half the error of the line's end on a flat ramp end (cycloidal), and on a sloped ramp the
+  // slope is kept unless the noise hides it, so little bias is traded for it.
+  if (best.hi - best.lo > 2 && sigma > 0.0) {
+    const int n = best.hi - best.lo;
+    const double tm = t.segment(best.lo, n).mean();
+    const double sxx = (t.segment(best.lo, n).array() - tm).square().sum();
+    const double slopeT = std::fabs(best.slope) * std::sqrt(sxx) / sigma;
+    if (slopeT < 1.0) {
+      best.value = y.segment(best.lo, n).mean();
+      best.slope = 0.0;
+    }
+  }
+  if (best.hi - best.lo > 2) {
+    double rss = 0.0;
+    for (int i = best.lo; i < best.hi; ++i) rss += (y(i) - best(t(i))) * (y(i) - best(t(i)));
+    best.sd = std::sqrt(rss / (best.hi - best.lo - 2));
+  }
+  return best;
 }
 
 //! Centred moving average of odd width w (SMOOTH, App. E (f), CUT = 1: the ends stay as they are).
@@ -138,6 +218,58 @@ double endMean(ConstRef t, ConstRef y, double window) {
   return y.segment(lo, n - lo).mean();
 }
 
+//! The onset of a rise: y = a tau^p + b tau^(p+1) with tau = max(0, t - t0) and a > 0 (b = 0 where the
+//! two terms cannot be told apart or a would not be positive), least squares over the samples (t, y), on
+//! a grid of t0 in [t(0), tLatest] at most dt/10 apart (at most 400) and p = 1, 2, 3. The exponent is
+//! that of the driving system at the gauges: 1 for a cushion on the gauged pile top, 2 with a mass
+//! (helmet) between, 3 for cushion, helmet and pile cushion; the second term follows the bend of the rise
+//! above its start, so that far more of the rise than its first samples near the noise tells p.
+struct OnsetFit {
+  bool valid = false;
+  double onset = 0.0;
+  double rss = std::numeric_limits<double>::infinity();
+  int p = 0;
+};
+OnsetFit fitOnset(const Vec& t, const Vec& y, double tLatest, double dt) {
+  const auto m = static_cast<int>(t.size());
+  const double yy = y.squaredNorm();
+  const int candidates = std::min(400, static_cast<int>(std::ceil((tLatest - t(0)) / (0.1 * dt))) + 1);
+  const double scale = std::max(tLatest - t(0), dt);  // tau in units of the grid span keeps the sums well scaled
+  OnsetFit best;
+  for (int p = 1; p <= 3; ++p) {
+    for (int c = 0; c < candidates; ++c) {
+      const double t0 = candidates > 1 ? t(0) + (tLatest - t(0)) * c / (candidates - 1) : tLatest;
+      double s11 = 0.0;
+      double s12 = 0.0;
+      double s22 = 0.0;
+      double b1 = 0.0;
+      double b2 = 0.0;
+      for (int i = 0; i < m; ++i) {
+        if (t(i) <= t0) continue;
+        const double tau = (t(i) - t0) / scale;
+        double x1 = tau;
+        for (int k = 1; k < p; ++k) x1 *= tau;
+        const double x2 = x1 * tau;
+        s11 += x1 * x1;
+        s12 += x1 * x2;
+        s22 += x2 * x2;
+        b1 += x1 * y(i);
+        b2 += x2 * y(i);
+      }
+      if (!(s11 > 0.0) || !(b1 > 0.0)) continue;
+      double rss = yy - b1 * b1 / s11;  // the first term alone, with its optimal a = b1 / s11
+      const double det = s11 * s22 - s12 * s12;
+      if (det > 1e-9 * s11 * s22) {
+        const double a = (b1 * s22 - b2 * s12) / det;
+        const double b = (s11 * b2 - s12 * b1) / det;
+        if (a > 0.0) rss = yy - (a * b1 + b * b2);
+      }
+      if (rss < best.rss) best = {true, t0, rss, p};
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 const char* zeroLineName(ZeroLine z) {
@@ -185,12 +317,14 @@ void ConditioningParams::validate() const {
         throw std::invalid_argument("calibration factors must be finite and positive, got " + std::to_string(x));
 }
 
-double detectImpact(ConstRef time_s, ConstRef force_N, double threshold) {
+double detectImpact(ConstRef time_s, ConstRef force_N, double threshold, double trendWindow_s) {
   const int n = static_cast<int>(time_s.size());
   if (force_N.size() != n) throw std::invalid_argument("detectImpact: force and time sizes differ");
   if (n < 3) throw std::invalid_argument("detectImpact: needs at least 3 samples");
   if (!(threshold > 0.0 && threshold <= 0.05))
     throw std::invalid_argument("impact threshold must be in (0, 0.05], got " + std::to_string(threshold));
+  if (!(trendWindow_s > 0.0) || !std::isfinite(trendWindow_s))
+    throw std::invalid_argument("impact trend window must be positive");
 
   // A 5-point average tames sample noise in slopes and levels that only locate the rise; the onset
   // fit uses the raw force, because at 10 kHz a fast rise spans only a few samples.
@@ -221,20 +355,19 @@ double detectImpact(ConstRef time_s, ConstRef force_N, double threshold) {
   while (start > 0 && slope(start) > 0.05 * steepest) --start;
   if (start == 0) throw std::invalid_argument("no impact found: the force rise begins at the first sample");
 
-  // Refinement, iterated 3 times: B(t) = line fitted over `window` before the current onset; t1 =
-  // start of the run of samples above B + threshold x (peak - B) that leads to 90 % of the rise; then
-  // the least-squares fit of F - B = k max(0, t - t_i)^p over [t1 - window, 10 % of the rise (at
-  // least 3 samples past t1)] on a grid of t_i <= t1 and p in [1, 4]. The whole early rise enters the
-  // fit, so single-sample noise averages out, and slow starts behind a cushion and helmet (p near 3)
-  // are followed back to their origin.
+  // Refinement, iterated 3 times: B(t) = the pre-impact trend (preImpactTrend) before the current onset;
+  // t1 = start of the run of samples above B + threshold x (peak - B) that leads to 90 % of the rise;
+  // then fitOnset on F - B over [t1 - window, u] for u = 10 % .. 80 % of the rise, and the onset of the
+  // widest u whose fit leaves residuals within the noise. The whole early rise enters the fit, so
+  // single-sample noise averages out and the start's exponent is told by the shape, not by the few
+  // samples near the noise.
   double onset = time_s(start);
   for (int iter = 0; iter < 3; ++iter) {
     const int hi = firstAtOrAfter(time_s, onset - guard);
-    const int lo = firstAtOrAfter(time_s, onset - guard - window);
-    const Line base =
-        hi - lo >= 2 ? fitLine(time_s, force_N, lo, hi, onset) : Line{force_N.head(std::max(hi, 1)).mean(), 0.0};
-    const auto above = [&](int i) { return force_N(i) - (base.value + base.slope * (time_s(i) - onset)); };
-    const auto aboveSmooth = [&](int i) { return fs(i) - (base.value + base.slope * (time_s(i) - onset)); };
+    const Trend base = preImpactTrend(time_s, force_N, hi, onset, window, std::max(window, trendWindow_s));
+    const double sigma = base.sd;
+    const auto above = [&](int i) { return force_N(i) - base(time_s(i)); };
+    const auto aboveSmooth = [&](int i) { return fs(i) - base(time_s(i)); };
     const double range = fmax - base.value;
     if (!(range > 0.0))
       throw std::invalid_argument("no impact found: the force peak is not above the pre-impact level");
@@ -244,41 +377,33 @@ double detectImpact(ConstRef time_s, ConstRef force_N, double threshold) {
     while (rise > 0 && above(rise - 1) >= threshold * range) --rise;
     if (rise == 0) throw std::invalid_argument("no impact found: the force rise begins at the first sample");
     const double t1 = time_s(rise);
-    int upper = rise;
-    while (upper < top && aboveSmooth(upper) < 0.1 * range) ++upper;
-    upper = std::min(std::max(upper, rise + 3), top);
-
     const int first = firstAtOrAfter(time_s, t1 - window);
-    const int m = upper - first + 1;
-    const Vec tt = time_s.segment(first, m);
-    Vec y(m);
-    for (int i = 0; i < m; ++i) y(i) = above(first + i);
-    const double yy = y.squaredNorm();
-    // At most 400 onset candidates, at most dt/10 apart.
-    const int candidates = std::min(400, static_cast<int>(std::ceil((t1 - tt(0)) / (0.1 * dt))) + 1);
-    double bestRss = std::numeric_limits<double>::infinity();
-    double best = t1;
-    for (int ip = 0; ip <= 12; ++ip) {
-      const double p = 1.0 + 0.25 * ip;
-      for (int c = 0; c < candidates; ++c) {
-        const double t0 = candidates > 1 ? tt(0) + (t1 - tt(0)) * c / (candidates - 1) : t1;
-        double sxy = 0.0;
-        double sxx = 0.0;
-        for (int i = 0; i < m; ++i) {
-          if (tt(i) <= t0) continue;
-          const double x = std::pow(tt(i) - t0, p);
-          sxy += x * y(i);
-          sxx += x * x;
-        }
-        if (!(sxx > 0.0) || !(sxy > 0.0)) continue;
-        const double rss = yy - sxy * sxy / sxx;  // with the optimal k = sxy / sxx
-        if (rss < bestRss) {
-          bestRss = rss;
-          best = t0;
-        }
-      }
+
+    OnsetFit chosen;
+    int chosenSamples = 0;
+    int upper = rise;
+    for (const double fraction : {0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.8}) {
+      const int last = upper;
+      while (upper < top && aboveSmooth(upper) < fraction * range) ++upper;
+      upper = std::min(std::max(upper, rise + 3), top);
+      if (upper == last && chosen.valid) continue;
+      const int m = upper - first + 1;
+      Vec y(m);
+      for (int i = 0; i < m; ++i) y(i) = above(first + i);
+      const OnsetFit fit = fitOnset(time_s.segment(first, m), y, t1, dt);
+      if (!fit.valid) continue;
+      // The samples the wider fit adds must leave residuals within the noise: the growth of the residual
+      // sum of squares below its mean + 3 sd for that many samples of noise (chi^2); else the rise has
+      // bent away from the start's model and the narrower fit stands.
+      const double added = m - chosenSamples;
+      if (chosen.valid &&
+          !(sigma > 0.0 && fit.rss - chosen.rss <= sigma * sigma * (added + 3.0 * std::sqrt(2.0 * added))))
+        break;
+      chosen = fit;
+      chosenSamples = m;
     }
-    onset = std::clamp(best, time_s(0), t1);
+    if (!chosen.valid) break;
+    onset = std::clamp(chosen.onset, time_s(0), t1);
   }
   return onset;
 }
@@ -318,9 +443,13 @@ BlowSignals condition(const Record& record, const ConditioningParams& params) {
     force.array() -= out.forceZero_N;
   }
   // App. B: S_p is applied "statically" before impact; the dynamic record is what remains.
-  out.precompression_N = params.precompression_N ? *params.precompression_N
-                                                 : preImpactLevel(time, force, ti, params.precompressionWindow_s,
-                                                                  params.precompressionGuard_s);
+  if (params.precompression_N) {
+    out.precompression_N = *params.precompression_N;
+  } else {
+    int hi = firstAtOrAfter(time, ti - params.precompressionGuard_s + 1e-12 * std::fabs(ti));
+    if (hi < 3) hi = firstAtOrAfter(time, ti);
+    out.precompression_N = preImpactTrend(time, force, hi, ti, kMinTrendWindow_s, params.precompressionWindow_s).value;
+  }
   force.array() -= out.precompression_N;
 
   // Motion baseline: a zero-line offset integrates into a velocity drift (App. B), so remove it.

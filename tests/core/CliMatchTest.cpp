@@ -46,7 +46,9 @@ void expectMatchKeys(const nlohmann::json& j) {
                         "iterations",
                         "runtime_s"})
     EXPECT_TRUE(j.contains(k)) << "missing key " << k;
-  EXPECT_NEAR(j["capacity_N"].get<double>(), j["shear_total_N"].get<double>() + j["precompression_N"].get<double>(),
+  // R_o = S_o + S_p, a negative S_p pick (noise about zero) loading nothing (as in the static curve).
+  EXPECT_NEAR(j["capacity_N"].get<double>(),
+              j["shear_total_N"].get<double>() + std::max(0.0, j["precompression_N"].get<double>()),
               1e-6 * j["capacity_N"].get<double>());
   EXPECT_NEAR(j["toe_N"].get<double>() + j["shaft_N"].get<double>(), j["shear_total_N"].get<double>(), 1e-3);
   ASSERT_EQ(j["capacity_range_N"].size(), 2u);
