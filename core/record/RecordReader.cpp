@@ -3,10 +3,12 @@
 #include "record/MetadataBlock.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
 #include <stdexcept>
+#include <system_error>
 
 #include "record/CsvTokenizer.h"
 #include "record/LineReader.h"
@@ -167,6 +169,8 @@ std::vector<PileSegment> parseSegments(const std::string& value, const std::stri
 }  // namespace
 
 Record RecordReader::readFile(const std::string& path) const {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw RecordError(path, 0, "is a folder, not a record file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RecordError(path, 0, "cannot open file");
   return read(in, path);

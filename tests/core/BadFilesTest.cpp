@@ -177,3 +177,13 @@ TEST(BadFiles, MillionRowRecordParsesAndTheSampleLimitHolds) {
 }
 
 }  // namespace
+
+// A folder given as a record is bad input, named as such (it gave "internal error ... Is a directory").
+TEST(BadFiles, AFolderIsNamedAsNotARecordFile) {
+  try {
+    (void)dm::RecordReader().readFile(dm::test::sourcePath("data"));
+    ADD_FAILURE() << "no error for a folder";
+  } catch (const dm::RecordError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
+}
