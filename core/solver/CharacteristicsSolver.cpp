@@ -28,6 +28,14 @@ bool hasAvx2() {
   }();
   return yes;
 }
+//! Whether the processor (and the OS) run AVX-512F; detected once.
+bool hasAvx512() {
+  static const bool yes = [] {
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx512f") != 0;
+  }();
+  return yes;
+}
 #else
 #define DM_SKIN_AVX2 0
 #endif
@@ -128,6 +136,20 @@ template <bool Store>
 //! when the processor has it.
 template <bool Store>
 [[gnu::noinline, gnu::target("avx2")]] bool skinSpanAvx2(
+    int a, int b, double h, const double* __restrict k, const double* __restrict ru, const double* __restrict ruk,
+    const double* __restrict invE, const double* __restrict invP, const double* __restrict damping,
+    double* __restrict off, const double* __restrict down, const double* __restrict up, double* __restrict downNew,
+    double* __restrict upNew, const double* __restrict Z, double* __restrict u, double* __restrict v,
+    double* __restrict next, double* __restrict rs, double* __restrict rd, double* __restrict fAbove,
+    double* __restrict fBelow) {
+  return skinLoop<Store>(a, b, h, k, ru, ruk, invE, invP, damping, off, down, up, downNew, upNew, Z, u, v, next, rs, rd,
+                         fAbove, fBelow);
+}
+
+//! And for AVX-512 (8 nodes per instruction). AVX-512F brings fused multiply-adds, which this file's
+//! -ffp-contract=off keeps out (core/CMakeLists.txt), so the roundings stay those of the baseline build.
+template <bool Store>
+[[gnu::noinline, gnu::target("avx512f")]] bool skinSpanAvx512(
     int a, int b, double h, const double* __restrict k, const double* __restrict ru, const double* __restrict ruk,
     const double* __restrict invE, const double* __restrict invP, const double* __restrict damping,
     double* __restrict off, const double* __restrict down, const double* __restrict up, double* __restrict downNew,
@@ -278,11 +300,18 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   // Velocity boundary: the straight-line acceleration integrated exactly on its own samples (zero before
   // t = 0), so that cells longer than the sampling interval do not alias the input.
   // The straight line between samples k and k+1 integrated from max(t_k, 0) to tt (trapezoid: exact).
+  // The slopes once per run, in one loop the compiler vectorizes, rather than a scalar division per step and
+  // per sample passed (about a sixth of a step's time on a 48-cell mesh, CharacteristicsBench).
+  Eigen::VectorXd slope;
+  if (velocityTop && t.size() > 1) {
+    const Eigen::Index m = t.size() - 1;
+    slope = (input.tail(m) - input.head(m)).cwiseQuotient(t.tail(m) - t.head(m));
+  }
   const auto lineIntegral = [&](Eigen::Index k, double tt) {
     const double lo = std::max(t(k), 0.0);
     if (tt <= lo) return 0.0;
-    const double slope = (input(k + 1) - input(k)) / (t(k + 1) - t(k));
-    return 0.5 * (tt - lo) * (input(k) + slope * (lo - t(k)) + input(k) + slope * (tt - t(k)));
+    const double sl = slope(k);
+    return 0.5 * (tt - lo) * (input(k) + sl * (lo - t(k)) + input(k) + sl * (tt - t(k)));
   };
   // The velocity at the input samples, summed as the top node walks through them (only as far as the run
   // goes): vAtK at sample kIn.
@@ -365,6 +394,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   };
 #if DM_SKIN_AVX2
   const bool avx2 = hasAvx2();
+  const bool avx512 = hasAvx512();
 #endif
   // A run of interior nodes; true when a velocity diverged.
   const auto runStep = [&](const NodeRun& run, double tj) {
@@ -378,6 +408,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
                       rs.data(), rd.data(), fAbove.data(), fBelow.data());
         };
 #if DM_SKIN_AVX2
+        if (avx512) return store ? call(&skinSpanAvx512<true>) : call(&skinSpanAvx512<false>);
         if (avx2) return store ? call(&skinSpanAvx2<true>) : call(&skinSpanAvx2<false>);
 #endif
         return store ? call(&skinSpan<true>) : call(&skinSpan<false>);
