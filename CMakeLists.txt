@@ -16,6 +16,7 @@ option(DM_BUILD_GUI "Build the Qt/Qwt widgets and the GUI" ON)
 option(DM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DM_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(DM_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(DM_TSAN "Build with ThreadSanitizer (the threaded code's tests: dm_thread_tests)" OFF)
 option(DM_BUILD_FUZZ "Build the libFuzzer harnesses (clang only; instruments the whole build)" OFF)
 
 # Common warning set, applied per target through this interface library.
@@ -29,6 +30,13 @@ endif()
 if(DM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(DM_TSAN)
+  if(DM_SANITIZE)
+    message(FATAL_ERROR "DM_TSAN and DM_SANITIZE exclude each other (ThreadSanitizer cannot run with ASan)")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(DM_BUILD_FUZZ)
@@ -70,4 +78,4 @@ include(resources/Packaging.cmake)  # cpack -G DEB
 
 message(STATUS "DeltaMatch ${PROJECT_VERSION}: build type ${CMAKE_BUILD_TYPE}, Eigen ${Eigen3_VERSION}, "
                "GUI ${DM_BUILD_GUI}, tests ${DM_BUILD_TESTS}, bench ${DM_BUILD_BENCH}, werror ${DM_WERROR}, "
-               "sanitize ${DM_SANITIZE}, fuzz ${DM_BUILD_FUZZ}")
+               "sanitize ${DM_SANITIZE}, tsan ${DM_TSAN}, fuzz ${DM_BUILD_FUZZ}")

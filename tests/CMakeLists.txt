@@ -16,6 +16,17 @@ if(DM_BUILD_GUI)
 endif()
 gtest_discover_tests(dm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
+# The threaded code's tests on their own (also part of dm_core_tests): the ThreadSanitizer job builds and runs
+# only this (tests/run-sanitizers.sh), labelled threads.
+add_executable(dm_thread_tests ${CMAKE_CURRENT_SOURCE_DIR}/core/ThreadsTest.cpp)
+target_include_directories(dm_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(dm_thread_tests PRIVATE DeltaMatch::core GTest::gtest_main dm_warnings)
+target_compile_definitions(dm_thread_tests PRIVATE ${DM_SOURCE_DIR_DEFINE} DM_CLI_PATH="$<TARGET_FILE:deltamatch-cli>")
+add_dependencies(dm_thread_tests deltamatch-cli)
+if(DM_TSAN)
+  gtest_discover_tests(dm_thread_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX "tsan." PROPERTIES LABELS threads)
+endif()
+
 if(DM_BUILD_GUI)
   file(GLOB DM_WIDGET_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/widgets/*.cpp)
   if(DM_WIDGET_TEST_SOURCES)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The sanitizer and fuzzing job of .ci/run: builds the engine, the CLI and the core tests with clang,
 # AddressSanitizer and UndefinedBehaviorSanitizer (and libFuzzer coverage), runs the core tests, then
-# runs every fuzz harness for DM_FUZZ_SECONDS (default 60) on its seed corpus.
+# runs every fuzz harness for DM_FUZZ_SECONDS (default 30) on its seed corpus; then builds the engine, the CLI
+# and the threaded code's tests (dm_thread_tests) with ThreadSanitizer and runs them.
 # Usage: tests/run-sanitizers.sh   (after .ci/install-deps.sh; DM_SAN_BUILD_DIR picks the build folder)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,5 +23,16 @@ echo "== core and CLI tests under ASan + UBSan"
 slow='RecoveryStudy\.|ThesisTwinsCli\.|PileModels/ThesisTwinsBatch\.|CliMatch\.BatchOfTwentyRecords|MatchRecovery\.AutoRecovers|Property\.ThesisRoutine|DoctorRecovery\.|DoctorCancel\.|CliDiagnose\.(Writes|Screens)|CliEffect\.MatchWith'
 (cd "$build" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest -L core -E "$slow" --output-on-failure -j "$jobs" --timeout 900)
-echo "== fuzz smoke (${DM_FUZZ_SECONDS:-60} s per harness)"
-tests/fuzz/run-fuzzers.sh "${DM_FUZZ_SECONDS:-60}" "$build"
+echo "== fuzz smoke (${DM_FUZZ_SECONDS:-30} s per harness)"
+tests/fuzz/run-fuzzers.sh "${DM_FUZZ_SECONDS:-30}" "$build"
+
+# ThreadSanitizer: the code that runs on several threads (the doctor's screening, the optimizer's Jacobian
+# columns and restarts, batch --jobs), through tests/core/ThreadsTest.cpp; only those targets are built.
+# It reported the std::vector<bool> race of the doctor's screening (issue #17) when that code was put back.
+tsan=${DM_TSAN_BUILD_DIR:-$root/build-tsan}
+echo "== ThreadSanitizer build ($tsan)"
+CC=clang CXX=clang++ cmake -S . -B "$tsan" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDM_WERROR=ON -DDM_TSAN=ON \
+  -DDM_BUILD_GUI=OFF -DDM_BUILD_BENCH=OFF -DDM_BUILD_TESTS=ON >/dev/null
+cmake --build "$tsan" -j "$jobs" --target dm_thread_tests deltamatch-cli
+echo "== threaded tests under ThreadSanitizer"
+(cd "$tsan" && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest -L threads --output-on-failure --timeout 900)

@@ -15,11 +15,11 @@
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "CliCommands.h"
 #include "PileModelOptions.h"
+#include "common/ParallelFor.h"
 #include "match/BlowMatcher.h"
 #include "match/MatchReportJson.h"
 #include "quality/MatchDataQuality.h"
@@ -121,13 +121,8 @@ void registerBatch(CLI::App& app) {
         bar.step(inputs[static_cast<std::size_t>(i)].record.blow);
       }
     };
-    std::vector<std::thread> threads;
-    for (int c = 0; c < k; ++c) {
-      const int begin = c * n / k;
-      const int end = (c + 1) * n / k;
-      threads.emplace_back(runChunk, begin, end);
-    }
-    for (auto& t : threads) t.join();
+    // One chunk of consecutive blows per job (the warm start runs within a chunk).
+    parallelFor(k, k, [&](int c) { runChunk(c * n / k, (c + 1) * n / k); });
 
     nlohmann::json out;
     out["jobs"] = k;

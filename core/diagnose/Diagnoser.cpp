@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <future>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
 
+#include "common/ParallelFor.h"
 #include "diagnose/EffectExtension.h"
 #include "match/Optimizer.h"
 #include "match/ThesisRoutine.h"
@@ -335,26 +335,20 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
       if (std::find(chosenKinds.begin(), chosenKinds.end(), k) == chosenKinds.end()) todo.push_back(k);
     if (todo.empty()) break;
     std::vector<Fit> fits(todo.size());
-    // One byte per candidate: std::vector<bool> packs them into shared words, and the workers write them
-    // concurrently (a data race, issue #17; DiagnoseTest.ScreeningThreadsKeepEveryFinishedCandidate).
-    std::vector<unsigned char> done(todo.size(), 0);
-    auto work = [&](std::size_t first, std::size_t stride) {
-      for (std::size_t i = first; i < todo.size(); i += stride) {
-        if (cancelled()) return;
-        std::vector<EffectKind> kinds = chosenKinds;
-        kinds.push_back(todo[i]);
-        const std::vector<ModelEffect> starts = scanStarts(model, current.solution.soil, current.effects, todo[i],
-                                                           params.scanPoints, d.windows, params.starts);
-        fits[i] =
-            multiStartRefit(model, kinds, current, starts, params.startIterations, params.fitIterations, progress);
-        done[i] = 1;
-      }
-    };
-    const auto nt = static_cast<std::size_t>(std::min<int>(threads, static_cast<int>(todo.size())));
-    std::vector<std::future<void>> workers;
-    for (std::size_t w = 1; w < nt; ++w) workers.push_back(std::async(std::launch::async, work, w, nt));
-    work(0, nt);
-    for (auto& f : workers) f.get();
+    // parallelFor keeps one byte per candidate: the std::vector<bool> this loop used packed them into shared
+    // words that the workers wrote concurrently (a data race, issue #17; tests/core/ThreadsTest.cpp).
+    const std::vector<unsigned char> done = parallelFor(
+        static_cast<int>(todo.size()), threads,
+        [&](int c) {
+          const auto i = static_cast<std::size_t>(c);
+          std::vector<EffectKind> kinds = chosenKinds;
+          kinds.push_back(todo[i]);
+          const std::vector<ModelEffect> starts = scanStarts(model, current.solution.soil, current.effects, todo[i],
+                                                             params.scanPoints, d.windows, params.starts);
+          fits[i] =
+              multiStartRefit(model, kinds, current, starts, params.startIterations, params.fitIterations, progress);
+        },
+        cancelled);
     if (cancelled()) break;
 
     DiagnosisRound r;

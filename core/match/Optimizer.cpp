@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <future>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -13,6 +12,8 @@
 #include <vector>
 
 #include <Eigen/Cholesky>
+
+#include "common/ParallelFor.h"
 
 namespace dm {
 
@@ -160,23 +161,17 @@ FitResult levenbergMarquardt(Problem& prob, Eigen::VectorXd theta, const Target&
       return out;
     }
     // Forward-difference Jacobian, columns shared among threads; step inwards at the upper bound.
-    auto columns = [&](int begin, int stride) {
-      Eigen::VectorXd rk;
-      for (int k = begin; k < p; k += stride) {
-        if (prob.stop()) return;
-        const double h = 1e-3 * std::max(1.0, std::fabs(theta(k)));
-        Eigen::VectorXd tk = theta;
-        const double sign = (theta(k) + h > hi(k)) ? -1.0 : 1.0;
-        tk(k) += sign * h;
-        prob.residual(tk, target, rk);
-        J.col(k) = (rk - r) / (sign * h);
-      }
-    };
-    const int nt = std::min(prob.threads(), p);
-    std::vector<std::future<void>> workers;
-    for (int w = 1; w < nt; ++w) workers.push_back(std::async(std::launch::async, columns, w, nt));
-    columns(0, nt);
-    for (auto& f : workers) f.get();
+    parallelFor(
+        p, prob.threads(),
+        [&](int k) {
+          const double h = 1e-3 * std::max(1.0, std::fabs(theta(k)));
+          Eigen::VectorXd tk = theta, rk;
+          const double sign = (theta(k) + h > hi(k)) ? -1.0 : 1.0;
+          tk(k) += sign * h;
+          prob.residual(tk, target, rk);
+          J.col(k) = (rk - r) / (sign * h);
+        },
+        [&] { return prob.stop(); });
     if (prob.stop()) {
       out.stopped = true;
       return out;
