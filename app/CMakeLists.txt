@@ -17,6 +17,10 @@ else()
 endif()
 add_executable(deltamatch-cli ${DM_CLI_SOURCES} ${DM_CLI_FIGURE_SOURCES})
 target_link_libraries(deltamatch-cli PRIVATE DeltaMatch::core CLI11::CLI11 dm_version dm_warnings)
+# CLI11 2.1 (Debian 12) is header-only and costs about 7 s of compile time per translation unit, mostly its
+# namespace-scope validator objects built in each one; batches of 8 sources compile it 5 times instead of 40
+# (about 4 minutes of CI time over the main and the two sanitizer builds).
+set_target_properties(deltamatch-cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 install(TARGETS deltamatch-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(DM_BUILD_GUI)
   target_link_libraries(deltamatch-cli PRIVATE DeltaMatch::widgets)

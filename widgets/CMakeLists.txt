@@ -6,6 +6,7 @@ file(GLOB DM_WIDGETS_HEADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
 add_library(dm_widgets STATIC ${DM_WIDGETS_SOURCES} ${DM_WIDGETS_HEADERS})
 add_library(DeltaMatch::widgets ALIAS dm_widgets)
+set_target_properties(dm_widgets PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 # Include root is the repository root, so users write `#include "widgets/PlotView.h"`.
 target_include_directories(dm_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dm_widgets

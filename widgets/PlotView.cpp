@@ -25,6 +25,7 @@
 #include <QPaintDevice>
 
 #include "widgets/EigenSeriesData.h"
+#include "widgets/EventPosition.h"
 
 namespace dm {
 
@@ -32,14 +33,6 @@ namespace {
 
 //! How close (pixels) the cursor must be to a marker line to grab it.
 constexpr double kPickDistance_px = 6.0;
-
-QPointF eventPos(const QMouseEvent* event) {
-#if QT_VERSION >= QT_VERSION_CHECK(6, 0, 0)
-  return event->position();
-#else
-  return event->localPos();
-#endif
-}
 
 //! Label text that stays readable on top of curves and grid.
 QwtText markerText(const QString& label, const QColor& color) {

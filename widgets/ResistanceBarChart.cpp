@@ -16,6 +16,8 @@
 #include <QMouseEvent>
 #include <QPainter>
 
+#include "widgets/EventPosition.h"
+
 namespace dm {
 
 namespace {
@@ -23,14 +25,6 @@ namespace {
 constexpr double kGrab_px = 8.0;  //!< an S0 bar can be grabbed this far past its end
 const QColor kUltimateColor(52, 101, 164);
 const QColor kDampingColor(230, 140, 30);
-
-QPointF eventPos(const QMouseEvent* event) {
-#if QT_VERSION >= QT_VERSION_CHECK(6, 0, 0)
-  return event->position();
-#else
-  return event->localPos();
-#endif
-}
 
 //! Fractions of an element's depth range taken by the S0 bar (upper) and the damping bar (lower).
 constexpr double kUltimateBand[2] = {0.10, 0.55};

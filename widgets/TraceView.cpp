@@ -20,6 +20,7 @@
 #include "record/TravellingWaves.h"
 #include "units/Units.h"
 #include "widgets/EigenSeriesData.h"
+#include "widgets/EventPosition.h"
 #include "widgets/Palette.h"
 #include "widgets/ViewUnits.h"
 #include "widgets/WindowZoneItem.h"
@@ -57,8 +58,6 @@ const QColor kForceChannelColors[] = {QColor(80, 160, 230), QColor(40, 170, 150)
                                       QColor(90, 190, 90)};
 const QColor kZvChannelColors[] = {QColor(240, 140, 60), QColor(220, 90, 170), QColor(190, 160, 40),
                                    QColor(160, 80, 60)};
-
-QPointF eventPos(const QMouseEvent* me) { return me->localPos(); }
 
 }  // namespace
 

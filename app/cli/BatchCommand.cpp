@@ -30,12 +30,6 @@ namespace dm::cli {
 
 namespace {
 
-bool samePile(const PileModel& a, const PileModel& b) {
-  auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), std::abs(y)); };
-  return close(a.length(), b.length()) && close(a.impedanceAtTop(), b.impedanceAtTop()) &&
-         a.segments().size() == b.segments().size();
-}
-
 struct BlowInput {
   std::string path;
   Record record;
@@ -107,8 +101,8 @@ void registerBatch(CLI::App& app) {
       for (int i = begin; i < end; ++i) {
         MatchRequest req = base;
         req.optimizer.threads = 1;  // one core per run: --jobs decides the parallelism
-        if (i > begin &&
-            !samePile(inputs[static_cast<std::size_t>(i)].blow.pile, inputs[static_cast<std::size_t>(i - 1)].blow.pile))
+        if (i > begin && !inputs[static_cast<std::size_t>(i)].blow.pile.samePileAs(
+                             inputs[static_cast<std::size_t>(i - 1)].blow.pile))
           previous.reset();
         req.start = previous;
         try {

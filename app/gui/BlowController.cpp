@@ -22,22 +22,6 @@
 
 namespace dm {
 
-namespace {
-//! Same pile below the gauges: same segments (a warm start from another pile would mislead the optimizer).
-bool samePile(const PileModel& a, const PileModel& b) {
-  if (a.segments().size() != b.segments().size()) return false;
-  auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), std::abs(y)); };
-  for (std::size_t k = 0; k < a.segments().size(); ++k) {
-    const PileSegment& s = a.segments()[k];
-    const PileSegment& t = b.segments()[k];
-    if (!close(s.length_m, t.length_m) || !close(s.area_m2, t.area_m2) || !close(s.modulus_Pa, t.modulus_Pa) ||
-        !close(s.density_kgpm3, t.density_kgpm3))
-      return false;
-  }
-  return true;
-}
-}  // namespace
-
 BlowController::BlowController(MainWindow* window, ProjectController* projects, AnalysisController* analysis,
                                SolutionsController* solutions)
     : QObject(window), m_window(window), m_projects(projects), m_analysis(analysis) {
@@ -199,7 +183,7 @@ void BlowController::startBlow(int index) {
   if (m_warmFrom >= 0 && m_warmFrom == index - 1) {
     const ProjectBlow& previous = blows[static_cast<std::size_t>(m_warmFrom)];
     if (m_warmRow >= 0 && m_warmRow < static_cast<int>(previous.solutions.size()) &&
-        samePile(previous.record.pile, blows[static_cast<std::size_t>(index)].record.pile)) {
+        previous.record.pile.samePileAs(blows[static_cast<std::size_t>(index)].record.pile)) {
       const SoilParameters& soil = previous.solutions[static_cast<std::size_t>(m_warmRow)].soil;
       if (soil.size() == m_template.elements) start = soil;
     }

@@ -3,11 +3,9 @@
 #include <array>
 #include <cmath>
 
-namespace dm {
+#include "common/JsonNumber.h"
 
-namespace {
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-}  // namespace
+namespace dm {
 
 nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) {
   const Solution& s = r.solution;
@@ -55,12 +53,12 @@ nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) 
                         {"damping_Nspm", s.soil.damping_Nspm(e)}});
   }
   j["elements_detail"] = elements;
-  j["phase"] = {{"I_N", number(r.phases.phaseI_N)},
-                {"II_N", number(r.phases.phaseII_N)},
-                {"IIA_N", number(r.phases.phaseIIA_N)},
-                {"III_shear_N", number(r.phases.phaseIII_shear_N)},
-                {"III_max_damping_N", number(r.phases.phaseIII_maxDamping_N)},
-                {"case_rsp_N", number(r.phases.caseRsp_N)}};
+  j["phase"] = {{"I_N", jsonNumber(r.phases.phaseI_N)},
+                {"II_N", jsonNumber(r.phases.phaseII_N)},
+                {"IIA_N", jsonNumber(r.phases.phaseIIA_N)},
+                {"III_shear_N", jsonNumber(r.phases.phaseIII_shear_N)},
+                {"III_max_damping_N", jsonNumber(r.phases.phaseIII_maxDamping_N)},
+                {"case_rsp_N", jsonNumber(r.phases.caseRsp_N)}};
   nlohmann::json curve = nlohmann::json::array();
   const Eigen::MatrixX2d c = r.staticCurve.points.empty() ? Eigen::MatrixX2d(0, 2) : r.staticCurve.curve();
   for (Eigen::Index k = 0; k < c.rows(); ++k) curve.push_back({c(k, 0), c(k, 1)});

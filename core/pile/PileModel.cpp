@@ -118,4 +118,17 @@ LumpedPile PileModel::discretize(int n) const {
   return p;
 }
 
+bool PileModel::samePileAs(const PileModel& other) const {
+  if (m_segments.size() != other.m_segments.size()) return false;
+  const auto close = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), std::abs(y)); };
+  for (std::size_t k = 0; k < m_segments.size(); ++k) {
+    const PileSegment& s = m_segments[k];
+    const PileSegment& t = other.m_segments[k];
+    if (!close(s.length_m, t.length_m) || !close(s.area_m2, t.area_m2) || !close(s.modulus_Pa, t.modulus_Pa) ||
+        !close(s.density_kgpm3, t.density_kgpm3))
+      return false;
+  }
+  return true;
+}
+
 }  // namespace dm

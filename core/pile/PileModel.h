@@ -27,6 +27,10 @@ class PileModel {
   [[nodiscard]] double mass() const;            //!< total mass, kg
   //! Segment at depth x (clamped to the pile).
   [[nodiscard]] const PileSegment& segmentAt(double depth_m) const;
+  //! The same pile below the gauges: the same segments, each with the same length, area, modulus and density
+  //! to 1e-9 relative. The one rule for warm-starting a blow from the previous blow's soil (batch, the GUI's
+  //! Match all): a start from another pile would mislead the optimizer.
+  [[nodiscard]] bool samePileAs(const PileModel& other) const;
 
   //! Split into n elements (A1.1, A1.2) with the gauges at the middle of the top element and the toe mass at
   //! the toe (half elements at both ends), so that dL = L / (n - 1) and the springs span L. Masses integrate rho*A over

@@ -24,7 +24,7 @@ DisplayUnit displayUnit(const std::string& unit) {
   return {1.0, " " + unit};
 }
 
-std::string number(double v) {
+std::string numberText(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.3g", v);
   return buf;
@@ -52,7 +52,7 @@ std::string qualityQuantityText(double value, const std::string& unit) {
   if (!std::isfinite(value)) return kDash;
   const DisplayUnit d = displayUnit(unit);
   if (unit == "samples" && value == 1.0) return "1 sample";
-  return number(value * d.scale) + d.suffix;
+  return numberText(value * d.scale) + d.suffix;
 }
 
 std::string checkValueText(const QualityCheck& check) {
@@ -74,9 +74,9 @@ std::string checkLimitText(const QualityCheck& check) {
     case LimitRule::Within:
       if (!std::isfinite(check.bandLow) || !std::isfinite(check.bandHigh)) return kDash;
       // A band about zero (a time shift) reads best as +-; one about 1 (a ratio) as its two ends.
-      if (check.bandLow == -check.bandHigh) return "\u00b1" + number(check.bandHigh * d.scale) + d.suffix;
+      if (check.bandLow == -check.bandHigh) return "\u00b1" + numberText(check.bandHigh * d.scale) + d.suffix;
       if (bandedRatio(check)) return bandEnd(check.bandLow) + " \u2013 " + bandEnd(check.bandHigh);
-      return number(check.bandLow * d.scale) + " \u2013 " + number(check.bandHigh * d.scale) + d.suffix;
+      return numberText(check.bandLow * d.scale) + " \u2013 " + numberText(check.bandHigh * d.scale) + d.suffix;
   }
   return kDash;
 }

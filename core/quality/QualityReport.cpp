@@ -4,13 +4,9 @@
 #include <cmath>
 #include <utility>
 
+#include "common/JsonNumber.h"
+
 namespace dm {
-
-namespace {
-
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-}  // namespace
 
 void QualityReport::add(QualityCheck check) { m_checks.push_back(std::move(check)); }
 
@@ -53,13 +49,16 @@ std::string QualityReport::summary(QualityStatus atLeast) const {
 }
 
 nlohmann::json toJson(const QualityCheck& check) {
-  nlohmann::json j{{"name", check.name},           {"status", toString(check.status)},
-                   {"value", number(check.value)}, {"limit", number(check.limit)},
-                   {"unit", check.unit},           {"message", check.message}};
+  nlohmann::json j{{"name", check.name},
+                   {"status", toString(check.status)},
+                   {"value", jsonNumber(check.value)},
+                   {"limit", jsonNumber(check.limit)},
+                   {"unit", check.unit},
+                   {"message", check.message}};
   // How value is held against limit (issue #15, C): both are the same kind of number; a band gives both ends.
   j["rule"] = toString(check.rule);
   if (check.rule == LimitRule::Within)
-    j["band"] = nlohmann::json::array({number(check.bandLow), number(check.bandHigh)});
+    j["band"] = nlohmann::json::array({jsonNumber(check.bandLow), jsonNumber(check.bandHigh)});
   if (!check.channels.empty()) j["channels"] = check.channels;
   if (check.faultStart_s) j["fault_start_s"] = *check.faultStart_s;
   if (check.faultEnd_s) j["fault_end_s"] = *check.faultEnd_s;

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace dm {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kExpTau = 0.3;       // time constant of the exponential approach, in ramp lengths
 constexpr double kGamma = 1.4;        // adiabatic exponent of air
 constexpr double kVolumeLoss = 0.75;  // the air is compressed to a quarter of its volume over the ramp
@@ -19,7 +19,8 @@ constexpr double kClockRate = 1.0 / (1.0 - 0.5 * kSoftStart);  // its rate after
 //! at its start would leave the pile ringing at impact (the cycloidal one starts smoothly by itself); the
 //! end, which is what impact and S_p detection see, keeps the shape's own form.
 double softClock(double s) {
-  if (s < kSoftStart) return kClockRate * (0.5 * s - kSoftStart / (2.0 * kPi) * std::sin(kPi * s / kSoftStart));
+  if (s < kSoftStart)
+    return kClockRate * (0.5 * s - kSoftStart / (2.0 * std::numbers::pi) * std::sin(std::numbers::pi * s / kSoftStart));
   return kClockRate * (s - 0.5 * kSoftStart);
 }
 }  // namespace
@@ -29,7 +30,7 @@ double rampFraction(RampShape shape, double s) {
   if (s >= 1.0) return 1.0;
   switch (shape) {
     case RampShape::Cycloidal:
-      return s - std::sin(2.0 * kPi * s) / (2.0 * kPi);  // rate rises and falls smoothly
+      return s - std::sin(2.0 * std::numbers::pi * s) / (2.0 * std::numbers::pi);  // rate rises and falls smoothly
     case RampShape::Linear:
       return softClock(s);
     case RampShape::Exponential:
@@ -47,7 +48,7 @@ double minimumRampPeriods(RampShape shape) {
   const double norm = std::pow(1.0 - kVolumeLoss, -kGamma) - 1.0;
   const double curvature = kClockRate * kClockRate * kGamma * (kGamma + 1.0) * kVolumeLoss * kVolumeLoss *
                            std::pow(1.0 - kVolumeLoss, -kGamma - 2.0) / norm;
-  return std::max(6.0, std::sqrt(curvature / 0.002) / (2.0 * kPi));
+  return std::max(6.0, std::sqrt(curvature / 0.002) / (2.0 * std::numbers::pi));
 }
 
 RampShape parseRampShape(const std::string& text) {

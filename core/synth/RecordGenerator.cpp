@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <random>
 #include <string>
 #include <vector>
@@ -14,8 +15,6 @@
 namespace dm {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 //! Standard normal deviates from mt19937_64 via Box-Muller (portable, unlike std::normal_distribution).
 class Gaussian {
@@ -29,9 +28,9 @@ class Gaussian {
     const double u1 = (static_cast<double>(m_rng() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
     const double u2 = static_cast<double>(m_rng() >> 11) * 0x1.0p-53;          // [0, 1)
     const double r = std::sqrt(-2.0 * std::log(u1));
-    m_spare = r * std::sin(2.0 * kPi * u2);
+    m_spare = r * std::sin(2.0 * std::numbers::pi * u2);
     m_hasSpare = true;
-    return r * std::cos(2.0 * kPi * u2);
+    return r * std::cos(2.0 * std::numbers::pi * u2);
   }
 
  private:
@@ -163,7 +162,7 @@ SynthResult RecordGenerator::generate() const {
     if (m.soil.toeUltimate_N > 0.0) modeGround(off + n) += m.soil.toeUltimate_N / m.soil.toeQuake_m;
     const double omega1 = lowestFrequency(modeMass, modeK, modeGround);
     const double periods = minimumRampPeriods(m.precompressionRampShape);
-    if (omega1 > 0.0) rampTime = std::max(rampTime, periods * 2.0 * kPi / omega1);
+    if (omega1 > 0.0) rampTime = std::max(rampTime, periods * 2.0 * std::numbers::pi / omega1);
   }
   const double Ts = 1.0 / m.record.sampling_Hz;
   const long sub = std::max(1L, static_cast<long>(std::ceil(Ts / dtMax - 1e-9)));

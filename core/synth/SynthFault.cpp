@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <random>
 #include <stdexcept>
 #include <utility>
@@ -11,8 +12,6 @@
 namespace dm {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct ParamSpec {
   const char* name;
@@ -85,7 +84,8 @@ class Fault final : public SynthFault {
         for (Eigen::Index j = 0; j < n; ++j) {
           const double s = rec.time_s(j) - impactTime_s;
           if (s > 0.0)
-            (*ch)(j) += v("amplitude") * fmx * std::sin(2.0 * kPi * v("frequency_Hz") * s) * std::exp(-s / tau);
+            (*ch)(j) +=
+                v("amplitude") * fmx * std::sin(2.0 * std::numbers::pi * v("frequency_Hz") * s) * std::exp(-s / tau);
         }
     } else if (m_name == "bending") {
       if (rec.force_N.size() < 2) throw std::invalid_argument("fault 'bending' needs two strain channels");

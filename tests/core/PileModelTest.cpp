@@ -59,3 +59,22 @@ TEST(PileModel, RejectsBadSegmentsAndElementCounts) {
 }
 
 }  // namespace
+
+// One same-pile rule for warm starts (issue #17). Batch used to compare only the length, the top impedance and
+// the segment count, so it warm-started a pile whose lower segment has another section from the pile above;
+// the GUI compared every segment. Now both ask PileModel::samePileAs, which compares every segment.
+TEST(PileModel, SamePileAsComparesEverySegment) {
+  const dm::PileModel a({dm::PileSegment{8.0, 0.02, 2.1e11, 7850.0}, dm::PileSegment{10.0, 0.01, 2.1e11, 7850.0}});
+  const dm::PileModel same({dm::PileSegment{8.0, 0.02, 2.1e11, 7850.0}, dm::PileSegment{10.0, 0.01, 2.1e11, 7850.0}});
+  // Same length, same top impedance, same segment count: the old batch rule called it the same pile.
+  const dm::PileModel thinnerToe(
+      {dm::PileSegment{8.0, 0.02, 2.1e11, 7850.0}, dm::PileSegment{10.0, 0.008, 2.1e11, 7850.0}});
+  const dm::PileModel oneSegment({dm::PileSegment{18.0, 0.02, 2.1e11, 7850.0}});
+  EXPECT_TRUE(a.samePileAs(same));
+  EXPECT_TRUE(a.samePileAs(a));
+  EXPECT_FALSE(a.samePileAs(thinnerToe));
+  EXPECT_FALSE(thinnerToe.samePileAs(a));
+  EXPECT_FALSE(a.samePileAs(oneSegment));
+  EXPECT_DOUBLE_EQ(a.length(), thinnerToe.length());
+  EXPECT_DOUBLE_EQ(a.impedanceAtTop(), thinnerToe.impedanceAtTop());
+}
