@@ -1,6 +1,7 @@
 // deltamatch-cli diagnose RECORD [--json OUT] [--elements N] [--pile-model M] [--units si|us] [--curves] [--candidates
 // LIST|all]
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -27,9 +28,13 @@ void printSummary(const std::string& file, const Diagnosis& d, units::System sys
                 w.meaning.c_str());
   for (std::size_t r = 0; r < d.rounds.size(); ++r) {
     std::printf("  round %zu:\n", r + 1);
-    for (const CandidateResult& c : d.rounds[r].candidates)
-      std::printf("    %-18s score %8.1f  removes %5.1f %% of the gap%s\n", toString(c.effect.kind), c.score,
-                  100.0 * c.roundImprovement, c.significant ? "  (significant)" : "");
+    for (const CandidateResult& c : d.rounds[r].candidates) {
+      std::printf("    %-18s score %8.1f  removes %5.1f %% of the gap", toString(c.effect.kind), c.score,
+                  100.0 * c.roundImprovement);
+      if (std::isfinite(c.zeroLineScore))
+        std::printf("; with the zero line fitted: score %.1f, %.1f %%", c.zeroLineScore, 100.0 * c.zeroLineImprovement);
+      std::printf("%s\n", c.significant ? "  (significant)" : "");
+    }
   }
   std::printf("  chosen: %s\n", d.chosen.describe().c_str());
   std::printf("  match quality %.4f -> %.4f (gap reduction %.0f %%); capacity %.1f -> %.1f %s\n", d.baselineQuality(),

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -11,6 +12,7 @@
 #include "diagnose/EffectExtension.h"
 #include "match/Optimizer.h"
 #include "match/ThesisRoutine.h"
+#include "record/Conditioning.h"
 #include "units/Units.h"
 
 namespace dm {
@@ -33,6 +35,8 @@ void DiagnoseParams::validate() const {
   if (startIterations < 1 || startIterations > 100)
     throw std::invalid_argument("diagnose: startIterations must be in [1, 100]");
   if (threads < 0 || threads > 64) throw std::invalid_argument("diagnose: threads must be in [0, 64]");
+  if (!(zeroLineSigmas >= 0.0) || zeroLineSigmas > 10.0)
+    throw std::invalid_argument("diagnose: zeroLineSigmas must be in [0, 10]");
   windows.validate();
 }
 
@@ -71,6 +75,19 @@ double preImpactNoise(const BlowSignals& blow) {
   return 1.4826 * median(d);
 }
 
+// Standard error of the conditioning's motion baseline (the mean acceleration before t_i - guard, App. B),
+// m/s^2: the noise sd from first differences (as the conditioning's, blind to a slow trend) over the root of
+// the sample count. 0 when fewer than 10 samples precede the guard.
+double zeroLineError(const BlowSignals& blow) {
+  const double guard = ConditioningParams{}.baselineGuard_s;
+  Eigen::Index n = 0;
+  while (n < blow.t.size() && blow.t(n) < -guard) ++n;
+  if (n < 10) return 0.0;
+  const Eigen::VectorXd a = blow.acceleration.head(n);
+  const double sd = std::sqrt((a.tail(n - 1) - a.head(n - 1)).squaredNorm() / (2.0 * static_cast<double>(n - 1)));
+  return sd / std::sqrt(static_cast<double>(n));
+}
+
 struct Fit {
   Solution solution;
   ModelEffects effects;
@@ -78,10 +95,12 @@ struct Fit {
   double rss = 0.0;
 };
 
-// Refits soil and the effects \p kinds from \p soil and the values \p start (one per kind, in order).
+// Refits soil and the effects \p kinds from \p soil and the values \p start (one per kind, in order);
+// \p zeroLineBound_mps2 > 0 fits the accelerometer zero-line offset within +- that bound as well.
 Fit refit(const ForwardModel& model, const std::vector<EffectKind>& kinds, const SoilParameters& soil,
-          const ModelEffects& start, int iterations, const Progress* progress, int restarts = 0) {
-  const EffectExtension ext(model, kinds);
+          const ModelEffects& start, int iterations, const Progress* progress, int restarts = 0,
+          double zeroLineBound_mps2 = 0.0) {
+  const EffectExtension ext(model, kinds, {}, zeroLineBound_mps2);
   OptimizerParams op;
   op.maxIterations = iterations;
   op.restarts = restarts;
@@ -213,10 +232,15 @@ std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
           << " of the gap with a BIC gain of " << best->score << ")";
     } else {
       s << "No effect of the catalogue improves the match significantly";
-      if (best)
+      if (best) {
         s << " (best: " << toString(best->effect.kind) << ", removing " << percent(best->roundImprovement)
-          << " of the gap with a BIC gain of " << best->score << "; needed " << p.minScore << " and "
-          << percent(p.minImprovement) << ")";
+          << " of the gap with a BIC gain of " << best->score;
+        if (std::isfinite(best->zeroLineScore))
+          s << ", but only " << percent(best->zeroLineImprovement) << " with a gain of " << best->zeroLineScore
+            << " once the accelerometer zero line may be off by up to " << d.zeroLineBound_mps2
+            << " m/s2 (the velocity drift it causes looks like a soil effect)";
+        s << "; needed " << p.minScore << " and " << percent(p.minImprovement) << ")";
+      }
     }
     s << ": the thesis's model suffices for this blow.";
     return s.str();
@@ -310,6 +334,14 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
   const double kEff = static_cast<double>(d.t.size()) / correlationLength(d.measuredForce - d.baselineForce);
   d.effectiveSamples = kEff;
 
+  // The BIC gain of an effect of kind k whose refit brings the RSS from rss0 to rss1.
+  auto score = [&](double rss0, double rss1, EffectKind k) {
+    const double extra = std::max<double>(1.0, static_cast<double>(effectInfo(k).parameters.size()));
+    return kEff * std::log(rss0 / std::max(rss1, 1e-300)) - extra * std::log(kEff);
+  };
+  const double zeroLineBound = params.zeroLineSigmas * zeroLineError(blow);
+  d.zeroLineBound_mps2 = zeroLineBound;
+
   // 3.-5. Screen, choose, refit; repeat while an effect stays significant.
   const std::vector<EffectKind> pool = params.candidates.empty() ? defaultCandidates() : params.candidates;
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
@@ -356,6 +388,9 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
     work(0, nt);
     for (auto& f : workers) f.get();
     if (cancelled()) break;
+    auto indexOf = [&](EffectKind k) {
+      return static_cast<std::size_t>(std::find(todo.begin(), todo.end(), k) - todo.begin());
+    };
 
     DiagnosisRound r;
     for (std::size_t i = 0; i < todo.size(); ++i) {
@@ -368,8 +403,7 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
       c.improvement = d.baselineQuality() > 0.0 ? 1.0 - c.matchQuality / d.baselineQuality() : 0.0;
       const double q0 = current.solution.quality.quality;
       c.roundImprovement = q0 > 0.0 ? 1.0 - c.matchQuality / q0 : 0.0;
-      const double extra = std::max<double>(1.0, static_cast<double>(effectInfo(c.effect.kind).parameters.size()));
-      c.score = kEff * std::log(current.rss / std::max(fits[i].rss, 1e-300)) - extra * std::log(kEff);
+      c.score = score(current.rss, fits[i].rss, c.effect.kind);
       c.material = c.effect.material(blow.pile.length());
       // Only where the model disagrees beyond the noise: with no disagreement window the gap is noise that a
       // flexible effect can fit too (f60_mixed on the characteristics model: hardening, BIC gain 11, 55 %
@@ -380,9 +414,35 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
     }
     std::sort(r.candidates.begin(), r.candidates.end(),
               [](const CandidateResult& a, const CandidateResult& b) { return a.score > b.score; });
-    // The winner: the best-scoring significant candidate.
-    for (std::size_t i = 0; i < r.candidates.size() && r.chosen < 0; ++i)
-      if (r.candidates[i].significant) r.chosen = static_cast<int>(i);
+    // The winner: the best-scoring significant candidate that stays significant when the round's model and
+    // the candidate may both correct the accelerometer zero line within zeroLineSigmas standard errors of
+    // the motion baseline. A zero-line error integrates into a velocity drift that grows through the record,
+    // and a soil effect can mimic it: f60_mixed (no hidden effect, its baseline 4.9 m/s^2, 3.5 standard errors, off)
+    // had hardening at a BIC gain of 16.5 and 56 % of the gap; with the offset in both models it is not named. The
+    // offset is one unknown in both, so its BIC penalty cancels; its bound is the baseline's own error.
+    std::optional<Fit> nullWithZeroLine;
+    // Warm from the fit at hand with the budget of a candidate refit (a fresh start from the thesis
+    // routine's prediction found no better optimum on f60_mixed or harden_steel18).
+    auto withZeroLine = [&](const std::vector<EffectKind>& kinds, const Fit& from) {
+      return refit(model, kinds, from.solution.soil, from.effects, params.fitIterations, progress, 0, zeroLineBound);
+    };
+    for (std::size_t i = 0; i < r.candidates.size() && r.chosen < 0; ++i) {
+      if (cancelled()) break;  // an unchecked candidate is not named
+      CandidateResult& c = r.candidates[i];
+      if (!c.significant) continue;
+      if (zeroLineBound > 0.0) {
+        if (!nullWithZeroLine) nullWithZeroLine = withZeroLine(chosenKinds, current);
+        const Fit& fit = fits[indexOf(c.effect.kind)];
+        std::vector<EffectKind> kinds = chosenKinds;
+        kinds.push_back(c.effect.kind);
+        const Fit alt = withZeroLine(kinds, fit);
+        c.zeroLineScore = score(nullWithZeroLine->rss, alt.rss, c.effect.kind);
+        const double q0 = nullWithZeroLine->solution.quality.quality;
+        c.zeroLineImprovement = q0 > 0.0 ? 1.0 - alt.solution.quality.quality / q0 : 0.0;
+        c.significant = c.zeroLineScore > params.minScore && c.zeroLineImprovement >= params.minImprovement;
+      }
+      if (c.significant) r.chosen = static_cast<int>(i);
+    }
     if (r.chosen >= 0) {
       const EffectKind k = r.candidates[static_cast<std::size_t>(r.chosen)].effect.kind;
       chosenKinds.push_back(k);

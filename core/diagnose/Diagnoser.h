@@ -50,6 +50,11 @@ struct DiagnoseParams {
   int finalIterations = 40;  //!< LM iterations of the final refit with the chosen effects
   int finalRestarts = 0;     //!< its seeded restarts
   int threads = 0;           //!< candidates refitted in parallel; 0 = hardware concurrency
+  //! The winner must stay significant when the round's model and the candidate both fit an accelerometer
+  //! zero-line offset within +- zeroLineSigmas standard errors of the conditioning's motion baseline (the
+  //! pre-impact mean, App. B): the offset integrates into a velocity drift that soil effects can mimic. 4 as
+  //! the noise factor of the disagreement windows; 0 turns the check off.
+  double zeroLineSigmas = 4.0;
   DisagreementParams windows;
   units::System units = units::System::SI;  //!< units of the forces in the explanation
   void validate() const;

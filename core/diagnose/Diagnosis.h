@@ -2,6 +2,7 @@
 //! \file Diagnosis.h
 //! What the discrepancy workflow ("doctor") found for one blow.
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,14 @@ struct CandidateResult {
   double score = 0.0;             //!< BIC gain over the round's model (> 0 is better)
   bool material = true;           //!< the fitted effect is larger than its negligible range (EffectParameter)
   bool significant = false;       //!< score > minScore, roundImprovement >= minImprovement, material, and the
-                                  //!< baseline disagrees somewhere beyond the noise (a window)
-  Solution solution;              //!< the refitted soil
+                                  //!< baseline disagrees somewhere beyond the noise (a window); for a
+                                  //!< candidate checked against the zero line, also zeroLineScore and
+                                  //!< zeroLineImprovement pass the same limits
+  //! BIC gain and gap reduction when the round's model and the candidate both fit the accelerometer
+  //! zero-line offset (DiagnoseParams::zeroLineSigmas); NaN: not checked (only significant candidates are).
+  double zeroLineScore = std::numeric_limits<double>::quiet_NaN();
+  double zeroLineImprovement = std::numeric_limits<double>::quiet_NaN();
+  Solution solution;  //!< the refitted soil
 };
 
 //! One round: every candidate, ranked by score, and the effect added (if any).
@@ -49,9 +56,10 @@ struct Diagnosis {
   std::vector<DisagreementWindow> windows;  //!< where the baseline disagrees
   double noiseLevel_N = 0.0;                //!< threshold the smoothed Error Delta curve had to exceed
   std::vector<DiagnosisRound> rounds;
-  ModelEffects chosen;            //!< the effects added, in order, with their fitted values
-  Solution final;                 //!< the refit with the chosen effects (= baseline for none)
-  double effectiveSamples = 0.0;  //!< K_eff of the BIC (samples / residual correlation length)
+  ModelEffects chosen;              //!< the effects added, in order, with their fitted values
+  Solution final;                   //!< the refit with the chosen effects (= baseline for none)
+  double effectiveSamples = 0.0;    //!< K_eff of the BIC (samples / residual correlation length)
+  double zeroLineBound_mps2 = 0.0;  //!< the zero-line offset the check may fit, +- (0: no check)
   std::vector<WindowResidual> windowResiduals;
   std::string explanation;
   //! Overlay on the matching-window samples: measured, baseline and final computed force (N).

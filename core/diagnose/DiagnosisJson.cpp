@@ -1,5 +1,7 @@
 #include "diagnose/DiagnosisJson.h"
 
+#include <cmath>
+
 namespace dm {
 
 namespace {
@@ -17,12 +19,15 @@ nlohmann::json candidateJson(const CandidateResult& c) {
   nlohmann::json params = nlohmann::json::object();
   const EffectInfo& info = effectInfo(c.effect.kind);
   for (std::size_t k = 0; k < info.parameters.size(); ++k) params[info.parameters[k].name] = c.effect.values[k];
+  auto orNull = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
   return {{"name", info.name},
           {"improvement", c.improvement},
           {"round_improvement", c.roundImprovement},
           {"score", c.score},
           {"parameters", params},
           {"significant", c.significant},
+          {"zero_line_score", orNull(c.zeroLineScore)},
+          {"zero_line_improvement", orNull(c.zeroLineImprovement)},
           {"material", c.material},
           {"match_quality", c.matchQuality},
           {"capacity_N", c.solution.capacity()}};
@@ -85,6 +90,7 @@ nlohmann::json diagnosisToJson(const Diagnosis& d, bool curves) {
   j["shaft_after_N"] = d.final.shaftCapacity();
   j["toe_after_N"] = d.final.toeCapacity();
   j["effective_samples"] = d.effectiveSamples;
+  j["zero_line_bound_mps2"] = d.zeroLineBound_mps2;
   if (curves)
     j["curves"] = {{"t_s", vec(d.t)},
                    {"measured_force_N", vec(d.measuredForce)},

@@ -1,6 +1,7 @@
 #include "diagnose/EffectExtension.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 
@@ -25,8 +26,11 @@ SoilModel effectSoil(const ForwardModel& fm, const SoilParameters& soil, const M
 
 }  // namespace
 
-EffectExtension::EffectExtension(const ForwardModel& base, std::vector<EffectKind> kinds, ModelEffects fixed)
-    : m_base(base), m_kinds(std::move(kinds)), m_fixed(std::move(fixed)) {
+EffectExtension::EffectExtension(const ForwardModel& base, std::vector<EffectKind> kinds, ModelEffects fixed,
+                                 double zeroLineBound_mps2)
+    : m_base(base), m_kinds(std::move(kinds)), m_fixed(std::move(fixed)), m_zeroLineBound(zeroLineBound_mps2) {
+  if (!(m_zeroLineBound >= 0.0) || !std::isfinite(m_zeroLineBound))
+    throw std::invalid_argument("zero-line bound must be finite and >= 0");
   for (const ModelEffect& e : m_fixed.effects()) e.validate(base.blow().pile.length());
   const double L = base.blow().pile.length();
   std::vector<double> lo, hi, sc;
@@ -40,6 +44,11 @@ EffectExtension::EffectExtension(const ForwardModel& base, std::vector<EffectKin
       hi.push_back(u(static_cast<Eigen::Index>(j)) / s);
       sc.push_back(s);
     }
+  }
+  if (m_zeroLineBound > 0.0) {
+    lo.push_back(-1.0);
+    hi.push_back(1.0);
+    sc.push_back(m_zeroLineBound);
   }
   m_lower = Eigen::Map<Eigen::VectorXd>(lo.data(), static_cast<Eigen::Index>(lo.size()));
   m_upper = Eigen::Map<Eigen::VectorXd>(hi.data(), static_cast<Eigen::Index>(hi.size()));
@@ -59,7 +68,14 @@ ModelEffects EffectExtension::effects(const Eigen::Ref<const Eigen::VectorXd>& x
   return out;
 }
 
-Eigen::VectorXd EffectExtension::unknowns(const ModelEffects& effects) const {
+double EffectExtension::zeroLine(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  if (m_zeroLineBound <= 0.0) return 0.0;
+  if (x.size() != m_lower.size()) throw std::invalid_argument("effect unknowns have the wrong size");
+  const Eigen::Index k = x.size() - 1;
+  return std::clamp(x(k), m_lower(k), m_upper(k)) * m_scale(k);
+}
+
+Eigen::VectorXd EffectExtension::unknowns(const ModelEffects& effects, double zeroLine_mps2) const {
   if (effects.effects().size() != m_kinds.size()) throw std::invalid_argument("effects do not match the extension");
   Eigen::VectorXd x(m_lower.size());
   Eigen::Index k = 0;
@@ -71,30 +87,31 @@ Eigen::VectorXd EffectExtension::unknowns(const ModelEffects& effects) const {
       ++k;
     }
   }
+  if (m_zeroLineBound > 0.0) x(k) = std::clamp(zeroLine_mps2 / m_zeroLineBound, -1.0, 1.0);
   return x;
 }
 
 Eigen::VectorXd EffectExtension::simulateForce(const ForwardModel& base, const SoilParameters& soil,
-                                               const ModelEffects& effects) {
+                                               const ModelEffects& effects, double zeroLine_mps2) {
   const std::optional<ForwardModel> changed = changedPileModel(base, effects);
   const ForwardModel& fm = changed ? *changed : base;
-  return fm.simulateForce(effectSoil(fm, soil, effects), effects.signalLag_s());
+  return fm.simulateForce(effectSoil(fm, soil, effects), effects.signalLag_s(), zeroLine_mps2);
 }
 
 SolverResult EffectExtension::simulate(const ForwardModel& base, const SoilParameters& soil,
-                                       const ModelEffects& effects) {
+                                       const ModelEffects& effects, double zeroLine_mps2) {
   const std::optional<ForwardModel> changed = changedPileModel(base, effects);
   const ForwardModel& fm = changed ? *changed : base;
-  return fm.simulate(effectSoil(fm, soil, effects));
+  return fm.simulate(effectSoil(fm, soil, effects), zeroLine_mps2);
 }
 
 Eigen::VectorXd EffectExtension::simulateForce(const SoilParameters& soil,
                                                const Eigen::Ref<const Eigen::VectorXd>& x) const {
-  return simulateForce(m_base, soil, effects(x));
+  return simulateForce(m_base, soil, effects(x), zeroLine(x));
 }
 
 SolverResult EffectExtension::simulate(const SoilParameters& soil, const Eigen::Ref<const Eigen::VectorXd>& x) const {
-  return simulate(m_base, soil, effects(x));
+  return simulate(m_base, soil, effects(x), zeroLine(x));
 }
 
 MatchQuality EffectExtension::quality(const SolverResult& result, const Eigen::Ref<const Eigen::VectorXd>& x) const {

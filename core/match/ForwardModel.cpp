@@ -148,6 +148,21 @@ Eigen::VectorXd ForwardModel::simulateForce(const SoilModel& soil, double lag_s)
   return computedForce(scratch, lag_s);
 }
 
+Eigen::VectorXd ForwardModel::simulateForce(const SoilModel& soil, double lag_s, double accelerationOffset_mps2) const {
+  if (accelerationOffset_mps2 == 0.0) return simulateForce(soil, lag_s);
+  thread_local SolverResult scratch;
+  const Eigen::VectorXd a = m_blow.acceleration.array() + accelerationOffset_mps2;
+  m_forceOnlySolver->run(m_inputTime, a, soil, scratch);
+  return computedForce(scratch, lag_s);
+}
+
+SolverResult ForwardModel::simulate(const SoilModel& soil, double accelerationOffset_mps2) const {
+  SolverResult r;
+  const Eigen::VectorXd a = m_blow.acceleration.array() + accelerationOffset_mps2;
+  m_solver->run(m_inputTime, a, soil, r);
+  return r;
+}
+
 Eigen::VectorXd ForwardModel::computedForce(const SolverResult& r, double lag_s) const {
   Eigen::VectorXd f(m_time.size());
   const double dt = r.dt;

@@ -122,6 +122,12 @@ class ForwardModel {
   [[nodiscard]] Eigen::VectorXd simulateForce(const SoilModel& soil) const { return simulateForce(soil, 0.0); }
   //! As above, for a measured force that lags the true force by \p lag_s: the computed force at t - lag.
   [[nodiscard]] Eigen::VectorXd simulateForce(const SoilModel& soil, double lag_s) const;
+  //! As above, driven by the measured acceleration plus \p accelerationOffset_mps2: a zero-line error of the
+  //! accelerometers, which integrates into a velocity drift (the doctor's nuisance, Diagnoser).
+  [[nodiscard]] Eigen::VectorXd simulateForce(const SoilModel& soil, double lag_s,
+                                              double accelerationOffset_mps2) const;
+  //! simulate() driven by the measured acceleration plus \p accelerationOffset_mps2.
+  [[nodiscard]] SolverResult simulate(const SoilModel& soil, double accelerationOffset_mps2) const;
   void simulate(const SoilModel& soil, SolverResult& reuse) const;
   //! Computed top force interpolated to time().
   [[nodiscard]] Eigen::VectorXd computedForce(const SolverResult& result) const { return computedForce(result, 0.0); }

@@ -217,6 +217,35 @@ INSTANTIATE_TEST_SUITE_P(PileModels, DoctorRecovery,
                            return std::string(dm::toString(p.param));
                          });
 
+// f60_mixed hides no effect, but the mean of its accelerometer noise before impact, which the conditioning
+// takes as the motion baseline, is 4.9 m/s^2 off (3.5 standard errors of that mean): the velocity drifts,
+// Z dv about -1.1 kN/ms, and the characteristics doctor named hardening for it (h = 0.065, BIC gain 16.5,
+// 56 % of the gap, capacity 1080 -> 1011 kN against the truth's 1076). With the zero-line offset fitted in
+// the round's model and in the candidate, hardening is no longer significant and nothing is named.
+TEST(DoctorZeroLine, F60MixedIsNotGivenHardeningForAnAccelerometerZeroLineDrift) {
+  const dm::BlowSignals blow = dm::condition(dm::RecordReader().readFile(dm::test::sourcePath("data/f60_mixed.csv")));
+  const dm::DiagnoseParams params;
+  ASSERT_EQ(params.pileModel, dm::PileModelKind::Characteristics);
+  const dm::Diagnosis d = dm::diagnose(blow, params);
+  EXPECT_TRUE(d.chosen.empty()) << d.chosen.describe();
+  EXPECT_NEAR(d.final.capacity(), d.baseline.capacity(), 1e-9 * d.baseline.capacity());
+  EXPECT_NE(d.explanation.find("suffices"), std::string::npos) << d.explanation;
+  // 4 standard errors of the baseline: 1.4 m/s^2 each on this record.
+  EXPECT_GT(d.zeroLineBound_mps2, 4.0);
+  EXPECT_LT(d.zeroLineBound_mps2, 8.0);
+  ASSERT_FALSE(d.rounds.empty());
+  ASSERT_FALSE(d.rounds.front().candidates.empty());
+  const dm::CandidateResult& best = d.rounds.front().candidates.front();
+  // Hardening still leads the screening and would pass without the nuisance ...
+  EXPECT_EQ(best.effect.kind, dm::EffectKind::Hardening);
+  EXPECT_GT(best.score, params.minScore);
+  EXPECT_GE(best.roundImprovement, params.minImprovement);
+  // ... but not with it.
+  ASSERT_TRUE(std::isfinite(best.zeroLineScore));
+  EXPECT_LT(best.zeroLineScore, params.minScore);
+  EXPECT_FALSE(best.significant);
+}
+
 TEST(DoctorCancel, CancelStopsAndKeepsTheBaseline) {
   const dm::BlowSignals blow =
       dm::condition(dm::RecordReader().readFile(dm::test::sourcePath("data/doctor/lag_steel18.csv")));

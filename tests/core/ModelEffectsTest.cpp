@@ -101,6 +101,34 @@ TEST(ModelEffects, SignalLagShiftsTheComputedForce) {
   for (Eigen::Index k = 3; k < f0.size(); ++k) ASSERT_NEAR(f1(k), f0(k - 3), 1e-6 * f0.cwiseAbs().maxCoeff()) << k;
 }
 
+// The doctor's zero-line nuisance: the last unknown (in units of its bound) drives the pile with the
+// measured acceleration plus the offset, as a record whose accelerometer zero is that much off.
+TEST(ModelEffects, ZeroLineUnknownDrivesThePileWithTheShiftedAcceleration) {
+  const dm::BlowSignals blow = dm::condition(dm::RecordReader().readFile(dm::test::sourcePath("data/steel10_toe.csv")));
+  dm::BlowSignals shifted = blow;
+  shifted.acceleration.array() += 3.0;
+  const dm::ForwardModel fm(blow, {});
+  const dm::ForwardModel fmShifted(shifted, {});
+  dm::SoilParameters soil = dm::SoilParameters::zeros(10);
+  soil.ultimate_N.tail(9).setConstant(50e3);
+  soil.quake_m.setConstant(2.5e-3);
+  soil.damping_Nspm.tail(9).setConstant(20e3);
+  const dm::EffectExtension ext(fm, {}, {}, 5.0);
+  ASSERT_EQ(ext.size(), 1);
+  EXPECT_DOUBLE_EQ(ext.lower()(0), -1.0);
+  EXPECT_DOUBLE_EQ(ext.upper()(0), 1.0);
+  const Eigen::VectorXd x = ext.unknowns({}, 3.0);
+  EXPECT_DOUBLE_EQ(ext.zeroLine(x), 3.0);
+  EXPECT_DOUBLE_EQ(ext.zeroLine(ext.unknowns({}, 9.0)), 5.0);  // clamped to the bound
+  const Eigen::VectorXd f1 = ext.simulateForce(soil, x);
+  const Eigen::VectorXd f2 = fmShifted.simulateForce(fmShifted.soilModel(soil));
+  const Eigen::VectorXd f0 = fm.simulateForce(fm.soilModel(soil));
+  ASSERT_EQ(f1.size(), f2.size());
+  EXPECT_LT((f1 - f2).cwiseAbs().maxCoeff(), 1e-9 * f2.cwiseAbs().maxCoeff());
+  EXPECT_GT((f1 - f0).cwiseAbs().maxCoeff(), 1e3);  // 3 m/s^2 drifts the force by kN within the window
+  EXPECT_THROW(dm::EffectExtension(fm, {}, {}, -1.0), std::invalid_argument);
+}
+
 nlohmann::json plainModel() {
   return nlohmann::json::parse(std::ifstream(dm::test::sourcePath("data/doctor/models/none_steel18.json")));
 }
