@@ -15,7 +15,14 @@
 //   input 140 kHz      3.48/1.10    2.97/0.77    2.33/0.90    2.33/0.86   (noisy: a build ran beside it)
 //   input  20 kHz      2.85/0.77    2.59/0.74    2.06/0.70    1.99/0.77   (3.7x, 3.5x, 2.9x, 2.6x)
 // At matching's 96 cells and above the target holds on a record-rate input; at 40 and 48 cells (the
-// doctor's grid) the per-step and per-sample costs keep it at 3.5-3.7x.
+// doctor's grid) the per-step and per-sample costs kept it at 3.5-3.7x.
+// 2026-12-17 (74a483a+: the skin loop also for AVX-512, the input slopes once per run; quiet machine, load
+// below 1, median of 7; three more runs of 9 at 48 cells / 20 kHz: 2.83x, 2.88x, 2.86x), forward / elastic:
+//                      cells 40     cells 48     cells 96     cells 160
+//   input 140 kHz      3.33/0.78    2.75/0.77    1.60/0.70    1.24/0.67   (4.3x, 3.6x, 2.3x, 1.8x)
+//   input  20 kHz      2.43/0.71    2.21/0.71    1.48/0.68    1.23/0.69   (3.4x, 3.1x, 2.2x, 1.8x)
+// The target holds at the doctor's 48 cells and above on a record-rate input; a 140 kHz input (10 samples
+// per step, each integrated exactly) and the 40-cell grid, which no workflow uses, stay above it.
 // With 160 cells the forward run is within the 3x target (2.6x to 3.1x over several loaded runs); with 40 the
 // per-run and per-step costs that the elastic loop leaves out (input checks, the exact input integral over
 // the 4000 samples, the top and toe nodes on the per-node path) dominate and it is about 4.7x. The solver's
