@@ -13,7 +13,7 @@
 
 #include <Eigen/Cholesky>
 
-#include "common/ParallelFor.h"
+#include "match/BoundedLeastSquares.h"
 
 namespace dm {
 
@@ -137,106 +137,34 @@ struct FitResult {
   int iterations = 0;
   bool stopped = false;
   bool converged = false;
+  std::string message;  //!< the minimizer's stop criterion with its numbers
 };
 
-// Bounded Levenberg-Marquardt: variables at a bound whose gradient pushes outwards are frozen for the step,
-// the step is projected onto the box, and the damping adapts (Nielsen's update).
-FitResult levenbergMarquardt(Problem& prob, Eigen::VectorXd theta, const Target& target, int maxIterations,
+// One start of the bounded Levenberg-Marquardt (BoundedLeastSquares.h) on the problem's residual.
+FitResult levenbergMarquardt(Problem& prob, const Eigen::VectorXd& theta, const Target& target, int maxIterations,
                              const Progress* progress, int start) {
-  const Eigen::VectorXd& lo = prob.lower();
-  const Eigen::VectorXd& hi = prob.upper();
-  theta = theta.cwiseMax(lo).cwiseMin(hi);
-  const int p = static_cast<int>(theta.size());
-  Eigen::VectorXd r, rTrial;
-  prob.residual(theta, target, r);
+  LeastSquaresOptions options;
+  options.maxIterations = maxIterations;
+  options.threads = prob.threads();
+  LeastSquaresCallbacks callbacks;
+  callbacks.stop = [&] { return prob.stop(); };
+  if (progress && progress->snapshot)
+    callbacks.accepted = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& r, int iteration) {
+      OptimizerSnapshot snap{prob.soil(x), prob.misfit(r), iteration, start};
+      progress->post(snap);
+    };
+  const LeastSquaresSummary s =
+      solveBoundedLeastSquares([&](const Eigen::VectorXd& x, Eigen::VectorXd& r) { prob.residual(x, target, r); },
+                               theta, prob.lower(), prob.upper(), options, callbacks);
   FitResult out;
-  out.theta = theta;
-  out.cost = 0.5 * r.squaredNorm();
-  out.misfit = prob.misfit(r);
-  double lambda = 1e-2;
-  Eigen::MatrixXd J(r.size(), p);
-  for (int it = 0; it < maxIterations; ++it) {
-    if (prob.stop()) {
-      out.stopped = true;
-      return out;
-    }
-    // Forward-difference Jacobian, columns shared among threads; step inwards at the upper bound.
-    parallelFor(
-        p, prob.threads(),
-        [&](int k) {
-          const double h = 1e-3 * std::max(1.0, std::fabs(theta(k)));
-          Eigen::VectorXd tk = theta, rk;
-          const double sign = (theta(k) + h > hi(k)) ? -1.0 : 1.0;
-          tk(k) += sign * h;
-          prob.residual(tk, target, rk);
-          J.col(k) = (rk - r) / (sign * h);
-        },
-        [&] { return prob.stop(); });
-    if (prob.stop()) {
-      out.stopped = true;
-      return out;
-    }
-    out.jacobian = J;
-    const Eigen::VectorXd g = J.transpose() * r;
-    const Eigen::MatrixXd A = J.transpose() * J;
-    std::vector<int> freeIdx;
-    for (int k = 0; k < p; ++k) {
-      const bool atLo = theta(k) <= lo(k) + 1e-12 && g(k) > 0.0;
-      const bool atHi = theta(k) >= hi(k) - 1e-12 && g(k) < 0.0;
-      if (!atLo && !atHi) freeIdx.push_back(k);
-    }
-    if (freeIdx.empty()) {
-      out.converged = true;
-      return out;
-    }
-    const int f = static_cast<int>(freeIdx.size());
-    Eigen::MatrixXd Af(f, f);
-    Eigen::VectorXd gf(f);
-    for (int a = 0; a < f; ++a) {
-      gf(a) = g(freeIdx[a]);
-      for (int b = 0; b < f; ++b) Af(a, b) = A(freeIdx[a], freeIdx[b]);
-    }
-    bool accepted = false;
-    for (int attempt = 0; attempt < 12 && !accepted; ++attempt) {
-      Eigen::MatrixXd M = Af;
-      for (int a = 0; a < f; ++a) M(a, a) += lambda * std::max(Af(a, a), 1e-12) + 1e-12;
-      const Eigen::VectorXd df = M.ldlt().solve(-gf);
-      Eigen::VectorXd trial = theta;
-      for (int a = 0; a < f; ++a) trial(freeIdx[a]) += df(a);
-      trial = trial.cwiseMax(lo).cwiseMin(hi);
-      prob.residual(trial, target, rTrial);
-      const double cost = 0.5 * rTrial.squaredNorm();
-      if (std::isfinite(cost) && cost < out.cost) {
-        const double gain = (out.cost - cost) / std::max(out.cost, 1e-300);
-        theta = trial;
-        r = rTrial;
-        out.theta = theta;
-        out.cost = cost;
-        out.misfit = prob.misfit(r);
-        out.iterations = it + 1;
-        lambda = std::max(lambda / 3.0, 1e-7);
-        accepted = true;
-        if (progress && progress->snapshot) {
-          OptimizerSnapshot snap{prob.soil(theta), out.misfit, it + 1, start};
-          progress->post(snap);
-        }
-        if (gain < 1e-6) {
-          out.converged = true;
-          return out;
-        }
-      } else {
-        lambda *= 4.0;
-      }
-      if (prob.stop()) {
-        out.stopped = true;
-        return out;
-      }
-    }
-    if (!accepted) {
-      out.converged = true;  // no descent direction left at this resolution
-      return out;
-    }
-  }
+  out.theta = s.x;
+  out.jacobian = s.jacobian;
+  out.cost = s.cost;
+  out.misfit = prob.misfit(s.residual);
+  out.iterations = s.iterations;
+  out.stopped = s.termination == LeastSquaresTermination::Stopped;
+  out.converged = s.converged();
+  out.message = s.message;
   return out;
 }
 
@@ -417,9 +345,9 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Eigen::VectorX
         "time limit of " + limit.str() + " s reached before convergence: no capacity, toe or shaft range is given";
   } else if (!best.converged) {
     res.status = OptimizerStatus::IterationLimit;
-    res.stopReason = "iteration limit reached";
+    res.stopReason = best.message;
   } else {
-    res.stopReason = "relative cost decrease below 1e-6";
+    res.stopReason = best.message;  // the criterion that stopped the best start, with its numbers
   }
   return res;
 }
