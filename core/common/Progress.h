@@ -3,6 +3,7 @@
 //! Progress, snapshot and cancellation callbacks for long engine computations.
 //! The engine never includes Qt; the widgets layer adapts these callbacks to signals.
 
+#include <algorithm>
 #include <any>
 #include <functional>
 #include <string>
@@ -25,6 +26,17 @@ struct Progress {
     if (snapshot) snapshot(partial);
   }
   [[nodiscard]] bool cancelled() const { return isCancelled && isCancelled(); }
+  //! The same callbacks for a stage that covers [from, to] of the whole: the stage's fractions 0..1 are
+  //! reported as from..to, so a computation made of stages reports a fraction that never goes back.
+  [[nodiscard]] Progress within(double from, double to) const {
+    Progress p = *this;
+    if (report) {
+      p.report = [parent = report, from, to](double f, const std::string& message) {
+        parent(from + (to - from) * std::clamp(f, 0.0, 1.0), message);
+      };
+    }
+    return p;
+  }
 };
 
 }  // namespace dm

@@ -61,6 +61,12 @@ PhaseSummary simplifiedPhases(const BlowSignals& blow, double jc) {
   return p;
 }
 
+namespace {
+//! Method auto from the thesis routine: the routine's share of the progress bar (it takes about a fifth of
+//! the time on the bundled records).
+constexpr double kThesisShare = 0.2;
+}  // namespace
+
 MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, const Progress* progress) {
   request.validate();
   const auto t0 = std::chrono::steady_clock::now();
@@ -88,14 +94,17 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
       start = *request.start;
     } else {
       // The optimizer starts from the thesis routine (issue contract) plus its seeded restarts.
-      start = ThesisRoutine(thesisModel, request.thesis).run(progress).solution.soil;
+      const Progress stage = progress ? progress->within(0.0, kThesisShare) : Progress{};
+      start = ThesisRoutine(thesisModel, request.thesis).run(progress ? &stage : nullptr).solution.soil;
     }
+    // The optimizer's 0..1 after the thesis routine's share, so that the fraction never goes back.
+    const Progress fitting = progress ? progress->within(request.start ? 0.0 : kThesisShare, 1.0) : Progress{};
     OptimizerParams op = request.optimizer;
     if (request.embedment_m) {
       op.parameterization.firstSoilElement = model.firstSoilElement();
       for (int e = 0; e < model.firstSoilElement(); ++e) start.ultimate_N(e) = 0.0;  // above the soil
     }
-    const OptimizerResult opt = Optimizer(model, op).run(start, progress);
+    const OptimizerResult opt = Optimizer(model, op).run(start, progress ? &fitting : nullptr);
     rep.solution = opt.solution;
     rep.iterations = opt.iterations;
     rep.cancelled = opt.status == OptimizerStatus::Cancelled;

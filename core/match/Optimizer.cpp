@@ -303,6 +303,7 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Eigen::VectorX
     shaft = {std::min(shaft[0], t - tt), std::max(shaft[1], t - tt)};
   }
   if (m_params.computeRanges && !stoppedEarly && best.jacobian.size() > 0) {
+    if (progress) progress->notify(0.7, "capacity, toe and shaft ranges");
     const int it = std::max(6, m_params.maxIterations / 8);
     const auto pt = profile(prob, par, best, best.jacobian, Target::Total, sol.shearTotal(), threshold, it);
     const auto pToe = profile(prob, par, best, best.jacobian, Target::Toe, sol.toe(), threshold, it);
@@ -323,6 +324,7 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Eigen::VectorX
     sol.shaftRange_N = shaft;
   }
 
+  if (progress) progress->notify(0.95, "final analysis");
   // Final analysis with histories for the reported quality and damping.
   const SolverResult final =
       m_extension ? m_extension->simulate(sol.soil, res.extension) : m_model.simulate(m_model.soilModel(sol.soil));

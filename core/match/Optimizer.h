@@ -36,7 +36,9 @@ const char* toString(OptimizerStatus s);
 //! Snapshot posted through Progress::snapshot after every accepted LM step.
 struct OptimizerSnapshot {
   SoilParameters soil;
-  double rmsMisfit = 0.0;  //!< RMS of (F_m - F_c) / max F over the matching window
+  //! RMS over the matching window of w (F_m - F_c) / max F, with w = lateWeight after t_m + 2L/c and 1 before
+  //! (the residual the optimizer minimizes, without its smoothness rows), not the plain RMS.
+  double rmsMisfit = 0.0;
   int iteration = 0;
   int start = 0;
 };
@@ -44,8 +46,8 @@ struct OptimizerSnapshot {
 struct OptimizerResult {
   OptimizerStatus status = OptimizerStatus::Converged;
   std::string stopReason;
-  Solution solution;  //!< method "auto"
-  double rmsMisfit = 0.0;
+  Solution solution;       //!< method "auto"
+  double rmsMisfit = 0.0;  //!< of the best start, weighted as OptimizerSnapshot::rmsMisfit
   int forwardRuns = 0;
   int iterations = 0;
   Eigen::VectorXd extension;  //!< fitted extra unknowns (ModelExtension units); empty without one
