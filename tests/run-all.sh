@@ -22,9 +22,24 @@ if ((${#sources[@]})); then
 fi
 
 echo "== clang-tidy (bugprone-*, readability-identifier-naming) on core/ and app/cli/"
+# dm_core and deltamatch-cli are unity builds: tidy their unity sources (one parse per batch of 8, about a
+# third of the time), with the included .cpp files in the header filter and the unity file's own #include of
+# them not flagged; then the sources that no unity batch includes (own compile options, other targets).
 mapfile -t tidy < <(git ls-files 'core/*.cpp' 'app/cli/*.cpp' 2>/dev/null || true)
-if ((${#tidy[@]})); then
-  printf '%s\n' "${tidy[@]}" | xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option 2>/dev/null
+mapfile -t unity < <(find "$build/core/CMakeFiles/dm_core.dir/Unity" "$build/app/CMakeFiles/deltamatch-cli.dir/Unity" \
+  -name '*.cxx' 2>/dev/null | sort)
+single=()
+for f in "${tidy[@]}"; do
+  grep -qF "$root/$f\"" "${unity[@]}" /dev/null 2>/dev/null || single+=("$f")
+done
+echo "   ${#unity[@]} unity sources, ${#single[@]} single sources"
+if ((${#unity[@]})); then
+  printf '%s\n' "${unity[@]}" | xargs -P "$jobs" -n 2 clang-tidy -p "$build" --quiet \
+    --extra-arg=-Wno-unknown-warning-option --checks=-bugprone-suspicious-include \
+    --header-filter='(core/[a-z]+|app/(cli|gui)|widgets)/[A-Za-z]+\.(h|cpp)$' 2>/dev/null
+fi
+if ((${#single[@]})); then
+  printf '%s\n' "${single[@]}" | xargs -P "$jobs" -n 4 clang-tidy -p "$build" --quiet --extra-arg=-Wno-unknown-warning-option 2>/dev/null
 fi
 
 echo "== core purity: no Qt in core/"
