@@ -49,7 +49,7 @@ dm::QualityReport report() {
   d.value = 20000.0;
   d.rule = dm::LimitRule::AtLeast;
   d.limit = 10000.0;
-  d.unit = "Hz";
+  d.unit = std::string("Hz");  // a literal this short trips GCC 12's -Wmaybe-uninitialized (Qt 6 build)
   d.message = "fine";
   r.add(std::move(d));
   return r;
