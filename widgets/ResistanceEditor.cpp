@@ -1,6 +1,7 @@
 #include "widgets/ResistanceEditor.h"
 
 #include <cmath>
+#include <tuple>
 
 #include <QAction>
 #include <QComboBox>
@@ -19,6 +20,8 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include "widgets/EditEffectsCommand.h"
+#include "widgets/EditResistanceCommand.h"
 #include "widgets/EffectsPanel.h"
 #include "widgets/InspectionSession.h"
 #include "widgets/ResistanceBarChart.h"
@@ -111,6 +114,40 @@ ResistanceEditor::ResistanceEditor(QWidget* parent)
 
 ResistanceEditor::~ResistanceEditor() = default;
 
+void ResistanceEditor::useUndoActions(QAction* undo, QAction* redo) {
+  m_undo->setShortcut(QKeySequence());
+  m_redo->setShortcut(QKeySequence());
+  // The buttons keep their short text (the action's "Undo Match (auto)" would widen the tool row); the
+  // tooltip names the step.
+  for (auto [button, action, text] :
+       {std::tuple{m_undoButton, undo, tr("&Undo")}, std::tuple{m_redoButton, redo, tr("&Redo")}}) {
+    button->removeAction(button->defaultAction());
+    button->setText(text);
+    connect(button, &QToolButton::clicked, action, &QAction::trigger);
+    auto follow = [button = button, action = action] {
+      button->setEnabled(action->isEnabled());
+      button->setToolTip(action->text().remove(QLatin1Char('&')));
+    };
+    connect(action, &QAction::changed, button, follow);
+    follow();
+  }
+}
+
+int ResistanceEditor::lastEditMergeKey() const {
+  const QUndoStack* stack = m_session->undoStack();
+  const QUndoCommand* last = stack->index() > 0 ? stack->command(stack->index() - 1) : nullptr;
+  if (const auto* r = dynamic_cast<const EditResistanceCommand*>(last))
+    return r->mergeKey() < 0 ? -1 : 2 * r->mergeKey();
+  if (const auto* e = dynamic_cast<const EditEffectsCommand*>(last))
+    return e->mergeKey() < 0 ? -1 : 2 * e->mergeKey() + 1;
+  return -1;
+}
+
+QString ResistanceEditor::lastEditText() const {
+  const QUndoStack* stack = m_session->undoStack();
+  return stack->index() > 0 ? stack->command(stack->index() - 1)->text() : tr("Edit resistance");
+}
+
 QWidget* ResistanceEditor::buildToolbar() {
   auto* bar = new QWidget;
   auto* h = new QHBoxLayout(bar);
@@ -137,6 +174,7 @@ QWidget* ResistanceEditor::buildToolbar() {
     button->setDefaultAction(a);
     button->setToolButtonStyle(Qt::ToolButtonTextOnly);
     h->addWidget(button);
+    (a == m_undo ? m_undoButton : m_redoButton) = button;
   }
   h->addStretch(1);
   auto* hint = new QLabel(tr("Table: + / \u2212 nudge 5 %, Ctrl + / \u2212 1 %.  Chart: drag an S\u2080 bar."));

@@ -18,6 +18,7 @@ class QDoubleSpinBox;
 class QLabel;
 class QSpinBox;
 class QTableView;
+class QToolButton;
 
 namespace dm {
 
@@ -80,6 +81,13 @@ class ResistanceEditor : public QWidget {
   [[nodiscard]] EffectsPanel* effectsPanel() const { return m_effects; }
   [[nodiscard]] QAction* undoAction() const { return m_undo; }  //!< Ctrl+Z, enabled when there is an edit
   [[nodiscard]] QAction* redoAction() const { return m_redo; }  //!< Ctrl+Shift+Z / Ctrl+Y
+  //! The undo and redo buttons trigger \p undo and \p redo instead (a document's project-wide history,
+  //! which records each edit of the editor); the editor's own actions lose their shortcuts, so that Ctrl+Z
+  //! is not ambiguous. Its session still keeps its own history, for merging nudges.
+  void useUndoActions(QAction* undo, QAction* redo);
+  //! The merge key of the last edit (-1: none or not mergeable), and its text.
+  [[nodiscard]] int lastEditMergeKey() const;
+  [[nodiscard]] QString lastEditText() const;
 
  Q_SIGNALS:
   //! The soil or the effects changed by an edit, an undo or a redo (not by setBlow); the model has been re-run.
@@ -105,6 +113,8 @@ class ResistanceEditor : public QWidget {
   EffectsPanel* m_effects = nullptr;
   QAction* m_undo = nullptr;
   QAction* m_redo = nullptr;
+  QToolButton* m_undoButton = nullptr;
+  QToolButton* m_redoButton = nullptr;
   QComboBox* m_unitsBox = nullptr;
   QComboBox* m_dampingBox = nullptr;
   QSpinBox* m_moveFrom = nullptr;

@@ -19,11 +19,11 @@
 #include <QStatusBar>
 #include <QTabWidget>
 
+#include "ProjectDocument.h"
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
 #include "record/RecordError.h"
 #include "report/BlowReportData.h"
-#include "statics/FieldLoadTestReader.h"
 #include "units/Units.h"
 #include "widgets/CalculatorsDialog.h"
 #include "widgets/DoctorView.h"
@@ -36,8 +36,9 @@
 
 namespace dm {
 
-AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QMenu* fileMenu, QAction* before)
-    : QObject(window), m_window(window), m_tabs(tabs) {
+AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* window, QTabWidget* tabs,
+                                       QMenu* fileMenu, QAction* before)
+    : QObject(window), m_document(document), m_window(window), m_tabs(tabs) {
   m_runner = new MatchRunner(this);
   m_static = new StaticView;
   m_dock = new QDockWidget(QStringLiteral("Static load test"), window);
@@ -79,7 +80,7 @@ AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QM
         std::pair{PileModelKind::Lumped, QStringLiteral("&Lumped masses (App. A1)")}}) {
     QAction* a = pileModels->addAction(label);
     a->setCheckable(true);
-    a->setChecked(kind == m_pileModel);
+    a->setChecked(kind == m_document->project().pileModel);
     a->setData(static_cast<int>(kind));
     m_pileModelActions->addAction(a);
     connect(a, &QAction::triggered, this, [this, k = kind] { setPileModel(k); });
@@ -122,15 +123,39 @@ AnalysisController::AnalysisController(QMainWindow* window, QTabWidget* tabs, QM
     }
     m_monitor->setProgress(1.0, QStringLiteral("finished"));
     showReport(*report);
+    // A solution of the blow it ran on (an undo step).
+    const int blow = m_matchBlow >= 0 ? m_matchBlow : m_document->currentBlow();
+    m_matchBlow = -1;
+    m_document->addMatch(blow, *report);
   });
   connect(m_runner, &MatchRunner::failed, this, [this](const QString& message) {
     updateActions();
     m_window->statusBar()->showMessage(QStringLiteral("Match failed: %1").arg(message));
   });
+  connect(m_document, &ProjectDocument::currentBlowChanged, this, &AnalysisController::blowChanged);
+  connect(m_document, &ProjectDocument::signalsChanged, this, &AnalysisController::blowChanged);
+  connect(m_document, &ProjectDocument::loadTestChanged, this, &AnalysisController::loadTestChanged);
+  connect(m_document, &ProjectDocument::pileModelChanged, this, [this](PileModelKind kind) {
+    for (QAction* a : m_pileModelActions->actions()) a->setChecked(a->data().toInt() == static_cast<int>(kind));
+    DiagnoseParams doctor = m_doctor->params();  // the doctor follows the same setting
+    doctor.pileModel = kind;
+    m_doctor->setParams(doctor);
+  });
   updateActions();
 }
 
 AnalysisController::~AnalysisController() = default;
+
+QString AnalysisController::loadTestPath() const {
+  const auto& path = m_document->project().loadTestPath;
+  return path ? QString::fromStdString(*path) : QString();
+}
+
+PileModelKind AnalysisController::pileModel() const { return m_document->project().pileModel; }
+
+std::optional<double> AnalysisController::embedment() const {
+  return m_document->hasBlow() ? m_document->current().embedment_m : std::nullopt;
+}
 
 void AnalysisController::setUnitSystem(units::System system) {
   m_units = system;
@@ -139,34 +164,32 @@ void AnalysisController::setUnitSystem(units::System system) {
   m_doctor->setUnitSystem(system);
 }
 
-void AnalysisController::setBlow(const Record& record, const QString& path, const ConditioningParams& conditioning,
-                                 const BlowSignals& blow) {
-  m_record = record;
-  m_path = path;
-  m_conditioning = conditioning;
-  m_blow = blow;
-  m_doctor->setBlow(blow);
+void AnalysisController::blowChanged() {
+  // The shown solution belonged to the previous blow or markers.
+  if (m_document->hasBlow()) m_doctor->setBlow(m_document->blow());
   m_report.reset();
   m_reportData.reset();
   m_static->clear();
-  if (m_loadTest) m_static->setLoadTest(*m_loadTest);
+  if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
   updateActions();
 }
 
-void AnalysisController::setPileModel(PileModelKind kind) {
-  for (QAction* a : m_pileModelActions->actions()) a->setChecked(a->data().toInt() == static_cast<int>(kind));
-  m_pileModel = kind;
-  DiagnoseParams doctor = m_doctor->params();  // the doctor follows the same setting
-  doctor.pileModel = kind;
-  m_doctor->setParams(doctor);
+void AnalysisController::loadTestChanged() {
+  m_static->clear();
+  if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
+  m_reportData.reset();
+  if (m_report) showReport(*m_report);  // R_d for the solution already shown
+  updateActions();
 }
 
-void AnalysisController::setEmbedment(std::optional<double> embedment_m) { m_embedment_m = embedment_m; }
+void AnalysisController::setPileModel(PileModelKind kind) { m_document->setPileModel(kind); }
+
+void AnalysisController::setEmbedment(std::optional<double> embedment_m) { m_document->setEmbedment(embedment_m); }
 
 void AnalysisController::editEmbedmentWithDialog() {
   const bool us = m_units == units::System::US;
   const double unit = us ? units::ft : 1.0;
-  const double length = m_blow ? m_blow->pile.length() : 0.0;
+  const double length = m_document->hasBlow() ? m_document->blow().pile.length() : 0.0;
   bool ok = false;
   const double value =
       QInputDialog::getDouble(m_window, QStringLiteral("Embedment"),
@@ -174,29 +197,30 @@ void AnalysisController::editEmbedmentWithDialog() {
                                              "0: not given, the soil acts from the second element down (thesis, A3.6).")
                                   .arg(us ? QStringLiteral("ft") : QStringLiteral("m"))
                                   .arg(length / unit, 0, 'f', 2),
-                              m_embedment_m.value_or(0.0) / unit, 0.0, 1e4, 2, &ok);
+                              embedment().value_or(0.0) / unit, 0.0, 1e4, 2, &ok);
   if (!ok) return;
   const std::optional<double> e = value > 0.0 ? std::optional<double>(value * unit) : std::nullopt;
-  if (e == m_embedment_m) return;
-  m_embedment_m = e;
+  if (e == embedment()) return;
+  setEmbedment(e);
   Q_EMIT embedmentEdited(e);
 }
 
 bool AnalysisController::startMatch(const QString& method) {
   MatchRequest request;
-  request.pileModel = m_pileModel;
+  request.pileModel = pileModel();
   try {
     request.method = parseMatchMethod(method.toStdString());
   } catch (const std::invalid_argument&) {
     return false;
   }
   // The embedment shapes the optimizer's soil (BlowMatcher); the thesis routine keeps the thesis's soil.
-  if (request.method == MatchMethod::Auto) request.embedment_m = m_embedment_m;
+  if (request.method == MatchMethod::Auto) request.embedment_m = embedment();
   return startMatch(request);
 }
 
 bool AnalysisController::startMatch(const MatchRequest& request) {
-  if (!m_blow || m_runner->isRunning()) return false;
+  if (!m_document->hasBlow() || m_runner->isRunning()) return false;
+  const BlowSignals& blow = m_document->blow();
   try {
     request.validate();
   } catch (const std::invalid_argument& e) {
@@ -207,15 +231,16 @@ bool AnalysisController::startMatch(const MatchRequest& request) {
     ForwardModelParams fp;
     fp.elements = request.elements;
     fp.pileModel = request.method == MatchMethod::Thesis ? PileModelKind::Lumped : request.pileModel;
-    if (request.embedment_m) fp.soilTop_m = std::max(0.0, m_blow->pile.length() - *request.embedment_m);
-    m_monitor->setBlow(*m_blow, fp);
+    if (request.embedment_m) fp.soilTop_m = std::max(0.0, blow.pile.length() - *request.embedment_m);
+    m_monitor->setBlow(blow, fp);
   } catch (const std::invalid_argument& e) {
     m_window->statusBar()->showMessage(QStringLiteral("Cannot match: %1").arg(e.what()));
     return false;
   }
-  if (!m_runner->start(*m_blow, request)) return false;
+  if (!m_runner->start(blow, request)) return false;
   m_tabs->setCurrentWidget(m_monitor);
   m_request = request;
+  m_matchBlow = m_document->currentBlow();
   m_window->statusBar()->showMessage(QStringLiteral("Matching (%1%2)\u2026 Esc cancels.")
                                          .arg(QString::fromLatin1(toString(request.method)),
                                               request.start ? QStringLiteral(", warm start") : QString()));
@@ -231,9 +256,10 @@ void AnalysisController::showReport(const MatchReport& report) {
   if (s.shearTotal() > 0.0) m_static->setPredicted(report.staticCurve);
   QString rd;
   updateActions();
-  if (m_loadTest && m_blow && s.shearTotal() > 0.0) {
+  const auto& loadTest = m_document->loadTest();
+  if (loadTest && m_document->hasBlow() && s.shearTotal() > 0.0) {
     try {
-      const CorrelationResult c = correlateWithLoadTest(report, *m_blow, *m_loadTest);
+      const CorrelationResult c = correlateWithLoadTest(report, m_document->blow(), *loadTest);
       m_static->setCorrelation(c);
       rd = c.rd_N ? QStringLiteral(", R_d = %1 kN").arg(*c.rd_N / units::kN, 0, 'f', 0)
                   : QStringLiteral(", max d_A outside the load test");
@@ -256,20 +282,7 @@ void AnalysisController::showReport(const MatchReport& report) {
 }
 
 bool AnalysisController::loadLoadTest(const QString& path, QString* error) {
-  try {
-    m_loadTest = FieldLoadTestReader().readFile(path.toStdString());
-  } catch (const RecordError& e) {
-    if (error) *error = QString::fromStdString(e.what());
-    return false;
-  } catch (const std::exception& e) {
-    if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
-    return false;
-  }
-  m_loadTestPath = path;
-  m_static->setLoadTest(*m_loadTest);
-  if (m_report) showReport(*m_report);  // R_d for the solution already shown
-  updateActions();
-  return true;
+  return m_document->loadLoadTest(path, error);  // loadTestChanged() shows it
 }
 
 void AnalysisController::openLoadTestWithDialog() {
@@ -292,15 +305,15 @@ void AnalysisController::showCalculators() {
 }
 
 const BlowReportData* AnalysisController::reportData(QString* error) {
-  if (!m_report || !m_blow) {
+  if (!m_report || !m_document->hasBlow()) {
     if (error) *error = QStringLiteral("match the blow first (Analysis \u2192 Match blow)");
     return nullptr;
   }
   if (!m_reportData) {
     try {
-      m_reportData = std::make_shared<const BlowReportData>(
-          completeBlowReport(m_record, m_path.toStdString(), m_conditioning, *m_blow, m_request, *m_report, m_loadTest,
-                             QDate::currentDate().toString(Qt::ISODate).toStdString()));
+      m_reportData = std::make_shared<const BlowReportData>(completeBlowReport(
+          m_document->record(), m_document->recordPath().toStdString(), m_document->conditioning(), m_document->blow(),
+          m_request, *m_report, m_document->loadTest(), QDate::currentDate().toString(Qt::ISODate).toStdString()));
     } catch (const std::exception& e) {
       if (error) *error = QString::fromStdString(e.what());
       return nullptr;
@@ -380,9 +393,10 @@ void AnalysisController::updateActions() {
   const bool running = m_runner->isRunning();
   m_exportFigure->setEnabled(m_report != nullptr && !running);
   m_exportReport->setEnabled(m_report != nullptr && !running);
-  m_matchAuto->setEnabled(m_blow.has_value() && !running);
-  m_matchThesis->setEnabled(m_blow.has_value() && !running);
-  m_diagnose->setEnabled(m_blow.has_value());
+  const bool blow = m_document->hasBlow();
+  m_matchAuto->setEnabled(blow && !running);
+  m_matchThesis->setEnabled(blow && !running);
+  m_diagnose->setEnabled(blow);
   m_cancel->setEnabled(running);
 }
 

@@ -26,34 +26,32 @@ class QTabWidget;
 namespace dm {
 
 class CalculatorsDialog;
+class ProjectDocument;
 class DoctorView;
 class MatchRunner;
 class RunMonitorView;
 class StaticView;
 struct BlowReportData;
 
-//! Owns the match runner and the static dock; MainWindow hands it the current blow.
+//! Owns the match runner and the static dock; follows the document's blow shown, load test and pile
+//! model, and adds each finished match to the document as a solution of the blow it ran on.
 class AnalysisController : public QObject {
   Q_OBJECT
 
  public:
   //! Adds the Analysis and Tools menus and the static dock to \p window, the run monitor as a tab of
   //! \p tabs, and Export standard figure and Export report to \p fileMenu before \p before.
-  AnalysisController(QMainWindow* window, QTabWidget* tabs, QMenu* fileMenu, QAction* before);
+  AnalysisController(ProjectDocument* document, QMainWindow* window, QTabWidget* tabs, QMenu* fileMenu,
+                     QAction* before);
   ~AnalysisController() override;
-
-  //! The blow the next match uses (with its record, path and conditioning, for reports); clears the
-  //! shown solution (it belonged to the previous blow).
-  void setBlow(const Record& record, const QString& path, const ConditioningParams& conditioning,
-               const BlowSignals& blow);
   //! Starts matching the current blow with "auto" or "thesis". Returns false when there is no blow or
   //! a match is running.
   bool startMatch(const QString& method);
   //! Starts matching the current blow with \p request (e.g. with a warm start). Returns false when there
   //! is no blow, a match is running or the request is invalid.
   bool startMatch(const MatchRequest& request);
-  //! Reads a field load test (deltamatch-loadtest CSV). Returns false and fills \p error (file, line,
-  //! reason) when it cannot be read; the current test is then kept.
+  //! Reads a field load test (deltamatch-loadtest CSV) into the document (an undo step). Returns false and
+  //! fills \p error (file, line, reason) when it cannot be read; the current test is then kept.
   bool loadLoadTest(const QString& path, QString* error);
   //! Writes the PDF report of the shown match. Returns false and fills \p error without a dialog.
   bool exportReport(const QString& path, QString* error);
@@ -63,15 +61,15 @@ class AnalysisController : public QObject {
   //! The match shown (nullptr before the first one) and the request that produced it.
   [[nodiscard]] const std::shared_ptr<const MatchReport>& shownReport() const { return m_report; }
   [[nodiscard]] const MatchRequest& lastRequest() const { return m_request; }
-  //! Path of the field load test read last (empty when none).
-  [[nodiscard]] const QString& loadTestPath() const { return m_loadTestPath; }
-  //! The pile model of new automatic matches and diagnoses (Analysis \u2192 Pile model; saved in the project).
-  [[nodiscard]] PileModelKind pileModel() const { return m_pileModel; }
+  //! Path of the project's field load test (empty when none).
+  [[nodiscard]] QString loadTestPath() const;
+  //! The pile model of new automatic matches and diagnoses (Analysis \u2192 Pile model; the project's).
+  [[nodiscard]] PileModelKind pileModel() const;
   void setPileModel(PileModelKind kind);
   //! The embedment of the current blow (ProjectBlow::embedment_m; not given: the thesis's soil, A3.6),
-  //! used by automatic matches (MatchRequest::embedment_m). Set by the project when a blow is shown;
-  //! Analysis \u2192 Embedment edits it (embedmentEdited).
-  [[nodiscard]] const std::optional<double>& embedment() const { return m_embedment_m; }
+  //! used by automatic matches (MatchRequest::embedment_m). Analysis \u2192 Embedment edits it in the
+  //! document (an undo step) and emits embedmentEdited.
+  [[nodiscard]] std::optional<double> embedment() const;
   void setEmbedment(std::optional<double> embedment_m);
   //! The static view in the dock.
   [[nodiscard]] StaticView* staticView() const { return m_static; }
@@ -90,12 +88,14 @@ class AnalysisController : public QObject {
  Q_SIGNALS:
   //! A match started on the worker.
   void matchStarted();
-  //! A match finished and its results are shown.
+  //! A match finished and its results are shown (the document adds it as a solution next).
   void matchShown();
   //! The user set the current blow's embedment (Analysis \u2192 Embedment).
   void embedmentEdited(std::optional<double> embedment_m);
 
  private:
+  void blowChanged();
+  void loadTestChanged();
   void showReport(const MatchReport& report);
   void updateActions();
   void openLoadTestWithDialog();
@@ -106,6 +106,7 @@ class AnalysisController : public QObject {
   //! The report data of the shown match (computed on first use), or nullptr with \p error set.
   const BlowReportData* reportData(QString* error);
 
+  ProjectDocument* m_document;
   QMainWindow* m_window;
   MatchRunner* m_runner = nullptr;
   StaticView* m_static = nullptr;
@@ -121,18 +122,11 @@ class AnalysisController : public QObject {
   QAction* m_diagnose = nullptr;
   QAction* m_exportFigure = nullptr;
   QAction* m_exportReport = nullptr;
-  Record m_record;
-  QString m_path;
-  ConditioningParams m_conditioning;
   MatchRequest m_request;
+  int m_matchBlow = -1;  //!< the blow the running match belongs to
   std::shared_ptr<const BlowReportData> m_reportData;
-  std::optional<BlowSignals> m_blow;
-  std::optional<LoadTestCurve> m_loadTest;
-  QString m_loadTestPath;
-  PileModelKind m_pileModel = PileModelKind::Characteristics;
   units::System m_units = units::System::SI;  //!< View \u2192 Units, for the report and the embedment dialog
   QActionGroup* m_pileModelActions = nullptr;
-  std::optional<double> m_embedment_m;
   std::shared_ptr<const MatchReport> m_report;
 };
 

@@ -7,14 +7,12 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QKeySequence>
+#include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
 #include <QStatusBar>
 
-#include "AnalysisController.h"
-#include "MainWindow.h"
-#include "ProjectController.h"
-#include "SolutionsController.h"
+#include "ProjectDocument.h"
 #include "widgets/BlowListModel.h"
 #include "widgets/BlowNavigator.h"
 #include "widgets/CapacityByBlowView.h"
@@ -22,9 +20,9 @@
 
 namespace dm {
 
-BlowController::BlowController(MainWindow* window, ProjectController* projects, AnalysisController* analysis,
-                               SolutionsController* solutions)
-    : QObject(window), m_window(window), m_projects(projects), m_analysis(analysis) {
+BlowController::BlowController(ProjectDocument* document, QMainWindow* window, MatchRunner* runner,
+                               StartMatch startMatch)
+    : QObject(window), m_document(document), m_window(window), m_runner(runner), m_startMatch(std::move(startMatch)) {
   m_navigator = new BlowNavigator;
   m_chart = new CapacityByBlowView;
   m_navigatorDock = new QDockWidget(QStringLiteral("Blows"), window);
@@ -58,43 +56,42 @@ BlowController::BlowController(MainWindow* window, ProjectController* projects, 
   menu->addAction(m_chartDock->toggleViewAction());
 
   connect(m_navigator, &BlowNavigator::blowSelected, this, [this](int index) {
-    if (!goTo(index)) m_navigator->setCurrent(m_projects->currentBlow());
+    if (!goTo(index)) m_navigator->setCurrent(m_document->currentBlow());
   });
   connect(m_navigator, &BlowNavigator::matchAllRequested, this, &BlowController::matchAll);
   connect(m_navigator, &BlowNavigator::cancelRequested, this, &BlowController::cancelMatchAll);
-  connect(projects, &ProjectController::projectReset, this, &BlowController::refresh);
-  connect(projects, &ProjectController::blowsAdded, this, &BlowController::refresh);
-  connect(projects, &ProjectController::solutionsChanged, this, &BlowController::refresh);
-  connect(projects, &ProjectController::currentBlowChanged, this, [this](int index) {
+  connect(document, &ProjectDocument::projectReset, this, &BlowController::refresh);
+  connect(document, &ProjectDocument::blowsChanged, this, &BlowController::refresh);
+  connect(document, &ProjectDocument::solutionsChanged, this, &BlowController::refresh);
+  connect(document, &ProjectDocument::currentBlowChanged, this, [this](int index) {
     m_navigator->setCurrent(index);
     m_chart->setCurrent(index);
     updateNavigation();
   });
 
-  MatchRunner* runner = analysis->runner();
   connect(runner, &MatchRunner::progressChanged, this, [this](double fraction, const QString&) {
     if (!m_running) return;
-    const int total = static_cast<int>(m_projects->project().blows.size());
+    const int total = static_cast<int>(m_document->project().blows.size());
     // The engine's fraction restarts per stage (thesis routine, optimizer): the bar never goes back.
     const double overall = std::max(m_fraction, (m_index + std::clamp(fraction, 0.0, 1.0)) / std::max(1, total));
     m_fraction = overall;
     m_navigator->setBatchProgress(true, m_index, total, overall);
     Q_EMIT batchProgress(m_index, total, overall);
   });
-  connect(analysis, &AnalysisController::matchStarted, this, &BlowController::updateNavigation);
+  connect(runner, &MatchRunner::started, this, &BlowController::updateNavigation);
   connect(runner, &MatchRunner::finished, this, [this] {
     updateNavigation();
-    const auto& report = m_analysis->runner()->lastRunReport();  // this run, complete or cancelled
+    const auto& report = m_runner->lastRunReport();  // this run, complete or cancelled
     if (m_running && report && report->cancelled) finishBatch(true);
   });
   connect(runner, &MatchRunner::failed, this, [this](const QString& message) {
     updateNavigation();
     if (!m_running) return;
-    m_window->statusBar()->showMessage(QStringLiteral("Blow %1 not matched: %2").arg(m_index + 1).arg(message), 10000);
+    showMessage(QStringLiteral("Blow %1 not matched: %2").arg(m_index + 1).arg(message));
     m_warmFrom = -1;  // the next blow starts cold
     startBlow(m_index + 1);
   });
-  connect(solutions, &SolutionsController::matchAdded, this, [this](int index, int row) {
+  connect(document, &ProjectDocument::matchAdded, this, [this](int index, int row) {
     if (!m_running || index != m_index) return;
     ++m_matched;
     m_warmFrom = index;
@@ -109,6 +106,8 @@ void BlowController::setRequestTemplate(const MatchRequest& request) {
   m_template.start.reset();  // set per blow
 }
 
+void BlowController::showMessage(const QString& text) { m_window->statusBar()->showMessage(text, 10000); }
+
 void BlowController::setUnitSystem(units::System system) {
   m_navigator->setUnitSystem(system);
   m_chart->setUnitSystem(system);
@@ -116,33 +115,33 @@ void BlowController::setUnitSystem(units::System system) {
 
 void BlowController::refresh() {
   std::vector<BlowSummary> blows;
-  const auto& all = m_projects->project().blows;
+  const auto& all = m_document->project().blows;
   for (std::size_t k = 0; k < all.size(); ++k) blows.push_back(BlowSummary::of(all[k], static_cast<int>(k)));
   m_navigator->setBlows(blows);
-  m_navigator->setCurrent(m_projects->currentBlow());
+  m_navigator->setCurrent(m_document->currentBlow());
   m_chart->setBlows(std::move(blows));
-  m_chart->setCurrent(m_projects->currentBlow());
+  m_chart->setCurrent(m_document->currentBlow());
   updateNavigation();
 }
 
 bool BlowController::goTo(int index) {
-  if (m_running || m_analysis->runner()->isRunning()) return false;
+  if (m_running || m_runner->isRunning()) return false;
   QString error;
-  if (!m_projects->showBlow(index, &error)) {
-    m_window->statusBar()->showMessage(QStringLiteral("Cannot show blow %1: %2").arg(index + 1).arg(error), 10000);
+  if (!m_document->setCurrentBlow(index, &error)) {
+    showMessage(QStringLiteral("Cannot show blow %1: %2").arg(index + 1).arg(error));
     return false;
   }
   return true;
 }
 
-bool BlowController::nextBlow() { return goTo(m_projects->currentBlow() + 1); }
-bool BlowController::previousBlow() { return m_projects->currentBlow() > 0 && goTo(m_projects->currentBlow() - 1); }
+bool BlowController::nextBlow() { return goTo(m_document->currentBlow() + 1); }
+bool BlowController::previousBlow() { return m_document->currentBlow() > 0 && goTo(m_document->currentBlow() - 1); }
 
 void BlowController::setSkipFailingBlows(bool skip) { m_skipFailing->setChecked(skip); }
 bool BlowController::skipFailingBlows() const { return m_skipFailing->isChecked(); }
 
 bool BlowController::matchAll() {
-  if (m_running || m_analysis->runner()->isRunning() || m_projects->project().blows.empty()) return false;
+  if (m_running || m_runner->isRunning() || m_document->project().blows.empty()) return false;
   m_running = true;
   m_requests.clear();
   m_skipped.clear();
@@ -155,7 +154,7 @@ bool BlowController::matchAll() {
 }
 
 void BlowController::startBlow(int index) {
-  const auto& blows = m_projects->project().blows;
+  const auto& blows = m_document->project().blows;
   if (index >= static_cast<int>(blows.size())) {
     finishBatch(false);
     return;
@@ -165,16 +164,15 @@ void BlowController::startBlow(int index) {
     const BlowSummary summary = BlowSummary::of(blows[static_cast<std::size_t>(index)], index);
     if (summary.dataQuality && *summary.dataQuality == QualityStatus::Fail) {
       m_skipped.push_back(index);
-      m_window->statusBar()->showMessage(
-          QStringLiteral("Blow %1 skipped: data quality %2").arg(index + 1).arg(summary.dataQualityText), 10000);
+      showMessage(QStringLiteral("Blow %1 skipped: data quality %2").arg(index + 1).arg(summary.dataQualityText));
       m_warmFrom = -1;
       startBlow(index + 1);
       return;
     }
   }
   QString error;
-  if (!m_projects->showBlow(index, &error)) {
-    m_window->statusBar()->showMessage(QStringLiteral("Blow %1 skipped: %2").arg(index + 1).arg(error), 10000);
+  if (!m_document->setCurrentBlow(index, &error)) {
+    showMessage(QStringLiteral("Blow %1 skipped: %2").arg(index + 1).arg(error));
     m_warmFrom = -1;
     startBlow(index + 1);
     return;
@@ -197,7 +195,7 @@ void BlowController::startBlow(int index) {
   m_fraction = std::max(m_fraction, static_cast<double>(index) / total);
   m_navigator->setBatchProgress(true, index, total, m_fraction);
   Q_EMIT batchProgress(index, total, m_fraction);
-  if (!m_analysis->startMatch(request)) {
+  if (!m_startMatch(request)) {
     m_warmFrom = -1;
     startBlow(index + 1);
   }
@@ -205,15 +203,15 @@ void BlowController::startBlow(int index) {
 
 void BlowController::cancelMatchAll() {
   if (!m_running) return;
-  if (m_analysis->runner()->isRunning())
-    m_analysis->runner()->cancel();  // finishes the batch when the runner reports the cancelled match
+  if (m_runner->isRunning())
+    m_runner->cancel();  // finishes the batch when the runner reports the cancelled match
   else
     finishBatch(true);
 }
 
 void BlowController::finishBatch(bool cancelled) {
   m_running = false;
-  const int total = static_cast<int>(m_projects->project().blows.size());
+  const int total = static_cast<int>(m_document->project().blows.size());
   m_navigator->setBatchProgress(false, m_matched, total, 1.0);
   updateNavigation();
   const QString skipped =
@@ -229,9 +227,9 @@ void BlowController::finishBatch(bool cancelled) {
 }
 
 void BlowController::updateNavigation() {
-  const bool busy = m_running || m_analysis->runner()->isRunning();
-  const int n = static_cast<int>(m_projects->project().blows.size());
-  const int cur = m_projects->currentBlow();
+  const bool busy = m_running || m_runner->isRunning();
+  const int n = static_cast<int>(m_document->project().blows.size());
+  const int cur = m_document->currentBlow();
   m_navigator->setNavigationEnabled(!busy);
   m_previous->setEnabled(!busy && cur > 0);
   m_next->setEnabled(!busy && cur + 1 < n);

@@ -4,6 +4,7 @@
 //! Alt+Left/Right), and "Match all": every blow in order on the worker, each warm-started from the
 //! previous blow's solution when the pile is the same, with progress and cancel.
 
+#include <functional>
 #include <vector>
 
 #include <QObject>
@@ -13,25 +14,26 @@
 
 class QAction;
 class QDockWidget;
+class QMainWindow;
 
 namespace dm {
 
-class AnalysisController;
 class BlowNavigator;
 class CapacityByBlowView;
-class MainWindow;
-class ProjectController;
-class SolutionsController;
+class MatchRunner;
+class ProjectDocument;
 
-//! Runs the batch through the AnalysisController (one match at a time on its MatchRunner): blow k is
-//! shown, matched, its result added as a solution (SolutionsController::matchAdded), then blow k + 1.
+//! Runs the batch one match at a time on the window's MatchRunner: blow k is shown, matched, its result
+//! added to the document as a solution (ProjectDocument::matchAdded), then blow k + 1.
 class BlowController : public QObject {
   Q_OBJECT
 
  public:
-  //! Adds the docks and the Blows menu to \p window.
-  BlowController(MainWindow* window, ProjectController* projects, AnalysisController* analysis,
-                 SolutionsController* solutions);
+  //! Starts a match of the blow shown with a request; false when it cannot start.
+  using StartMatch = std::function<bool(const MatchRequest&)>;
+
+  //! Adds the docks and the Blows menu to \p window; matches run on \p runner, started by \p startMatch.
+  BlowController(ProjectDocument* document, QMainWindow* window, MatchRunner* runner, StartMatch startMatch);
 
   //! Starts matching every blow with the request template (method auto; its start is set per blow).
   //! False when there are no blows or a match is running.
@@ -60,6 +62,8 @@ class BlowController : public QObject {
   [[nodiscard]] QDockWidget* chartDock() const { return m_chartDock; }
   //! Unit system of the navigator and the chart.
   void setUnitSystem(units::System system);
+  //! Enables navigation and Match all for the state of the batch and the runner.
+  void updateNavigation();
 
  Q_SIGNALS:
   //! Batch progress: \p done blows of \p total, overall fraction in [0, 1].
@@ -71,12 +75,13 @@ class BlowController : public QObject {
   void refresh();
   void startBlow(int index);
   void finishBatch(bool cancelled);
-  void updateNavigation();
   bool goTo(int index);
+  void showMessage(const QString& text);
 
-  MainWindow* m_window;
-  ProjectController* m_projects;
-  AnalysisController* m_analysis;
+  ProjectDocument* m_document;
+  QMainWindow* m_window;
+  MatchRunner* m_runner;
+  StartMatch m_startMatch;
   BlowNavigator* m_navigator = nullptr;
   CapacityByBlowView* m_chart = nullptr;
   QDockWidget* m_navigatorDock = nullptr;

@@ -4,27 +4,26 @@
 #include <exception>
 
 #include <QAction>
+#include <QMainWindow>
 #include <QMenu>
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
 #include <QUndoStack>
 
-#include "MainWindow.h"
-#include "SolutionsController.h"
+#include "ProjectDocument.h"
 #include "match/InspectionModel.h"
 #include "widgets/DeltaView.h"
 #include "widgets/InspectionSession.h"
 #include "widgets/MatchView.h"
 #include "widgets/ResistanceEditor.h"
 #include "widgets/SolutionListModel.h"
-#include "widgets/SolutionsPanel.h"
 
 namespace dm {
 
-InspectionController::InspectionController(MainWindow* window, SolutionsController* solutions, QTabWidget* tabs,
-                                           QMenu* editMenu)
-    : QObject(window), m_window(window), m_solutions(solutions), m_delta(window->deltaView()), m_tabs(tabs) {
+InspectionController::InspectionController(ProjectDocument* document, QMainWindow* window, DeltaView* delta,
+                                           QTabWidget* tabs, QMenu* editMenu)
+    : QObject(window), m_document(document), m_window(window), m_delta(delta), m_tabs(tabs) {
   m_match = new MatchView;
   tabs->addTab(m_match, QStringLiteral("Match"));
   m_editor = new ResistanceEditor;
@@ -33,9 +32,11 @@ InspectionController::InspectionController(MainWindow* window, SolutionsControll
   // widening the window.
   m_editor->setMinimumWidth(640);
   tabs->addTab(m_editor, QStringLiteral("Resistance editor"));
+  // One history for the project: the editor's buttons are the Edit menu's Undo and Redo.
+  QAction* undo = editMenu->findChild<QAction*>(QStringLiteral("actionUndo"));
+  QAction* redo = editMenu->findChild<QAction*>(QStringLiteral("actionRedo"));
+  if (undo && redo) m_editor->useUndoActions(undo, redo);
 
-  editMenu->addAction(m_editor->undoAction());
-  editMenu->addAction(m_editor->redoAction());
   editMenu->addSeparator();
   QAction* fit = editMenu->addAction(QStringLiteral("&Fit by inspection"));
   fit->setShortcut(QKeySequence(QStringLiteral("Ctrl+E")));
@@ -43,14 +44,7 @@ InspectionController::InspectionController(MainWindow* window, SolutionsControll
     m_tabs->setCurrentWidget(m_editor);
     m_editor->tableView()->setFocus();
   });
-
-  connect(solutions, &SolutionsController::solutionShown, this, &InspectionController::showSolution);
-  connect(solutions, &SolutionsController::compareRequested, this, &InspectionController::setCompared);
   connect(m_editor, &ResistanceEditor::solutionEdited, this, &InspectionController::applyEdit);
-}
-
-ForwardModelParams InspectionController::forwardParams(const Solution& s) {
-  return forwardParamsOf(s);  // as matched: its pile model and soil top
 }
 
 void InspectionController::setUnitSystem(units::System system) {
@@ -58,58 +52,68 @@ void InspectionController::setUnitSystem(units::System system) {
   m_editor->setUnitSystem(system);
 }
 
-void InspectionController::refresh() { showSolution(m_solutions->shownBlow(), m_row); }
+void InspectionController::showMessage(const QString& text) { m_window->statusBar()->showMessage(text, 10000); }
+
+const ProjectSolution* InspectionController::solution(int row) const {
+  const auto& blows = m_document->project().blows;
+  if (m_blow < 0 || m_blow >= static_cast<int>(blows.size())) return nullptr;
+  const auto& list = blows[static_cast<std::size_t>(m_blow)].solutions;
+  if (row < 0 || row >= static_cast<int>(list.size())) return nullptr;
+  return &list[static_cast<std::size_t>(row)];
+}
 
 void InspectionController::clearSolution() {
   m_row = -1;
   m_match->clear();
   m_delta->clearDerivedCurves();
   m_delta->clearMatchWindows();
-  m_editor->session()->undoStack()->clear();  // its edits belonged to the previous solution
   m_editor->setEnabled(false);
 }
 
-void InspectionController::showSolution(int /*blow*/, int row) {
+void InspectionController::showSolution(int blow, int row) {
   if (m_applying) return;  // the edited solution is already shown
-  const ProjectSolution* s = m_solutions->solution(row);
-  if (!s || !s->hasResults || !m_window->hasRecord()) {
+  m_blow = blow;
+  const ProjectSolution* s = solution(row);
+  if (!s || !s->hasResults || blow != m_document->currentBlow()) {
     clearSolution();
     return;
   }
+  m_applying = true;  // putting the stored effects back is no edit
   try {
-    const ForwardModelParams fp = forwardParams(*s);
-    m_match->setSolution(m_window->blow(), *s, fp);
+    const ForwardModelParams fp = forwardParamsOf(*s);  // as matched: its pile model and soil top
+    m_match->setSolution(m_document->blow(), *s, fp);
     m_delta->setSolutionSignals(*m_match->solutionSignals());
     InspectionModelParams ip;
     ip.forward = fp;
-    m_editor->setBlow(m_window->blow(), s->soil, s->precompression_N, ip);
+    m_editor->setBlow(m_document->blow(), s->soil, s->precompression_N, ip);
+    const ModelEffects effects = m_document->effects(blow, s->name);
+    if (!effects.empty()) m_editor->session()->restoreEffects(effects);
     m_editor->setEnabled(true);
     m_row = row;
   } catch (const std::exception& e) {
+    m_applying = false;
     clearSolution();
-    m_window->statusBar()->showMessage(
-        QStringLiteral("Solution %1 cannot be shown: %2").arg(QString::fromStdString(s->name), e.what()), 10000);
+    showMessage(QStringLiteral("Solution %1 cannot be shown: %2").arg(QString::fromStdString(s->name), e.what()));
     return;
   }
+  m_applying = false;
   updateOverlay();
 }
 
 void InspectionController::applyEdit() {
-  const ProjectSolution* shown = m_solutions->solution(m_row);
-  if (m_applying || !shown || !m_window->hasRecord()) return;
+  const ProjectSolution* shown = solution(m_row);
+  if (m_applying || !shown || m_blow != m_document->currentBlow()) return;
+  std::vector<ProjectSolution> list = m_document->project().blows[static_cast<std::size_t>(m_blow)].solutions;
   int row = m_row;
-  m_applying = true;
   if (shown->method != "inspection") {
     // The engine's result stays as it was; the edit goes to a "by inspection N" copy (data set 12).
-    const int copy = m_solutions->panel()->model()->duplicate(row);
-    if (copy < 0) {
-      m_applying = false;
-      return;
-    }
-    m_solutions->panel()->setCurrentRow(copy);
-    row = copy;
+    SolutionListModel model;  // the one naming rule for copies
+    model.setSolutions(list);
+    row = model.duplicate(row);
+    if (row < 0) return;
+    list = model.solutions();
   }
-  ProjectSolution edited = *m_solutions->solution(row);
+  ProjectSolution& edited = list[static_cast<std::size_t>(row)];
   edited.soil = m_editor->soil();
   edited.quality = m_editor->quality();
   edited.maxDamping_N = m_editor->session()->model().maxDamping().sum();
@@ -119,44 +123,46 @@ void InspectionController::applyEdit() {
   edited.toeRange_N = {0.0, 0.0};
   edited.shaftRange_N = {0.0, 0.0};
   edited.hasResults = true;
-  m_solutions->replaceSolution(row, edited);
+  const ProjectSolution result = edited;
+  m_applying = true;
+  m_document->editSolutions(m_blow, std::move(list), m_editor->lastEditText(), result.name,
+                            m_editor->session()->effects(), m_editor->lastEditMergeKey());
   m_row = row;
   m_applying = false;
   try {
-    m_match->setSolution(m_window->blow(), edited, forwardParams(edited));
+    m_match->setSolution(m_document->blow(), result, forwardParamsOf(result));
     m_delta->setSolutionSignals(*m_match->solutionSignals());
   } catch (const std::exception& e) {
-    m_window->statusBar()->showMessage(QStringLiteral("Edited solution cannot be analysed: %1").arg(e.what()), 10000);
+    showMessage(QStringLiteral("Edited solution cannot be analysed: %1").arg(e.what()));
   }
   updateOverlay();
 }
 
 void InspectionController::setCompared(const std::vector<ProjectSolution>& solutions) {
-  if (m_applying) return;  // ticks put back after an edit
   m_compared.clear();
   for (const ProjectSolution& s : solutions) m_compared.push_back(s.name);
-  updateOverlay();
+  if (!m_applying) updateOverlay();  // ticks put back after an edit: the edit updates the overlay
 }
 
 void InspectionController::updateOverlay() {
-  const ProjectSolution* shown = m_solutions->solution(m_row);
+  const ProjectSolution* shown = solution(m_row);
   if (!shown || !m_match->solutionSignals()) return;
   // The first ticked solution other than the shown one is drawn over it.
   const auto it =
       std::find_if(m_compared.begin(), m_compared.end(), [&](const std::string& name) { return name != shown->name; });
   const ProjectSolution* other = nullptr;
   if (it != m_compared.end())
-    for (int r = 0; m_solutions->solution(r); ++r)
-      if (m_solutions->solution(r)->name == *it) other = m_solutions->solution(r);
+    for (int r = 0; solution(r); ++r)
+      if (solution(r)->name == *it) other = solution(r);
   if (!other || !other->hasResults) {
     m_match->clearOverlay();
     return;
   }
   try {
-    m_match->setOverlay(QString::fromStdString(other->name), m_window->blow(), *other, forwardParams(*other));
+    m_match->setOverlay(QString::fromStdString(other->name), m_document->blow(), *other, forwardParamsOf(*other));
   } catch (const std::exception& e) {
     m_match->clearOverlay();
-    m_window->statusBar()->showMessage(QStringLiteral("No overlay: %1").arg(e.what()), 10000);
+    showMessage(QStringLiteral("No overlay: %1").arg(e.what()));
   }
 }
 

@@ -1,7 +1,6 @@
 #include "MainWindow.h"
 
 #include <exception>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -18,6 +17,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QUndoStack>
 
 #include "AboutDialog.h"
 #include "AnalysisController.h"
@@ -25,18 +25,19 @@
 #include "InspectionController.h"
 #include "MainToolBar.h"
 #include "ProjectController.h"
+#include "ProjectDocument.h"
 #include "QualityController.h"
 #include "SolutionsController.h"
 #include "TraceController.h"
 #include "delta/DeltaCurves.h"
-#include "record/RecordError.h"
-#include "record/RecordReader.h"
 #include "units/Units.h"
 #include "widgets/DeltaView.h"
 #include "widgets/FigureExporter.h"
+#include "widgets/MatchRunner.h"
 #include "widgets/MatchView.h"
 #include "widgets/RecentFiles.h"
 #include "widgets/ResistanceEditor.h"
+#include "widgets/ResultsView.h"
 #include "widgets/RunMonitorView.h"
 #include "widgets/SolutionsPanel.h"
 #include "widgets/StaticView.h"
@@ -45,12 +46,6 @@
 namespace dm {
 
 namespace {
-
-QString recordErrorText(const RecordError& e) {
-  QString text = QStringLiteral("File: %1\n").arg(QString::fromStdString(e.file()));
-  if (e.line() > 0) text += QStringLiteral("Line: %1\n").arg(e.line());
-  return text + QStringLiteral("Reason: %1").arg(QString::fromStdString(e.reason()));
-}
 
 //! t_i guides at the quarter points of the pile.
 std::vector<double> quarterPoints(const PileModel& pile) {
@@ -90,14 +85,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(m_trace, &PlotView::markerMoved, this, [this](const QString& id, double x) {
     m_readout->setText(QStringLiteral("%1 = %2 ms").arg(id).arg(x, 0, 'f', 3));
   });
-  connect(m_trace, &TraceView::impactMoved, this, [this](double t_s) {
-    // The marker sits on the current blow axis; the override is on the record's own axis.
-    ConditioningParams params = m_params;
-    params.impactTime_s = m_blow.impactTime_s + t_s;
-    recondition(params);
-  });
-  connect(m_trace, &TraceView::tMaxVelocityMoved, this, &MainWindow::setTMaxVelocity);
 
+  // The window shows the document's blow before any controller hears of it (connection order).
+  m_document = new ProjectDocument(this);
+  connect(m_document, &ProjectDocument::currentBlowChanged, this, &MainWindow::showSignals);
+  connect(m_document, &ProjectDocument::signalsChanged, this, [this] {
+    showSignals();
+    Q_EMIT blowEdited();
+  });
+  connect(m_document, &ProjectDocument::tMaxChanged, this, &MainWindow::showTMax);
+  connect(m_document, &ProjectDocument::unitSystemChanged, this, &MainWindow::unitSystemChanged);
   createActions();
   statusBar()->showMessage(QStringLiteral("Open a deltamatch-record file with File \u2192 Open."));
 }
@@ -120,6 +117,14 @@ void MainWindow::createActions() {
   connect(quit, &QAction::triggered, this, &QWidget::close);
 
   QMenu* edit = menuBar()->addMenu(QStringLiteral("&Edit"));
+  QAction* undo = m_document->undoStack()->createUndoAction(edit, QStringLiteral("&Undo"));
+  undo->setObjectName(QStringLiteral("actionUndo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = m_document->undoStack()->createRedoAction(edit, QStringLiteral("&Redo"));
+  redo->setObjectName(QStringLiteral("actionRedo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
   QMenu* view = menuBar()->addMenu(QStringLiteral("&View"));
   m_rawForceAction = view->addAction(QStringLiteral("Measured force and S_p"));
   m_rawForceAction->setCheckable(true);
@@ -139,7 +144,7 @@ void MainWindow::createActions() {
                                      std::pair{units::System::US, QStringLiteral("&US customary (kip, ft, in)")}}) {
     QAction* a = unitsMenu->addAction(text);
     a->setCheckable(true);
-    a->setChecked(system == m_units);
+    a->setChecked(system == units::System::SI);
     a->setData(static_cast<int>(system));
     m_unitActions->addAction(a);
     connect(a, &QAction::triggered, this, [this, system = system] { setUnitSystem(system); });
@@ -151,26 +156,32 @@ void MainWindow::createActions() {
     m_trace->rescale();
     m_delta->rescale();
   });
-  // Analysis and Tools follow View; the project and report actions go into File above Quit.
-  m_projects = new ProjectController(this, file, separator);
-  m_analysis = new AnalysisController(this, m_tabs, file, separator);
-  m_solutions = new SolutionsController(this, m_projects, m_analysis);
-  m_blows = new BlowController(this, m_projects, m_analysis, m_solutions);
-  m_inspection = new InspectionController(this, m_solutions, m_tabs, edit);
+  createControllers(file, edit, view, separator);
   // One toggle for the waves in the traces and in the match view (issue #15).
   connect(waves, &QAction::toggled, m_inspection->matchView(), &MatchView::setShowWaves);
+  AboutDialog::addHelpMenu(this);
+  addMainToolBar(this);  // open, import, save, match auto, thesis routine, diagnose, export report
+}
+
+void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QAction* before) {
+  // Analysis and Tools follow View; the project and report actions go into File above Quit. Each
+  // controller sees the document and its own widgets; what one tells another is wired here.
+  m_projects = new ProjectController(m_document, this, file, before);
+  m_analysis = new AnalysisController(m_document, this, m_tabs, file, before);
+  m_solutions = new SolutionsController(m_document, this);
+  m_blows = new BlowController(m_document, this, m_analysis->runner(),
+                               [this](const MatchRequest& request) { return m_analysis->startMatch(request); });
+  m_inspection = new InspectionController(m_document, this, m_delta, m_tabs, edit);
+  m_traces = new TraceController(m_document, this, m_trace, view);
+  m_quality = new QualityController(m_document, this, m_trace, view);
   connect(m_projects, &ProjectController::fileUsed, m_recent, &RecentFiles::add);
-  // The shown blow's embedment reaches new automatic matches; edits go back into the project.
-  connect(m_projects, &ProjectController::currentBlowChanged, m_analysis, [this](int index) {
-    const auto& blows = m_projects->project().blows;
-    m_analysis->setEmbedment(index >= 0 && index < static_cast<int>(blows.size())
-                                 ? blows[static_cast<std::size_t>(index)].embedment_m
-                                 : std::nullopt);
-  });
-  connect(m_analysis, &AnalysisController::embedmentEdited, m_projects, &ProjectController::setEmbedment);
-  connect(this, &MainWindow::blowEdited, m_inspection, &InspectionController::refresh);
-  m_traces = new TraceController(this, view);
-  m_quality = new QualityController(this, view);
+  connect(m_solutions, &SolutionsController::solutionShown, m_inspection, &InspectionController::showSolution);
+  connect(m_solutions, &SolutionsController::compareRequested, m_inspection, &InspectionController::setCompared);
+  connect(m_analysis, &AnalysisController::matchStarted, m_blows, &BlowController::updateNavigation);
+  connect(this, &MainWindow::blowShown, m_traces, &TraceController::blowShown);
+  connect(this, &MainWindow::blowShown, m_quality, &QualityController::blowShown);
+  connect(m_quality, &QualityController::statusChanged, m_solutions, &SolutionsController::setDataQuality);
+  connect(m_quality, &QualityController::tracesRequested, this, [this] { raiseView(QStringLiteral("traces")); });
   view->addSeparator();
   view->addAction(m_solutions->solutionsDock()->toggleViewAction());
   view->addAction(m_solutions->resultsDock()->toggleViewAction());
@@ -195,9 +206,6 @@ void MainWindow::createActions() {
   connect(this, &MainWindow::unitsChanged, m_blows, &BlowController::setUnitSystem);
   connect(this, &MainWindow::unitsChanged, m_inspection, &InspectionController::setUnitSystem);
   connect(this, &MainWindow::unitsChanged, m_traces, &TraceController::setUnitSystem);
-
-  AboutDialog::addHelpMenu(this);
-  addMainToolBar(this);  // open, import, save, match auto, thesis routine, diagnose, export report
 }
 
 bool MainWindow::raiseView(const QString& name) {
@@ -216,76 +224,54 @@ bool MainWindow::raiseView(const QString& name) {
   return true;
 }
 
-bool MainWindow::loadRecord(const QString& path, QString* error) {
-  Record record;
-  try {
-    record = RecordReader().readFile(path.toStdString());
-  } catch (const RecordError& e) {
-    if (error) *error = recordErrorText(e);
-    return false;
-  } catch (const std::exception& e) {
-    if (error) *error = QStringLiteral("File: %1\nReason: %2").arg(path, QString::fromStdString(e.what()));
-    return false;
-  }
-  if (!showRecord(std::move(record), path, ConditioningParams{}, error)) return false;  // automatic impact and S_p
-  m_projects->startFromShownRecord();
-  m_recent->add(path);
-  return true;
-}
+MainWindow::~MainWindow() { m_projects->close(); }
+
+bool MainWindow::hasRecord() const { return m_document->hasBlow(); }
+const Record& MainWindow::record() const { return m_document->record(); }
+QString MainWindow::recordPath() const { return m_document->recordPath(); }
+ConditioningParams MainWindow::conditioning() const { return m_document->conditioning(); }
+const BlowSignals& MainWindow::blow() const { return m_document->blow(); }
+units::System MainWindow::unitSystem() const { return m_document->unitSystem(); }
 
 bool MainWindow::openFile(const QString& path, QString* error) {
   if (path.endsWith(QStringLiteral(".dmproj"), Qt::CaseInsensitive)) return m_projects->openProject(path, error, false);
-  return loadRecord(path, error);
+  return m_projects->openRecord(path, error);
 }
 
 void MainWindow::setUnitSystem(units::System system) {
   for (QAction* a : m_unitActions->actions()) a->setChecked(a->data().toInt() == static_cast<int>(system));
-  if (system == m_units) return;
-  m_units = system;
+  m_document->setUnitSystem(system);  // unitSystemChanged() tells the views
+}
+
+void MainWindow::unitSystemChanged(units::System system) {
+  for (QAction* a : m_unitActions->actions()) a->setChecked(a->data().toInt() == static_cast<int>(system));
   Q_EMIT unitsChanged(system);
-  if (m_hasRecord) updateSummary();
+  if (m_document->hasBlow()) updateSummary();
 }
 
-bool MainWindow::showRecord(Record record, const QString& path, const ConditioningParams& params, QString* error) {
-  BlowSignals blow;
-  MeasuredDelta delta;
-  try {
-    blow = condition(record, params);
-    delta = measuredDelta(blow);
-  } catch (const RecordError& e) {
-    if (error) *error = recordErrorText(e);
-    return false;
-  } catch (const std::exception& e) {
-    if (error) *error = QStringLiteral("File: %1\nReason: %2").arg(path, QString::fromStdString(e.what()));
-    return false;
-  }
-  if (!showSignals(blow, std::move(delta), error)) return false;
-  m_record = std::move(record);
-  m_blow = std::move(blow);
-  m_params = params;
-  m_path = path;
-  m_hasRecord = true;
-  showBlow();
-  return true;
-}
-
-bool MainWindow::showSignals(const BlowSignals& blow, MeasuredDelta delta, QString* error) {
+void MainWindow::showSignals() {
+  const BlowSignals& blow = m_document->blow();
   try {
     m_trace->setBlow(blow);
-    m_delta->setDelta(std::move(delta), blow);
-    return true;
+    m_delta->setDelta(measuredDelta(blow), blow);
   } catch (const std::exception& e) {
-    // Each view throws before changing itself, but the other one may already show the new blow.
-    if (m_hasRecord) {
-      m_trace->setBlow(m_blow);
-      m_delta->setDelta(measuredDelta(m_blow), m_blow);
-    } else {
-      m_trace->clear();
-      m_delta->clear();
-    }
-    if (error) *error = QString::fromStdString(e.what());
-    return false;
+    showError(QStringLiteral("Cannot show the blow"), QString::fromStdString(e.what()));
+    return;
   }
+  blowChanged();
+}
+
+void MainWindow::showTMax() {
+  // Only the Delta view changes: the trace keeps its zoom.
+  const BlowSignals& blow = m_document->blow();
+  m_trace->setTMaxVelocity(blow.tMaxVelocity_s);  // numeric entry and undo: the marker follows
+  try {
+    m_delta->setDelta(measuredDelta(blow), blow);
+  } catch (const std::exception& e) {
+    showError(QStringLiteral("Cannot compute the Delta curve"), QString::fromStdString(e.what()));
+    return;
+  }
+  blowChanged();
 }
 
 void MainWindow::openRecord(const QString& path) {
@@ -294,11 +280,12 @@ void MainWindow::openRecord(const QString& path) {
     if (!m_projects->openProject(path, &error, true)) showError(QStringLiteral("Cannot open project"), error);
     return;
   }
-  if (!loadRecord(path, &error)) showError(QStringLiteral("Cannot open record"), error);
+  if (!m_projects->openRecord(path, &error)) showError(QStringLiteral("Cannot open record"), error);
 }
 
 void MainWindow::openWithDialog() {
-  const QString dir = m_path.isEmpty() ? QString() : QFileInfo(m_path).absolutePath();
+  const QString recordPath = m_document->recordPath();
+  const QString dir = recordPath.isEmpty() ? QString() : QFileInfo(recordPath).absolutePath();
   const QString path = QFileDialog::getOpenFileName(
       this, QStringLiteral("Open record or project"), dir,
       QStringLiteral(
@@ -323,9 +310,8 @@ void MainWindow::exportWithDialog() {
     statusBar()->showMessage(QStringLiteral("Exported %1").arg(path), 5000);
 }
 
-void MainWindow::showBlow() {
-  m_delta->setGuideDepths(quarterPoints(m_blow.pile));
-  m_analysis->setBlow(m_record, m_path, m_params, m_blow);
+void MainWindow::blowChanged() {
+  m_delta->setGuideDepths(quarterPoints(m_document->blow().pile));
   m_exportAction->setEnabled(true);
   statusBar()->clearMessage();
   updateSummary();
@@ -333,54 +319,19 @@ void MainWindow::showBlow() {
 }
 
 void MainWindow::updateSummary() {
-  const bool us = m_units == units::System::US;
+  const bool us = m_document->unitSystem() == units::System::US;
+  const BlowSignals& blow = m_document->blow();
   m_summary->setText(
       QStringLiteral("Blow %1   L = %2 %8   Z = %3 %9\u00B7s/%8   2L/c = %4 ms   t_m = %5 ms   "
                      "S_p = %6 %9   %7 samples")
-          .arg(QString::fromStdString(m_record.blow))
-          .arg(m_blow.pile.length() / (us ? units::ft : 1.0), 0, 'f', 2)
-          .arg(m_blow.impedance_Nspm / (us ? units::kipPerFtPerS : units::kN), 0, 'f', 1)
-          .arg(m_blow.twoLoverC() / units::ms, 0, 'f', 2)
-          .arg(m_blow.tMaxVelocity_s / units::ms, 0, 'f', 2)
-          .arg(m_blow.precompression_N / (us ? units::kip : units::kN), 0, 'f', 1)
-          .arg(m_blow.size())
+          .arg(QString::fromStdString(m_document->record().blow))
+          .arg(blow.pile.length() / (us ? units::ft : 1.0), 0, 'f', 2)
+          .arg(blow.impedance_Nspm / (us ? units::kipPerFtPerS : units::kN), 0, 'f', 1)
+          .arg(blow.twoLoverC() / units::ms, 0, 'f', 2)
+          .arg(blow.tMaxVelocity_s / units::ms, 0, 'f', 2)
+          .arg(blow.precompression_N / (us ? units::kip : units::kN), 0, 'f', 1)
+          .arg(blow.size())
           .arg(us ? QStringLiteral("ft") : QStringLiteral("m"), us ? QStringLiteral("kip") : QStringLiteral("kN")));
-}
-
-void MainWindow::updateDelta() {
-  // Only the Delta view changes: the trace keeps its zoom and already shows the dropped t_m.
-  try {
-    m_delta->setDelta(measuredDelta(m_blow), m_blow);
-    showBlow();
-  } catch (const std::exception& e) {
-    showError(QStringLiteral("Cannot compute the Delta curve"), QString::fromStdString(e.what()));
-  }
-}
-
-void MainWindow::setTMaxVelocity(double t_s) {
-  if (!m_hasRecord) return;
-  m_blow.tMaxVelocity_s = t_s;
-  m_trace->setTMaxVelocity(t_s);  // numeric entry: the marker follows; a drag already put it there
-  updateDelta();
-}
-
-void MainWindow::recondition(const ConditioningParams& params) {
-  if (!m_hasRecord) return;
-  QString error;
-  try {
-    BlowSignals blow = condition(m_record, params);
-    if (showSignals(blow, measuredDelta(blow), &error)) {
-      m_blow = std::move(blow);
-      m_params = params;
-      showBlow();
-      Q_EMIT blowEdited();
-      return;
-    }
-  } catch (const std::exception& e) {
-    error = QString::fromStdString(e.what());
-    m_trace->setBlow(m_blow);  // put the dragged marker back
-  }
-  showError(QStringLiteral("Cannot condition the record"), error);
 }
 
 void MainWindow::showError(const QString& title, const QString& text) {

@@ -6,7 +6,6 @@
 #include <QMainWindow>
 #include <QString>
 
-#include "delta/DeltaCurves.h"
 #include "record/BlowSignals.h"
 #include "record/Conditioning.h"
 #include "record/Record.h"
@@ -15,6 +14,7 @@
 class QAction;
 class QActionGroup;
 class QLabel;
+class QMenu;
 class QTabWidget;
 
 namespace dm {
@@ -23,6 +23,7 @@ class AnalysisController;
 class BlowController;
 class InspectionController;
 class ProjectController;
+class ProjectDocument;
 class QualityController;
 class RecentFiles;
 class SolutionsController;
@@ -30,10 +31,10 @@ class TraceController;
 class DeltaView;
 class TraceView;
 
-//! Thin main window: File (Open, Open recent, Export figure, Quit) and View actions (units) around a
-//! tab with the TraceView and the DeltaView; the match tab, the docks and their menus belong to the
-//! controllers (projects, analysis, solutions, inspection, blows). Dragging the impact marker
-//! re-conditions the record with that impact time; dragging t_m recomputes the Delta curve.
+//! Thin main window: File (Open, Open recent, Export figure, Quit), Edit (Undo, Redo) and View actions
+//! (units) around a tab with the TraceView and the DeltaView, showing the ProjectDocument's blow. The match
+//! tab, the docks and their menus belong to the controllers (projects, analysis, solutions, inspection,
+//! blows, traces, quality), which observe the document; the window only wires them together.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
@@ -41,26 +42,23 @@ class MainWindow : public QMainWindow {
   //! An empty window titled "DeltaMatch".
   explicit MainWindow(QWidget* parent = nullptr);
 
-  //! Reads and conditions \p path and shows it as a new one-blow project. Returns false and fills
-  //! \p error (file, line, reason) without any dialog when the record cannot be read or conditioned;
-  //! the window is left unchanged.
-  bool loadRecord(const QString& path, QString* error);
-  //! Shows \p record (read from \p path) conditioned with \p params. Returns false and fills \p error
-  //! when it cannot be conditioned; the window is left unchanged.
-  bool showRecord(Record record, const QString& path, const ConditioningParams& params, QString* error);
+  ~MainWindow() override;
+
   //! Opens a record, or a project (.dmproj) through the ProjectController; a failure is reported in a
   //! message box.
   void openRecord(const QString& path);
   //! Opens a record or a project without dialogs (scripted runs, tests). Returns false and fills \p error.
   bool openFile(const QString& path, QString* error);
 
+  //! The document: the project, the blow shown and the undo history.
+  [[nodiscard]] ProjectDocument* document() const { return m_document; }
   //! The record shown, its path and its conditioning (markers); hasRecord() false before the first one.
-  [[nodiscard]] bool hasRecord() const { return m_hasRecord; }
-  [[nodiscard]] const Record& record() const { return m_record; }
-  [[nodiscard]] const QString& recordPath() const { return m_path; }
-  [[nodiscard]] const ConditioningParams& conditioning() const { return m_params; }
+  [[nodiscard]] bool hasRecord() const;
+  [[nodiscard]] const Record& record() const;
+  [[nodiscard]] QString recordPath() const;
+  [[nodiscard]] ConditioningParams conditioning() const;
   //! The conditioned signals of the shown blow.
-  [[nodiscard]] const BlowSignals& blow() const { return m_blow; }
+  [[nodiscard]] const BlowSignals& blow() const;
   //! Projects: open, save, autosave and recovery (File menu).
   [[nodiscard]] ProjectController* projects() const { return m_projects; }
 
@@ -86,19 +84,14 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] TraceController* traces() const { return m_traces; }
   //! The Data quality dock and the blow's quality status.
   [[nodiscard]] QualityController* quality() const { return m_quality; }
-  //! Conditions the record again with \p params (marker drag, numeric entry, channel switches); on
-  //! success the blow, S_p and the Delta curve update and blowEdited() is emitted, else a message box.
-  void recondition(const ConditioningParams& params);
-  //! Moves t_m of the shown blow (drag or numeric entry) and recomputes the Delta curve.
-  void setTMaxVelocity(double t_s);
-
-  //! The display units (View \u2192 Units).
-  [[nodiscard]] units::System unitSystem() const { return m_units; }
-  //! Switches every view to \p system at once; emits unitsChanged() when it changes.
+  //! The display units (View \u2192 Units; the project's).
+  [[nodiscard]] units::System unitSystem() const;
+  //! Switches every view to \p system at once (an undo step of the project); emits unitsChanged() when it
+  //! changes.
   void setUnitSystem(units::System system);
 
  Q_SIGNALS:
-  //! The user changed the blow (a marker moved): the project has unsaved changes.
+  //! The blow's markers or channels changed (an edit, its undo or redo).
   void blowEdited();
   //! A blow (or a moved t_m) is shown in the views.
   void blowShown();
@@ -107,21 +100,19 @@ class MainWindow : public QMainWindow {
 
  private:
   void createActions();
+  void createControllers(QMenu* file, QMenu* edit, QMenu* view, QAction* before);
   void openWithDialog();
   void exportWithDialog();
-  //! Puts \p blow into both views; on failure restores the current blow and fills \p error.
-  bool showSignals(const BlowSignals& blow, MeasuredDelta delta, QString* error);
-  void showBlow();
+  //! The document's blow into both views (a new blow or new markers); a message box when they fail.
+  void showSignals();
+  //! Only t_m moved: the trace keeps its zoom, the Delta curve is computed again.
+  void showTMax();
+  void blowChanged();
+  void unitSystemChanged(units::System system);
   void updateSummary();
-  void updateDelta();
   void showError(const QString& title, const QString& text);
 
-  Record m_record;
-  BlowSignals m_blow;
-  ConditioningParams m_params;
-  bool m_hasRecord = false;
-  QString m_path;
-
+  ProjectDocument* m_document = nullptr;
   TraceView* m_trace = nullptr;
   DeltaView* m_delta = nullptr;
   AnalysisController* m_analysis = nullptr;
@@ -134,7 +125,6 @@ class MainWindow : public QMainWindow {
   QTabWidget* m_tabs = nullptr;
   RecentFiles* m_recent = nullptr;
   QActionGroup* m_unitActions = nullptr;
-  units::System m_units = units::System::SI;
   QLabel* m_summary = nullptr;
   QLabel* m_readout = nullptr;
   QAction* m_rawForceAction = nullptr;

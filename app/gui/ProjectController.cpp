@@ -8,18 +8,19 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTimer>
 
-#include "AnalysisController.h"
-#include "MainWindow.h"
+#include "ProjectDocument.h"
 #include "project/ProjectAutosave.h"
 #include "project/ProjectFile.h"
 #include "record/Conditioning.h"
 #include "record/RecordError.h"
+#include "record/RecordReader.h"
 #include "widgets/ImportBatch.h"
 #include "widgets/ImportWizard.h"
 
@@ -35,8 +36,8 @@ QString untitledPath() {
 }
 }  // namespace
 
-ProjectController::ProjectController(MainWindow* window, QMenu* fileMenu, QAction* before)
-    : QObject(window), m_window(window) {
+ProjectController::ProjectController(ProjectDocument* document, QMainWindow* window, QMenu* fileMenu, QAction* before)
+    : QObject(window), m_document(document), m_window(window) {
   auto* open = new QAction(QStringLiteral("Open &project\u2026"), this);
   connect(open, &QAction::triggered, this, &ProjectController::openWithDialog);
   auto* save = new QAction(QStringLiteral("&Save project"), this);
@@ -60,132 +61,88 @@ ProjectController::ProjectController(MainWindow* window, QMenu* fileMenu, QActio
   m_timer->setInterval(kAutosaveMs);
   connect(m_timer, &QTimer::timeout, this, [this] {
     QString error;
-    if (m_modified && !autosave(&error))
-      m_window->statusBar()->showMessage(QStringLiteral("Autosave failed: %1").arg(error), 10000);
+    if (m_document->modified() && !autosave(&error)) showMessage(QStringLiteral("Autosave failed: %1").arg(error));
   });
   m_timer->start();
-  connect(m_window, &MainWindow::blowEdited, this, [this] {
-    syncMarkers();
-    markModified();
-  });
-  connect(m_window, &MainWindow::unitsChanged, this, [this](units::System s) {
-    if (m_project.units == s) return;
-    m_project.units = s;
-    markModified();
-  });
+  connect(m_document, &ProjectDocument::modifiedChanged, this, &ProjectController::updateTitle);
+  connect(m_document, &ProjectDocument::pathChanged, this, &ProjectController::updateTitle);
+  connect(m_document, &ProjectDocument::projectReset, this, &ProjectController::updateTitle);
+  connect(m_document, &ProjectDocument::loadTestFailed, this,
+          [this](const QString& error) { showMessage(QStringLiteral("Load test not loaded: %1").arg(error)); });
 }
 
-ProjectController::~ProjectController() {
+ProjectController::~ProjectController() = default;
+
+void ProjectController::close() {
   // A normal close with nothing unsaved leaves no recovery file behind; unsaved work keeps its last
   // autosave, so that the next start can offer it.
-  if (!m_modified) ProjectAutosave((m_path.isEmpty() ? untitledPath() : m_path).toStdString()).discard();
+  const QString& path = m_document->path();
+  if (!m_document->modified()) ProjectAutosave((path.isEmpty() ? untitledPath() : path).toStdString()).discard();
+}
+
+const Project& ProjectController::project() const { return m_document->project(); }
+int ProjectController::currentBlow() const { return m_document->currentBlow(); }
+const QString& ProjectController::projectPath() const { return m_document->path(); }
+bool ProjectController::modified() const { return m_document->modified(); }
+
+void ProjectController::showMessage(const QString& text) {
+  if (QStatusBar* bar = m_window->statusBar()) bar->showMessage(text, 10000);
 }
 
 QString ProjectController::recoveryPath() const {
-  return QString::fromStdString(
-      ProjectAutosave((m_path.isEmpty() ? untitledPath() : m_path).toStdString()).recoveryPath());
+  const QString& path = m_document->path();
+  return QString::fromStdString(ProjectAutosave((path.isEmpty() ? untitledPath() : path).toStdString()).recoveryPath());
 }
 
-void ProjectController::markModified() {
-  if (m_current >= 0) m_modified = true;
-}
-
-void ProjectController::syncMarkers() {
-  if (m_current < 0 || !m_window->hasRecord()) return;
-  ProjectBlow& b = m_project.blows[static_cast<std::size_t>(m_current)];
-  b.impactTime_s = m_window->conditioning().impactTime_s;
-  b.precompression_N = m_window->conditioning().precompression_N;
-  b.timeShift_s = m_window->conditioning().timeShift_s;
-  b.useForceChannel = m_window->conditioning().useForceChannel;
-  b.useMotionChannel = m_window->conditioning().useMotionChannel;
+bool ProjectController::openRecord(const QString& path, QString* error) {
+  Record record;
+  try {
+    record = RecordReader().readFile(path.toStdString());
+  } catch (const RecordError& e) {
+    if (error) {
+      *error = QStringLiteral("File: %1\n").arg(QString::fromStdString(e.file()));
+      if (e.line() > 0) *error += QStringLiteral("Line: %1\n").arg(e.line());
+      *error += QStringLiteral("Reason: %1").arg(QString::fromStdString(e.reason()));
+    }
+    return false;
+  } catch (const std::exception& e) {
+    if (error) *error = QStringLiteral("File: %1\nReason: %2").arg(path, QString::fromStdString(e.what()));
+    return false;
+  }
+  Project p;
+  p.name = QFileInfo(path).completeBaseName().toStdString();
+  p.units = m_document->unitSystem();
+  p.pileModel = m_document->project().pileModel;
+  ProjectBlow b;
+  b.recordPath = path.toStdString();
+  b.record = std::move(record);
+  p.blows.push_back(std::move(b));
+  if (!m_document->reset(std::move(p), QString(), false, error)) return false;  // automatic impact and S_p
+  Q_EMIT fileUsed(path);
+  return true;
 }
 
 void ProjectController::startFromShownRecord() {
+  if (!m_document->hasBlow()) return;
   Project p;
-  p.name = QFileInfo(m_window->recordPath()).completeBaseName().toStdString();
-  p.units = m_window->unitSystem();
-  ProjectBlow b;
-  b.recordPath = m_window->recordPath().toStdString();
-  b.record = m_window->record();
+  p.name = QFileInfo(m_document->recordPath()).completeBaseName().toStdString();
+  p.units = m_document->unitSystem();
+  p.pileModel = m_document->project().pileModel;
+  ProjectBlow b = m_document->current();
+  b.solutions.clear();
+  b.embedment_m.reset();
   p.blows.push_back(std::move(b));
-  m_project = std::move(p);
-  m_path.clear();
-  m_current = 0;
-  m_modified = false;
-  syncMarkers();
-  updateTitle();
-  Q_EMIT projectReset();
-  Q_EMIT currentBlowChanged(0);
+  (void)m_document->reset(std::move(p), QString(), false, nullptr);  // the blow shown conditions
 }
 
-bool ProjectController::showBlow(int index, QString* error) {
-  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) {
-    if (error) *error = QStringLiteral("no blow %1 in the project").arg(index + 1);
-    return false;
-  }
-  if (index == m_current) return true;
-  const ProjectBlow& b = m_project.blows[static_cast<std::size_t>(index)];
-  if (!m_window->showRecord(b.record, QString::fromStdString(b.recordPath), b.conditioning(), error)) return false;
-  m_current = index;
-  updateTitle();
-  Q_EMIT currentBlowChanged(index);
-  return true;
-}
-
-void ProjectController::setSolutions(int index, std::vector<ProjectSolution> solutions, bool userEdit) {
-  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) return;
-  m_project.blows[static_cast<std::size_t>(index)].solutions = std::move(solutions);
-  if (userEdit) markModified();
-  Q_EMIT solutionsChanged(index);
-}
-
-void ProjectController::setEmbedment(std::optional<double> embedment_m) {
-  if (m_current < 0 || m_current >= static_cast<int>(m_project.blows.size())) return;
-  std::optional<double>& e = m_project.blows[static_cast<std::size_t>(m_current)].embedment_m;
-  if (e == embedment_m) return;
-  e = embedment_m;
-  markModified();
-}
-
-Project ProjectController::savedProject() const {
-  Project p = m_project;
-  if (p.name.empty()) p.name = QFileInfo(m_window->recordPath()).completeBaseName().toStdString();
-  p.units = m_window->unitSystem();
-  p.pileModel = m_window->analysis()->pileModel();
-  if (!m_window->analysis()->loadTestPath().isEmpty())
-    p.loadTestPath = m_window->analysis()->loadTestPath().toStdString();
-  return p;
-}
-
-bool ProjectController::adopt(Project p, const QString& path, bool modified, QString* error) {
-  if (p.blows.empty()) {
-    if (error) *error = path + QStringLiteral(": the project has no blows");
-    return false;
-  }
-  const ProjectBlow& b = p.blows.front();
-  if (!m_window->showRecord(b.record, QString::fromStdString(b.recordPath), b.conditioning(), error)) return false;
-  if (p.loadTestPath) {
-    QString ltError;
-    if (!m_window->analysis()->loadLoadTest(QString::fromStdString(*p.loadTestPath), &ltError))
-      m_window->statusBar()->showMessage(QStringLiteral("Load test not loaded: %1").arg(ltError), 10000);
-  }
-  const units::System system = p.units;
-  m_window->analysis()->setPileModel(p.pileModel);
-  m_project = std::move(p);
-  m_path = path;
-  m_current = 0;
-  m_modified = modified;
-  m_window->setUnitSystem(system);
-  updateTitle();
-  Q_EMIT projectReset();
-  Q_EMIT currentBlowChanged(0);
-  return true;
-}
+bool ProjectController::showBlow(int index, QString* error) { return m_document->setCurrentBlow(index, error); }
 
 void ProjectController::updateTitle() {
-  QString name = m_path.isEmpty() ? QString::fromStdString(m_project.name) : QFileInfo(m_path).completeBaseName();
-  if (m_path.isEmpty() && m_window->hasRecord() && !m_window->record().name.empty())
-    name = QString::fromStdString(m_window->record().name);
+  const QString& path = m_document->path();
+  QString name =
+      path.isEmpty() ? QString::fromStdString(m_document->project().name) : QFileInfo(path).completeBaseName();
+  if (path.isEmpty() && m_document->hasBlow() && !m_document->record().name.empty())
+    name = QString::fromStdString(m_document->record().name);
   m_window->setWindowTitle(name.isEmpty() ? QStringLiteral("DeltaMatch")
                                           : QStringLiteral("DeltaMatch \u2014 %1").arg(name));
 }
@@ -214,29 +171,31 @@ bool ProjectController::openProject(const QString& path, QString* error, bool of
     if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
     return false;
   }
-  if (!adopt(std::move(p), path, recovered, error)) return false;
+  if (!m_document->reset(std::move(p), path, recovered, error)) return false;
   Q_EMIT fileUsed(path);
   return true;
 }
 
+Project ProjectController::savedProject() const {
+  Project p = m_document->project();
+  if (p.name.empty()) p.name = QFileInfo(m_document->recordPath()).completeBaseName().toStdString();
+  return p;
+}
+
 bool ProjectController::saveProject(const QString& path, QString* error) {
-  if (m_current < 0) {
+  if (!m_document->hasBlow()) {
     if (error) *error = QStringLiteral("nothing to save: open a record first");
     return false;
   }
   try {
-    const Project p = savedProject();
-    ProjectFile::write(p, path.toStdString());
+    ProjectFile::write(savedProject(), path.toStdString());
     ProjectAutosave(path.toStdString()).discard();
-    if (m_path.isEmpty()) ProjectAutosave(untitledPath().toStdString()).discard();
-    m_project = p;
+    if (m_document->path().isEmpty()) ProjectAutosave(untitledPath().toStdString()).discard();
   } catch (const std::exception& e) {
     if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
     return false;
   }
-  m_path = path;
-  m_modified = false;
-  updateTitle();
+  m_document->markSaved(path);
   Q_EMIT fileUsed(path);
   return true;
 }
@@ -256,7 +215,7 @@ bool ProjectController::offerUntitledRecovery() {
   try {
     auto p = autosave.recover();
     // Recovered work is unsaved until the user saves it.
-    if (!p || !adopt(std::move(*p), QString(), true, &error)) {
+    if (!p || !m_document->reset(std::move(*p), QString(), true, &error)) {
       if (!error.isEmpty()) QMessageBox::warning(m_window, QStringLiteral("Cannot recover"), error);
       return false;
     }
@@ -268,9 +227,10 @@ bool ProjectController::offerUntitledRecovery() {
 }
 
 bool ProjectController::autosave(QString* error) {
-  if (m_current < 0) return true;
+  if (!m_document->hasBlow()) return true;
+  const QString& path = m_document->path();
   try {
-    ProjectAutosave((m_path.isEmpty() ? untitledPath() : m_path).toStdString()).save(savedProject());
+    ProjectAutosave((path.isEmpty() ? untitledPath() : path).toStdString()).save(savedProject());
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     return false;
@@ -299,20 +259,15 @@ bool ProjectController::importBlows(const std::vector<ImportedBlow>& blows, QStr
     }
     added.push_back(std::move(pb));
   }
-  if (m_current < 0) {
+  if (!m_document->hasBlow()) {
     Project p;
     p.name = added.front().record.name;
-    p.units = m_window->unitSystem();
+    p.units = m_document->unitSystem();
+    p.pileModel = m_document->project().pileModel;
     p.blows = std::move(added);
-    return adopt(std::move(p), QString(), true, error);  // imported work is unsaved
+    return m_document->reset(std::move(p), QString(), true, error);  // imported work is unsaved
   }
-  const int first = static_cast<int>(m_project.blows.size());
-  for (ProjectBlow& b : added) m_project.blows.push_back(std::move(b));
-  markModified();
-  Q_EMIT blowsAdded(first, static_cast<int>(m_project.blows.size()) - first);
-  QString showError;
-  if (!showBlow(first, &showError))
-    m_window->statusBar()->showMessage(QStringLiteral("Imported blow not shown: %1").arg(showError), 10000);
+  m_document->appendBlows(std::move(added));  // one undo step; shows the first imported blow
   return true;
 }
 
@@ -336,7 +291,7 @@ void ProjectController::openWithDialog() {
 }
 
 void ProjectController::saveWithDialog(bool askPath) {
-  QString path = m_path;
+  QString path = m_document->path();
   if (askPath || path.isEmpty()) {
     path = QFileDialog::getSaveFileName(m_window, QStringLiteral("Save project"), QStringLiteral("project.dmproj"),
                                         QStringLiteral("DeltaMatch projects (*.dmproj)"));

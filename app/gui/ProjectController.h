@@ -13,29 +13,34 @@
 #include "project/Project.h"
 
 class QAction;
+class QMainWindow;
 class QMenu;
 class QTimer;
 
 namespace dm {
 
-class MainWindow;
+class ProjectDocument;
 struct ImportedBlow;
 
-//! A project file is only ever written by an explicit save: a project that failed to open is never
-//! the current one, so its file cannot be overwritten.
+//! The file side of the document. A project file is only ever written by an explicit save: a project
+//! that failed to open is never the current one, so its file cannot be overwritten.
 class ProjectController : public QObject {
   Q_OBJECT
 
  public:
-  //! Adds Open project, Save project and Save project as to \p fileMenu before \p before.
-  ProjectController(MainWindow* window, QMenu* fileMenu, QAction* before);
+  //! Adds Open project, Save project and Save project as to \p fileMenu before \p before; reads and writes
+  //! \p document, asks in dialogs over \p window and keeps its title.
+  ProjectController(ProjectDocument* document, QMainWindow* window, QMenu* fileMenu, QAction* before);
   ~ProjectController() override;
 
   //! Opens \p path and shows its first blow. With \p offerRecovery and a newer recovery file, asks
   //! whether to restore it. Returns false and fills \p error (nothing changes) when the project or its
   //! first blow cannot be read.
   bool openProject(const QString& path, QString* error, bool offerRecovery);
-  //! Makes the blow the window shows (a record opened on its own) an untitled one-blow project.
+  //! Reads and conditions the record \p path and makes it an untitled one-blow project. Returns false
+  //! and fills \p error (file, line, reason) without any dialog; the document is then unchanged.
+  bool openRecord(const QString& path, QString* error);
+  //! Makes the blow shown (a record opened on its own) an untitled one-blow project.
   void startFromShownRecord();
   //! Shows blow \p index of the project. Returns false and fills \p error when it cannot be shown.
   bool showBlow(int index, QString* error);
@@ -52,51 +57,34 @@ class ProjectController : public QObject {
   //! conditioned, returns false with \p error naming the file and the project is left untouched.
   bool importBlows(const std::vector<ImportedBlow>& blows, QString* error);
 
-  //! The project as edited (markers of the shown blow included).
-  [[nodiscard]] const Project& project() const { return m_project; }
+  //! The project as edited (ProjectDocument::project()).
+  [[nodiscard]] const Project& project() const;
   //! Index of the shown blow (-1: none).
-  [[nodiscard]] int currentBlow() const { return m_current; }
-  //! Replaces the solutions of blow \p index; \p userEdit marks the project modified.
-  void setSolutions(int index, std::vector<ProjectSolution> solutions, bool userEdit = true);
-  //! Sets the embedment of the shown blow (ProjectBlow::embedment_m; nullopt: not given) and marks the
-  //! project modified.
-  void setEmbedment(std::optional<double> embedment_m);
+  [[nodiscard]] int currentBlow() const;
   //! The project file being edited (empty: none yet).
-  [[nodiscard]] const QString& projectPath() const { return m_path; }
-  //! Unsaved changes since the last open or save.
-  [[nodiscard]] bool modified() const { return m_modified; }
+  [[nodiscard]] const QString& projectPath() const;
+  //! Unsaved changes since the last open or save (ProjectDocument::modified()).
+  [[nodiscard]] bool modified() const;
+  //! The window closes: removes the recovery file when nothing is unsaved (MainWindow's destructor).
+  void close();
   //! Recovery file of the current project (or of the untitled one).
   [[nodiscard]] QString recoveryPath() const;
 
  Q_SIGNALS:
-  //! A project was opened or started (the list of blows changed).
-  void projectReset();
-  //! Blow \p index is now shown.
-  void currentBlowChanged(int index);
-  //! The solutions of blow \p index changed.
-  void solutionsChanged(int index);
-  //! A project file was opened or saved at \p path (for the recent files list).
+  //! A project or record file was opened or saved at \p path (for the recent files list).
   void fileUsed(const QString& path);
-  //! Blows were appended to the project (import).
-  void blowsAdded(int first, int count);
 
  private:
-  void markModified();
-  void syncMarkers();
-  //! Makes \p p the document (shows its first blow); false with \p error when it cannot be shown.
-  bool adopt(Project p, const QString& path, bool modified, QString* error);
   void updateTitle();
+  void showMessage(const QString& text);
   void saveWithDialog(bool askPath);
   void openWithDialog();
   void importWithDialog();
   [[nodiscard]] Project savedProject() const;
 
-  MainWindow* m_window;
+  ProjectDocument* m_document;
+  QMainWindow* m_window;
   QTimer* m_timer = nullptr;
-  QString m_path;
-  Project m_project;
-  int m_current = -1;
-  bool m_modified = false;
 };
 
 }  // namespace dm

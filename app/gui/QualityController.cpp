@@ -4,20 +4,20 @@
 
 #include <QDockWidget>
 #include <QLabel>
+#include <QMainWindow>
 #include <QMenu>
 #include <QStatusBar>
 
-#include "MainWindow.h"
-#include "SolutionsController.h"
+#include "ProjectDocument.h"
 #include "quality/QualityScreen.h"
 #include "widgets/DataQualityPanel.h"
-#include "widgets/ResultsView.h"
 #include "widgets/StatusLight.h"
 #include "widgets/TraceView.h"
 
 namespace dm {
 
-QualityController::QualityController(MainWindow* window, QMenu* viewMenu) : QObject(window), m_window(window) {
+QualityController::QualityController(ProjectDocument* document, QMainWindow* window, TraceView* trace, QMenu* viewMenu)
+    : QObject(window), m_document(document), m_window(window), m_trace(trace) {
   m_panel = new DataQualityPanel;
   m_dock = new QDockWidget(QStringLiteral("Data quality"), window);
   m_dock->setObjectName(QStringLiteral("dataQualityDock"));
@@ -27,7 +27,6 @@ QualityController::QualityController(MainWindow* window, QMenu* viewMenu) : QObj
   m_status = new QLabel;
   m_status->setObjectName(QStringLiteral("dataQualityStatus"));
   window->statusBar()->addPermanentWidget(m_status);
-  connect(window, &MainWindow::blowShown, this, &QualityController::blowShown);
   connect(m_panel, &DataQualityPanel::checkSelected, this, &QualityController::checkSelected);
 }
 
@@ -39,8 +38,8 @@ QString QualityController::statusText(const QualityReport& report) {
 }
 
 void QualityController::blowShown() {
-  m_window->traceView()->clearFaultSpan();
-  if (!m_window->hasRecord()) {
+  m_trace->clearFaultSpan();
+  if (!m_document->hasBlow()) {
     m_report = QualityReport{};
     m_panel->clear();
     m_status->clear();
@@ -48,9 +47,9 @@ void QualityController::blowShown() {
   }
   try {
     ScreenOptions options;
-    options.conditioning = m_window->conditioning();
+    options.conditioning = m_document->conditioning();
     options.finalSet_m = options.conditioning.finalSet_m;
-    m_report = QualityScreen().screen(m_window->record(), m_window->blow(), options);
+    m_report = QualityScreen().screen(m_document->record(), m_document->blow(), options);
   } catch (const std::exception& e) {
     m_report = QualityReport{};
     m_panel->clear();
@@ -58,8 +57,8 @@ void QualityController::blowShown() {
     m_status->setToolTip(QString::fromUtf8(e.what()));
     return;
   }
-  const Record& r = m_window->record();
-  const QString name = QString::fromStdString(r.name.empty() ? m_window->recordPath().toStdString() : r.name);
+  const Record& r = m_document->record();
+  const QString name = r.name.empty() ? m_document->recordPath() : QString::fromStdString(r.name);
   const QString text = statusText(m_report);
   m_panel->setReport(
       m_report,
@@ -72,23 +71,21 @@ void QualityController::blowShown() {
   m_status->setText(
       QStringLiteral("<span style=\"color:%1\">\u25CF</span> %2").arg(color.name(), text.toHtmlEscaped()));
   m_status->setToolTip(QStringLiteral("Data-quality screening of this blow (View \u2192 Data quality)"));
-  m_window->solutions()->results()->setDataQuality(
-      QString::fromStdString(toString(overall)) +
-          (m_report.summary(overall).empty()
-               ? QString()
-               : QStringLiteral(" (%1)").arg(QString::fromStdString(m_report.summary(overall)))),
-      text);
+  Q_EMIT statusChanged(QString::fromStdString(toString(overall)) +
+                           (m_report.summary(overall).empty()
+                                ? QString()
+                                : QStringLiteral(" (%1)").arg(QString::fromStdString(m_report.summary(overall)))),
+                       text);
 }
 
 void QualityController::checkSelected(const QString& name) {
   const QualityCheck* c = m_report.find(name.toStdString());
-  TraceView* trace = m_window->traceView();
   if (!c || !c->faultStart_s || !c->faultEnd_s) {
-    trace->clearFaultSpan();
+    m_trace->clearFaultSpan();
     return;
   }
-  trace->setFaultSpan(*c->faultStart_s, *c->faultEnd_s, name);
-  m_window->raiseView(QStringLiteral("traces"));
+  m_trace->setFaultSpan(*c->faultStart_s, *c->faultEnd_s, name);
+  Q_EMIT tracesRequested();
 }
 
 bool QualityController::showWorst() {

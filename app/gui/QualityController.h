@@ -12,19 +12,21 @@
 
 class QDockWidget;
 class QLabel;
+class QMainWindow;
 class QMenu;
 
 namespace dm {
 
 class DataQualityPanel;
-class MainWindow;
+class ProjectDocument;
+class TraceView;
 
 class QualityController : public QObject {
   Q_OBJECT
 
  public:
   //! Adds the Data quality dock (toggle in \p viewMenu) and a permanent status-bar label to \p window.
-  QualityController(MainWindow* window, QMenu* viewMenu);
+  QualityController(ProjectDocument* document, QMainWindow* window, TraceView* trace, QMenu* viewMenu);
 
   [[nodiscard]] DataQualityPanel* panel() const { return m_panel; }
   [[nodiscard]] QDockWidget* dock() const { return m_dock; }
@@ -36,12 +38,21 @@ class QualityController : public QObject {
   //! Raises the dock and selects the worst check (the first failed, else warned one), which shades its
   //! part of the record in the traces; false when the blow has no warned or failed check.
   bool showWorst();
+  //! Screens the blow shown again (after it is shown in the traces).
+  void blowShown();
+
+ Q_SIGNALS:
+  //! The blow's verdict for the Results dock: "fail (clipping A1)" and the status-bar text.
+  void statusChanged(const QString& status, const QString& text);
+  //! A check with a part of the record at fault was selected: its span is shaded in the traces.
+  void tracesRequested();
 
  private:
-  void blowShown();
   void checkSelected(const QString& name);
 
-  MainWindow* m_window;
+  ProjectDocument* m_document;
+  QMainWindow* m_window;
+  TraceView* m_trace;
   DataQualityPanel* m_panel = nullptr;
   QDockWidget* m_dock = nullptr;
   QLabel* m_status = nullptr;

@@ -1,5 +1,6 @@
 #include "SolutionsController.h"
 
+#include <algorithm>
 #include <exception>
 #include <utility>
 
@@ -7,12 +8,10 @@
 #include <QMainWindow>
 #include <QStatusBar>
 
-#include "AnalysisController.h"
-#include "MainWindow.h"
-#include "ProjectController.h"
+#include "ProjectDocument.h"
 #include "match/SolutionSignals.h"
-#include "widgets/MatchRunner.h"
 #include "widgets/ResultsView.h"
+#include "widgets/SolutionListModel.h"
 #include "widgets/SolutionsPanel.h"
 
 namespace dm {
@@ -20,13 +19,20 @@ namespace dm {
 namespace {
 constexpr double kCaseDamping = kDefaultCaseDamping;  // as MatchRequest's
 
-QString solutionName(MatchMethod m) {
-  return m == MatchMethod::Thesis ? QStringLiteral("thesis routine") : QStringLiteral("automatic");
+//! The undo text of a change of the list from \p a to \p b.
+QString editText(const std::vector<ProjectSolution>& a, const std::vector<ProjectSolution>& b) {
+  if (b.size() > a.size()) return QStringLiteral("Duplicate solution");
+  if (b.size() < a.size()) return QStringLiteral("Delete solution");
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k].name != b[k].name) return QStringLiteral("Rename solution");
+    if (a[k].preferred != b[k].preferred) return QStringLiteral("Mark preferred solution");
+  }
+  return QStringLiteral("Edit solutions");
 }
 }  // namespace
 
-SolutionsController::SolutionsController(MainWindow* window, ProjectController* projects, AnalysisController* analysis)
-    : QObject(window), m_window(window), m_projects(projects), m_analysis(analysis) {
+SolutionsController::SolutionsController(ProjectDocument* document, QMainWindow* window)
+    : QObject(window), m_document(document), m_window(window) {
   m_panel = new SolutionsPanel;
   m_results = new ResultsView;
   m_solutionsDock = new QDockWidget(QStringLiteral("Solutions"), window);
@@ -38,27 +44,21 @@ SolutionsController::SolutionsController(MainWindow* window, ProjectController* 
   window->addDockWidget(Qt::RightDockWidgetArea, m_solutionsDock);
   window->addDockWidget(Qt::RightDockWidgetArea, m_resultsDock);
 
-  connect(projects, &ProjectController::currentBlowChanged, this, &SolutionsController::showBlowSolutions);
-  connect(projects, &ProjectController::projectReset, this, [this] {
-    m_phases.clear();
-    m_shown = -1;
-  });
-  connect(projects, &ProjectController::solutionsChanged, this, [this](int index) {
+  connect(document, &ProjectDocument::projectReset, this, [this] { m_shown = -1; });
+  connect(document, &ProjectDocument::currentBlowChanged, this, &SolutionsController::showBlowSolutions);
+  connect(document, &ProjectDocument::signalsChanged, this, [this] { showCurrent(m_panel->currentRow()); });
+  connect(document, &ProjectDocument::solutionsChanged, this, [this](int index) {
     if (!m_updating && index == m_shown) showBlowSolutions(index);
   });
-  connect(m_panel, &SolutionsPanel::solutionsEdited, this, [this] {
-    if (m_shown < 0) return;
-    m_updating = true;
-    m_projects->setSolutions(m_shown, m_panel->solutions());
-    m_updating = false;
-    showCurrent(m_panel->currentRow());
+  connect(document, &ProjectDocument::matchAdded, this, &SolutionsController::matchAdded);
+  connect(m_panel, &SolutionsPanel::solutionsEdited, this, &SolutionsController::panelEdited);
+  connect(m_panel, &SolutionsPanel::currentSolutionChanged, this, [this](int row) {
+    if (m_updating) return;
+    const ProjectSolution* s = solution(row);
+    m_document->setCurrentSolution(s ? s->name : std::string());
+    showCurrent(row);
   });
-  connect(m_panel, &SolutionsPanel::currentSolutionChanged, this, &SolutionsController::showCurrent);
   connect(m_panel, &SolutionsPanel::compareRequested, this, &SolutionsController::compareRequested);
-  connect(analysis, &AnalysisController::matchStarted, this, [this] { m_matchBlow = m_projects->currentBlow(); });
-  connect(analysis, &AnalysisController::matchShown, this, [this] {
-    if (const auto& report = m_analysis->shownReport()) addMatch(*report);
-  });
 }
 
 void SolutionsController::setUnitSystem(units::System system) {
@@ -66,14 +66,29 @@ void SolutionsController::setUnitSystem(units::System system) {
   m_results->setUnitSystem(system);
 }
 
+void SolutionsController::setDataQuality(const QString& status, const QString& tooltip) {
+  m_results->setDataQuality(status, tooltip);
+}
+
+void SolutionsController::panelEdited() {
+  if (m_shown < 0 || m_updating) return;
+  const auto& before = m_document->project().blows[static_cast<std::size_t>(m_shown)].solutions;
+  const ProjectSolution* current = solution(m_panel->currentRow());
+  m_updating = true;  // the panel already shows the new list
+  m_document->editSolutions(m_shown, m_panel->solutions(), editText(before, m_panel->solutions()),
+                            current ? current->name : std::string());
+  m_updating = false;
+  showCurrent(m_panel->currentRow());
+}
+
 bool SolutionsController::evaluateMissing(std::vector<ProjectSolution>& solutions) const {
   bool changed = false;
   for (ProjectSolution& s : solutions) {
-    if (s.hasResults || !m_window->hasRecord()) continue;
+    if (s.hasResults || !m_document->hasBlow()) continue;
     try {
       const ForwardModelParams fp = forwardParamsOf(s);
-      s.precompression_N = m_window->blow().precompression_N;
-      const SolutionSignals sig = simulateSolution(m_window->blow(), s, fp);
+      s.precompression_N = m_document->blow().precompression_N;
+      const SolutionSignals sig = simulateSolution(m_document->blow(), s, fp);
       s.quality = sig.quality;
       s.maxDamping_N = sig.maxDamping_N.sum();
       s.capacityRange_N = {0.0, 0.0};  // not known: no near-equivalent matches were searched
@@ -88,36 +103,37 @@ bool SolutionsController::evaluateMissing(std::vector<ProjectSolution>& solution
 }
 
 void SolutionsController::showBlowSolutions(int index) {
+  // The same blow listed again (an edit, undo or redo) keeps its compare ticks.
+  std::vector<std::string> ticked;
+  if (index == m_shown)
+    for (const ProjectSolution& s : m_panel->model()->compared()) ticked.push_back(s.name);
   m_shown = index;
-  if (index < 0) {
+  if (index < 0 || index >= static_cast<int>(m_document->project().blows.size())) {
+    m_shown = -1;
     m_panel->setSolutions({});
+    showCurrent(-1);
     return;
   }
-  std::vector<ProjectSolution> solutions = m_projects->project().blows[static_cast<std::size_t>(index)].solutions;
-  if (evaluateMissing(solutions)) {
-    // Filling in what the soil yields is no user edit: the project is not marked modified.
-    m_updating = true;
-    m_projects->setSolutions(index, solutions, false);
-    m_updating = false;
-  }
+  std::vector<ProjectSolution> solutions = m_document->project().blows[static_cast<std::size_t>(index)].solutions;
+  // Filling in what the soil yields is no user edit: the project is not marked modified.
+  if (evaluateMissing(solutions)) m_document->fillInResults(index, solutions);
+  const std::string current = m_document->currentSolution(index);
+  m_updating = true;
   m_panel->setSolutions(std::move(solutions));
-  showCurrent(m_panel->currentRow());
-}
-
-std::optional<PhaseSummary> SolutionsController::phases(int index) {
-  if (const auto it = m_phases.find(index); it != m_phases.end()) return it->second;
-  if (index != m_projects->currentBlow() || !m_window->hasRecord()) return std::nullopt;
-  try {
-    return m_phases[index] = simplifiedPhases(m_window->blow(), kCaseDamping);
-  } catch (const std::exception&) {
-    return std::nullopt;
+  const auto& listed = m_panel->solutions();
+  for (std::size_t k = 0; k < listed.size(); ++k) {
+    if (std::find(ticked.begin(), ticked.end(), listed[k].name) != ticked.end())
+      m_panel->model()->setCompared(static_cast<int>(k), true);
+    if (!current.empty() && listed[k].name == current) m_panel->setCurrentRow(static_cast<int>(k));
   }
+  m_updating = false;
+  showCurrent(m_panel->currentRow());
 }
 
 void SolutionsController::showCurrent(int row) {
   const ProjectSolution* s = solution(row);
   m_results->setSolution(s && s->hasResults ? std::optional<Solution>(*s) : std::nullopt);
-  m_results->setPhases(phases(m_shown), kCaseDamping);
+  m_results->setPhases(m_shown >= 0 ? m_document->phases(m_shown) : std::nullopt, kCaseDamping);
   Q_EMIT solutionShown(m_shown, s && s->hasResults ? row : -1);
 }
 
@@ -125,50 +141,6 @@ const ProjectSolution* SolutionsController::solution(int row) const {
   const auto& list = m_panel->solutions();
   if (row < 0 || row >= static_cast<int>(list.size())) return nullptr;
   return &list[static_cast<std::size_t>(row)];
-}
-
-bool SolutionsController::replaceSolution(int row, const ProjectSolution& s) {
-  if (m_shown < 0 || !solution(row)) return false;
-  std::vector<ProjectSolution> list = m_panel->solutions();
-  list[static_cast<std::size_t>(row)] = s;
-  // The panel's list is replaced as a whole, which clears the ticks: put them back.
-  std::vector<bool> ticked;
-  const SolutionListModel* model = m_panel->model();
-  for (int k = 0; k < model->rowCount(); ++k)
-    ticked.push_back(model->data(model->index(k, SolutionListModel::Compare), Qt::CheckStateRole).toInt() ==
-                     Qt::Checked);
-  m_updating = true;
-  m_panel->setSolutions(list);
-  for (std::size_t k = 0; k < ticked.size(); ++k)
-    if (ticked[k]) m_panel->model()->setCompared(static_cast<int>(k), true);
-  m_panel->setCurrentRow(row);
-  m_projects->setSolutions(m_shown, std::move(list));
-  m_updating = false;
-  showCurrent(row);
-  return true;
-}
-
-void SolutionsController::addMatch(const MatchReport& report) {
-  const int index = m_matchBlow >= 0 ? m_matchBlow : m_projects->currentBlow();
-  m_matchBlow = -1;
-  if (index < 0 || index >= static_cast<int>(m_projects->project().blows.size())) return;
-  m_phases[index] = report.phases;
-  ProjectSolution s;
-  static_cast<Solution&>(s) = report.solution;
-  s.method = toString(report.method);
-  s.name = solutionName(report.method).toStdString();
-  s.hasResults = true;
-  int row = -1;
-  if (index == m_shown) {
-    row = m_panel->model()->append(std::move(s));  // the panel stores it through solutionsEdited
-    m_panel->setCurrentRow(row);
-  } else {
-    SolutionListModel other;
-    other.setSolutions(m_projects->project().blows[static_cast<std::size_t>(index)].solutions);
-    row = other.append(std::move(s));
-    m_projects->setSolutions(index, other.solutions());
-  }
-  Q_EMIT matchAdded(index, row);
 }
 
 }  // namespace dm

@@ -1,36 +1,34 @@
 #pragma once
 //! \file SolutionsController.h
-//! The Solutions and Results docks: the shown blow's solutions (SolutionsPanel) stored in the project,
-//! finished matches added as new solutions ("automatic", "thesis routine"), and the results of the
-//! current solution with the blow's simplified methods (ResultsView).
+//! The Solutions and Results docks: the shown blow's solutions (SolutionsPanel) as the document holds
+//! them, every change in the panel (duplicate, rename, delete, preferred) an undo step of the document,
+//! and the results of the current solution with the blow's simplified methods (ResultsView).
 
-#include <map>
 #include <optional>
 #include <vector>
 
 #include <QObject>
+#include <QString>
 
-#include "match/BlowMatcher.h"
 #include "project/Project.h"
 #include "units/Units.h"
 
 class QDockWidget;
+class QMainWindow;
 
 namespace dm {
 
-class AnalysisController;
-class MainWindow;
-class ProjectController;
+class ProjectDocument;
 class ResultsView;
 class SolutionsPanel;
 
-//! Keeps the panel and the project's solutions of the shown blow in step.
+//! Shows the document's solutions of the blow shown and writes the panel's edits back to it.
 class SolutionsController : public QObject {
   Q_OBJECT
 
  public:
-  //! Adds the two docks to \p window and their toggles to \p viewMenu.
-  SolutionsController(MainWindow* window, ProjectController* projects, AnalysisController* analysis);
+  //! Adds the two docks to \p window.
+  SolutionsController(ProjectDocument* document, QMainWindow* window);
 
   //! The solutions panel (duplicate, rename, delete, preferred, compare ticks).
   [[nodiscard]] SolutionsPanel* panel() const { return m_panel; }
@@ -45,9 +43,8 @@ class SolutionsController : public QObject {
   [[nodiscard]] const ProjectSolution* solution(int row) const;
   //! Index of the blow whose solutions are listed (-1: none).
   [[nodiscard]] int shownBlow() const { return m_shown; }
-  //! Replaces solution \p row of the shown blow (an edit by inspection): stores it in the project, keeps
-  //! the row current and the compare ticks, and shows its results. False for a bad row.
-  bool replaceSolution(int row, const ProjectSolution& solution);
+  //! The data-quality line of the Results dock (QualityController::statusChanged).
+  void setDataQuality(const QString& status, const QString& tooltip);
 
  Q_SIGNALS:
   //! A finished match of blow \p index was added as solution \p row.
@@ -59,24 +56,20 @@ class SolutionsController : public QObject {
 
  private:
   void showBlowSolutions(int index);
-  void addMatch(const MatchReport& report);
+  void panelEdited();
   void showCurrent(int row);
   //! Gives solutions without results (migrated from schema < 3) their S_p, quality and max D on the
   //! shown blow; true when any changed.
   bool evaluateMissing(std::vector<ProjectSolution>& solutions) const;
-  [[nodiscard]] std::optional<PhaseSummary> phases(int index);
 
-  MainWindow* m_window;
-  ProjectController* m_projects;
-  AnalysisController* m_analysis;
+  ProjectDocument* m_document;
+  QMainWindow* m_window;
   SolutionsPanel* m_panel = nullptr;
   ResultsView* m_results = nullptr;
   QDockWidget* m_solutionsDock = nullptr;
   QDockWidget* m_resultsDock = nullptr;
-  int m_shown = -1;      //!< blow whose solutions the panel holds
-  int m_matchBlow = -1;  //!< blow the running match belongs to
+  int m_shown = -1;  //!< blow whose solutions the panel holds
   bool m_updating = false;
-  std::map<int, PhaseSummary> m_phases;  //!< simplified methods per blow (this session)
 };
 
 }  // namespace dm

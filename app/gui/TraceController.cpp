@@ -6,17 +6,20 @@
 #include <QActionGroup>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QMainWindow>
 #include <QMenu>
+#include <QMessageBox>
 #include <QStatusBar>
 
-#include "MainWindow.h"
+#include "ProjectDocument.h"
 #include "widgets/ChannelTraces.h"
 #include "widgets/MarkerPanel.h"
 #include "widgets/TraceView.h"
 
 namespace dm {
 
-TraceController::TraceController(MainWindow* window, QMenu* viewMenu) : QObject(window), m_window(window) {
+TraceController::TraceController(ProjectDocument* document, QMainWindow* window, TraceView* trace, QMenu* viewMenu)
+    : QObject(window), m_document(document), m_window(window), m_trace(trace) {
   m_panel = new MarkerPanel;
   m_dock = new QDockWidget(QStringLiteral("Markers"), window);
   m_dock->setObjectName(QStringLiteral("markersDock"));
@@ -33,74 +36,89 @@ TraceController::TraceController(MainWindow* window, QMenu* viewMenu) : QObject(
     group->addAction(a);
     connect(a, &QAction::triggered, this, [this, i] { m_panel->timeAxisBox()->setCurrentIndex(i); });
   }
-  connect(m_panel, &MarkerPanel::timeAxisChanged, this, [window, group](TraceView::TimeAxis axis) {
-    window->traceView()->setTimeAxis(axis);
+  connect(m_panel, &MarkerPanel::timeAxisChanged, this, [this, group](TraceView::TimeAxis axis) {
+    m_trace->setTimeAxis(axis);
     group->actions().at(axis == TraceView::TimeAxis::TravelTimes ? 1 : 0)->setChecked(true);
   });
 
-  connect(window, &MainWindow::blowShown, this, &TraceController::blowShown);
-  // Every entry goes through the same path as dragging the marker.
-  connect(m_panel, &MarkerPanel::impactEntered, this, [window](double recordTime_s) {
-    ConditioningParams p = window->conditioning();
+  // Drags and entries take the same path.
+  connect(trace, &TraceView::impactMoved, this, [this](double t_s) {
+    // The marker sits on the current blow axis; the override is on the record's own axis.
+    ConditioningParams p = m_document->conditioning();
+    p.impactTime_s = m_document->blow().impactTime_s + t_s;
+    recondition(p, QStringLiteral("Move impact"));
+  });
+  connect(trace, &TraceView::tMaxVelocityMoved, this, [this](double t_s) { m_document->setTMaxVelocity(t_s); });
+  connect(m_panel, &MarkerPanel::impactEntered, this, [this](double recordTime_s) {
+    ConditioningParams p = m_document->conditioning();
     p.impactTime_s = recordTime_s;
-    window->recondition(p);
+    recondition(p, QStringLiteral("Set impact"));
   });
-  connect(m_panel, &MarkerPanel::precompressionEntered, this, [window](double n) {
-    ConditioningParams p = window->conditioning();
+  connect(m_panel, &MarkerPanel::precompressionEntered, this, [this](double n) {
+    ConditioningParams p = m_document->conditioning();
     p.precompression_N = n;
-    window->recondition(p);
+    recondition(p, QStringLiteral("Set S_p"));
   });
-  connect(window->traceView(), &TraceView::precompressionMoved, this, [window](double n) {
-    ConditioningParams p = window->conditioning();
+  connect(trace, &TraceView::precompressionMoved, this, [this](double n) {
+    ConditioningParams p = m_document->conditioning();
     p.precompression_N = n;
-    window->recondition(p);
+    recondition(p, QStringLiteral("Move S_p"));
   });
-  connect(m_panel, &MarkerPanel::tMaxEntered, window, &MainWindow::setTMaxVelocity);
-  connect(m_panel, &MarkerPanel::resetImpact, this, [window] {
-    ConditioningParams p = window->conditioning();
+  connect(m_panel, &MarkerPanel::tMaxEntered, this, [this](double t_s) { m_document->setTMaxVelocity(t_s); });
+  connect(m_panel, &MarkerPanel::resetImpact, this, [this] {
+    ConditioningParams p = m_document->conditioning();
     p.impactTime_s.reset();
-    window->recondition(p);
+    recondition(p, QStringLiteral("Reset impact"));
   });
-  connect(m_panel, &MarkerPanel::resetPrecompression, this, [window] {
-    ConditioningParams p = window->conditioning();
+  connect(m_panel, &MarkerPanel::resetPrecompression, this, [this] {
+    ConditioningParams p = m_document->conditioning();
     p.precompression_N.reset();
-    window->recondition(p);
+    recondition(p, QStringLiteral("Reset S_p"));
   });
-  // t_m is not a conditioning option: conditioning again gives the automatic value.
-  connect(m_panel, &MarkerPanel::resetTMax, this, [window] { window->recondition(window->conditioning()); });
+  // t_m is not a conditioning option: without a moved t_m, conditioning gives the automatic value.
+  connect(m_panel, &MarkerPanel::resetTMax, this, [this] { m_document->setTMaxVelocity(std::nullopt); });
   connect(m_panel, &MarkerPanel::averagingChanged, this,
-          [window](const std::vector<bool>& force, const std::vector<bool>& motion) {
-            ConditioningParams p = window->conditioning();
+          [this](const std::vector<bool>& force, const std::vector<bool>& motion) {
+            ConditioningParams p = m_document->conditioning();
             p.useForceChannel = force;
             p.useMotionChannel = motion;
-            window->recondition(p);
+            recondition(p, QStringLiteral("Switch channels"));
           });
-  connect(m_panel, &MarkerPanel::channelVisibilityChanged, window->traceView(), &TraceView::setChannelVisible);
+  connect(m_panel, &MarkerPanel::channelVisibilityChanged, trace, &TraceView::setChannelVisible);
 }
 
 void TraceController::setUnitSystem(units::System system) { m_panel->setUnitSystem(system); }
 
+void TraceController::recondition(const ConditioningParams& params, const QString& text) {
+  if (!m_document->hasBlow()) return;
+  QString error;
+  if (m_document->setConditioning(params, text, &error)) return;
+  m_trace->setBlow(m_document->blow());  // put the dragged marker back
+  blowShown();
+  QMessageBox box(QMessageBox::Warning, QStringLiteral("Cannot condition the record"),
+                  QStringLiteral("Cannot condition the record."), QMessageBox::Ok, m_window);
+  box.setInformativeText(error);
+  box.exec();
+}
+
 void TraceController::blowShown() {
-  if (!m_window->hasRecord()) return;
-  const BlowSignals& blow = m_window->blow();
-  const ConditioningParams& params = m_window->conditioning();
-  double autoTMax = blow.tMaxVelocity_s;
+  if (!m_document->hasBlow()) return;
+  const BlowSignals& blow = m_document->blow();
+  const ConditioningParams params = m_document->conditioning();
   try {
-    TraceView* trace = m_window->traceView();
     const ChannelTraces channels =
-        trace->channelIds().isEmpty() ? ChannelTraces::compute(m_window->record(), params, blow) : ChannelTraces{};
+        m_trace->channelIds().isEmpty() ? ChannelTraces::compute(m_document->record(), params, blow) : ChannelTraces{};
     // setBlow() removed the channels of the previous signals; a moved t_m alone keeps them and the zoom.
     // One channel of each kind is the average itself: no separate curves then.
-    if (trace->channelIds().isEmpty() && (channels.force_N.size() > 1 || channels.velocity_mps.size() > 1)) {
-      trace->setChannels(channels, params.useForceChannel, params.useMotionChannel);
-      trace->rescale();
+    if (m_trace->channelIds().isEmpty() && (channels.force_N.size() > 1 || channels.velocity_mps.size() > 1)) {
+      m_trace->setChannels(channels, params.useForceChannel, params.useMotionChannel);
+      m_trace->rescale();
     }
-    autoTMax = condition(m_window->record(), params).tMaxVelocity_s;
   } catch (const std::exception& e) {
     m_window->statusBar()->showMessage(QStringLiteral("Channels not shown: %1").arg(e.what()), 10000);
   }
-  m_panel->setBlow(blow, params, blow.tMaxVelocity_s != autoTMax);
-  m_panel->setChannels(*m_window->traceView(), params);
+  m_panel->setBlow(blow, params, m_document->tMaxMoved());
+  m_panel->setChannels(*m_trace, params);
 }
 
 }  // namespace dm

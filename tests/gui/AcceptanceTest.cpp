@@ -153,12 +153,14 @@ TEST_F(Acceptance, EditingElement9S0ChangesTheForceAndMatchQualityAndUndoRestore
   EXPECT_NE(resultText(dm::ResultsView::Quality), mqText0) << "the results dock follows the edit";
   EXPECT_EQ(panel()->solutions()[1].quality.quality, editor()->quality().quality);
 
-  // Edit -> Undo is the editor's undo action.
+  // Edit -> Undo is the project's undo (issue #17): it takes the project back to before the edit, so
+  // the "by inspection" copy the edit made goes too and the automatic solution is shown again. (Before
+  // #17 the editor had its own history: undo only reset the copy's soil and the copy stayed.)
   QAction* undo = nullptr;
   for (QAction* menu : m_window->menuBar()->actions())
     if (menu->text() == QStringLiteral("&Edit"))
       for (QAction* a : menu->menu()->actions())
-        if (a == editor()->undoAction()) undo = a;
+        if (a->objectName() == QStringLiteral("actionUndo")) undo = a;
   ASSERT_NE(undo, nullptr) << "Undo is in the Edit menu";
   ASSERT_TRUE(undo->isEnabled());
   undo->trigger();
@@ -166,8 +168,9 @@ TEST_F(Acceptance, EditingElement9S0ChangesTheForceAndMatchQualityAndUndoRestore
   EXPECT_EQ(curveY(m_window->deltaView(), QStringLiteral("Error")), error0);
   EXPECT_EQ(matchView()->solutionSignals()->quality.quality, mq0);
   EXPECT_EQ(editor()->quality().quality, editorMq0);
-  EXPECT_EQ(panel()->solutions()[1].quality.quality, editorMq0);
-  EXPECT_EQ(panel()->solutions()[1].soil.ultimate_N, automatic.soil.ultimate_N);
+  ASSERT_EQ(panel()->solutions().size(), 1U) << "the copy made by the edit is undone with it";
+  EXPECT_EQ(panel()->currentRow(), 0);
+  EXPECT_EQ(panel()->solutions()[0].soil.ultimate_N, automatic.soil.ultimate_N);
   EXPECT_EQ(resultText(dm::ResultsView::Quality), mqText0);
 }
 

@@ -1,0 +1,397 @@
+#include "ProjectDocument.h"
+
+#include <exception>
+#include <stdexcept>
+#include <utility>
+
+#include <QUndoStack>
+
+#include "AppendBlowsCommand.h"
+#include "BlowEditCommand.h"
+#include "SettingsEditCommand.h"
+#include "record/Conditioning.h"
+#include "record/RecordError.h"
+#include "statics/FieldLoadTestReader.h"
+#include "widgets/SolutionListModel.h"
+
+namespace dm {
+
+namespace {
+
+//! "File / Line / Reason", as the open dialogs show it.
+QString errorText(const std::exception& e, const QString& path) {
+  if (const auto* r = dynamic_cast<const RecordError*>(&e)) {
+    QString text = QStringLiteral("File: %1\n").arg(QString::fromStdString(r->file()));
+    if (r->line() > 0) text += QStringLiteral("Line: %1\n").arg(r->line());
+    return text + QStringLiteral("Reason: %1").arg(QString::fromStdString(r->reason()));
+  }
+  return QStringLiteral("File: %1\nReason: %2").arg(path, QString::fromStdString(e.what()));
+}
+
+//! The markers and switches of \p params into \p b (ProjectBlow::conditioning() the other way).
+void setConditioningOf(ProjectBlow& b, const ConditioningParams& p) {
+  b.impactTime_s = p.impactTime_s;
+  b.precompression_N = p.precompression_N;
+  b.timeShift_s = p.timeShift_s;
+  b.useForceChannel = p.useForceChannel;
+  b.useMotionChannel = p.useMotionChannel;
+  b.zeroLine = p.zeroLine;
+  b.finalSet_m = p.finalSet_m;
+  b.strainZeroAfterBlow = p.strainZeroAfterBlow;
+  b.forceCalibration = p.forceCalibration;
+  b.motionCalibration = p.motionCalibration;
+}
+
+QString methodName(MatchMethod m) {
+  return m == MatchMethod::Thesis ? QStringLiteral("thesis routine") : QStringLiteral("automatic");
+}
+
+}  // namespace
+
+ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this)) {
+  connect(m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
+  connect(m_undo, &QUndoStack::indexChanged, this, [this] { Q_EMIT edited(); });
+}
+
+ProjectDocument::~ProjectDocument() = default;
+
+bool ProjectDocument::modified() const { return hasBlow() && !m_undo->isClean(); }
+
+const ProjectBlow& ProjectDocument::current() const {
+  if (m_current < 0) throw std::logic_error("ProjectDocument: no blow shown");
+  return m_project.blows[static_cast<std::size_t>(m_current)];
+}
+
+const Record& ProjectDocument::record() const {
+  static const Record kNone;
+  return m_current < 0 ? kNone : current().record;
+}
+
+QString ProjectDocument::recordPath() const {
+  return m_current < 0 ? QString() : QString::fromStdString(current().recordPath);
+}
+
+ConditioningParams ProjectDocument::conditioning() const {
+  return m_current < 0 ? ConditioningParams{} : current().conditioning();
+}
+
+std::optional<double> ProjectDocument::tMaxOverride() const {
+  const auto it = m_tMax.find(m_current);
+  return it == m_tMax.end() ? std::nullopt : std::optional<double>(it->second);
+}
+
+std::string ProjectDocument::currentSolution(int index) const {
+  const auto it = m_currentSolution.find(index);
+  return it == m_currentSolution.end() ? std::string() : it->second;
+}
+
+ModelEffects ProjectDocument::effects(int index, const std::string& name) const {
+  const auto blow = m_effects.find(index);
+  if (blow == m_effects.end()) return {};
+  const auto it = blow->second.find(name);
+  return it == blow->second.end() ? ModelEffects{} : it->second;
+}
+
+ProjectSettings ProjectDocument::settings() const {
+  ProjectSettings s;
+  s.units = m_project.units;
+  s.pileModel = m_project.pileModel;
+  s.loadTestPath = m_project.loadTestPath;
+  s.loadTest = m_loadTest;
+  return s;
+}
+
+std::optional<PhaseSummary> ProjectDocument::phases(int index) {
+  if (const auto it = m_phases.find(index); it != m_phases.end()) return it->second;
+  if (index != m_current || m_current < 0) return std::nullopt;
+  try {
+    return m_phases[index] = simplifiedPhases(m_blow, kDefaultCaseDamping);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+BlowSignals ProjectDocument::conditioned(int index, const std::optional<double>& tMax) const {
+  const ProjectBlow& b = m_project.blows.at(static_cast<std::size_t>(index));
+  BlowSignals s = condition(b.record, b.conditioning());
+  if (tMax) s.tMaxVelocity_s = *tMax;
+  return s;
+}
+
+bool ProjectDocument::reset(Project project, const QString& path, bool modified, QString* error) {
+  if (project.blows.empty()) {
+    if (error) *error = path + QStringLiteral(": the project has no blows");
+    return false;
+  }
+  BlowSignals first;
+  try {
+    const ProjectBlow& b = project.blows.front();
+    first = condition(b.record, b.conditioning());
+  } catch (const std::exception& e) {
+    if (error) *error = errorText(e, QString::fromStdString(project.blows.front().recordPath));
+    return false;
+  }
+  QString loadTestError;
+  std::optional<LoadTestCurve> loadTest;
+  if (project.loadTestPath) {
+    try {
+      loadTest = FieldLoadTestReader().readFile(*project.loadTestPath);
+    } catch (const std::exception& e) {
+      loadTestError = QString::fromStdString(e.what());
+      project.loadTestPath.reset();  // a test that was not read is not the project's
+    }
+  }
+  const units::System oldUnits = m_project.units;
+  const PileModelKind oldModel = m_project.pileModel;
+  m_project = std::move(project);
+  m_path = path;
+  m_current = 0;
+  m_blow = std::move(first);
+  m_tMax.clear();
+  m_effects.clear();
+  m_currentSolution.clear();
+  m_phases.clear();
+  m_loadTest = std::move(loadTest);
+  m_undo->clear();
+  if (modified) m_undo->resetClean();
+  Q_EMIT projectReset();
+  Q_EMIT pathChanged(m_path);
+  if (m_project.units != oldUnits) Q_EMIT unitSystemChanged(m_project.units);
+  if (m_project.pileModel != oldModel) Q_EMIT pileModelChanged(m_project.pileModel);
+  Q_EMIT loadTestChanged();
+  Q_EMIT currentBlowChanged(0);
+  Q_EMIT modifiedChanged(this->modified());
+  if (!loadTestError.isEmpty()) Q_EMIT loadTestFailed(loadTestError);
+  return true;
+}
+
+void ProjectDocument::markSaved(const QString& path) {
+  m_path = path;
+  m_undo->setClean();
+  Q_EMIT pathChanged(m_path);
+  Q_EMIT modifiedChanged(false);
+}
+
+bool ProjectDocument::setCurrentBlow(int index, QString* error) {
+  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) {
+    if (error) *error = QStringLiteral("no blow %1 in the project").arg(index + 1);
+    return false;
+  }
+  if (index == m_current) return true;
+  const auto tMax = m_tMax.find(index);
+  try {
+    m_blow = conditioned(index, tMax == m_tMax.end() ? std::nullopt : std::optional<double>(tMax->second));
+  } catch (const std::exception& e) {
+    if (error)
+      *error = errorText(e, QString::fromStdString(m_project.blows[static_cast<std::size_t>(index)].recordPath));
+    return false;
+  }
+  m_current = index;
+  Q_EMIT currentBlowChanged(index);
+  return true;
+}
+
+void ProjectDocument::setCurrentSolution(const std::string& name) {
+  if (m_current >= 0) m_currentSolution[m_current] = name;
+}
+
+BlowState ProjectDocument::blowState(int index) const {
+  BlowState s;
+  const ProjectBlow& b = m_project.blows.at(static_cast<std::size_t>(index));
+  // Everything but the record, which no edit changes.
+  s.blow.recordPath = b.recordPath;
+  s.blow.fromEmbeddedCopy = b.fromEmbeddedCopy;
+  setConditioningOf(s.blow, b.conditioning());
+  s.blow.solutions = b.solutions;
+  s.blow.notes = b.notes;
+  s.blow.embedment_m = b.embedment_m;
+  if (const auto it = m_tMax.find(index); it != m_tMax.end()) s.tMaxVelocity_s = it->second;
+  if (const auto it = m_effects.find(index); it != m_effects.end()) s.effects = it->second;
+  s.currentSolution = currentSolution(index);
+  return s;
+}
+
+void ProjectDocument::applyBlowState(int index, const BlowState& state, unsigned changes) {
+  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) return;
+  ProjectBlow& b = m_project.blows[static_cast<std::size_t>(index)];
+  Record record = std::move(b.record);
+  b = state.blow;
+  b.record = std::move(record);
+  if (state.tMaxVelocity_s)
+    m_tMax[index] = *state.tMaxVelocity_s;
+  else
+    m_tMax.erase(index);
+  m_effects[index] = state.effects;
+  m_currentSolution[index] = state.currentSolution;
+  if ((changes & kMarkers) != 0U) m_phases.erase(index);
+  if ((changes & (kMarkers | kTMax)) != 0U && index == m_current) {
+    try {
+      m_blow = conditioned(index, state.tMaxVelocity_s);
+    } catch (const std::exception&) {
+      // Every state on the stack was conditioned before it was pushed; keep the signals shown.
+    }
+    if ((changes & kMarkers) != 0U)
+      Q_EMIT signalsChanged();
+    else
+      Q_EMIT tMaxChanged();
+  }
+  if ((changes & kEmbedment) != 0U) Q_EMIT embedmentChanged(index);
+  if ((changes & kSolutions) != 0U) Q_EMIT solutionsChanged(index);
+}
+
+void ProjectDocument::pushBlowEdit(int index, BlowState after, unsigned changes, const QString& text, int mergeKey) {
+  m_undo->push(new BlowEditCommand(this, index, blowState(index), std::move(after), changes, text, mergeKey));
+}
+
+bool ProjectDocument::setConditioning(const ConditioningParams& params, const QString& text, QString* error) {
+  if (m_current < 0) {
+    if (error) *error = QStringLiteral("no blow shown");
+    return false;
+  }
+  BlowState after = blowState(m_current);
+  setConditioningOf(after.blow, params);
+  after.tMaxVelocity_s.reset();  // t_m is found again on the new impact axis
+  try {
+    (void)condition(current().record, after.blow.conditioning());
+  } catch (const std::exception& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  }
+  pushBlowEdit(m_current, std::move(after), kMarkers, text);
+  return true;
+}
+
+void ProjectDocument::setTMaxVelocity(std::optional<double> t_s) {
+  if (m_current < 0) return;
+  BlowState after = blowState(m_current);
+  if (after.tMaxVelocity_s == t_s) return;
+  after.tMaxVelocity_s = t_s;
+  pushBlowEdit(m_current, std::move(after), kTMax, t_s ? QStringLiteral("Move t_m") : QStringLiteral("Reset t_m"));
+}
+
+void ProjectDocument::editSolutions(int index, std::vector<ProjectSolution> solutions, const QString& text,
+                                    const std::string& current, const std::optional<ModelEffects>& effects,
+                                    int mergeKey) {
+  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) return;
+  BlowState after = blowState(index);
+  after.blow.solutions = std::move(solutions);
+  if (!current.empty()) after.currentSolution = current;
+  if (effects && !after.currentSolution.empty()) after.effects[after.currentSolution] = *effects;
+  pushBlowEdit(index, std::move(after), kSolutions, text, mergeKey);
+}
+
+void ProjectDocument::fillInResults(int index, std::vector<ProjectSolution> solutions) {
+  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) return;
+  m_project.blows[static_cast<std::size_t>(index)].solutions = std::move(solutions);
+}
+
+int ProjectDocument::addMatch(int index, const MatchReport& report) {
+  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) return -1;
+  m_phases[index] = report.phases;
+  ProjectSolution s;
+  static_cast<Solution&>(s) = report.solution;
+  s.method = toString(report.method);
+  s.hasResults = true;
+  SolutionListModel list;  // the one naming rule
+  list.setSolutions(m_project.blows[static_cast<std::size_t>(index)].solutions);
+  s.name = methodName(report.method).toStdString();
+  const int row = list.append(std::move(s));  // made unique: "automatic", "automatic 2", ...
+  const std::string name = list.solutions()[static_cast<std::size_t>(row)].name;
+  editSolutions(index, list.solutions(), QStringLiteral("Match (%1)").arg(QString::fromLatin1(toString(report.method))),
+                name);
+  Q_EMIT matchAdded(index, row);
+  return row;
+}
+
+void ProjectDocument::setEmbedment(std::optional<double> embedment_m) {
+  if (m_current < 0 || current().embedment_m == embedment_m) return;
+  BlowState after = blowState(m_current);
+  after.blow.embedment_m = embedment_m;
+  pushBlowEdit(m_current, std::move(after), kEmbedment, QStringLiteral("Set embedment"));
+}
+
+void ProjectDocument::appendBlows(std::vector<ProjectBlow> blows) {
+  if (blows.empty()) return;
+  m_undo->push(new AppendBlowsCommand(this, std::move(blows), m_current));
+}
+
+void ProjectDocument::insertBlows(const std::vector<ProjectBlow>& blows) {
+  for (const ProjectBlow& b : blows) m_project.blows.push_back(b);
+  Q_EMIT blowsChanged();
+}
+
+void ProjectDocument::removeLastBlows(int count) {
+  const int keep = std::max(0, static_cast<int>(m_project.blows.size()) - count);
+  m_project.blows.resize(static_cast<std::size_t>(keep));
+  for (auto* map : {&m_tMax}) map->erase(map->lower_bound(keep), map->end());
+  m_effects.erase(m_effects.lower_bound(keep), m_effects.end());
+  m_currentSolution.erase(m_currentSolution.lower_bound(keep), m_currentSolution.end());
+  m_phases.erase(m_phases.lower_bound(keep), m_phases.end());
+  if (m_current >= keep) m_current = -1;  // the caller shows another blow
+  Q_EMIT blowsChanged();
+}
+
+void ProjectDocument::pushSettings(const ProjectSettings& after, const QString& text) {
+  m_undo->push(new SettingsEditCommand(this, settings(), after, text));
+}
+
+void ProjectDocument::applySettings(const ProjectSettings& s) {
+  const bool units = s.units != m_project.units;
+  const bool model = s.pileModel != m_project.pileModel;
+  const bool test = s.loadTestPath != m_project.loadTestPath;
+  m_project.units = s.units;
+  m_project.pileModel = s.pileModel;
+  m_project.loadTestPath = s.loadTestPath;
+  m_loadTest = s.loadTest;
+  if (units) Q_EMIT unitSystemChanged(s.units);
+  if (model) Q_EMIT pileModelChanged(s.pileModel);
+  if (test) Q_EMIT loadTestChanged();
+}
+
+void ProjectDocument::setUnitSystem(units::System system) {
+  if (system == m_project.units) return;
+  ProjectSettings after = settings();
+  after.units = system;
+  if (m_current < 0) {
+    applySettings(after);  // no project yet: a view preference, nothing to undo
+    return;
+  }
+  pushSettings(after,
+               system == units::System::US ? QStringLiteral("Units: US customary") : QStringLiteral("Units: SI"));
+}
+
+void ProjectDocument::setPileModel(PileModelKind kind) {
+  if (kind == m_project.pileModel) return;
+  ProjectSettings after = settings();
+  after.pileModel = kind;
+  if (m_current < 0) {
+    applySettings(after);
+    return;
+  }
+  pushSettings(after, QStringLiteral("Pile model: %1").arg(QString::fromLatin1(toString(kind))));
+}
+
+bool ProjectDocument::loadLoadTest(const QString& path, QString* error) {
+  ProjectSettings after = settings();
+  try {
+    after.loadTest = FieldLoadTestReader().readFile(path.toStdString());
+  } catch (const RecordError& e) {
+    if (error) *error = QString::fromStdString(e.what());
+    return false;
+  } catch (const std::exception& e) {
+    if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
+    return false;
+  }
+  after.loadTestPath = path.toStdString();
+  if (m_current < 0) {
+    applySettings(after);
+    Q_EMIT loadTestChanged();
+    return true;
+  }
+  const bool samePath = after.loadTestPath == m_project.loadTestPath;
+  pushSettings(after, QStringLiteral("Load field test"));
+  if (samePath) Q_EMIT loadTestChanged();  // the same file read again: its curve may be new
+  return true;
+}
+
+}  // namespace dm

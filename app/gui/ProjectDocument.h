@@ -1,0 +1,169 @@
+#pragma once
+//! \file ProjectDocument.h
+//! The document of the workstation (LabPlot's and Avogadro's document-centred design): the project, the
+//! blow shown with its conditioned signals, the field load test, and the one QUndoStack through which
+//! every edit goes. Controllers and views observe it; none of them keeps a copy of its state.
+
+#include <map>
+#include <optional>
+#include <vector>
+
+#include <QObject>
+#include <QString>
+
+#include "BlowState.h"
+#include "ProjectSettings.h"
+#include "match/BlowMatcher.h"
+#include "project/Project.h"
+#include "record/BlowSignals.h"
+
+class QUndoStack;
+
+namespace dm {
+
+//! Owns the project being edited. Opening, starting and saving are not edits: they reset the history or
+//! mark the saved state clean. Everything else that changes the project (marker moves, channel switches,
+//! t_m, solutions added, renamed, deleted, marked preferred or edited by inspection, model effects, the
+//! embedment, imports, units, pile model, load test) is one undo command on undoStack(), and modified()
+//! is derived from the stack's clean state. A recovered or imported, never saved project is modified
+//! until it is saved (QUndoStack::resetClean).
+class ProjectDocument : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit ProjectDocument(QObject* parent = nullptr);
+  ~ProjectDocument() override;
+
+  //! The project as edited.
+  [[nodiscard]] const Project& project() const { return m_project; }
+  //! The project file (empty: never saved).
+  [[nodiscard]] const QString& path() const { return m_path; }
+  //! Index of the blow shown (-1: none).
+  [[nodiscard]] int currentBlow() const { return m_current; }
+  [[nodiscard]] bool hasBlow() const { return m_current >= 0; }
+  //! The blow shown; throws std::logic_error when there is none.
+  [[nodiscard]] const ProjectBlow& current() const;
+  //! The record of the blow shown and its path (empty without a blow).
+  [[nodiscard]] const Record& record() const;
+  [[nodiscard]] QString recordPath() const;
+  //! The conditioning of the blow shown (its markers and channel switches).
+  [[nodiscard]] ConditioningParams conditioning() const;
+  //! The conditioned signals of the blow shown, with a moved t_m.
+  [[nodiscard]] const BlowSignals& blow() const { return m_blow; }
+  //! t_m was moved away from the automatic value.
+  [[nodiscard]] bool tMaxMoved() const { return tMaxOverride().has_value(); }
+  //! The shown solution of blow \p index (its name; empty: none chosen).
+  [[nodiscard]] std::string currentSolution(int index) const;
+  //! The model effects of solution \p name of blow \p index (empty when it has none).
+  [[nodiscard]] ModelEffects effects(int index, const std::string& name) const;
+  //! Units, pile model and load test.
+  [[nodiscard]] ProjectSettings settings() const;
+  [[nodiscard]] units::System unitSystem() const { return m_project.units; }
+  [[nodiscard]] const std::optional<LoadTestCurve>& loadTest() const { return m_loadTest; }
+  //! The simplified methods of blow \p index (from its last match, else computed on the blow shown).
+  [[nodiscard]] std::optional<PhaseSummary> phases(int index);
+  //! The history of edits (Edit \u2192 Undo / Redo).
+  [[nodiscard]] QUndoStack* undoStack() const { return m_undo; }
+  //! Unsaved edits since the last open or save.
+  [[nodiscard]] bool modified() const;
+
+  //! Makes \p project the document and shows its first blow (its load test is read from its path; one
+  //! that cannot be read is reported by loadTestFailed). Clears the history; \p modified (a recovered or
+  //! imported project) stays modified until saved. False with \p error when it has no blow or its first
+  //! blow cannot be conditioned: the document is then unchanged.
+  bool reset(Project project, const QString& path, bool modified, QString* error);
+  //! The project was written to \p path as project(): the current state is the saved one.
+  void markSaved(const QString& path);
+  //! Shows blow \p index (navigation is no edit). False with \p error when it cannot be conditioned.
+  bool setCurrentBlow(int index, QString* error);
+  //! Chooses the solution shown for the blow shown (a selection, no edit).
+  void setCurrentSolution(const std::string& name);
+
+  //! Edits of the blow shown: new markers or channel switches (one undo step titled \p text). False with
+  //! \p error (nothing changes) when the record cannot be conditioned with \p params.
+  bool setConditioning(const ConditioningParams& params, const QString& text, QString* error);
+  //! Moves t_m of the blow shown (undoable); nullopt: back to the automatic t_m.
+  void setTMaxVelocity(std::optional<double> t_s);
+  //! Replaces the solutions of blow \p index as one undo step \p text (rename, delete, preferred, ...).
+  //! \p current names the solution shown afterwards (empty: keep); \p effects replaces the effects of
+  //! that solution. Consecutive edits with the same \p mergeKey >= 0 are one step (nudges).
+  void editSolutions(int index, std::vector<ProjectSolution> solutions, const QString& text,
+                     const std::string& current = {}, const std::optional<ModelEffects>& effects = std::nullopt,
+                     int mergeKey = -1);
+  //! Fills in what the soil yields for solutions that had no results (migrated files): no edit, the
+  //! document stays as modified as it was.
+  void fillInResults(int index, std::vector<ProjectSolution> solutions);
+  //! Adds a finished match of blow \p index as a new solution ("automatic", "thesis routine", ...), shown
+  //! at once when that blow is shown; one undo step. Returns its row (-1: no such blow).
+  int addMatch(int index, const MatchReport& report);
+  //! Sets the embedment of the blow shown (undoable).
+  void setEmbedment(std::optional<double> embedment_m);
+  //! Appends \p blows (imported, each conditioned before) and shows the first of them; one undo step.
+  void appendBlows(std::vector<ProjectBlow> blows);
+  //! Units, pile model, load test: one undo step each.
+  void setUnitSystem(units::System system);
+  void setPileModel(PileModelKind kind);
+  //! Reads a field load test (deltamatch-loadtest CSV). False with \p error (file, line, reason); the
+  //! current test is kept.
+  bool loadLoadTest(const QString& path, QString* error);
+
+  //! Applies a blow state (BlowEditCommand's undo and redo); \p changes (BlowChange flags) says which
+  //! signals to emit.
+  void applyBlowState(int index, const BlowState& state, unsigned changes);
+  //! The editable state of blow \p index now.
+  [[nodiscard]] BlowState blowState(int index) const;
+  //! Applies settings (SettingsEditCommand's undo and redo).
+  void applySettings(const ProjectSettings& settings);
+  //! Appends or removes trailing blows (AppendBlowsCommand's redo and undo).
+  void insertBlows(const std::vector<ProjectBlow>& blows);
+  void removeLastBlows(int count);
+
+ Q_SIGNALS:
+  //! A new project was opened or started.
+  void projectReset();
+  //! Blow \p index is now shown (its signals are in blow()).
+  void currentBlowChanged(int index);
+  //! The signals of the blow shown changed (markers, channels).
+  void signalsChanged();
+  //! Only t_m of the blow shown moved (blow().tMaxVelocity_s).
+  void tMaxChanged();
+  //! The solutions of blow \p index changed (or the one shown).
+  void solutionsChanged(int index);
+  //! A match of blow \p index was added as solution \p row.
+  void matchAdded(int index, int row);
+  //! Blows were added or removed.
+  void blowsChanged();
+  //! The embedment of blow \p index changed.
+  void embedmentChanged(int index);
+  //! Units, pile model or load test changed.
+  void unitSystemChanged(dm::units::System system);
+  void pileModelChanged(dm::PileModelKind kind);
+  void loadTestChanged();
+  //! The project's load test file could not be read when the project was opened.
+  void loadTestFailed(const QString& error);
+  //! The modified state or the file changed (for the title).
+  void modifiedChanged(bool modified);
+  void pathChanged(const QString& path);
+  //! An edit was made, undone or redone.
+  void edited();
+
+ private:
+  //! Conditions blow \p index with its markers and t_m; throws what condition() throws.
+  [[nodiscard]] BlowSignals conditioned(int index, const std::optional<double>& tMax) const;
+  [[nodiscard]] std::optional<double> tMaxOverride() const;
+  void pushBlowEdit(int index, BlowState after, unsigned changes, const QString& text, int mergeKey = -1);
+  void pushSettings(const ProjectSettings& after, const QString& text);
+
+  Project m_project;
+  QString m_path;
+  int m_current = -1;
+  BlowSignals m_blow;
+  std::map<int, double> m_tMax;                                  //!< moved t_m per blow
+  std::map<int, std::map<std::string, ModelEffects>> m_effects;  //!< per blow, per solution
+  std::map<int, std::string> m_currentSolution;                  //!< per blow
+  std::map<int, PhaseSummary> m_phases;                          //!< simplified methods per blow (this session)
+  std::optional<LoadTestCurve> m_loadTest;
+  QUndoStack* m_undo = nullptr;
+};
+
+}  // namespace dm
