@@ -53,7 +53,7 @@ if(DM_BUILD_GUI)
   if(DM_GUI_TEST_SOURCES)
     add_executable(dm_gui_tests ${DM_GUI_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/widgets/QtTestEnvironment.cpp)
     target_include_directories(dm_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-    target_link_libraries(dm_gui_tests PRIVATE dm_gui GTest::gtest_main dm_warnings)
+    target_link_libraries(dm_gui_tests PRIVATE dm_gui Qt${QT_VERSION_MAJOR}::Test GTest::gtest_main dm_warnings)
     target_compile_definitions(dm_gui_tests PRIVATE ${DM_SOURCE_DIR_DEFINE})
     gtest_discover_tests(dm_gui_tests DISCOVERY_TIMEOUT 60
                          PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
