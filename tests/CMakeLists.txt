@@ -68,6 +68,14 @@ if(DM_BUILD_GUI)
                    --screenshot ${CMAKE_CURRENT_BINARY_DIR}/gui_match_screenshot.png --size 1400x900)
   set_tests_properties(gui_match_screenshot PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                        TIMEOUT 120)
+  # --export-report alone (issue #20): the report is written and the GUI exits, no screenshot needed.
+  add_test(NAME gui_report_only
+           COMMAND deltamatch ${PROJECT_SOURCE_DIR}/data/f60_mixed.csv --match thesis
+                   --export-report ${CMAKE_CURRENT_BINARY_DIR}/gui_report_only.pdf)
+  add_test(NAME gui_report_only_written COMMAND ${CMAKE_COMMAND} -E md5sum ${CMAKE_CURRENT_BINARY_DIR}/gui_report_only.pdf)
+  set_tests_properties(gui_report_only PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                       TIMEOUT 120 FIXTURES_SETUP gui_report)
+  set_tests_properties(gui_report_only_written PROPERTIES LABELS widgets FIXTURES_REQUIRED gui_report)
   # Projects through the GUI: match and save a project, then reopen it (the record, markers and the
   # solution come back from the file).
   add_test(NAME gui_project_save

@@ -6,6 +6,7 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QCloseEvent>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -274,7 +275,15 @@ void MainWindow::showTMax() {
   blowChanged();
 }
 
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (m_projects->maybeSave())
+    event->accept();
+  else
+    event->ignore();
+}
+
 void MainWindow::openRecord(const QString& path) {
+  if (!m_projects->maybeSave()) return;
   QString error;
   if (path.endsWith(QStringLiteral(".dmproj"), Qt::CaseInsensitive)) {
     if (!m_projects->openProject(path, &error, true)) showError(QStringLiteral("Cannot open project"), error);

@@ -13,6 +13,7 @@
 
 class QAction;
 class QActionGroup;
+class QCloseEvent;
 class QLabel;
 class QMenu;
 class QTabWidget;
@@ -44,8 +45,8 @@ class MainWindow : public QMainWindow {
 
   ~MainWindow() override;
 
-  //! Opens a record, or a project (.dmproj) through the ProjectController; a failure is reported in a
-  //! message box.
+  //! Opens a record, or a project (.dmproj) through the ProjectController, after offering to save unsaved
+  //! edits (Cancel opens nothing); a failure is reported in a message box.
   void openRecord(const QString& path);
   //! Opens a record or a project without dialogs (scripted runs, tests). Returns false and fills \p error.
   bool openFile(const QString& path, QString* error);
@@ -97,6 +98,10 @@ class MainWindow : public QMainWindow {
   void blowShown();
   //! The display units changed (connect further views here).
   void unitsChanged(dm::units::System system);
+
+ protected:
+  //! Asks to save unsaved edits first (ProjectController::maybeSave); Cancel keeps the window open.
+  void closeEvent(QCloseEvent* event) override;
 
  private:
   void createActions();

@@ -143,8 +143,11 @@ void ProjectController::updateTitle() {
       path.isEmpty() ? QString::fromStdString(m_document->project().name) : QFileInfo(path).completeBaseName();
   if (path.isEmpty() && m_document->hasBlow() && !m_document->record().name.empty())
     name = QString::fromStdString(m_document->record().name);
-  m_window->setWindowTitle(name.isEmpty() ? QStringLiteral("DeltaMatch")
-                                          : QStringLiteral("DeltaMatch \u2014 %1").arg(name));
+  // "*" after the name while there are unsaved edits (the title a saved project shows has none).
+  const QString mark = m_document->modified() ? QStringLiteral("*") : QString();
+  m_window->setWindowTitle(name.isEmpty() ? QStringLiteral("DeltaMatch") + mark
+                                          : QStringLiteral("DeltaMatch \u2014 %1%2").arg(name, mark));
+  m_window->setWindowModified(m_document->modified());
 }
 
 bool ProjectController::openProject(const QString& path, QString* error, bool offerRecovery) {
@@ -283,6 +286,7 @@ void ProjectController::importWithDialog() {
 }
 
 void ProjectController::openWithDialog() {
+  if (!maybeSave()) return;
   const QString path = QFileDialog::getOpenFileName(m_window, QStringLiteral("Open project"), QString(),
                                                     QStringLiteral("DeltaMatch projects (*.dmproj)"));
   if (path.isEmpty()) return;
@@ -290,18 +294,48 @@ void ProjectController::openWithDialog() {
   if (!openProject(path, &error, true)) QMessageBox::warning(m_window, QStringLiteral("Cannot open project"), error);
 }
 
-void ProjectController::saveWithDialog(bool askPath) {
+bool ProjectController::saveWithDialog(bool askPath) {
   QString path = m_document->path();
   if (askPath || path.isEmpty()) {
-    path = QFileDialog::getSaveFileName(m_window, QStringLiteral("Save project"), QStringLiteral("project.dmproj"),
+    // Named after the project (or the record) in the record's folder, not a generic "project.dmproj".
+    const QString record = m_document->recordPath();
+    const QString folder = record.isEmpty() ? QString() : QFileInfo(record).absolutePath();
+    QString name = QString::fromStdString(savedProject().name);
+    if (name.isEmpty()) name = QStringLiteral("project");
+    path = QFileDialog::getSaveFileName(m_window, QStringLiteral("Save project"),
+                                        QDir(folder).filePath(name + QStringLiteral(".dmproj")),
                                         QStringLiteral("DeltaMatch projects (*.dmproj)"));
-    if (path.isEmpty()) return;
+    if (path.isEmpty()) return false;
   }
   QString error;
-  if (saveProject(path, &error))
+  if (saveProject(path, &error)) {
     m_window->statusBar()->showMessage(QStringLiteral("Saved %1").arg(path), 5000);
-  else
-    QMessageBox::warning(m_window, QStringLiteral("Cannot save project"), error);
+    return true;
+  }
+  QMessageBox::warning(m_window, QStringLiteral("Cannot save project"), error);
+  return false;
+}
+
+bool ProjectController::maybeSave() {
+  if (!m_document->modified()) return true;
+  const QString& path = m_document->path();
+  const QString name = path.isEmpty() ? QStringLiteral("the untitled project") : QFileInfo(path).fileName();
+  QMessageBox box(QMessageBox::Warning, QStringLiteral("Unsaved changes"),
+                  QStringLiteral("Save the changes to %1?").arg(name),
+                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_window);
+  box.setObjectName(QStringLiteral("saveChangesBox"));
+  box.setInformativeText(QStringLiteral("Your changes are lost if you do not save them."));
+  box.setDefaultButton(QMessageBox::Save);
+  switch (box.exec()) {
+    case QMessageBox::Save:
+      return saveWithDialog(false);
+    case QMessageBox::Discard:
+      // Discarded on purpose: the next start does not offer it back.
+      ProjectAutosave((path.isEmpty() ? untitledPath() : path).toStdString()).discard();
+      return true;
+    default:
+      return false;
+  }
 }
 
 }  // namespace dm

@@ -67,6 +67,10 @@ class ProjectController : public QObject {
   [[nodiscard]] bool modified() const;
   //! The window closes: removes the recovery file when nothing is unsaved (MainWindow's destructor).
   void close();
+  //! Before unsaved edits would be lost (quit, open another record or project): asks "Save changes to
+  //! X?" with Save, Discard and Cancel. True when the caller may go on: nothing unsaved, saved, or
+  //! discarded (its recovery file too); false for Cancel or a failed save.
+  bool maybeSave();
   //! Recovery file of the current project (or of the untitled one).
   [[nodiscard]] QString recoveryPath() const;
 
@@ -77,7 +81,8 @@ class ProjectController : public QObject {
  private:
   void updateTitle();
   void showMessage(const QString& text);
-  void saveWithDialog(bool askPath);
+  //! True when saved.
+  bool saveWithDialog(bool askPath);
   void openWithDialog();
   void importWithDialog();
   [[nodiscard]] Project savedProject() const;

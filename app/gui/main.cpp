@@ -82,9 +82,11 @@ int main(int argc, char* argv[]) {
                                           QStringLiteral("FILE"));
   parser.addOption(screenshotOption);
   parser.addOption(sizeOption);
-  const QCommandLineOption reportOption(QStringLiteral("export-report"),
-                                        QStringLiteral("With --match: write the PDF report of the match."),
-                                        QStringLiteral("FILE.pdf"));
+  const QCommandLineOption reportOption(
+      QStringLiteral("export-report"),
+      QStringLiteral("With --match: write the PDF report of the match, then exit (0 on success); "
+                     "with or without --screenshot."),
+      QStringLiteral("FILE.pdf"));
   const QCommandLineOption saveOption(QStringLiteral("save-project"),
                                       QStringLiteral("With --screenshot: save the project (after --match) to FILE."),
                                       QStringLiteral("FILE.dmproj"));
@@ -142,15 +144,21 @@ int main(int argc, char* argv[]) {
   }
   dm::MainWindow window;
   window.resize(size);
-  if (parser.isSet(loadTestOption)) {
+  // The load test belongs to the project: it is read once the record or project is open.
+  auto loadTest = [&]() {
     QString error;
-    if (!window.analysis()->loadLoadTest(parser.value(loadTestOption), &error)) {
+    if (parser.isSet(loadTestOption) && !window.analysis()->loadLoadTest(parser.value(loadTestOption), &error)) {
       printError(error);
-      return 2;
+      return false;
     }
-  }
+    return true;
+  };
 
-  if (parser.isSet(screenshotOption)) {
+  if (parser.isSet(reportOption) && !parser.isSet(matchOption)) {
+    printError(QStringLiteral("--export-report needs --match auto or --match thesis"));
+    return 2;
+  }
+  if (parser.isSet(screenshotOption) || parser.isSet(reportOption)) {
     // Scripted: no dialogs; a record that cannot be opened is an error on stderr.
     if (!files.isEmpty()) {
       QString error;
@@ -159,6 +167,7 @@ int main(int argc, char* argv[]) {
         return 1;
       }
     }
+    if (!loadTest()) return 2;
     if (units) window.setUnitSystem(*units);
     window.show();
     const QString path = parser.value(screenshotOption);
@@ -174,7 +183,7 @@ int main(int argc, char* argv[]) {
           QApplication::exit(1);
           return;
         }
-        QApplication::exit(saveScreenshot(window, path) ? 0 : 1);
+        QApplication::exit(path.isEmpty() || saveScreenshot(window, path) ? 0 : 1);
       });
     };
     if (parser.isSet(matchAllOption)) {
@@ -211,6 +220,7 @@ int main(int argc, char* argv[]) {
     window.openRecord(files.front());
   else
     window.projects()->offerUntitledRecovery();
+  if (!loadTest()) return 2;
   if (units) window.setUnitSystem(*units);
   if (!show.isEmpty()) window.raiseView(show);
   if (parser.isSet(matchOption)) window.analysis()->startMatch(method);
