@@ -50,6 +50,7 @@ BlowNavigator::BlowNavigator(QWidget* parent) : QWidget(parent) {
   m_progress->setTextVisible(false);
   m_progress->setVisible(false);
   m_status = new QLabel;
+  m_status->setObjectName(QStringLiteral("batchStatus"));
 
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(m_previous);

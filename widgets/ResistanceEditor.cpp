@@ -54,9 +54,9 @@ ResistanceEditor::ResistanceEditor(QWidget* parent)
   m_table->setModel(m_model);
   m_table->setSelectionBehavior(QAbstractItemView::SelectItems);
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);
-  // + and - are nudges, so typing does not start an edit; F2, a double click or a click on the current cell do.
-  m_table->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
-                           QAbstractItemView::SelectedClicked);
+  // + and - are nudges, so typing does not start an edit; F2 or a double click do. A click on the cell that
+  // is already current does not (issue #20): it opened an editor, and the next "+" typed a plus sign.
+  m_table->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   m_table->horizontalHeader()->setSectionResizeMode(ResistanceTableModel::LockColumn, QHeaderView::ResizeToContents);
   m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);

@@ -1,6 +1,7 @@
 #include "widgets/ResultsView.h"
 
 #include <cmath>
+#include <optional>
 
 #include <QHeaderView>
 #include <QTableWidget>
@@ -15,7 +16,9 @@ const char* const kLabels[ResultsView::RowCount] = {
     "Capacity range",
     "S_p (precompression)",
     "Toe",
+    "Toe S_o range",
     "Shaft",
+    "Shaft S_o range",
     "max D (damping)",
     "MQ (match quality)",
     "E1 (limit CR1)",
@@ -96,13 +99,25 @@ void ResultsView::redraw() {
     const Solution& s = *m_solution;
     set(SolutionName, QString::fromStdString(s.name.empty() ? s.method : s.name), QString::fromStdString(s.method));
     set(Capacity, force(s.capacity()));
-    const bool range = s.capacityRange_N[1] > 0.0;
-    set(CapacityRange,
-        range ? QStringLiteral("%1 \u2013 %2").arg(force(s.capacityRange_N[0]), force(s.capacityRange_N[1])) : kDash,
-        range ? QStringLiteral("R_o over near-equivalent matches") : QStringLiteral("not computed for this solution"));
+    // A range is known only where near-equivalent matches were searched (the automatic match); the
+    // thesis routine and edits by inspection have none, and a zero-width "range" would claim a certainty
+    // no search gave.
+    // The toe and shaft ranges are those of the dynamic shear S_o (S_p excluded, as toe_range_N in the
+    // match JSON and the report), so the best S_o is shown beside them: the Toe row above adds S_p's share.
+    auto setRange = [&](Row row, const std::array<double, 2>& r, const QString& what, std::optional<double> best) {
+      const bool known = r[1] > 0.0 && r[1] > r[0];
+      QString text = known ? QStringLiteral("%1 \u2013 %2").arg(force(r[0]), force(r[1])) : kDash;
+      if (known && best) text += QStringLiteral(" (S_o %1)").arg(force(*best));
+      set(row, text,
+          known ? what + QStringLiteral(" over near-equivalent matches")
+                : QStringLiteral("not computed for this solution (only the automatic match searches a range)"));
+    };
+    setRange(CapacityRange, s.capacityRange_N, QStringLiteral("R_o"), std::nullopt);
     set(Precompression, force(s.precompression_N));
     set(Toe, force(s.toeCapacity()), QStringLiteral("static toe capacity (dynamic toe plus its share of S_p)"));
+    setRange(ToeRange, s.toeRange_N, QStringLiteral("toe S_o (S_p excluded)"), s.toe());
     set(Shaft, force(s.shaftCapacity()));
+    setRange(ShaftRange, s.shaftRange_N, QStringLiteral("shaft S_o (S_p excluded)"), s.shaft());
     set(MaxDamping, force(s.maxDamping_N));
     set(Quality, QString::number(s.quality.quality, 'f', 4));
     const MatchQuality& q = s.quality;

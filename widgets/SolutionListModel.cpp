@@ -85,8 +85,17 @@ bool SolutionListModel::setPreferred(int row) {
 
 int SolutionListModel::append(ProjectSolution solution) {
   solution.name = uniqueName(solution.name.empty() ? std::string("solution") : solution.name);
+  const auto engine = [](const ProjectSolution& s) { return s.method == "auto" || s.method == "thesis"; };
+  const auto preferred =
+      std::find_if(m_solutions.begin(), m_solutions.end(), [](const ProjectSolution& s) { return s.preferred; });
   solution.preferred =
-      std::none_of(m_solutions.begin(), m_solutions.end(), [](const ProjectSolution& s) { return s.preferred; });
+      preferred == m_solutions.end() || (engine(*preferred) && engine(solution) && preferred->hasResults &&
+                                         solution.hasResults && solution.quality.quality < preferred->quality.quality);
+  if (solution.preferred && preferred != m_solutions.end()) {
+    preferred->preferred = false;
+    const int row = static_cast<int>(preferred - m_solutions.begin());
+    Q_EMIT dataChanged(index(row, 0), index(row, columnCount() - 1));
+  }
   const int at = rowCount();
   beginInsertRows({}, at, at);
   m_solutions.push_back(std::move(solution));

@@ -41,8 +41,10 @@ class SolutionListModel : public QAbstractTableModel {
   bool remove(int row);
   //! Makes \p row the blow's only preferred solution. False for a bad row.
   bool setPreferred(int row);
-  //! Appends \p solution (its name made unique: "automatic", "automatic 2", ...) and returns its row;
-  //! it becomes preferred when no other solution is.
+  //! Appends \p solution (its name made unique: "automatic", "automatic 2", ...) and returns its row.
+  //! It becomes preferred when no other solution is, or when both it and the preferred one are engine
+  //! results (automatic or thesis routine) and it matches better (a smaller MQ): a better match does not
+  //! stay behind an earlier one. A solution edited by inspection is never displaced.
   int append(ProjectSolution solution);
   //! Ticks or unticks \p row for the overlay comparison.
   void setCompared(int row, bool on);

@@ -165,8 +165,9 @@ void AnalysisController::setUnitSystem(units::System system) {
 }
 
 void AnalysisController::blowChanged() {
-  // The shown solution belonged to the previous blow or markers.
+  // The shown solution and the last run belonged to the previous blow or markers.
   if (m_document->hasBlow()) m_doctor->setBlow(m_document->blow());
+  if (!m_runner->isRunning()) m_monitor->reset();
   m_report.reset();
   m_reportData.reset();
   m_static->clear();

@@ -60,7 +60,12 @@ BlowController::BlowController(ProjectDocument* document, QMainWindow* window, M
   });
   connect(m_navigator, &BlowNavigator::matchAllRequested, this, &BlowController::matchAll);
   connect(m_navigator, &BlowNavigator::cancelRequested, this, &BlowController::cancelMatchAll);
-  connect(document, &ProjectDocument::projectReset, this, &BlowController::refresh);
+  connect(document, &ProjectDocument::projectReset, this, [this] {
+    // "21 of 21 blows matched" belonged to the previous project.
+    if (!m_running) m_navigator->setBatchProgress(false, 0, 0, 0.0);
+    refresh();
+  });
+  connect(document, &ProjectDocument::resultsFilledIn, this, &BlowController::refresh);
   connect(document, &ProjectDocument::blowsChanged, this, &BlowController::refresh);
   connect(document, &ProjectDocument::solutionsChanged, this, &BlowController::refresh);
   connect(document, &ProjectDocument::currentBlowChanged, this, [this](int index) {

@@ -9,6 +9,7 @@
 #include "AppendBlowsCommand.h"
 #include "BlowEditCommand.h"
 #include "SettingsEditCommand.h"
+#include "match/SolutionSignals.h"
 #include "record/Conditioning.h"
 #include "record/RecordError.h"
 #include "statics/FieldLoadTestReader.h"
@@ -251,13 +252,24 @@ bool ProjectDocument::setConditioning(const ConditioningParams& params, const QS
   BlowState after = blowState(m_current);
   setConditioningOf(after.blow, params);
   after.tMaxVelocity_s.reset();  // t_m is found again on the new impact axis
+  BlowSignals conditionedBlow;
   try {
-    (void)condition(current().record, after.blow.conditioning());
+    conditionedBlow = condition(current().record, after.blow.conditioning());
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     return false;
   }
-  pushBlowEdit(m_current, std::move(after), kMarkers, text);
+  for (ProjectSolution& s : after.blow.solutions) {
+    if (!s.hasResults) continue;
+    try {
+      const SolutionSignals sig = simulateSolution(conditionedBlow, s, forwardParamsOf(s));
+      s.quality = sig.quality;
+      s.maxDamping_N = sig.maxDamping_N.sum();
+    } catch (const std::exception&) {
+      s.hasResults = false;  // evaluated again where it is shown, which says why it cannot be
+    }
+  }
+  pushBlowEdit(m_current, std::move(after), kMarkers | kSolutions, text);
   return true;
 }
 
@@ -283,6 +295,7 @@ void ProjectDocument::editSolutions(int index, std::vector<ProjectSolution> solu
 void ProjectDocument::fillInResults(int index, std::vector<ProjectSolution> solutions) {
   if (index < 0 || index >= static_cast<int>(m_project.blows.size())) return;
   m_project.blows[static_cast<std::size_t>(index)].solutions = std::move(solutions);
+  Q_EMIT resultsFilledIn(index);
 }
 
 int ProjectDocument::addMatch(int index, const MatchReport& report) {

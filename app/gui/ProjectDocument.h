@@ -79,8 +79,10 @@ class ProjectDocument : public QObject {
   //! Chooses the solution shown for the blow shown (a selection, no edit).
   void setCurrentSolution(const std::string& name);
 
-  //! Edits of the blow shown: new markers or channel switches (one undo step titled \p text). False with
-  //! \p error (nothing changes) when the record cannot be conditioned with \p params.
+  //! Edits of the blow shown: new markers or channel switches (one undo step titled \p text). The blow's
+  //! solutions get the MQ and max D they give on the new signals in the same step (their soil stays), so
+  //! no solution shows a quality of signals it no longer matches. False with \p error (nothing changes)
+  //! when the record cannot be conditioned with \p params.
   bool setConditioning(const ConditioningParams& params, const QString& text, QString* error);
   //! Moves t_m of the blow shown (undoable); nullopt: back to the automatic t_m.
   void setTMaxVelocity(std::optional<double> t_s);
@@ -91,7 +93,7 @@ class ProjectDocument : public QObject {
                      const std::string& current = {}, const std::optional<ModelEffects>& effects = std::nullopt,
                      int mergeKey = -1);
   //! Fills in what the soil yields for solutions that had no results (migrated files): no edit, the
-  //! document stays as modified as it was.
+  //! document stays as modified as it was; resultsFilledIn() tells the views.
   void fillInResults(int index, std::vector<ProjectSolution> solutions);
   //! Adds a finished match of blow \p index as a new solution ("automatic", "thesis routine", ...), shown
   //! at once when that blow is shown; one undo step. Returns its row (-1: no such blow).
@@ -129,6 +131,8 @@ class ProjectDocument : public QObject {
   void tMaxChanged();
   //! The solutions of blow \p index changed (or the one shown).
   void solutionsChanged(int index);
+  //! Results were filled in for the solutions of blow \p index (fillInResults).
+  void resultsFilledIn(int index);
   //! A match of blow \p index was added as solution \p row.
   void matchAdded(int index, int row);
   //! Blows were added or removed.

@@ -46,7 +46,7 @@ SolutionsController::SolutionsController(ProjectDocument* document, QMainWindow*
 
   connect(document, &ProjectDocument::projectReset, this, [this] { m_shown = -1; });
   connect(document, &ProjectDocument::currentBlowChanged, this, &SolutionsController::showBlowSolutions);
-  connect(document, &ProjectDocument::signalsChanged, this, [this] { showCurrent(m_panel->currentRow()); });
+  // New markers come with the solutions' new MQ (solutionsChanged), which shows them again.
   connect(document, &ProjectDocument::solutionsChanged, this, [this](int index) {
     if (!m_updating && index == m_shown) showBlowSolutions(index);
   });

@@ -17,6 +17,9 @@
 #include <qwt_text.h>
 #include <QAction>
 #include <QApplication>
+#include <QAbstractSpinBox>
+#include <QElapsedTimer>
+#include <QLineEdit>
 #include <QImage>
 #include <QKeyEvent>
 #include <QLabel>
@@ -165,6 +168,34 @@ TEST(ResistanceEditor, ConsecutiveNudgesOfOneCellAreOneUndoStep) {
   stack->undo();
   stack->undo();
   EXPECT_TRUE(identical(editor->soil(), soil0));
+}
+
+// Issue #20, item 12: a click on the cell that is already current opened an editor, and "+" then typed a
+// plus sign instead of nudging.
+TEST(ResistanceEditor, AClickOnTheCurrentCellDoesNotOpenAnEditorSoPlusStillNudges) {
+  auto editor = makeEditor();
+  QTableView* table = editor->tableView();
+  const dm::SoilParameters soil0 = editor->soil();
+  const int e = 4;
+  const QModelIndex cell = editor->tableModel()->index(e, ResistanceTableModel::UltimateColumn);
+  table->setFocus();
+  table->setCurrentIndex(cell);
+  const QPointF at = table->visualRect(cell).center();
+  for (int click = 0; click < 2; ++click) {
+    sendMouse(table->viewport(), QEvent::MouseButtonPress, at, Qt::LeftButton);
+    sendMouse(table->viewport(), QEvent::MouseButtonRelease, at, Qt::NoButton);
+  }
+  // SelectedClicked would open the editor after the double-click interval.
+  QElapsedTimer wait;
+  wait.start();
+  while (wait.elapsed() < QApplication::doubleClickInterval() + 300) QCoreApplication::processEvents();
+  int editors = 0;  // an open cell editor is a visible line edit or spin box over the viewport
+  for (QWidget* w : table->viewport()->findChildren<QWidget*>())
+    if (w->isVisible() && (qobject_cast<QLineEdit*>(w) || qobject_cast<QAbstractSpinBox*>(w))) ++editors;
+  EXPECT_EQ(editors, 0) << "no editor opened by a click";
+  QKeyEvent plus(QEvent::KeyPress, Qt::Key_Plus, Qt::NoModifier, QStringLiteral("+"));
+  QCoreApplication::sendEvent(table, &plus);
+  EXPECT_EQ(editor->soil().ultimate_N(e), soil0.ultimate_N(e) * 1.05) << "+ nudged the current cell by 5 %";
 }
 
 TEST(ResistanceEditor, LockedElementIgnoresBarDragsAndMoves) {
