@@ -22,11 +22,12 @@
 #include <QTableWidgetItem>
 #include <QVBoxLayout>
 
+#include "widgets/Palette.h"
+
 namespace dm {
 
 namespace {
 
-const QColor kErrorColor(176, 0, 32);
 constexpr int kRecordLines = 5;  // visible lines of a record box
 
 //! Inputs: 7 significant digits; conversions keep the exact SI value separately (see Input::shownSi).
@@ -176,7 +177,7 @@ CalculatorForm::CalculatorForm(const QString& name, const QString& description, 
   m_errorLabel->setWordWrap(true);
   m_errorLabel->setTextInteractionFlags(Qt::TextSelectableByMouse);
   QPalette palette = m_errorLabel->palette();
-  palette.setColor(QPalette::WindowText, kErrorColor);
+  palette.setColor(QPalette::WindowText, dm::palette::kFieldError);
   m_errorLabel->setPalette(palette);
   m_errorLabel->hide();
   resultsLayout->addWidget(m_errorLabel);

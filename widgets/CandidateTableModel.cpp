@@ -9,13 +9,12 @@
 #include <QFont>
 #include <QStringList>
 
+#include "widgets/Palette.h"
 #include "widgets/ViewUnits.h"
 
 namespace dm {
 
 namespace {
-
-const QColor kChosenTint(210, 240, 210);
 
 //! Display factor (SI per display unit) and unit name of an effect parameter.
 std::pair<double, QString> displayUnit(const EffectParameter& p, const ViewUnits& u) {
@@ -119,7 +118,7 @@ QVariant CandidateTableModel::data(const QModelIndex& index, int role) const {
       }
       return {};
     case Qt::BackgroundRole:
-      return chosen ? QVariant(QBrush(kChosenTint)) : QVariant();
+      return chosen ? QVariant(QBrush(palette::kChosenRow)) : QVariant();
     case Qt::TextAlignmentRole:
       return index.column() == kEffect || index.column() == kParameters ? QVariant(Qt::AlignLeft | Qt::AlignVCenter)
                                                                         : QVariant(Qt::AlignRight | Qt::AlignVCenter);

@@ -11,6 +11,7 @@
 #include <QFont>
 
 #include "widgets/EigenSeriesData.h"
+#include "widgets/Palette.h"
 
 namespace dm {
 
@@ -21,10 +22,6 @@ const QString CorrelationView::kLower = QStringLiteral("fit-sigma");
 const QString CorrelationView::kEqual = QStringLiteral("equal");
 
 namespace {
-const QColor kPointColor(0, 80, 190);
-const QColor kFitColor(200, 30, 30);
-const QColor kBandColor(230, 120, 0);
-const QColor kEqualColor(110, 110, 110);
 
 QString number(double v, int digits) { return QString::number(v, 'f', digits); }
 }  // namespace
@@ -46,9 +43,9 @@ void CorrelationView::setData(const Eigen::Ref<const Eigen::VectorXd>& x_N,
   m_unit = unit;
   QwtPlotCurve* points = setCurve(kPoints, QStringLiteral("data (n = %1)").arg(f.n()),
                                   new EigenSeriesData(Eigen::VectorXd(x_N), Eigen::VectorXd(y_N), toDisplay, toDisplay),
-                                  QPen(kPointColor, 1.0));
+                                  QPen(palette::kBlue, 1.0));
   points->setStyle(QwtPlotCurve::NoCurve);
-  points->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(kPointColor), QPen(kPointColor), QSize(7, 7)));
+  points->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(palette::kBlue), QPen(palette::kBlue), QSize(7, 7)));
   points->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
   points->setLegendAttribute(QwtPlotCurve::LegendShowLine, false);
 
@@ -60,14 +57,14 @@ void CorrelationView::setData(const Eigen::Ref<const Eigen::VectorXd>& x_N,
     setCurve(id, title, new EigenSeriesData(Eigen::VectorXd(xs), Eigen::VectorXd(ys), toDisplay, toDisplay), pen);
   };
   // Short legend entries (the numbers are in statisticsText()), so the legend keeps to one or two rows.
-  line(kFit, QStringLiteral("fit y = m x + b (3.5)"), f.slope(), f.intercept(), QPen(kFitColor, 2.0));
+  line(kFit, QStringLiteral("fit y = m x + b (3.5)"), f.slope(), f.intercept(), QPen(palette::kRed, 2.0));
   line(kUpper, QStringLiteral("\u00b1\u03c3 lines (3.6)"), f.slope() + f.sigmaSlope(),
-       f.intercept() + f.sigmaIntercept(), QPen(kBandColor, 1.2, Qt::DashLine));
+       f.intercept() + f.sigmaIntercept(), QPen(palette::kOrange, 1.2, Qt::DashLine));
   line(kLower, QString(), f.slope() - f.sigmaSlope(), f.intercept() - f.sigmaIntercept(),
-       QPen(kBandColor, 1.2, Qt::DashLine));
+       QPen(palette::kOrange, 1.2, Qt::DashLine));
   if (QwtPlotCurve* lower = curve(kLower)) lower->setItemAttribute(QwtPlotItem::Legend, false);
   updateLegend();
-  line(kEqual, QStringLiteral("y = x"), 1.0, 0.0, QPen(kEqualColor, 1.0, Qt::DotLine));
+  line(kEqual, QStringLiteral("y = x"), 1.0, 0.0, QPen(palette::kGrey, 1.0, Qt::DotLine));
 
   // Equal scales from zero, so the 45-degree line reads as one.
   setAxisScale(QwtPlot::xBottom, 0.0, hi / unit);

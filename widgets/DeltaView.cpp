@@ -13,9 +13,10 @@
 #include <qwt_text.h>
 #include <QBrush>
 #include <QColor>
-#include <QFont>
 
 #include "widgets/EigenSeriesData.h"
+#include "widgets/Palette.h"
+#include "widgets/PlotTitle.h"
 #include "widgets/ViewUnits.h"
 
 namespace dm {
@@ -31,19 +32,6 @@ constexpr double kMsPerS = 1.0 / units::ms;
 // Time axis shown until a blow arrives: a typical record length.
 constexpr double kEmptyStart_ms = 0.0;
 constexpr double kEmptyEnd_ms = 40.0;
-const QColor kDeltaColor(20, 20, 20);
-const QColor kForceColor(0, 80, 190);
-const QColor kFreeColor(0, 150, 140);
-const QColor kReducedColor(120, 50, 160);
-const QColor kErrorColor(200, 30, 30);
-const QColor kTMaxColor(0, 130, 60);
-const QColor kTwoLColor(170, 90, 0);
-const QColor kGuideColor(120, 120, 120);
-// E1, E2, E3 window tints (light, so curves stay readable on top).
-const QColor kZoneColors[3] = {QColor(70, 130, 220), QColor(240, 150, 30), QColor(40, 170, 90)};
-// Distinct from the F (blue), F_free (teal), Delta (black), Reduced (purple) and Error (red) curves.
-const QColor kOverlayColors[] = {QColor(230, 120, 0), QColor(200, 60, 150), QColor(150, 100, 40), QColor(90, 90, 30),
-                                 QColor(0, 140, 60)};
 
 std::shared_ptr<const Eigen::VectorXd> share(Eigen::VectorXd& v) {
   return std::make_shared<const Eigen::VectorXd>(std::move(v));
@@ -70,21 +58,16 @@ void checkSizes(const Eigen::VectorXd& t, const Eigen::VectorXd& y, const char* 
 }  // namespace
 
 DeltaView::DeltaView(QWidget* parent) : PlotView(parent) {
-  QwtText title(QStringLiteral("Delta curves"));
-  QFont font = title.font();
-  font.setPointSizeF(font.pointSizeF() > 0 ? font.pointSizeF() * 1.1 : 10.0);
-  font.setBold(true);
-  title.setFont(font);
-  setTitle(title);
+  setBoldTitle(*this, QStringLiteral("Delta curves"), TitleSize::Compact);
   setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("\u0394, F"), QStringLiteral("kN"));
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
   for (int k = 0; k < 3; ++k) {
     auto* z = new QwtPlotZoneItem;  // owned by the plot
     z->setOrientation(Qt::Vertical);
-    QColor fill = kZoneColors[k];
+    QColor fill = palette::kDeltaWindows[k];
     fill.setAlpha(40);
     z->setBrush(QBrush(fill));
-    z->setPen(QPen(kZoneColors[k], 0.0, Qt::NoPen));
+    z->setPen(QPen(palette::kDeltaWindows[k], 0.0, Qt::NoPen));
     z->setItemAttribute(QwtPlotItem::AutoScale, false);
     z->setVisible(false);
     z->attach(this);
@@ -117,10 +100,10 @@ void DeltaView::setDelta(MeasuredDelta delta, const BlowSignals& blow) {
   m_blowInfo.impedance_Nspm = blow.impedance_Nspm;
   m_hasBlow = true;
 
-  setVerticalMarker(kTMax, blow.tMaxVelocity_s * kMsPerS, QStringLiteral("t_m"), kTMaxColor, false,
+  setVerticalMarker(kTMax, blow.tMaxVelocity_s * kMsPerS, QStringLiteral("t_m"), palette::kTMax, false,
                     Qt::AlignTop | Qt::AlignRight);
   setVerticalMarker(kTMaxPlus2L, (blow.tMaxVelocity_s + blow.twoLoverC()) * kMsPerS, QStringLiteral("t_m + 2L/c"),
-                    kTwoLColor, false, Qt::AlignTop | Qt::AlignRight);
+                    palette::kTwoL, false, Qt::AlignTop | Qt::AlignRight);
   rebuildCurves();
   updateGuides();
   rescale();
@@ -302,19 +285,19 @@ void DeltaView::rebuildCurves() {
   auto draw = [&](const QString& id, const QString& title, const Series& s, const QPen& pen) {
     if (s.t && s.y) setCurve(id, title, new EigenSeriesData(s.t, s.y, ms, f), pen);
   };
-  draw(QStringLiteral("F"), QStringLiteral("F"), m_force, QPen(kForceColor, 1.0));
-  draw(QStringLiteral("Ffree"), QStringLiteral("F_free (A3.18)"), m_free, QPen(kFreeColor, 1.0, Qt::DashLine));
-  draw(QStringLiteral("Delta"), QStringLiteral("\u0394 = F \u2212 F_free"), m_delta, QPen(kDeltaColor, 2.0));
+  draw(QStringLiteral("F"), QStringLiteral("F"), m_force, QPen(palette::kForce, 1.0));
+  draw(QStringLiteral("Ffree"), QStringLiteral("F_free (A3.18)"), m_free, QPen(palette::kFreeForce, 1.0, Qt::DashLine));
+  draw(QStringLiteral("Delta"), QStringLiteral("\u0394 = F \u2212 F_free"), m_delta, QPen(palette::kBlack, 2.0));
   if (m_reduced)
     draw(QStringLiteral("Reduced"), QStringLiteral("Reduced \u0394 (A3.65)"), *m_reduced,
-         QPen(kReducedColor, 1.5, Qt::DashDotLine));
+         QPen(palette::kPurple, 1.5, Qt::DashDotLine));
   if (m_error)
     draw(QStringLiteral("Error"), QStringLiteral("Error \u0394 = F measured \u2212 F computed"), *m_error,
-         QPen(kErrorColor, 1.5));
+         QPen(palette::kRed, 1.5));
   std::size_t k = 0;
   for (const auto& [e, s] : m_overlays)
     draw(kOverlayPrefix + QString::number(e), QStringLiteral("Resistance \u0394, element %1").arg(e + 1), s,
-         QPen(kOverlayColors[k++ % std::size(kOverlayColors)], 1.2, Qt::DotLine));
+         QPen(palette::kOverlays[k++ % std::size(palette::kOverlays)], 1.2, Qt::DotLine));
 }
 
 void DeltaView::updateGuides() {
@@ -328,7 +311,7 @@ void DeltaView::updateGuides() {
     // Guides can be a millimetre apart: the element numbers sit at the bottom, clear of the
     // t_m / 2L/c labels at the top.
     const QString id = kGuidePrefix + QString::number(k++);
-    setVerticalMarker(id, *ti * kMsPerS, QString::number(i + 1), kGuideColor, false, Qt::AlignBottom | Qt::AlignRight);
+    setVerticalMarker(id, *ti * kMsPerS, QString::number(i + 1), palette::kGuide, false, Qt::AlignBottom | Qt::AlignRight);
   }
 }
 
@@ -345,17 +328,17 @@ void DeltaView::updateWindowText() {
     html += QStringLiteral(
                 "<tr><td><span style='color:%1'>\u25a0</span> E%2 (%3)</td><td align='right'>&nbsp;%4</td>"
                 "<td>&nbsp;|&nbsp;CR%2 = %5</td><td style='color:%6'>&nbsp;%7</td></tr>")
-                .arg(kZoneColors[k].name())
+                .arg(palette::kDeltaWindows[k].name())
                 .arg(k + 1)
                 .arg(QString::fromUtf8(spans[k]), u.forceText(e[k]), u.forceText(cr[k]),
-                     met ? QStringLiteral("#008000") : QStringLiteral("#c00000"),
+                     (met ? palette::kCriterionMet : palette::kCriterionNotMet).name(),
                      met ? QStringLiteral("\u2713") : QStringLiteral("\u2717"));
   }
   html += QStringLiteral("</table>");
   QwtText text(html, QwtText::RichText);
   text.setRenderFlags(Qt::AlignRight | Qt::AlignBottom);
-  text.setBackgroundBrush(QBrush(QColor(255, 255, 255, 220)));
-  text.setBorderPen(QPen(QColor(160, 160, 160)));
+  text.setBackgroundBrush(QBrush(palette::kBoxUnderlay));
+  text.setBorderPen(QPen(palette::kSilver));
   m_windowText->setText(text);
   m_windowText->setVisible(true);
 }

@@ -23,6 +23,7 @@
 #include "widgets/DiagnoseRunner.h"
 #include "widgets/EigenSeriesData.h"
 #include "widgets/GapSummaryTable.h"
+#include "widgets/Palette.h"
 #include "widgets/PlotTitle.h"
 #include "widgets/PlotView.h"
 #include "widgets/ViewUnits.h"
@@ -32,12 +33,6 @@ namespace dm {
 
 namespace {
 
-const QColor kMeasured(20, 20, 20);
-const QColor kBaseline(200, 30, 30);
-const QColor kFinal(0, 80, 190);
-const QColor kThreshold(120, 120, 120);
-const QColor kTMax(0, 130, 60);
-const QColor kTwoL(170, 90, 0);
 constexpr int kProgressSteps = 1000;
 
 using Shared = std::shared_ptr<const Eigen::VectorXd>;
@@ -51,15 +46,15 @@ Shared member(const std::shared_ptr<const Diagnosis>& d, const Eigen::VectorXd D
 QColor regionColor(WindowRegion region) {
   switch (region) {
     case WindowRegion::Signals:
-      return {130, 60, 170};
+      return palette::kRegionSignals;
     case WindowRegion::Skin:
-      return {40, 110, 220};
+      return palette::kRegionSkin;
     case WindowRegion::Toe:
-      return {235, 140, 20};
+      return palette::kRegionToe;
     case WindowRegion::Unloading:
-      return {30, 160, 90};
+      return palette::kRegionUnloading;
   }
-  return {120, 120, 120};
+  return palette::kGuide;
 }
 
 QGroupBox* group(const QString& title, QWidget* content, QWidget* parent) {
@@ -274,36 +269,36 @@ void DoctorView::rebuildPlots() {
   const QString effects =
       names.isEmpty() ? tr("no effect added") : tr("with %1").arg(names.join(QStringLiteral(" + ")));
   m_overlay->setCurve(QStringLiteral("measured"), tr("F measured"),
-                      new EigenSeriesData(t, member(d, &Diagnosis::measuredForce), ms, f), QPen(kMeasured, 2.0));
+                      new EigenSeriesData(t, member(d, &Diagnosis::measuredForce), ms, f), QPen(palette::kBlack, 2.0));
   m_overlay->setCurve(
       QStringLiteral("baseline"), tr("F computed, base model (MQ %1)").arg(d->baselineQuality(), 0, 'f', 4),
-      new EigenSeriesData(t, member(d, &Diagnosis::baselineForce), ms, f), QPen(kBaseline, 1.4, Qt::DashLine));
+      new EigenSeriesData(t, member(d, &Diagnosis::baselineForce), ms, f), QPen(palette::kRed, 1.4, Qt::DashLine));
   m_overlay->setCurve(QStringLiteral("final"),
                       tr("F computed, %1 (MQ %2)").arg(effects).arg(d->finalQuality(), 0, 'f', 4),
-                      new EigenSeriesData(t, member(d, &Diagnosis::finalForce), ms, f), QPen(kFinal, 1.4));
+                      new EigenSeriesData(t, member(d, &Diagnosis::finalForce), ms, f), QPen(palette::kForce, 1.4));
   if (d->measuredForce.size() == d->t.size() && d->baselineForce.size() == d->t.size() &&
       d->finalForce.size() == d->t.size()) {
     m_residual->setCurve(QStringLiteral("before"), tr("before (base model)"),
                          new EigenSeriesData(d->t, d->measuredForce - d->baselineForce, ms, f),
-                         QPen(kBaseline, 1.4, Qt::DashLine));
+                         QPen(palette::kRed, 1.4, Qt::DashLine));
     m_residual->setCurve(QStringLiteral("after"), tr("after (%1)").arg(effects),
-                         new EigenSeriesData(d->t, d->measuredForce - d->finalForce, ms, f), QPen(kFinal, 1.4));
+                         new EigenSeriesData(d->t, d->measuredForce - d->finalForce, ms, f), QPen(palette::kForce, 1.4));
   }
-  m_residual->setHorizontalMarker(QStringLiteral("zero"), 0.0, QString(), kThreshold);
+  m_residual->setHorizontalMarker(QStringLiteral("zero"), 0.0, QString(), palette::kGuide);
   if (d->noiseLevel_N > 0.0) {
     // The threshold applies to the smoothed Error Delta curve; the raw residual may cross it in noise.
     m_residual->setHorizontalMarker(QStringLiteral("+threshold"), d->noiseLevel_N / u.force,
-                                    tr("+threshold %1").arg(u.forceText(d->noiseLevel_N)), kThreshold,
+                                    tr("+threshold %1").arg(u.forceText(d->noiseLevel_N)), palette::kGuide,
                                     Qt::AlignTop | Qt::AlignRight);
     m_residual->setHorizontalMarker(QStringLiteral("-threshold"), -d->noiseLevel_N / u.force, tr("\u2212threshold"),
-                                    kThreshold, Qt::AlignBottom | Qt::AlignRight);
+                                    palette::kGuide, Qt::AlignBottom | Qt::AlignRight);
   }
   if (m_hasBlow) {
     for (PlotView* p : {m_overlay, m_residual}) {
-      p->setVerticalMarker(QStringLiteral("t_m"), m_blow.tMaxVelocity_s / units::ms, QStringLiteral("t_m"), kTMax,
+      p->setVerticalMarker(QStringLiteral("t_m"), m_blow.tMaxVelocity_s / units::ms, QStringLiteral("t_m"), palette::kTMax,
                            false, Qt::AlignBottom | Qt::AlignRight);
       p->setVerticalMarker(QStringLiteral("t_m+2L/c"), (m_blow.tMaxVelocity_s + m_blow.twoLoverC()) / units::ms,
-                           QStringLiteral("t_m + 2L/c"), kTwoL, false, Qt::AlignBottom | Qt::AlignRight);
+                           QStringLiteral("t_m + 2L/c"), palette::kTwoL, false, Qt::AlignBottom | Qt::AlignRight);
     }
   }
   for (std::size_t w = 0; w < d->windows.size(); ++w) {

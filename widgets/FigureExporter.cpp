@@ -16,6 +16,8 @@
 #include <QSaveFile>
 #include <QSvgGenerator>
 
+#include "widgets/Palette.h"
+
 namespace dm {
 
 namespace {
@@ -77,7 +79,7 @@ FigureExporter::Status FigureExporter::render(QwtPlot* plot, const QString& path
       const int dotsPerMeter = static_cast<int>(std::lround(dpi / kMmPerInch * 1000.0));
       image.setDotsPerMeterX(dotsPerMeter);
       image.setDotsPerMeterY(dotsPerMeter);
-      image.fill(Qt::white);
+      image.fill(palette::kCanvas);
       QPainter painter(&image);
       renderer.render(plot, &painter, pageRect);
       painter.end();

@@ -6,6 +6,8 @@
 #include <QColor>
 #include <QFont>
 
+#include "widgets/Palette.h"
+
 namespace dm {
 
 ImportPreviewModel::ImportPreviewModel(QObject* parent) : QAbstractTableModel(parent) {}
@@ -56,7 +58,7 @@ int ImportPreviewModel::columnCount(const QModelIndex& parent) const { return pa
 QVariant ImportPreviewModel::data(const QModelIndex& index, int role) const {
   if (!index.isValid()) return {};
   if (role == Qt::DisplayRole) return cell(index.row(), index.column());
-  if (role == Qt::ForegroundRole && index.row() < m_skip) return QBrush(QColor(150, 150, 150));
+  if (role == Qt::ForegroundRole && index.row() < m_skip) return QBrush(palette::kBound);
   if (role == Qt::FontRole && m_header && index.row() == m_skip) {
     QFont f;
     f.setBold(true);

@@ -8,9 +8,16 @@ class QwtPlot;
 
 namespace dm {
 
-//! Sets a bold title on \p plot in the font of QwtPlot's title label (its family and size), so the layout
-//! reserves the height the title is drawn with. A QwtText in its default font was measured in the
-//! application font but drawn in the label's larger one, and was cut on Qt 6.
-void setBoldTitle(QwtPlot& plot, const QString& title);
+//! How large setBoldTitle() draws a title.
+enum class TitleSize {
+  Label,   //!< the font of QwtPlot's title label (figures, match, doctor and run monitor views)
+  Compact  //!< 1.1 x the application font, for the main window's stacked trace and Delta views
+};
+
+//! Sets a bold title on \p plot. TitleSize::Label takes the font of QwtPlot's title label (its family and
+//! size), so the layout reserves the height the title is drawn with: a QwtText in its default font was
+//! measured in the application font but drawn in the label's larger one, and was cut on Qt 6.
+//! TitleSize::Compact sets the size explicitly (1.1 x the application font), so it is measured as drawn too.
+void setBoldTitle(QwtPlot& plot, const QString& title, TitleSize size = TitleSize::Label);
 
 }  // namespace dm

@@ -1,7 +1,5 @@
 #include "widgets/PlotView.h"
 
-#include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 #include <qwt_interval.h>
@@ -19,26 +17,21 @@
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
 #include <QBrush>
-#include <QEvent>
 #include <QFont>
-#include <QMouseEvent>
 #include <QPaintDevice>
 
 #include "widgets/EigenSeriesData.h"
-#include "widgets/EventPosition.h"
+#include "widgets/Palette.h"
 
 namespace dm {
 
 namespace {
 
-//! How close (pixels) the cursor must be to a marker line to grab it.
-constexpr double kPickDistance_px = 6.0;
-
 //! Label text that stays readable on top of curves and grid.
 QwtText markerText(const QString& label, const QColor& color) {
   QwtText text(label);
   text.setColor(color);
-  text.setBackgroundBrush(QBrush(QColor(255, 255, 255, 210)));
+  text.setBackgroundBrush(QBrush(palette::kLabelUnderlay));
   QFont font = text.font();
   font.setPointSizeF(font.pointSizeF() > 0 ? font.pointSizeF() * 0.9 : 8.0);
   text.setFont(font);
@@ -55,7 +48,7 @@ class ReadoutPicker final : public QwtPlotPicker {
  protected:
   QwtText trackerTextF(const QPointF& pos) const override {
     QwtText text(m_view->readoutText(pos));
-    text.setBackgroundBrush(QBrush(QColor(255, 255, 224, 230)));
+    text.setBackgroundBrush(QBrush(palette::kReadoutBackground));
     return text;
   }
 
@@ -66,11 +59,11 @@ class ReadoutPicker final : public QwtPlotPicker {
 }  // namespace
 
 PlotView::PlotView(QWidget* parent) : QwtPlot(parent) {
-  setCanvasBackground(QBrush(Qt::white));
+  setCanvasBackground(QBrush(palette::kCanvas));
   setAutoReplot(false);
 
   auto* grid = new QwtPlotGrid;  // owned by the plot once attached
-  grid->setMajorPen(QColor(200, 200, 200), 0.0, Qt::DotLine);
+  grid->setMajorPen(palette::kGrid, 0.0, Qt::DotLine);
   grid->attach(this);
 
   insertLegend(new QwtLegend, QwtPlot::BottomLegend);
@@ -82,7 +75,7 @@ PlotView::PlotView(QWidget* parent) : QwtPlot(parent) {
 
   m_zoomer = new QwtPlotZoomer(canvas());
   m_zoomer->setTrackerMode(QwtPicker::AlwaysOff);
-  m_zoomer->setRubberBandPen(QPen(QColor(30, 30, 160), 1.0, Qt::DashLine));
+  m_zoomer->setRubberBandPen(QPen(palette::kRubberBand, 1.0, Qt::DashLine));
   // Middle button belongs to the panner; Ctrl + right click steps back one zoom level,
   // Ctrl + Shift + right click forward again.
   m_zoomer->setMousePattern(QwtEventPattern::MouseSelect3, Qt::RightButton, Qt::ControlModifier);
@@ -96,9 +89,21 @@ PlotView::PlotView(QWidget* parent) : QwtPlot(parent) {
   connect(m_picker, qOverload<const QPointF&>(&QwtPlotPicker::moved), this,
           [this](const QPointF& p) { Q_EMIT cursorMoved(p.x(), p.y()); });
 
-  // QwtPlot filtered canvas events before the pickers existed; filters run last-installed first,
-  // so re-installing puts marker dragging ahead of the zoomer's rubber band.
-  canvas()->installEventFilter(this);
+  // Created after the pickers, so that it sees the canvas events first (a press on a marker is no zoom).
+  m_dragger = new MarkerDragger(this);
+  m_dragger->setHandleSource([this] { return dragHandles(); });
+  connect(m_dragger, &MarkerDragger::dragged, this, [this](const QString& id, double value) {
+    const auto it = m_markers.constFind(id);
+    if (it == m_markers.constEnd()) return;
+    const bool vertical = it->vertical;
+    setMarkerValue(id, value);
+    replot();
+    if (vertical) Q_EMIT markerMoved(id, value);
+  });
+  connect(m_dragger, &MarkerDragger::dragFinished, this, [this](const QString& id, double, double) {
+    const auto it = m_markers.constFind(id);
+    if (it != m_markers.constEnd() && it->vertical) Q_EMIT markerReleased(id, it->item->xValue());
+  });
   canvas()->setCursor(Qt::CrossCursor);
 }
 
@@ -200,7 +205,7 @@ bool PlotView::setMarkerValue(const QString& id, double value) {
 bool PlotView::setMarkerDraggable(const QString& id, bool draggable) {
   const auto it = m_markers.find(id);
   if (it == m_markers.end()) return false;
-  it->draggable = draggable && it->vertical;
+  it->draggable = draggable;
   return true;
 }
 
@@ -216,7 +221,7 @@ QStringList PlotView::markerIds() const { return m_markers.keys(); }
 void PlotView::removeMarker(const QString& id) {
   const auto it = m_markers.find(id);
   if (it == m_markers.end()) return;
-  if (m_dragging == id) m_dragging.clear();
+  m_dragger->cancel(id);
   it->item->detach();
   delete it->item;
   m_markers.erase(it);
@@ -248,66 +253,17 @@ void PlotView::renderTo(QPaintDevice& device) {
   renderer.renderTo(this, device);
 }
 
-QString PlotView::draggableMarkerAt(double canvasX) const {
-  const QwtScaleMap map = canvasMap(QwtPlot::xBottom);
-  QString best;
-  double bestDistance = kPickDistance_px;
+std::vector<MarkerDragger::Handle> PlotView::dragHandles() const {
+  std::vector<MarkerDragger::Handle> handles;
   for (auto it = m_markers.constBegin(); it != m_markers.constEnd(); ++it) {
-    if (!it->vertical || !it->draggable) continue;
-    const double d = std::fabs(map.transform(it->item->xValue()) - canvasX);
-    if (d <= bestDistance) {
-      bestDistance = d;
-      best = it.key();
-    }
+    if (!it->draggable) continue;
+    MarkerDragger::Handle h;
+    h.id = it.key();
+    h.along = it->vertical ? Qt::Horizontal : Qt::Vertical;
+    h.value = it->vertical ? it->item->xValue() : it->item->yValue();
+    handles.push_back(h);
   }
-  return best;
-}
-
-bool PlotView::eventFilter(QObject* object, QEvent* event) {
-  if (object == canvas()) {
-    switch (event->type()) {
-      case QEvent::MouseButtonPress: {
-        const auto* me = static_cast<QMouseEvent*>(event);
-        if (me->button() == Qt::LeftButton && me->modifiers() == Qt::NoModifier) {
-          const QString id = draggableMarkerAt(eventPos(me).x());
-          if (!id.isEmpty()) {
-            m_dragging = id;
-            return true;  // not a zoom rectangle
-          }
-        }
-        break;
-      }
-      case QEvent::MouseMove: {
-        const auto* me = static_cast<QMouseEvent*>(event);
-        const double px = eventPos(me).x();
-        if (!m_dragging.isEmpty()) {
-          const QwtScaleMap map = canvasMap(QwtPlot::xBottom);
-          const double lo = std::min(map.s1(), map.s2());
-          const double hi = std::max(map.s1(), map.s2());
-          const double x = std::clamp(map.invTransform(px), lo, hi);
-          m_markers[m_dragging].item->setXValue(x);
-          replot();
-          Q_EMIT markerMoved(m_dragging, x);
-          return true;
-        }
-        canvas()->setCursor(draggableMarkerAt(px).isEmpty() ? Qt::CrossCursor : Qt::SplitHCursor);
-        break;
-      }
-      case QEvent::MouseButtonRelease: {
-        const auto* me = static_cast<QMouseEvent*>(event);
-        if (!m_dragging.isEmpty() && me->button() == Qt::LeftButton) {
-          const QString id = m_dragging;
-          m_dragging.clear();
-          Q_EMIT markerReleased(id, m_markers[id].item->xValue());
-          return true;
-        }
-        break;
-      }
-      default:
-        break;
-    }
-  }
-  return QwtPlot::eventFilter(object, event);
+  return handles;
 }
 
 }  // namespace dm

@@ -3,6 +3,7 @@
 //! The one QwtPlot wrapper used by every DeltaMatch plot: zoom, pan, readout, named markers, export.
 
 #include <optional>
+#include <vector>
 
 #include <qwt_plot.h>
 #include <QColor>
@@ -10,6 +11,8 @@
 #include <QPen>
 #include <QString>
 #include <QStringList>
+
+#include "widgets/MarkerDragger.h"
 
 class QwtPlotCurve;
 class QwtPlotMarker;
@@ -28,7 +31,7 @@ class EigenSeriesData;
 //! - middle drag: pan;
 //! - a readout next to the cursor ("t = 12.3 ms, F = 456 kN") and cursorMoved();
 //! - named vertical markers that the user can drag (markerMoved() while dragging, markerReleased() at the end)
-//!   and named horizontal level markers;
+//!   and named horizontal level markers, which can be made draggable too (markerDragger() reports them);
 //! - a legend below the canvas and off-screen rendering (renderTo, exportTo).
 //! Marker and cursor values are in the plot's display units (those the curves' EigenSeriesData maps produce).
 class PlotView : public QwtPlot {
@@ -65,7 +68,8 @@ class PlotView : public QwtPlot {
   [[nodiscard]] std::optional<double> markerValue(const QString& id) const;
   //! Moves a marker programmatically (no markerMoved() signal). Returns false when the id is unknown.
   bool setMarkerValue(const QString& id, double value);
-  //! Whether the user may drag this vertical marker. Returns false when the id is unknown.
+  //! Whether the user may drag this marker (a vertical one along x, a horizontal one along y). Returns false
+  //! when the id is unknown.
   bool setMarkerDraggable(const QString& id, bool draggable);
   //! Draws a marker's label along (Qt::Vertical) or across its line. Returns false when the id is unknown.
   bool setMarkerLabelOrientation(const QString& id, Qt::Orientation orientation);
@@ -91,9 +95,12 @@ class PlotView : public QwtPlot {
   [[nodiscard]] QwtPlotPanner* panner() const { return m_panner; }
   //! The readout picker (tracks the cursor, shows readoutText()).
   [[nodiscard]] QwtPlotPicker* picker() const { return m_picker; }
+  //! The canvas's marker dragger (left button on a draggable marker); its signals carry every drag,
+  //! those of horizontal markers too.
+  [[nodiscard]] MarkerDragger* markerDragger() const { return m_dragger; }
 
  Q_SIGNALS:
-  //! A draggable vertical marker is being dragged; x in display units.
+  //! A draggable vertical marker is being dragged; x in display units (horizontal ones: markerDragger()).
   void markerMoved(const QString& id, double x);
   //! The user released a dragged marker at x.
   void markerReleased(const QString& id, double x);
@@ -101,8 +108,9 @@ class PlotView : public QwtPlot {
   void cursorMoved(double x, double y);
 
  protected:
-  //! Marker dragging on the canvas; everything else goes to QwtPlot.
-  bool eventFilter(QObject* object, QEvent* event) override;
+  //! What the marker dragger may grab: the draggable markers, sorted by id. Views with handles of their own
+  //! (ResistanceBarChart's bars) add them.
+  [[nodiscard]] virtual std::vector<MarkerDragger::Handle> dragHandles() const;
 
  private:
   struct Marker {
@@ -112,19 +120,17 @@ class PlotView : public QwtPlot {
   };
 
   QwtPlotMarker* ensureMarker(const QString& id, bool vertical);
-  //! Draggable vertical marker within the pick distance of canvas x, or an empty string.
-  [[nodiscard]] QString draggableMarkerAt(double canvasX) const;
 
   QMap<QString, QwtPlotCurve*> m_curves;
   QMap<QString, Marker> m_markers;
   QwtPlotZoomer* m_zoomer = nullptr;
   QwtPlotPanner* m_panner = nullptr;
   QwtPlotPicker* m_picker = nullptr;
+  MarkerDragger* m_dragger = nullptr;
   QString m_xName;
   QString m_xUnit;
   QString m_yName;
   QString m_yUnit;
-  QString m_dragging;  //!< id of the marker being dragged, empty when none
 };
 
 }  // namespace dm

@@ -5,26 +5,24 @@
 #include <stdexcept>
 
 #include <qwt_graphic.h>
+#include <qwt_interval.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_item.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
 #include <QBrush>
-#include <QEvent>
 #include <QFontMetricsF>
-#include <QMouseEvent>
 #include <QPainter>
 
-#include "widgets/EventPosition.h"
+#include "widgets/Palette.h"
+
 
 namespace dm {
 
 namespace {
 
 constexpr double kGrab_px = 8.0;  //!< an S0 bar can be grabbed this far past its end
-const QColor kUltimateColor(52, 101, 164);
-const QColor kDampingColor(230, 140, 30);
 
 //! Fractions of an element's depth range taken by the S0 bar (upper) and the damping bar (lower).
 constexpr double kUltimateBand[2] = {0.10, 0.55};
@@ -58,7 +56,7 @@ class ResistanceBarChart::BarsItem final : public QwtPlotItem {
   }
 
   void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap, const QRectF&) const override {
-    const QColor color = m_ultimate ? kUltimateColor : kDampingColor;
+    const QColor color = m_ultimate ? palette::kUltimate : palette::kDamping;
     QFont font = painter->font();
     font.setPointSizeF(std::max(7.0, font.pointSizeF() * 0.85));
     painter->setFont(font);
@@ -75,7 +73,7 @@ class ResistanceBarChart::BarsItem final : public QwtPlotItem {
       QString label =
           QString::number(m_chart->forceScale() * value, 'f', m_chart->unitSystem() == units::System::US ? 2 : 1);
       if (m_ultimate && b.locked) label += QStringLiteral(" (locked)");
-      painter->setPen(QPen(Qt::black));
+      painter->setPen(QPen(palette::kInk));
       const QRectF textRect(r.right() + 4.0, r.center().y() - fm.height() / 2.0, fm.horizontalAdvance(label) + 2.0,
                             fm.height());
       painter->drawText(textRect, Qt::AlignLeft | Qt::AlignVCenter, label);
@@ -83,7 +81,7 @@ class ResistanceBarChart::BarsItem final : public QwtPlotItem {
   }
 
   [[nodiscard]] QwtGraphic legendIcon(int, const QSizeF& size) const override {
-    return defaultIcon(QBrush(m_ultimate ? kUltimateColor : kDampingColor), size);
+    return defaultIcon(QBrush(m_ultimate ? palette::kUltimate : palette::kDamping), size);
   }
 
  private:
@@ -98,7 +96,40 @@ ResistanceBarChart::ResistanceBarChart(QWidget* parent) : PlotView(parent) {
   m_ultimateItem->attach(this);  // owned by the plot
   m_dampingItem->attach(this);
   setUnitSystem(units::System::SI);
-  canvas()->setMouseTracking(true);
+
+  MarkerDragger* dragger = markerDragger();
+  dragger->setTolerance(kGrab_px);
+  connect(dragger, &MarkerDragger::clicked, this, [this](const QString& id) {
+    const int e = barOf(id);
+    if (e < 0) return;
+    m_dragMoved = false;
+    Q_EMIT elementClicked(e);  // a locked bar selects its element but does not move
+  });
+  connect(dragger, &MarkerDragger::dragStarted, this, [this](const QString& id, double) {
+    const int e = barOf(id);
+    if (e < 0) return;
+    m_dragMoved = false;
+    m_dragging = e;
+    m_preview_N = m_bars[static_cast<std::size_t>(e)].ultimate_N;
+  });
+  connect(dragger, &MarkerDragger::dragged, this, [this](const QString& id, double force) {
+    if (m_dragging < 0 || barOf(id) != m_dragging) return;
+    m_preview_N = force / forceScale();
+    m_dragMoved = true;
+    replot();
+  });
+  connect(dragger, &MarkerDragger::dragFinished, this, [this](const QString& id, double, double) {
+    const int e = barOf(id);
+    if (e < 0 || e != m_dragging) return;
+    const double value = m_preview_N;
+    const bool moved = m_dragMoved;
+    m_dragging = -1;
+    replot();
+    if (moved)
+      Q_EMIT ultimateEditRequested(e, value);
+    else
+      Q_EMIT elementClicked(e);
+  });
 }
 
 ResistanceBarChart::~ResistanceBarChart() = default;
@@ -130,7 +161,10 @@ void ResistanceBarChart::setElements(const Eigen::Ref<const Eigen::VectorXd>& lo
     b.damping_N = maxDamping_N(e);
     b.locked = locked[static_cast<int>(e)];
   }
-  if (m_dragging >= n) m_dragging = -1;
+  if (m_dragging >= n) {
+    markerDragger()->cancel(barId(m_dragging));
+    m_dragging = -1;
+  }
   if (m_selected >= n) m_selected = -1;
   rescaleAxes(sameElements);
 }
@@ -178,64 +212,37 @@ QRectF ResistanceBarChart::dampingBarRect(int e) const {
   return m_dampingItem->rect(e, canvasMap(QwtPlot::xBottom), canvasMap(QwtPlot::yLeft));
 }
 
-int ResistanceBarChart::ultimateBarAt(const QPointF& pos) const {
-  for (int e = 0; e < elementCount(); ++e) {
-    const QRectF r = ultimateBarRect(e);
-    if (pos.y() >= r.top() && pos.y() <= r.bottom() && pos.x() <= r.right() + kGrab_px) return e;
-  }
-  return -1;
+QString ResistanceBarChart::barId(int e) { return QStringLiteral("S0 bar %1").arg(e); }
+
+int ResistanceBarChart::barOf(const QString& id) const {
+  static const QString prefix = QStringLiteral("S0 bar ");
+  if (!id.startsWith(prefix)) return -1;
+  bool ok = false;
+  const int e = id.mid(prefix.size()).toInt(&ok);
+  return ok && e >= 0 && e < elementCount() ? e : -1;
 }
 
-bool ResistanceBarChart::eventFilter(QObject* object, QEvent* event) {
-  if (object != canvas()) return PlotView::eventFilter(object, event);
-  switch (event->type()) {
-    case QEvent::MouseButtonPress: {
-      const auto* me = static_cast<QMouseEvent*>(event);
-      if (me->button() != Qt::LeftButton || me->modifiers() != Qt::NoModifier) break;
-      const int e = ultimateBarAt(eventPos(me));
-      if (e < 0) break;
-      m_dragMoved = false;
-      if (m_bars[static_cast<std::size_t>(e)].locked) {
-        Q_EMIT elementClicked(e);  // a locked bar selects its element but does not move
-        return true;
-      }
-      m_dragging = e;
-      m_preview_N = m_bars[static_cast<std::size_t>(e)].ultimate_N;
-      return true;  // not a zoom rectangle
-    }
-    case QEvent::MouseMove: {
-      const auto* me = static_cast<QMouseEvent*>(event);
-      if (m_dragging >= 0) {
-        const QwtScaleMap map = canvasMap(QwtPlot::xBottom);
-        const double x = std::clamp(map.invTransform(eventPos(me).x()), 0.0, m_forceMax);
-        m_preview_N = x / forceScale();
-        m_dragMoved = true;
-        replot();
-        return true;
-      }
-      // PlotView sets its own cursor first; over an S0 bar it becomes the drag cursor.
-      const bool handled = PlotView::eventFilter(object, event);
-      if (ultimateBarAt(eventPos(me)) >= 0) canvas()->setCursor(Qt::SizeHorCursor);
-      return handled;
-    }
-    case QEvent::MouseButtonRelease: {
-      const auto* me = static_cast<QMouseEvent*>(event);
-      if (m_dragging < 0 || me->button() != Qt::LeftButton) break;
-      const int e = m_dragging;
-      const double value = m_preview_N;
-      const bool moved = m_dragMoved;
-      m_dragging = -1;
-      replot();
-      if (moved)
-        Q_EMIT ultimateEditRequested(e, value);
-      else
-        Q_EMIT elementClicked(e);
-      return true;
-    }
-    default:
-      break;
+std::vector<MarkerDragger::Handle> ResistanceBarChart::dragHandles() const {
+  std::vector<MarkerDragger::Handle> handles = PlotView::dragHandles();
+  const double ds = depthScale();
+  for (int e = 0; e < elementCount(); ++e) {
+    const Bar& b = m_bars[static_cast<std::size_t>(e)];
+    MarkerDragger::Handle h;
+    h.id = barId(e);
+    h.along = Qt::Horizontal;
+    h.value = forceScale() * ultimateShown(e);
+    // The band BarsItem::rect draws the bar in, in depth display units.
+    const double d0 = ds * (b.top_m + kUltimateBand[0] * (b.bottom_m - b.top_m));
+    const double d1 = ds * (b.top_m + kUltimateBand[1] * (b.bottom_m - b.top_m));
+    h.across = QwtInterval(std::min(d0, d1), std::max(d0, d1));
+    h.origin = 0.0;
+    h.fixed = b.locked;
+    h.limits = QwtInterval(0.0, m_forceMax);
+    handles.push_back(h);
   }
-  return PlotView::eventFilter(object, event);
+  return handles;
 }
+
+int ResistanceBarChart::ultimateBarAt(const QPointF& pos) const { return barOf(markerDragger()->handleAt(pos)); }
 
 }  // namespace dm

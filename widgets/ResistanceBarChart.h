@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <QRectF>
+#include <QString>
 #include <QVector>
 
 #include "units/Units.h"
@@ -60,8 +61,8 @@ class ResistanceBarChart : public PlotView {
   void elementClicked(int e);
 
  protected:
-  //! S0 bar dragging on the canvas; everything else goes to PlotView.
-  bool eventFilter(QObject* object, QEvent* event) override;
+  //! PlotView's handles and the S0 bars (locked ones fixed), for the marker dragger.
+  [[nodiscard]] std::vector<MarkerDragger::Handle> dragHandles() const override;
 
  private:
   class BarsItem;
@@ -74,6 +75,9 @@ class ResistanceBarChart : public PlotView {
   };
 
   void rescaleAxes(bool keepForceScale);
+  //! The dragger's id of element \p e's S0 bar, and back (-1 for other ids).
+  [[nodiscard]] static QString barId(int e);
+  [[nodiscard]] int barOf(const QString& id) const;
   [[nodiscard]] double ultimateShown(int e) const;  //!< N, the drag preview for the dragged bar
 
   std::vector<Bar> m_bars;

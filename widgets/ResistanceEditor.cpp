@@ -21,6 +21,7 @@
 
 #include "widgets/EffectsPanel.h"
 #include "widgets/InspectionSession.h"
+#include "widgets/Palette.h"
 #include "widgets/ResistanceBarChart.h"
 
 namespace dm {
@@ -299,7 +300,7 @@ void ResistanceEditor::refreshResults() {
                         .arg(force(e[i], 1), unit)
                         .arg(i + 1)
                         .arg(ok ? QStringLiteral("\u2264") : QStringLiteral(">"), force(cr[i], 1),
-                             ok ? QStringLiteral("#2e7d32") : QStringLiteral("#c62828"),
+                             (ok ? palette::kEditorMet : palette::kEditorNotMet).name(),
                              ok ? tr("met") : tr("not met")));
   }
   m_capacity->setText(QStringLiteral("<b>%1 %4</b> = %2 + %3 %4")

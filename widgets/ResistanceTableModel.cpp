@@ -5,6 +5,8 @@
 #include <QBrush>
 #include <QColor>
 
+#include "widgets/Palette.h"
+
 namespace dm {
 
 namespace {
@@ -130,7 +132,7 @@ QVariant ResistanceTableModel::data(const QModelIndex& idx, int role) const {
     if (role == Qt::ToolTipRole) return tr("Locked elements are not changed by bar drags or moves of resistance");
     return {};
   }
-  if (role == Qt::BackgroundRole && m_session->isLocked(row)) return QBrush(QColor(232, 232, 232));
+  if (role == Qt::BackgroundRole && m_session->isLocked(row)) return QBrush(palette::kLockedRow);
   if (role == Qt::TextAlignmentRole) return int(Qt::AlignRight | Qt::AlignVCenter);
   if (role == kSIRole) {
     const SoilParameters& s = m_session->soil();

@@ -32,8 +32,6 @@ using palette::kBlue;
 using palette::kGrey;
 using palette::kRed;
 
-const QColor kCriteria[3] = {QColor(70, 130, 220), QColor(230, 120, 0), QColor(0, 140, 60)};
-
 QString distributionName(int d) {
   switch (d) {
     case 1:
@@ -282,14 +280,14 @@ void RunMonitorView::drawHistory() {
     for (int k = 0; k < 3; ++k) {
       QwtPlotCurve* c =
           m_criteriaPlot->setCurve(QStringLiteral("E%1").arg(k + 1), QStringLiteral("|E%1|").arg(k + 1),
-                                   new EigenSeriesData(x, toVector(*ys[k]), {}, u.forceMap()), QPen(kCriteria[k], 1.5));
+                                   new EigenSeriesData(x, toVector(*ys[k]), {}, u.forceMap()), QPen(palette::kCriteria[k], 1.5));
       if (c->symbol() == nullptr)
-        c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(kCriteria[k]), QPen(kCriteria[k]), QSize(5, 5)));
+        c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(palette::kCriteria[k]), QPen(palette::kCriteria[k]), QSize(5, 5)));
     }
     const double cr[3] = {m_lastQuality.cr1, m_lastQuality.cr2, m_lastQuality.cr3};
     for (int k = 0; k < 3; ++k)
       m_criteriaPlot->setHorizontalMarker(QStringLiteral("CR%1").arg(k + 1), cr[k] / u.force,
-                                          QStringLiteral("CR%1").arg(k + 1), kCriteria[k],
+                                          QStringLiteral("CR%1").arg(k + 1), palette::kCriteria[k],
                                           Qt::AlignTop | Qt::AlignLeft);
   }
   m_criteriaPlot->rescale();

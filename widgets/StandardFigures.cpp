@@ -30,11 +30,6 @@ using palette::kGrey;
 using palette::kOrange;
 using palette::kPurple;
 using palette::kRed;
-using palette::kTeal;
-
-const QColor kCycleColors[] = {
-    QColor(160, 160, 160), kOrange,           kPurple, kTeal, kGreen, kBlue, QColor(150, 100, 40),
-    QColor(200, 60, 150),  QColor(90, 90, 30)};
 
 //! Display units of the figures.
 struct Units {
@@ -171,7 +166,7 @@ std::unique_ptr<PlotView> errorDeltaFigure(const BlowReportData& d, const Units&
   MatchQuality q;
   for (const ThesisSnapshot& s : r.cycles) {
     if (s.distribution != 1) continue;
-    const QColor c = kCycleColors[static_cast<std::size_t>(shown) % std::size(kCycleColors)];
+    const QColor c = palette::kFigureCycle[static_cast<std::size_t>(shown) % std::size(palette::kFigureCycle)];
     line(*p, QStringLiteral("cycle %1").arg(s.cycle),
          QStringLiteral("cycle %1: E1 %2, E2 %3, E3 %4 %5")
              .arg(s.cycle)

@@ -8,6 +8,7 @@
 #include <QColor>
 
 #include "widgets/EigenSeriesData.h"
+#include "widgets/Palette.h"
 
 namespace dm {
 
@@ -18,14 +19,6 @@ const QString StaticView::kLowerBound = QStringLiteral("(3.4) lower");
 const QString StaticView::kUpperBound = QStringLiteral("(3.4) upper");
 const QString StaticView::kRd = QStringLiteral("R_d");
 const QString StaticView::kRo = QStringLiteral("R_o");
-
-namespace {
-const QColor kPredictedColor(200, 30, 30);
-const QColor kLoadTestColor(0, 80, 190);
-const QColor kDisplacementColor(0, 130, 60);
-const QColor kBoundColor(150, 150, 150);
-const QColor kRdColor(0, 80, 190);
-}  // namespace
 
 StaticView::StaticView(QWidget* parent) : PlotView(parent) {
   setTitle(QStringLiteral("Load\u2013penetration"));
@@ -92,30 +85,30 @@ void StaticView::redraw() {
     load(c.rows()) = m_predicted->ultimate_N;
     disp(c.rows()) = end;
     setCurve(kPredicted, QStringLiteral("predicted static test (App. A2)"),
-             new EigenSeriesData(std::move(load), std::move(disp), toForce, toLength), QPen(kPredictedColor, 2.0));
+             new EigenSeriesData(std::move(load), std::move(disp), toForce, toLength), QPen(palette::kRed, 2.0));
     setVerticalMarker(
         kRo, m_predicted->ultimate_N / force,
         QStringLiteral("R_o = %1 %2").arg(QString::number(m_predicted->ultimate_N / force, 'f', 0), forceName),
-        kPredictedColor, false, Qt::AlignBottom | Qt::AlignLeft);
+        palette::kRed, false, Qt::AlignBottom | Qt::AlignLeft);
   }
   if (m_loadTest)
     setCurve(kLoadTest, QStringLiteral("field load test"),
              new EigenSeriesData(m_loadTest->load_N, m_loadTest->displacement_m, toForce, toLength),
-             QPen(kLoadTestColor, 1.5));
+             QPen(palette::kForce, 1.5));
   if (m_correlation) {
     const CorrelationResult& r = *m_correlation;
     setHorizontalMarker(kMaxDisplacement, r.maxDynamicDisplacement_m / length,
                         QStringLiteral("max d_A = %1 %2")
                             .arg(QString::number(r.maxDynamicDisplacement_m / length, 'f', us ? 3 : 1), lengthName),
-                        kDisplacementColor, Qt::AlignBottom | Qt::AlignRight);
-    setHorizontalMarker(kLowerBound, r.lowerDisplacement_m / length, QStringLiteral("(3.4) lower"), kBoundColor,
+                        palette::kDarkGreen, Qt::AlignBottom | Qt::AlignRight);
+    setHorizontalMarker(kLowerBound, r.lowerDisplacement_m / length, QStringLiteral("(3.4) lower"), palette::kBound,
                         Qt::AlignTop | Qt::AlignRight);
-    setHorizontalMarker(kUpperBound, r.upperDisplacement_m / length, QStringLiteral("(3.4) upper"), kBoundColor,
+    setHorizontalMarker(kUpperBound, r.upperDisplacement_m / length, QStringLiteral("(3.4) upper"), palette::kBound,
                         Qt::AlignBottom | Qt::AlignRight);
     if (r.rd_N)
       setVerticalMarker(kRd, *r.rd_N / force,
                         QStringLiteral("R_d = %1 %2").arg(QString::number(*r.rd_N / force, 'f', 0), forceName),
-                        kRdColor, false, Qt::AlignTop | Qt::AlignLeft);
+                        palette::kBlue, false, Qt::AlignTop | Qt::AlignLeft);
   }
   rescale();
 }

@@ -10,18 +10,13 @@
 #include <qwt_legend_data.h>
 #include <qwt_legend_label.h>
 #include <qwt_plot_curve.h>
-#include <qwt_scale_map.h>
-#include <qwt_text.h>
 #include <QColor>
-#include <QEvent>
-#include <QFont>
-#include <QMouseEvent>
 
 #include "record/TravellingWaves.h"
 #include "units/Units.h"
 #include "widgets/EigenSeriesData.h"
-#include "widgets/EventPosition.h"
 #include "widgets/Palette.h"
+#include "widgets/PlotTitle.h"
 #include "widgets/ViewUnits.h"
 #include "widgets/WindowZoneItem.h"
 
@@ -39,35 +34,17 @@ constexpr double kMsPerS = 1.0 / units::ms;
 // Time axis shown until a blow arrives: a typical record length.
 constexpr double kEmptyStart_ms = -5.0;
 constexpr double kEmptyEnd_ms = 40.0;
-constexpr double kPickPixels = 6.0;  // the S_p level can be grabbed this close
 const QString kForceCurve = QStringLiteral("F");
 const QString kZvCurve = QStringLiteral("Zv");
 const QString kWaveDownCurve = QStringLiteral("WD");
 const QString kWaveUpCurve = QStringLiteral("WU");
 const QString kRawForceCurve = QStringLiteral("Fraw");
 
-const QColor kForceColor(0, 80, 190);
-const QColor kZvColor(200, 40, 40);
-const QColor kRawForceColor(110, 150, 220);
-const QColor kImpactColor(60, 60, 60);
-const QColor kTMaxColor(0, 130, 60);
-const QColor kTwoLColor(170, 90, 0);
-const QColor kFourLColor(120, 40, 150);
-// Channel colours: blues and greens for forces, oranges and pinks for Z v, lighter than the averages.
-const QColor kForceChannelColors[] = {QColor(80, 160, 230), QColor(40, 170, 150), QColor(120, 120, 220),
-                                      QColor(90, 190, 90)};
-const QColor kZvChannelColors[] = {QColor(240, 140, 60), QColor(220, 90, 170), QColor(190, 160, 40),
-                                   QColor(160, 80, 60)};
 
 }  // namespace
 
 TraceView::TraceView(QWidget* parent) : PlotView(parent) {
-  QwtText title(QStringLiteral("Pile top: F and Z\u00B7v"));
-  QFont font = title.font();
-  font.setPointSizeF(font.pointSizeF() > 0 ? font.pointSizeF() * 1.1 : 10.0);
-  font.setBold(true);
-  title.setFont(font);
-  setTitle(title);
+  setBoldTitle(*this, QStringLiteral("Pile top: F and Z\u00B7v"), TitleSize::Compact);
   setAxisTitles();
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
 
@@ -95,6 +72,11 @@ TraceView::TraceView(QWidget* parent) : PlotView(parent) {
       m_tMax_s = x / xScale();
       Q_EMIT tMaxVelocityMoved(m_tMax_s);
     }
+  });
+  // The S_p level is a horizontal marker: PlotView moves it, and its drop is reported here.
+  connect(markerDragger(), &MarkerDragger::dragFinished, this, [this](const QString& id, double, double) {
+    if (id == kPrecompression)
+      Q_EMIT precompressionMoved(markerValue(kPrecompression).value_or(0.0) * ViewUnits(m_system).force);
   });
 }
 
@@ -137,8 +119,8 @@ void TraceView::setBlow(const BlowSignals& blow) {
 
   // Labels of markers that sit close together go to different corners (impact and t_m are often
   // less than a millisecond apart).
-  setVerticalMarker(kImpact, 0.0, QStringLiteral("impact"), kImpactColor, true, Qt::AlignBottom | Qt::AlignLeft);
-  setVerticalMarker(kTMax, displayX(m_tMax_s), QStringLiteral("t_m"), kTMaxColor, true, Qt::AlignTop | Qt::AlignRight);
+  setVerticalMarker(kImpact, 0.0, QStringLiteral("impact"), palette::kImpact, true, Qt::AlignBottom | Qt::AlignLeft);
+  setVerticalMarker(kTMax, displayX(m_tMax_s), QStringLiteral("t_m"), palette::kTMax, true, Qt::AlignTop | Qt::AlignRight);
   updateDerivedMarkers(displayX(m_tMax_s));
   updateRawForce();
   updateWaves();
@@ -294,9 +276,9 @@ void TraceView::setTMaxVelocity(double t_s) {
 
 void TraceView::updateDerivedMarkers(double tMax_x) {
   const double twoL = displayX(2.0 * m_travelTime_s);
-  setVerticalMarker(kTMaxPlus2L, tMax_x + twoL, QStringLiteral("t_m + 2L/c"), kTwoLColor, false,
+  setVerticalMarker(kTMaxPlus2L, tMax_x + twoL, QStringLiteral("t_m + 2L/c"), palette::kTwoL, false,
                     Qt::AlignTop | Qt::AlignRight);
-  setVerticalMarker(kTMaxPlus4L, tMax_x + 2.0 * twoL, QStringLiteral("t_m + 4L/c"), kFourLColor, false,
+  setVerticalMarker(kTMaxPlus4L, tMax_x + 2.0 * twoL, QStringLiteral("t_m + 4L/c"), palette::kFourL, false,
                     Qt::AlignTop | Qt::AlignRight);
 }
 
@@ -333,10 +315,10 @@ void TraceView::drawCurves() {
   const double toDisplay = 1.0 / ViewUnits(m_system).force;
   const bool channels = !m_channelIds.isEmpty();
   setCurve(kForceCurve, channels ? QStringLiteral("F (average)") : QStringLiteral("F"),
-           new EigenSeriesData(m_t, m_force, {xScale(), 0.0}, {toDisplay, 0.0}), QPen(kForceColor, 1.6));
+           new EigenSeriesData(m_t, m_force, {xScale(), 0.0}, {toDisplay, 0.0}), QPen(palette::kForce, 1.6));
   setCurve(kZvCurve, channels ? QStringLiteral("Z\u00B7v (average)") : QStringLiteral("Z\u00B7v"),
            new EigenSeriesData(m_t, m_velocity, {xScale(), 0.0}, {m_impedance_Nspm * toDisplay, 0.0}),
-           QPen(kZvColor, 1.6));
+           QPen(palette::kZv, 1.6));
 }
 
 void TraceView::drawChannels() {
@@ -355,10 +337,10 @@ void TraceView::drawChannels() {
   };
   for (std::size_t k = 0; k < m_channelForce.size(); ++k)
     add(QStringLiteral("F%1").arg(k + 1), QStringLiteral("F%1").arg(k + 1), m_channelForce[k], toDisplay,
-        kForceChannelColors[k % 4], used(m_forceUsed, k));
+        palette::kForceChannels[k % 4], used(m_forceUsed, k));
   for (std::size_t k = 0; k < m_channelVelocity.size(); ++k)
     add(QStringLiteral("Zv%1").arg(k + 1), QStringLiteral("Z\u00B7v (%1%2)").arg(motion).arg(k + 1),
-        m_channelVelocity[k], m_impedance_Nspm * toDisplay, kZvChannelColors[k % 4], used(m_motionUsed, k));
+        m_channelVelocity[k], m_impedance_Nspm * toDisplay, palette::kZvChannels[k % 4], used(m_motionUsed, k));
 }
 
 void TraceView::updateRawForce() {
@@ -368,10 +350,11 @@ void TraceView::updateRawForce() {
     // Raw force = dynamic force + S_p (App. B), shifted at sample time instead of copied.
     setCurve(kRawForceCurve, QStringLiteral("F + S_p (measured)"),
              new EigenSeriesData(m_t, m_force, {xScale(), 0.0}, {toDisplay, m_precompression_N * toDisplay}),
-             QPen(kRawForceColor, 1.0, Qt::DashLine));
+             QPen(palette::kRawForce, 1.0, Qt::DashLine));
     setHorizontalMarker(kPrecompression, m_precompression_N * toDisplay,
-                        QStringLiteral("S_p = %1").arg(u.forceText(m_precompression_N)), kRawForceColor,
+                        QStringLiteral("S_p = %1").arg(u.forceText(m_precompression_N)), palette::kRawForce,
                         Qt::AlignBottom | Qt::AlignLeft);
+    setMarkerDraggable(kPrecompression, true);
   } else {
     removeCurve(kRawForceCurve);
     removeMarker(kPrecompression);
@@ -400,44 +383,6 @@ QString TraceView::cursorReadout(double x) const {
               .arg(u.forceText(interpolate(*m_force, t_s)))
               .arg(u.forceText(m_impedance_Nspm * interpolate(*m_velocity, t_s)));
   return text;
-}
-
-bool TraceView::eventFilter(QObject* object, QEvent* event) {
-  if (object == canvas() && m_showRawForce && hasMarker(kPrecompression)) {
-    const QwtScaleMap map = canvasMap(QwtPlot::yLeft);
-    const double toN = ViewUnits(m_system).force;
-    switch (event->type()) {
-      case QEvent::MouseButtonPress: {
-        const auto* me = static_cast<QMouseEvent*>(event);
-        const double py = map.transform(markerValue(kPrecompression).value_or(0.0));
-        if (me->button() == Qt::LeftButton && me->modifiers() == Qt::NoModifier &&
-            std::abs(eventPos(me).y() - py) <= kPickPixels) {
-          m_draggingLevel = true;
-          return true;
-        }
-        break;
-      }
-      case QEvent::MouseMove: {
-        if (m_draggingLevel) {
-          setMarkerValue(kPrecompression, map.invTransform(eventPos(static_cast<QMouseEvent*>(event)).y()));
-          replot();
-          return true;
-        }
-        break;
-      }
-      case QEvent::MouseButtonRelease: {
-        if (m_draggingLevel) {
-          m_draggingLevel = false;
-          Q_EMIT precompressionMoved(markerValue(kPrecompression).value_or(0.0) * toN);
-          return true;
-        }
-        break;
-      }
-      default:
-        break;
-    }
-  }
-  return PlotView::eventFilter(object, event);
 }
 
 }  // namespace dm

@@ -108,10 +108,6 @@ class TraceView : public PlotView {
   //! The user dropped the S_p level at \p precompression_N (N).
   void precompressionMoved(double precompression_N);
 
- protected:
-  //! Vertical dragging of the S_p level; everything else goes to PlotView.
-  bool eventFilter(QObject* object, QEvent* event) override;
-
  private:
   [[nodiscard]] double xScale() const;
   void updateDerivedMarkers(double tMax_x);
@@ -149,7 +145,6 @@ class TraceView : public PlotView {
   bool m_hasBlow = false;
   bool m_showRawForce = false;
   bool m_showWaves = false;
-  bool m_draggingLevel = false;
   units::System m_system = units::System::SI;
   TimeAxis m_axis = TimeAxis::Milliseconds;
 };

@@ -11,12 +11,13 @@
 #include <QPainter>
 #include <QPen>
 
+#include "widgets/Palette.h"
+
 namespace dm {
 
 namespace {
 constexpr int kFillAlpha = 45;
 constexpr double kPad = 3.0;
-const QColor kUnderlay(255, 255, 255, 210);
 }  // namespace
 
 WindowZoneItem::WindowZoneItem(const QString& tag, const QString& caption, const QColor& color)
@@ -52,7 +53,7 @@ void WindowZoneItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtS
   const QRectF tagRect(centre - 0.5 * tagMetrics.horizontalAdvance(m_tag) - kPad, top,
                        tagMetrics.horizontalAdvance(m_tag) + 2 * kPad, tagMetrics.height());
   painter->setPen(Qt::NoPen);
-  painter->setBrush(kUnderlay);
+  painter->setBrush(palette::kLabelUnderlay);
   painter->drawRect(tagRect);
   painter->setFont(tagFont);
   painter->setPen(m_color.darker(150));
@@ -64,11 +65,11 @@ void WindowZoneItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtS
     const double textWidth = captionMetrics.horizontalAdvance(m_caption) + 2 * kPad;
     const double textHeight = captionMetrics.height();
     painter->setPen(Qt::NoPen);
-    painter->setBrush(kUnderlay);
+    painter->setBrush(palette::kLabelUnderlay);
     if (textWidth <= width) {
       const QRectF r(centre - 0.5 * textWidth, top, textWidth, textHeight);
       painter->drawRect(r);
-      painter->setPen(QColor(40, 40, 40));
+      painter->setPen(palette::kTagText);
       painter->drawText(r, Qt::AlignCenter, m_caption);
     } else {
       // Too narrow on screen: write along the window, reading downwards.
@@ -76,7 +77,7 @@ void WindowZoneItem::draw(QPainter* painter, const QwtScaleMap& xMap, const QwtS
       painter->rotate(90.0);
       const QRectF r(0.0, 0.0, textWidth, textHeight);
       painter->drawRect(r);
-      painter->setPen(QColor(40, 40, 40));
+      painter->setPen(palette::kTagText);
       painter->drawText(r, Qt::AlignCenter, m_caption);
     }
   }

@@ -126,4 +126,46 @@ TEST_F(PlotViewFixture, FixedMarkersAndClicksElsewhereDoNotMove) {
   EXPECT_NE(m_view.markerValue("fixed").value(), 3.0);
 }
 
+// A horizontal level made draggable moves along y; PlotView's markerMoved / markerReleased stay for vertical
+// markers (the main window shows them as times), the dragger reports the level.
+TEST_F(PlotViewFixture, DraggableHorizontalMarkersMoveAlongYAndAreReportedByTheDragger) {
+  m_view.setHorizontalMarker("level", 1.5, "L", Qt::green);
+  EXPECT_TRUE(m_view.setMarkerDraggable("level", true));
+  int viewSignals = 0;
+  QObject::connect(&m_view, &PlotView::markerMoved, [&](const QString&, double) { ++viewSignals; });
+  QObject::connect(&m_view, &PlotView::markerReleased, [&](const QString&, double) { ++viewSignals; });
+  QString finishedId;
+  double from = 0.0;
+  double to = 0.0;
+  QObject::connect(m_view.markerDragger(), &dm::MarkerDragger::dragFinished,
+                   [&](const QString& id, double f, double t) {
+                     finishedId = id;
+                     from = f;
+                     to = t;
+                   });
+  const QwtScaleMap ymap = m_view.canvasMap(QwtPlot::yLeft);
+  const QPointF grab(m_view.canvas()->width() / 3.0, ymap.transform(1.5) + 2.0);
+  const QPointF drop(grab.x() + 40.0, ymap.transform(-2.0));
+  drag(grab, drop);
+  EXPECT_EQ(viewSignals, 0);
+  EXPECT_EQ(finishedId, QStringLiteral("level"));
+  EXPECT_DOUBLE_EQ(from, 1.5);
+  EXPECT_DOUBLE_EQ(to, ymap.invTransform(drop.y()));
+  EXPECT_DOUBLE_EQ(m_view.markerValue("level").value(), to);
+}
+
+TEST_F(PlotViewFixture, RemovingTheDraggedMarkerEndsTheDragSilently) {
+  m_view.setVerticalMarker("m", 3.0, "m", Qt::red, true);
+  int released = 0;
+  QObject::connect(&m_view, &PlotView::markerReleased, [&](const QString&, double) { ++released; });
+  mouse(QEvent::MouseButtonPress, pixelAt(3.0), Qt::LeftButton, Qt::LeftButton);
+  EXPECT_EQ(m_view.markerDragger()->draggedId(), QStringLiteral("m"));
+  m_view.removeMarker("m");
+  EXPECT_TRUE(m_view.markerDragger()->draggedId().isEmpty());
+  mouse(QEvent::MouseMove, pixelAt(6.0), Qt::NoButton, Qt::LeftButton);
+  mouse(QEvent::MouseButtonRelease, pixelAt(6.0), Qt::LeftButton, Qt::NoButton);
+  EXPECT_EQ(released, 0);
+  EXPECT_FALSE(m_view.hasMarker("m"));
+}
+
 }  // namespace
