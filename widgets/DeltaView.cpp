@@ -311,7 +311,8 @@ void DeltaView::updateGuides() {
     // Guides can be a millimetre apart: the element numbers sit at the bottom, clear of the
     // t_m / 2L/c labels at the top.
     const QString id = kGuidePrefix + QString::number(k++);
-    setVerticalMarker(id, *ti * kMsPerS, QString::number(i + 1), palette::kGuide, false, Qt::AlignBottom | Qt::AlignRight);
+    setVerticalMarker(id, *ti * kMsPerS, QString::number(i + 1), palette::kGuide, false,
+                      Qt::AlignBottom | Qt::AlignRight);
   }
 }
 

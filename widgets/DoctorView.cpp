@@ -282,7 +282,8 @@ void DoctorView::rebuildPlots() {
                          new EigenSeriesData(d->t, d->measuredForce - d->baselineForce, ms, f),
                          QPen(palette::kRed, 1.4, Qt::DashLine));
     m_residual->setCurve(QStringLiteral("after"), tr("after (%1)").arg(effects),
-                         new EigenSeriesData(d->t, d->measuredForce - d->finalForce, ms, f), QPen(palette::kForce, 1.4));
+                         new EigenSeriesData(d->t, d->measuredForce - d->finalForce, ms, f),
+                         QPen(palette::kForce, 1.4));
   }
   m_residual->setHorizontalMarker(QStringLiteral("zero"), 0.0, QString(), palette::kGuide);
   if (d->noiseLevel_N > 0.0) {
@@ -295,8 +296,8 @@ void DoctorView::rebuildPlots() {
   }
   if (m_hasBlow) {
     for (PlotView* p : {m_overlay, m_residual}) {
-      p->setVerticalMarker(QStringLiteral("t_m"), m_blow.tMaxVelocity_s / units::ms, QStringLiteral("t_m"), palette::kTMax,
-                           false, Qt::AlignBottom | Qt::AlignRight);
+      p->setVerticalMarker(QStringLiteral("t_m"), m_blow.tMaxVelocity_s / units::ms, QStringLiteral("t_m"),
+                           palette::kTMax, false, Qt::AlignBottom | Qt::AlignRight);
       p->setVerticalMarker(QStringLiteral("t_m+2L/c"), (m_blow.tMaxVelocity_s + m_blow.twoLoverC()) / units::ms,
                            QStringLiteral("t_m + 2L/c"), palette::kTwoL, false, Qt::AlignBottom | Qt::AlignRight);
     }

@@ -27,7 +27,7 @@ void MarkerDragger::setHandleSource(HandleSource source) { m_source = std::move(
 void MarkerDragger::setTolerance(double tolerance_px) {
   if (!(tolerance_px >= 0.0) || !std::isfinite(tolerance_px))
     throw std::invalid_argument("MarkerDragger::setTolerance: the tolerance must be finite and >= 0 pixels");
-  m_tolerance_px = tolerance_px;
+  m_tolerancePx = tolerance_px;
 }
 
 void MarkerDragger::setIdleCursor(Qt::CursorShape shape) { m_idleCursor = shape; }
@@ -44,7 +44,7 @@ double MarkerDragger::distance(const Handle& handle, const QPointF& pos) const {
   const double end = map.transform(handle.value);
   if (!handle.across.isValid()) {
     const double d = std::fabs(end - p);
-    return d <= m_tolerance_px ? d : -1.0;
+    return d <= m_tolerancePx ? d : -1.0;
   }
   // A bar: inside its band across, and on it or up to the tolerance past either end along.
   const QwtScaleMap acrossMap = m_plot->canvasMap(axisOf(alongX ? Qt::Vertical : Qt::Horizontal));
@@ -56,12 +56,12 @@ double MarkerDragger::distance(const Handle& handle, const QPointF& pos) const {
   const double lo = std::min(start, end);
   const double hi = std::max(start, end);
   const double d = p < lo ? lo - p : (p > hi ? p - hi : 0.0);
-  return d <= m_tolerance_px ? d : -1.0;
+  return d <= m_tolerancePx ? d : -1.0;
 }
 
 const MarkerDragger::Handle* MarkerDragger::nearest(const std::vector<Handle>& handles, const QPointF& pos) const {
   const Handle* best = nullptr;
-  double bestDistance = m_tolerance_px;
+  double bestDistance = m_tolerancePx;
   for (const Handle& h : handles) {
     const double d = distance(h, pos);
     // On a tie the later handle wins (PlotView's markers come sorted by id, as they always did).

@@ -44,14 +44,15 @@ class MarkerDragger : public QObject {
   using HandleSource = std::function<std::vector<Handle>()>;
 
   //! Installs itself on \p plot's canvas (after the pickers there, so it sees the events first), turns on the
-  //! canvas's mouse tracking (for the hover cursor) and is owned by \p plot. \p xAxis and \p yAxis are the plot's axes the handles' values refer to.
+  //! canvas's mouse tracking (for the hover cursor) and is owned by \p plot. \p xAxis and \p yAxis are the
+  //! plot's axes the handles' values refer to.
   explicit MarkerDragger(QwtPlot* plot, int xAxis = QwtPlot::xBottom, int yAxis = QwtPlot::yLeft);
 
   //! Where the handles are now; asked at each press and mouse move that is not a drag.
   void setHandleSource(HandleSource source);
   //! How far (pixels) from a line, or past a bar's end, a press still grabs it (default 6).
   void setTolerance(double tolerance_px);
-  [[nodiscard]] double tolerance() const { return m_tolerance_px; }
+  [[nodiscard]] double tolerance() const { return m_tolerancePx; }
   //! The canvas cursor away from the handles (default Qt::CrossCursor).
   void setIdleCursor(Qt::CursorShape shape);
 
@@ -85,7 +86,7 @@ class MarkerDragger : public QObject {
   int m_xAxis;
   int m_yAxis;
   HandleSource m_source;
-  double m_tolerance_px = 6.0;
+  double m_tolerancePx = 6.0;
   Qt::CursorShape m_idleCursor = Qt::CrossCursor;
   QString m_dragged;  //!< empty when no drag is under way
   Handle m_grabbed;   //!< the dragged handle as it was at the press

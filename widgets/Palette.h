@@ -65,8 +65,8 @@ inline const QColor kRegionUnloading(30, 160, 90);
 inline const QColor kCanvas(255, 255, 255);  //!< canvas and exported image background
 inline const QColor kGrid(200, 200, 200);
 inline const QColor kRubberBand(30, 30, 160);
-inline const QColor kInk(0, 0, 0);                     //!< value labels drawn on the canvas
-inline const QColor kTagText(40, 40, 40);              //!< window tags and captions
+inline const QColor kInk(0, 0, 0);                       //!< value labels drawn on the canvas
+inline const QColor kTagText(40, 40, 40);                //!< window tags and captions
 inline const QColor kLabelUnderlay(255, 255, 255, 210);  //!< under marker labels and window tags
 inline const QColor kBoxUnderlay(255, 255, 255, 220);    //!< under text boxes on the canvas
 inline const QColor kReadoutBackground(255, 255, 224, 230);

@@ -17,7 +17,6 @@
 
 #include "widgets/Palette.h"
 
-
 namespace dm {
 
 namespace {

@@ -278,11 +278,12 @@ void RunMonitorView::drawHistory() {
     const Eigen::VectorXd x = toVector(m_hSeq);
     const std::vector<double>* ys[3] = {&m_hE1, &m_hE2, &m_hE3};
     for (int k = 0; k < 3; ++k) {
-      QwtPlotCurve* c =
-          m_criteriaPlot->setCurve(QStringLiteral("E%1").arg(k + 1), QStringLiteral("|E%1|").arg(k + 1),
-                                   new EigenSeriesData(x, toVector(*ys[k]), {}, u.forceMap()), QPen(palette::kCriteria[k], 1.5));
+      QwtPlotCurve* c = m_criteriaPlot->setCurve(QStringLiteral("E%1").arg(k + 1), QStringLiteral("|E%1|").arg(k + 1),
+                                                 new EigenSeriesData(x, toVector(*ys[k]), {}, u.forceMap()),
+                                                 QPen(palette::kCriteria[k], 1.5));
       if (c->symbol() == nullptr)
-        c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(palette::kCriteria[k]), QPen(palette::kCriteria[k]), QSize(5, 5)));
+        c->setSymbol(
+            new QwtSymbol(QwtSymbol::Ellipse, QBrush(palette::kCriteria[k]), QPen(palette::kCriteria[k]), QSize(5, 5)));
     }
     const double cr[3] = {m_lastQuality.cr1, m_lastQuality.cr2, m_lastQuality.cr3};
     for (int k = 0; k < 3; ++k)

@@ -40,7 +40,6 @@ const QString kWaveDownCurve = QStringLiteral("WD");
 const QString kWaveUpCurve = QStringLiteral("WU");
 const QString kRawForceCurve = QStringLiteral("Fraw");
 
-
 }  // namespace
 
 TraceView::TraceView(QWidget* parent) : PlotView(parent) {
@@ -120,7 +119,8 @@ void TraceView::setBlow(const BlowSignals& blow) {
   // Labels of markers that sit close together go to different corners (impact and t_m are often
   // less than a millisecond apart).
   setVerticalMarker(kImpact, 0.0, QStringLiteral("impact"), palette::kImpact, true, Qt::AlignBottom | Qt::AlignLeft);
-  setVerticalMarker(kTMax, displayX(m_tMax_s), QStringLiteral("t_m"), palette::kTMax, true, Qt::AlignTop | Qt::AlignRight);
+  setVerticalMarker(kTMax, displayX(m_tMax_s), QStringLiteral("t_m"), palette::kTMax, true,
+                    Qt::AlignTop | Qt::AlignRight);
   updateDerivedMarkers(displayX(m_tMax_s));
   updateRawForce();
   updateWaves();

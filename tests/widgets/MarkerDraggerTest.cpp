@@ -59,7 +59,8 @@ class MarkerDraggerFixture : public ::testing::Test {
       m_record.started << id;
       m_record.from = value;
     });
-    QObject::connect(m_dragger, &MarkerDragger::dragged, [this](const QString&, double v) { m_record.moves.push_back(v); });
+    QObject::connect(m_dragger, &MarkerDragger::dragged,
+                     [this](const QString&, double v) { m_record.moves.push_back(v); });
     QObject::connect(m_dragger, &MarkerDragger::dragFinished, [this](const QString& id, double from, double to) {
       m_record.finishedId = id;
       m_record.from = from;
@@ -159,8 +160,7 @@ TEST_F(MarkerDraggerFixture, HorizontalLineIsGrabbedWithinTheToleranceAndMovedAl
 TEST_F(MarkerDraggerFixture, OnlyAPlainLeftPressStartsADrag) {
   m_handles = {line("v", Qt::Horizontal, 3.0)};
   EXPECT_FALSE(mouse(QEvent::MouseButtonPress, pixel(3.0, 0.0), Qt::RightButton, Qt::RightButton));
-  EXPECT_FALSE(
-      mouse(QEvent::MouseButtonPress, pixel(3.0, 0.0), Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier));
+  EXPECT_FALSE(mouse(QEvent::MouseButtonPress, pixel(3.0, 0.0), Qt::LeftButton, Qt::LeftButton, Qt::ControlModifier));
   EXPECT_TRUE(m_record.started.isEmpty());
   // A release without a drag is left to the others.
   EXPECT_FALSE(release(pixel(3.0, 0.0)));
@@ -218,7 +218,7 @@ TEST_F(MarkerDraggerFixture, BarsAreGrabbedInTheirBandAndMovedAtTheirEnd) {
   EXPECT_TRUE(m_dragger->handleAt(pixel(2.0, 1.5)) == QStringLiteral("bar"));  // on the bar
   EXPECT_TRUE(m_dragger->handleAt(pixel(6.0, 1.5) + QPointF(tol - 1.0, 0.0)) == QStringLiteral("bar"));
   EXPECT_TRUE(m_dragger->handleAt(pixel(6.0, 1.5) + QPointF(tol + 1.0, 0.0)).isEmpty());  // past its end
-  EXPECT_TRUE(m_dragger->handleAt(pixel(2.0, 2.5)).isEmpty());                             // outside the band
+  EXPECT_TRUE(m_dragger->handleAt(pixel(2.0, 2.5)).isEmpty());                            // outside the band
   EXPECT_FALSE(press(pixel(2.0, 0.5)));
   EXPECT_TRUE(m_record.started.isEmpty());
 
