@@ -1,5 +1,7 @@
 // ResistanceBarChart's S0 bars through the marker dragger: hit test, click, locked bars, the clamped drag.
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <qwt_plot.h>
 #include <qwt_scale_map.h>
