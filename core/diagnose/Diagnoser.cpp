@@ -46,35 +46,6 @@ double rss(const Eigen::VectorXd& measured, const Eigen::VectorXd& computed) {
   return (measured - computed).squaredNorm();
 }
 
-// Correlation length of a residual in samples: 1 + 2 sum of its autocorrelation up to the first zero.
-double correlationLength(const Eigen::VectorXd& r) {
-  const Eigen::VectorXd c = r.array() - r.mean();
-  const double c0 = c.squaredNorm();
-  if (!(c0 > 0.0)) return 1.0;
-  double sum = 1.0;
-  for (Eigen::Index lag = 1; lag < c.size() / 2; ++lag) {
-    const double rho = c.head(c.size() - lag).dot(c.tail(c.size() - lag)) / c0;
-    if (rho <= 0.0) break;
-    sum += 2.0 * rho;
-  }
-  return sum;
-}
-
-// Robust standard deviation of F - Z v before impact, where both are noise: the Error Delta noise.
-double preImpactNoise(const BlowSignals& blow) {
-  std::vector<double> d;
-  for (Eigen::Index i = 0; i < blow.t.size() && blow.t(i) < -0.2e-3; ++i)
-    d.push_back(blow.force(i) - blow.impedance_Nspm * blow.velocity(i));
-  if (d.size() < 10) return 0.0;
-  auto median = [](std::vector<double> x) {
-    std::nth_element(x.begin(), x.begin() + static_cast<long>(x.size() / 2), x.end());
-    return x[x.size() / 2];
-  };
-  const double m = median(d);
-  for (double& x : d) x = std::fabs(x - m);
-  return 1.4826 * median(d);
-}
-
 // Standard error of the conditioning's motion baseline (the mean acceleration before t_i - guard, App. B),
 // m/s^2: the noise sd from first differences (as the conditioning's, blind to a slow trend) over the root of
 // the sample count. 0 when fewer than 10 samples precede the guard.
@@ -274,6 +245,49 @@ std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
 
 }  // namespace
 
+double residualCorrelationLength(const Eigen::VectorXd& residual) {
+  const Eigen::VectorXd c = residual.array() - residual.mean();
+  const double c0 = c.squaredNorm();
+  if (!(c0 > 0.0)) return 1.0;
+  double sum = 1.0;
+  for (Eigen::Index lag = 1; lag < c.size() / 2; ++lag) {
+    const double rho = c.head(c.size() - lag).dot(c.tail(c.size() - lag)) / c0;
+    if (rho <= 0.0) break;
+    sum += 2.0 * rho;
+  }
+  return sum;
+}
+
+double effectBicGain(double effectiveSamples, double rss0, double rss1, std::size_t parameters) {
+  const double extra = std::max<double>(1.0, static_cast<double>(parameters));
+  return effectiveSamples * std::log(rss0 / std::max(rss1, 1e-300)) - extra * std::log(effectiveSamples);
+}
+
+double gapImprovement(double quality0, double quality) { return quality0 > 0.0 ? 1.0 - quality / quality0 : 0.0; }
+
+bool clearsThresholds(double score, double improvement, const DiagnoseParams& params) {
+  return score > params.minScore && improvement >= params.minImprovement;
+}
+
+bool candidateSignificant(double score, double improvement, bool material, bool disagrees,
+                          const DiagnoseParams& params) {
+  return clearsThresholds(score, improvement, params) && material && disagrees;
+}
+
+double preImpactNoise(const BlowSignals& blow) {
+  std::vector<double> d;
+  for (Eigen::Index i = 0; i < blow.t.size() && blow.t(i) < -0.2e-3; ++i)
+    d.push_back(blow.force(i) - blow.impedance_Nspm * blow.velocity(i));
+  if (d.size() < 10) return 0.0;
+  auto median = [](std::vector<double> x) {
+    std::nth_element(x.begin(), x.begin() + static_cast<long>(x.size() / 2), x.end());
+    return x[x.size() / 2];
+  };
+  const double m = median(d);
+  for (double& x : d) x = std::fabs(x - m);
+  return 1.4826 * median(d);
+}
+
 std::vector<EffectKind> defaultCandidates() {
   std::vector<EffectKind> out;
   for (const EffectInfo& e : effectCatalogue())
@@ -331,13 +345,12 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
   // 2. Where the base model disagrees.
   d.windows = locateDisagreement(d.t, d.measuredForce, d.baselineForce, model.windows(), blow.pile.length(),
                                  preImpactNoise(blow), params.windows, &d.noiseLevel_N);
-  const double kEff = static_cast<double>(d.t.size()) / correlationLength(d.measuredForce - d.baselineForce);
+  const double kEff = static_cast<double>(d.t.size()) / residualCorrelationLength(d.measuredForce - d.baselineForce);
   d.effectiveSamples = kEff;
 
   // The BIC gain of an effect of kind k whose refit brings the RSS from rss0 to rss1.
   auto score = [&](double rss0, double rss1, EffectKind k) {
-    const double extra = std::max<double>(1.0, static_cast<double>(effectInfo(k).parameters.size()));
-    return kEff * std::log(rss0 / std::max(rss1, 1e-300)) - extra * std::log(kEff);
+    return effectBicGain(kEff, rss0, rss1, effectInfo(k).parameters.size());
   };
   const double zeroLineBound = params.zeroLineSigmas * zeroLineError(blow);
   d.zeroLineBound_mps2 = zeroLineBound;
@@ -394,16 +407,14 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
       c.solution = fits[i].solution;
       c.quality = fits[i].solution.quality;
       c.matchQuality = c.quality.quality;
-      c.improvement = d.baselineQuality() > 0.0 ? 1.0 - c.matchQuality / d.baselineQuality() : 0.0;
-      const double q0 = current.solution.quality.quality;
-      c.roundImprovement = q0 > 0.0 ? 1.0 - c.matchQuality / q0 : 0.0;
+      c.improvement = gapImprovement(d.baselineQuality(), c.matchQuality);
+      c.roundImprovement = gapImprovement(current.solution.quality.quality, c.matchQuality);
       c.score = score(current.rss, fits[i].rss, c.effect.kind);
       c.material = c.effect.material(blow.pile.length());
       // Only where the model disagrees beyond the noise: with no disagreement window the gap is noise that a
       // flexible effect can fit too (f60_mixed on the characteristics model: hardening, BIC gain 11, 55 %
       // of a gap of MQ 0.005 with the Error Delta curve inside its noise everywhere).
-      c.significant =
-          c.score > params.minScore && c.roundImprovement >= params.minImprovement && c.material && !d.windows.empty();
+      c.significant = candidateSignificant(c.score, c.roundImprovement, c.material, !d.windows.empty(), params);
       r.candidates.push_back(c);
     }
     std::sort(r.candidates.begin(), r.candidates.end(),
@@ -431,9 +442,9 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
         kinds.push_back(c.effect.kind);
         const Fit alt = withZeroLine(kinds, fit);
         c.zeroLineScore = score(nullWithZeroLine->rss, alt.rss, c.effect.kind);
-        const double q0 = nullWithZeroLine->solution.quality.quality;
-        c.zeroLineImprovement = q0 > 0.0 ? 1.0 - alt.solution.quality.quality / q0 : 0.0;
-        c.significant = c.zeroLineScore > params.minScore && c.zeroLineImprovement >= params.minImprovement;
+        c.zeroLineImprovement =
+            gapImprovement(nullWithZeroLine->solution.quality.quality, alt.solution.quality.quality);
+        c.significant = clearsThresholds(c.zeroLineScore, c.zeroLineImprovement, params);
       }
       if (c.significant) r.chosen = static_cast<int>(i);
     }

@@ -4,7 +4,10 @@
 //! measurement, screen the catalogue's effects by refitting each, keep the one whose improvement is
 //! significant (a BIC gain), refit, and repeat (at most maxRounds).
 
+#include <cstddef>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "common/Progress.h"
 #include "diagnose/Diagnosis.h"
@@ -62,6 +65,33 @@ struct DiagnoseParams {
 
 //! The catalogue without smith_damping (see DiagnoseParams::candidates).
 std::vector<EffectKind> defaultCandidates();
+
+// The doctor's scoring and decision rules on their own (diagnose() applies them), for tests on hand-made inputs.
+
+//! Correlation length of a residual in samples: 1 + 2 sum of its autocorrelation (about the mean) over the lags
+//! 1 .. size/2 - 1, up to the first lag where it is not positive; 1 for a constant residual. The doctor's
+//! effective sample count is size / correlationLength.
+double residualCorrelationLength(const Eigen::VectorXd& residual);
+
+//! The BIC gain of an effect with \p parameters unknowns (counted as at least 1) whose refit brings the residual
+//! sum of squares from \p rss0 to \p rss1 on \p effectiveSamples samples: k ln(rss0 / rss1) - p ln k.
+double effectBicGain(double effectiveSamples, double rss0, double rss1, std::size_t parameters);
+
+//! The fraction of a gap (MQ) that a refit removes: 1 - quality / quality0; 0 when quality0 <= 0.
+double gapImprovement(double quality0, double quality);
+
+//! The thresholds an effect must clear: BIC gain > minScore and gap improvement >= minImprovement.
+bool clearsThresholds(double score, double improvement, const DiagnoseParams& params);
+
+//! A screened candidate is significant when it clears the thresholds, its fitted size is material
+//! (ModelEffect::material) and the base model disagrees beyond the noise somewhere (\p disagrees: a
+//! disagreement window exists); the zero-line check (clearsThresholds again) comes after.
+bool candidateSignificant(double score, double improvement, bool material, bool disagrees,
+                          const DiagnoseParams& params);
+
+//! Robust standard deviation (1.4826 x median absolute deviation) of F - Z v before t = -0.2 ms, where both
+//! are noise: the Error Delta noise. 0 when fewer than 10 samples precede that time.
+double preImpactNoise(const BlowSignals& blow);
 
 //! Runs the workflow on one conditioned blow. Progress: fraction and message; cancellation stops at the next
 //! candidate (the status then says Cancelled and the best so far is kept). Throws std::invalid_argument for

@@ -126,78 +126,47 @@ class Routine {
     for (Eigen::Index k = 0; k < m_t.size() && m_t(k) <= tz; ++k) delta(k) = 0.0;
     m_delta = delta;
 
-    const double tm = m_w.tm;
-    const double vmax = vA(tm);
-    const double deltaN = at(delta, m_w.ti(m_n));
     // Phase III for total shear and max damping (App. D), on the processed curve.
+    const double deltaN = at(delta, m_w.ti(m_n));
     MeasuredDelta processed = md;
     for (Eigen::Index k = 0; k < md.t.size(); ++k) processed.delta(k) = interpolateSignal(m_t, delta, md.t(k), false);
     const PhaseIIIResult p3 = phaseIII(b, processed);
     m_shear = p3.valid ? std::max(0.0, p3.shear_N) : 0.5 * deltaN;
     m_maxD = p3.valid ? std::max(0.0, p3.maxDamping_N) : 0.0;
-    // Quakes (A3.58-A3.60), capped at 0.12 in.
-    m_vToe = std::max(0.1 * vmax, maxToeVelocityA358(vmax, deltaN, m_z));
-    const double uTm = uA(tm);
-    const double qToe = toeQuakeA359(uTm, m_vToe, vmax);
+    ThesisInitialInput in;
+    in.t = m_t;
+    in.delta = delta;
+    in.windows = m_w;
+    in.impedance_Nspm = m_z;
+    in.shear_N = m_shear;
+    in.maxDamping_N = m_maxD;
+    in.quakeCap_m = m_p.quakeCap_m;
+    in.topVelocity_mps = [this](double t) { return vA(t); };
+    in.topDisplacement_m = [this](double t) { return uA(t); };
+    const ThesisInitialPrediction ip = thesisInitialPrediction(in);
+    m_vToe = ip.toeVelocity_mps;
+    m_reduced = ip.reducedDelta;
+    const double qToe = ip.toeQuake_m;
     Trial tr;
-    tr.soil = SoilParameters::zeros(m_n);
-    for (int e = 0; e < m_n; ++e) {
-      const double x = static_cast<double>(e + 1) / m_n;                                // x_i / L
-      tr.soil.quake_m(e) = std::clamp(uTm - (uTm - qToe) * x, 0.1e-3, m_p.quakeCap_m);  // (A3.60)
-    }
-    m_q1 = std::max(uTm, 1e-6);
-    // Reduced Delta curve (A3.65) and the shear distribution (A3.66).
-    Eigen::VectorXd red(m_t.size());
-    for (Eigen::Index k = 0; k < m_t.size(); ++k) {
-      const double s = m_t(k) - 2.0 * m_lc;
-      const double uStar = s < tm ? uA(s) : m_q1;
-      red(k) = delta(k) - 2.0 * m_maxD * vA(s) / vmax - m_shear * std::min(uStar / m_q1, 1.0);
-    }
-    m_reduced = red;
-    successiveDifferences(red, tr.soil);
-    // Safeguard (not in the thesis): when t_m is late against 2L/c the reduced curve keeps reflection
-    // effects (the thesis notes the scheme "will not apply" then); the distribution keeps its shape but
-    // its total is set to the Phase III shear.
-    const double sum = tr.soil.totalUltimate();
-    if (sum > 0.0 && m_shear > 0.0) tr.soil.ultimate_N *= m_shear / sum;
-    tr.soil.damping_Nspm(m_n - 1) = toeDampingA367(m_maxD, m_vToe);  // (A3.67)
+    tr.soil = ip.soil;
     tr.targetDamping = m_maxD;
     m_initial = tr;
     m_log << "initial: Phase III shear " << m_shear << " N, max D " << m_maxD << " N, toe quake " << qToe << " m, d_n "
           << tr.soil.damping_Nspm(m_n - 1) << " N s/m\n";
   }
 
-  // S_{0,i} = Delta_red(t_i) - Delta_red(t_{i-1}) (A3.66) for thesis elements 2..n; the top element carries
-  // no soil (A3.6); the last two are averaged (A3.7 example); negative values are not allowed.
-  void successiveDifferences(const Eigen::VectorXd& red, SoilParameters& soil) const {
-    for (int e = 1; e < m_n; ++e) {
-      const double s = at(red, m_w.ti(e + 1)) - at(red, m_w.ti(e));
-      soil.ultimate_N(e) = std::max(0.0, s);
-    }
-    const double avg = 0.5 * (soil.ultimate_N(m_n - 1) + soil.ultimate_N(m_n - 2));
-    soil.ultimate_N(m_n - 1) = avg;
-    soil.ultimate_N(m_n - 2) = avg;
-    soil.ultimate_N(0) = 0.0;
-  }
-
   // C (A3.68) and E (A3.70) matrices from an analysis, rows j and columns i (thesis elements 1..n, 0-based).
   void influence(const SolverResult& r, const SoilParameters& soil, Eigen::MatrixXd& C, Eigen::MatrixXd& E) const {
-    C.setZero(m_n, m_n);
-    E.setZero(m_n, m_n);
-    for (int i = 0; i < m_n; ++i) {
-      const int mass = m_m.representativeMass(i);
-      const double q = std::max(soil.quake_m(i), 1e-6);
-      const double vmax = std::max(r.v.row(mass).maxCoeff(), 1e-9);
-      const double x = xi(i + 1);
-      for (int j = 0; j < m_n; ++j) {
-        const double tj = m_w.ti(j + 1);
-        const double t1 = tj - x;
-        const double t2 = tj - (2.0 * m_lc - x);
-        auto ustar = [&](double t) { return std::min(m_m.historyAt(r.u, mass, t, r.dt), q); };
-        C(j, i) = ustar(t1) / q + ustar(t2) / q;                                                     // (A3.68)
-        E(j, i) = (m_m.historyAt(r.v, mass, t1, r.dt) + m_m.historyAt(r.v, mass, t2, r.dt)) / vmax;  // (A3.70)
-      }
-    }
+    ThesisInfluenceInput in;
+    in.windows = m_w;
+    in.quake_m = soil.quake_m;
+    in.maxVelocity_mps.resize(m_n);
+    for (int i = 0; i < m_n; ++i) in.maxVelocity_mps(i) = r.v.row(m_m.representativeMass(i)).maxCoeff();
+    in.displacement_m = [&](int e, double t) { return m_m.historyAt(r.u, m_m.representativeMass(e), t, r.dt); };
+    in.velocity_mps = [&](int e, double t) { return m_m.historyAt(r.v, m_m.representativeMass(e), t, r.dt); };
+    ThesisInfluence m = thesisInfluenceMatrices(in);
+    C = std::move(m.C);
+    E = std::move(m.E);
   }
 
   double totalMaxDamping(const SolverResult& r) const {
@@ -238,38 +207,20 @@ class Routine {
         e1Stalled = true;
         if (best.score < tr.score) tr = best;  // continue from the best skin distribution
       }
-      const MatchQuality& q = tr.quality;
-      const double actualD = tr.actualDamping;
-      const double ratio = actualD > 0.0 ? tr.targetDamping / actualD : 1.0;
-      lastE1 = std::fabs(q.e1);
-      if (std::fabs(q.e1) > q.cr1 && !e1Stalled) {
-        // Skin and toe shear from the reduced Error Delta curve (A3.72, A3.73); damping to its target.
+      lastE1 = std::fabs(tr.quality.e1);
+      ThesisCorrectionInput ci;
+      ci.quality = tr.quality;
+      ci.e1Stalled = e1Stalled;
+      ci.actualDamping_N = tr.actualDamping;
+      if (thesisCorrectionKind(tr.quality, e1Stalled) == ThesisCorrectionKind::SkinShear) {
+        // Skin and toe shear from the reduced Error Delta curve; the E matrix from this cycle's analysis.
         Eigen::MatrixXd C, E;
         influence(r, tr.soil, C, E);
-        const double dD = tr.targetDamping - actualD;
-        const Eigen::VectorXd& red = tr.errorDelta;
-        SoilParameters corr = SoilParameters::zeros(m_n);
-        for (int e = 1; e < m_n; ++e) {
-          const double a1 = at(red, m_w.ti(e + 1)) - E(e, m_n - 1) * dD;  // (A3.72)
-          const double a0 = at(red, m_w.ti(e)) - E(e - 1, m_n - 1) * dD;
-          corr.ultimate_N(e) = a1 - a0;  // (A3.73)
-        }
-        const double avg = 0.5 * (corr.ultimate_N(m_n - 1) + corr.ultimate_N(m_n - 2));
-        corr.ultimate_N(m_n - 1) = avg;
-        corr.ultimate_N(m_n - 2) = avg;
-        for (int e = 1; e < m_n; ++e) tr.soil.ultimate_N(e) = std::max(0.0, tr.soil.ultimate_N(e) + corr.ultimate_N(e));
-        tr.soil.damping_Nspm *= ratio;  // d corrected to produce the target max D (A3.7 example)
-      } else if (std::fabs(q.e2) > q.cr2) {
-        // Toe shear adjusted by half of E2 (text after A3.75); damping kept at its target.
-        tr.soil.ultimate_N(m_n - 1) = std::max(0.0, tr.soil.ultimate_N(m_n - 1) + 0.5 * q.e2);
-        tr.soil.damping_Nspm *= ratio;
-      } else {
-        // (A3.76): E3 > 0 means too little shear: subtract E3/2 of damping and add it as toe shear.
-        tr.targetDamping = std::max(0.0, tr.targetDamping - 0.5 * q.e3);
-        tr.soil.ultimate_N(m_n - 1) = std::max(0.0, tr.soil.ultimate_N(m_n - 1) + 0.5 * q.e3);
-        const double r2 = actualD > 0.0 ? tr.targetDamping / actualD : 1.0;
-        tr.soil.damping_Nspm *= r2;
+        ci.toeInfluence = E.col(m_n - 1);
+        ci.errorDeltaAtT_N.resize(m_n);
+        for (int j = 0; j < m_n; ++j) ci.errorDeltaAtT_N(j) = at(tr.errorDelta, m_w.ti(j + 1));
       }
+      thesisCorrectionCycle(tr.soil, tr.targetDamping, ci);
     }
     if (!best.errorDelta.size()) best = tr;
     tr = best;
@@ -459,7 +410,7 @@ class Routine {
   const Progress* m_progress;
   const MatchWindows& m_w;
   int m_n;
-  double m_lc = 0.0, m_z = 0.0, m_q1 = 0.0, m_shear = 0.0, m_maxD = 0.0, m_vToe = 0.0;
+  double m_lc = 0.0, m_z = 0.0, m_shear = 0.0, m_maxD = 0.0, m_vToe = 0.0;
   int m_smooth = 1;
   Eigen::VectorXd m_t, m_delta, m_reduced;
   std::vector<ThesisSnapshot> m_cycles;
@@ -469,6 +420,140 @@ class Routine {
 };
 
 }  // namespace
+
+ThesisInitialPrediction thesisInitialPrediction(const ThesisInitialInput& in) {
+  const MatchWindows& w = in.windows;
+  const int n = w.elements;
+  if (n < 3) throw std::invalid_argument("thesis initial prediction: at least 3 elements");
+  if (in.t.size() < 2 || in.delta.size() != in.t.size())
+    throw std::invalid_argument("thesis initial prediction: t and delta must have the same size (>= 2)");
+  if (!in.topVelocity_mps || !in.topDisplacement_m)
+    throw std::invalid_argument("thesis initial prediction: the top velocity and displacement are needed");
+  auto at = [&](const Eigen::VectorXd& y, double t) { return interpolateSignal(in.t, y, t, false); };
+  const auto& vA = in.topVelocity_mps;
+  const auto& uA = in.topDisplacement_m;
+  const double tm = w.tm;
+  const double vmax = vA(tm);
+  const double deltaN = at(in.delta, w.ti(n));
+  ThesisInitialPrediction out;
+  // Quakes (A3.58-A3.60), capped at 0.12 in.
+  out.toeVelocity_mps = std::max(0.1 * vmax, maxToeVelocityA358(vmax, deltaN, in.impedance_Nspm));
+  const double uTm = uA(tm);
+  out.toeQuake_m = toeQuakeA359(uTm, out.toeVelocity_mps, vmax);
+  SoilParameters& soil = out.soil;
+  soil = SoilParameters::zeros(n);
+  for (int e = 0; e < n; ++e) {
+    const double x = static_cast<double>(e + 1) / n;                                        // x_i / L
+    soil.quake_m(e) = std::clamp(uTm - (uTm - out.toeQuake_m) * x, 0.1e-3, in.quakeCap_m);  // (A3.60)
+  }
+  const double q1 = std::max(uTm, 1e-6);
+  // Reduced Delta curve (A3.65) and the shear distribution (A3.66).
+  Eigen::VectorXd red(in.t.size());
+  for (Eigen::Index k = 0; k < in.t.size(); ++k) {
+    const double s = in.t(k) - 2.0 * w.travelTime;
+    const double uStar = s < tm ? uA(s) : q1;
+    red(k) = in.delta(k) - 2.0 * in.maxDamping_N * vA(s) / vmax - in.shear_N * std::min(uStar / q1, 1.0);
+  }
+  out.reducedDelta = red;
+  // S_{0,i} = Delta_red(t_i) - Delta_red(t_{i-1}) (A3.66) for thesis elements 2..n; the top element carries
+  // no soil (A3.6); the last two are averaged (A3.7 example); negative values are not allowed.
+  for (int e = 1; e < n; ++e) soil.ultimate_N(e) = std::max(0.0, at(red, w.ti(e + 1)) - at(red, w.ti(e)));
+  const double avg = 0.5 * (soil.ultimate_N(n - 1) + soil.ultimate_N(n - 2));
+  soil.ultimate_N(n - 1) = avg;
+  soil.ultimate_N(n - 2) = avg;
+  soil.ultimate_N(0) = 0.0;
+  // Safeguard (not in the thesis): when t_m is late against 2L/c the reduced curve keeps reflection
+  // effects (the thesis notes the scheme "will not apply" then); the distribution keeps its shape but
+  // its total is set to the Phase III shear.
+  const double sum = soil.totalUltimate();
+  if (sum > 0.0 && in.shear_N > 0.0) soil.ultimate_N *= in.shear_N / sum;
+  soil.damping_Nspm(n - 1) = toeDampingA367(in.maxDamping_N, out.toeVelocity_mps);  // (A3.67)
+  return out;
+}
+
+ThesisInfluence thesisInfluenceMatrices(const ThesisInfluenceInput& in) {
+  const MatchWindows& w = in.windows;
+  const int n = w.elements;
+  if (n < 1 || in.quake_m.size() != n || in.maxVelocity_mps.size() != n)
+    throw std::invalid_argument("thesis influence matrices: quakes and maximum velocities must have n entries");
+  if (!in.displacement_m || !in.velocity_mps)
+    throw std::invalid_argument("thesis influence matrices: the element histories are needed");
+  ThesisInfluence m;
+  m.C.setZero(n, n);
+  m.E.setZero(n, n);
+  for (int i = 0; i < n; ++i) {
+    const double q = std::max(in.quake_m(i), 1e-6);
+    const double vmax = std::max(in.maxVelocity_mps(i), 1e-9);
+    const double x = w.travelTime * static_cast<double>(i + 1) / n;  // x_i / c
+    for (int j = 0; j < n; ++j) {
+      const double tj = w.ti(j + 1);
+      const double t1 = tj - x;
+      const double t2 = tj - (2.0 * w.travelTime - x);
+      auto ustar = [&](double t) { return std::min(in.displacement_m(i, t), q); };
+      m.C(j, i) = ustar(t1) / q + ustar(t2) / q;                             // (A3.68)
+      m.E(j, i) = (in.velocity_mps(i, t1) + in.velocity_mps(i, t2)) / vmax;  // (A3.70)
+    }
+  }
+  return m;
+}
+
+ThesisCorrectionKind thesisCorrectionKind(const MatchQuality& quality, bool e1Stalled) {
+  if (std::fabs(quality.e1) > quality.cr1 && !e1Stalled) return ThesisCorrectionKind::SkinShear;
+  if (std::fabs(quality.e2) > quality.cr2) return ThesisCorrectionKind::ToeShear;
+  return ThesisCorrectionKind::DampingExchange;
+}
+
+Eigen::VectorXd thesisShearCorrection(const Eigen::VectorXd& errorDeltaAtT_N, const Eigen::VectorXd& toeInfluence,
+                                      double dampingDeficit_N) {
+  const Eigen::Index n = errorDeltaAtT_N.size();
+  if (n < 3 || toeInfluence.size() != n)
+    throw std::invalid_argument("thesis shear correction: n >= 3 values at t_j and n toe influences");
+  Eigen::VectorXd corr = Eigen::VectorXd::Zero(n);
+  for (Eigen::Index e = 1; e < n; ++e) {
+    const double a1 = errorDeltaAtT_N(e) - toeInfluence(e) * dampingDeficit_N;  // (A3.72)
+    const double a0 = errorDeltaAtT_N(e - 1) - toeInfluence(e - 1) * dampingDeficit_N;
+    corr(e) = a1 - a0;  // (A3.73)
+  }
+  const double avg = 0.5 * (corr(n - 1) + corr(n - 2));
+  corr(n - 1) = avg;
+  corr(n - 2) = avg;
+  return corr;
+}
+
+ThesisCorrectionKind thesisCorrectionCycle(SoilParameters& soil, double& targetDamping_N,
+                                           const ThesisCorrectionInput& in) {
+  const int n = soil.size();
+  if (n < 3) throw std::invalid_argument("thesis correction: at least 3 elements");
+  const MatchQuality& q = in.quality;
+  const double actualD = in.actualDamping_N;
+  const double ratio = actualD > 0.0 ? targetDamping_N / actualD : 1.0;
+  const ThesisCorrectionKind kind = thesisCorrectionKind(q, in.e1Stalled);
+  switch (kind) {
+    case ThesisCorrectionKind::SkinShear: {
+      if (in.errorDeltaAtT_N.size() != n) throw std::invalid_argument("thesis correction: Error Delta at n times");
+      // Skin and toe shear from the reduced Error Delta curve (A3.72, A3.73); damping to its target.
+      const Eigen::VectorXd corr =
+          thesisShearCorrection(in.errorDeltaAtT_N, in.toeInfluence, targetDamping_N - actualD);
+      for (int e = 1; e < n; ++e) soil.ultimate_N(e) = std::max(0.0, soil.ultimate_N(e) + corr(e));
+      soil.damping_Nspm *= ratio;  // d corrected to produce the target max D (A3.7 example)
+      break;
+    }
+    case ThesisCorrectionKind::ToeShear:
+      // Toe shear adjusted by half of E2 (text after A3.75); damping kept at its target.
+      soil.ultimate_N(n - 1) = std::max(0.0, soil.ultimate_N(n - 1) + 0.5 * q.e2);
+      soil.damping_Nspm *= ratio;
+      break;
+    case ThesisCorrectionKind::DampingExchange: {
+      // (A3.76): E3 > 0 means too little shear: subtract E3/2 of damping and add it as toe shear.
+      targetDamping_N = std::max(0.0, targetDamping_N - 0.5 * q.e3);
+      soil.ultimate_N(n - 1) = std::max(0.0, soil.ultimate_N(n - 1) + 0.5 * q.e3);
+      const double r2 = actualD > 0.0 ? targetDamping_N / actualD : 1.0;
+      soil.damping_Nspm *= r2;
+      break;
+    }
+  }
+  return kind;
+}
 
 ThesisRoutine::ThesisRoutine(const ForwardModel& model, ThesisRoutineParams params) : m_model(model), m_params(params) {
   m_params.validate();
