@@ -102,6 +102,7 @@ ThesisInfluence thesisInfluenceMatrices(const ThesisInfluenceInput& in);
 //! What one cycle corrects (text after A3.75): the skin shear while |E1| > CR1 and that still reduces |E1|,
 //! else the toe shear while |E2| > CR2, else the damping/shear exchange by E3 (A3.76).
 enum class ThesisCorrectionKind { SkinShear, ToeShear, DampingExchange };
+//! The correction a cycle with \p quality makes; \p e1Stalled once the skin correction no longer reduces |E1|.
 ThesisCorrectionKind thesisCorrectionKind(const MatchQuality& quality, bool e1Stalled);
 
 //! Delta S_0,i (A3.73) from the reduced Error Delta curve Delta_e(t_j) - e_{j,n} Delta D (A3.72), on the
