@@ -4,7 +4,11 @@ include(GoogleTest)
 # Test data root, so tests find data/ and tests/data/ from any build directory.
 set(DM_SOURCE_DIR_DEFINE DM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# The CLI end-to-end tests (core/Cli*Test.cpp: each runs deltamatch-cli as a process) are dm_cli_tests, below;
+# ThreadsCli stays in core/ThreadsTest.cpp, which is dm_thread_tests as well (ThreadSanitizer).
 file(GLOB DM_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+file(GLOB DM_CLI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/Cli*Test.cpp)
+list(REMOVE_ITEM DM_CORE_TEST_SOURCES ${DM_CLI_TEST_SOURCES})
 add_executable(dm_core_tests ${DM_CORE_TEST_SOURCES})
 target_include_directories(dm_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(dm_core_tests PRIVATE DeltaMatch::core GTest::gtest_main dm_warnings)
@@ -15,6 +19,17 @@ if(DM_BUILD_GUI)
   target_compile_definitions(dm_core_tests PRIVATE DM_CLI_HAS_FIGURES=1)
 endif()
 gtest_discover_tests(dm_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
+
+# The CLI end to end: deltamatch-cli run as a process (DM_CLI_PATH) on the bundled data, labelled cli.
+add_executable(dm_cli_tests ${DM_CLI_TEST_SOURCES})
+target_include_directories(dm_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(dm_cli_tests PRIVATE DeltaMatch::core GTest::gtest_main dm_warnings)
+target_compile_definitions(dm_cli_tests PRIVATE ${DM_SOURCE_DIR_DEFINE} DM_CLI_PATH="$<TARGET_FILE:deltamatch-cli>")
+add_dependencies(dm_cli_tests deltamatch-cli)
+if(DM_BUILD_GUI)
+  target_compile_definitions(dm_cli_tests PRIVATE DM_CLI_HAS_FIGURES=1)
+endif()
+gtest_discover_tests(dm_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # The threaded code's tests on their own (also part of dm_core_tests): the ThreadSanitizer job builds and runs
 # only this (tests/run-sanitizers.sh), labelled threads.

@@ -13,7 +13,7 @@ echo "== sanitizer build ($build): clang, ASan + UBSan, libFuzzer harnesses"
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDM_WERROR=ON \
   -DDM_SANITIZE=ON -DDM_BUILD_FUZZ=ON -DDM_BUILD_GUI=OFF -DDM_BUILD_BENCH=OFF -DDM_BUILD_TESTS=ON >/dev/null
 cmake --build "$build" -j "$jobs"
-echo "== core and CLI tests under ASan + UBSan"
+echo "== core and CLI tests (labels core, cli) under ASan + UBSan"
 # Left out here (they run uninstrumented in the main job): the statistical whole-pipeline studies
 # (the 21-twin generation and batch, the 20-blow batch, the auto recovery table, the 48-blow recovery
 # study of the pile models, 500 thesis-routine
@@ -24,7 +24,7 @@ echo "== core and CLI tests under ASan + UBSan"
 # minutes instrumented); the threaded tests (Threads*) run under ThreadSanitizer below.
 slow='RecoveryStudy\.|ThesisTwinsCli\.|PileModels/ThesisTwinsBatch\.|CliMatch\.BatchOfTwentyRecords|MatchRecovery\.AutoRecovers|Property\.ThesisRoutine|DoctorRecovery\.|DoctorCancel\.|CliDiagnose\.(Writes|Screens)|CliEffect\.MatchWith|PrecompressionRampsCli\.|SynthCli\.SimulateReproduces|DriftCorrection\.AfterTheZeroLine|DoctorZeroLine\.|^Threads'
 (cd "$build" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest -L core -E "$slow" --output-on-failure -j "$jobs" --timeout 900)
+  ctest -L '^(core|cli)$' -E "$slow" --output-on-failure -j "$jobs" --timeout 900)
 echo "== fuzz smoke (${DM_FUZZ_SECONDS:-30} s per harness)"
 tests/fuzz/run-fuzzers.sh "${DM_FUZZ_SECONDS:-30}" "$build"
 

@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "CliTestFixture.h"
+#include "BundledData.h"
 #include "TestHelpers.h"
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
@@ -31,16 +31,7 @@ json readJson(const fs::path& p) {
   return json::parse(in);
 }
 
-//! The records of data/ramps with a truth file beside them, sorted.
-std::vector<fs::path> rampRecords() {
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dm::test::sourcePath("data/ramps"))) {
-    const fs::path p = e.path();
-    if (p.extension() == ".csv" && fs::exists(fs::path(p).replace_extension(".truth.json"))) out.push_back(p);
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
+using dm::test::rampRecords;  // the records of data/ramps with a truth file beside them, sorted
 
 }  // namespace
 
@@ -93,23 +84,4 @@ TEST(PrecompressionRamps, ImpactWithinATenthOfAMillisecondAndSpWithinTwoPercentO
   EXPECT_GE(us, 2);
   EXPECT_LT(us, static_cast<int>(files.size()));
   EXPECT_GE(slowRise, 2);
-}
-
-class PrecompressionRampsCli : public dm::test::CliTestFixture {};
-
-TEST_F(PrecompressionRampsCli, BundledRampsAreWhatTheGeneratorMakes) {
-  const auto files = rampRecords();
-  ASSERT_GE(files.size(), 8u);
-  for (const auto& f : files) {
-    const std::string name = f.stem().string();
-    const std::string model = dm::test::sourcePath("data/ramps/models/" + name + ".json");
-    const fs::path out = m_dir / (name + ".csv");
-    const fs::path truth = m_dir / (name + ".truth.json");
-    const auto r = cli("simulate \"" + model + "\" --out \"" + out.string() + "\" --truth \"" + truth.string() + "\"");
-    ASSERT_EQ(r.exitCode, 0) << r.err;
-    // EXPECT_TRUE: a failing EXPECT_EQ would print both files.
-    EXPECT_TRUE(dm::test::slurp(out) == dm::test::slurp(f)) << name << ": run data/ramps/generate.sh";
-    EXPECT_TRUE(dm::test::slurp(truth) == dm::test::slurp(fs::path(f).replace_extension(".truth.json")))
-        << name << ": run data/ramps/generate.sh";
-  }
 }

@@ -1,4 +1,4 @@
-// Synthetic record generator (core/synth), the simulate command and the bundled data/ records.
+// Synthetic record generator (core/synth) and the bundled data/ records (the simulate command: CliSimulateTest.cpp).
 
 #include <gtest/gtest.h>
 
@@ -12,11 +12,9 @@
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
+#include "BundledData.h"
 #include "TestHelpers.h"
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
@@ -63,13 +61,6 @@ std::string readAll(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-
-std::string tempPath(const std::string& name) {
-  return (dm::test::tempRoot() / ("dm_synth_" + std::to_string(::getpid()) + "_" + name)).string();
-}
-
-const char* const kDataRecords[] = {"f60_mixed",        "f60_mixed_us",        "steel10_toe",
-                                    "hpile30_friction", "concrete20_cohesive", "toledo_slow_rise"};
 
 }  // namespace
 
@@ -438,44 +429,9 @@ TEST(Synth, ListShapeSpreadsTheShaftOverItsLayers) {
   EXPECT_LT(above5, 1e-9 * total + 1.0);
 }
 
-TEST(SynthCli, SimulateReproducesTheBundledDataByteForByte) {
-  for (const char* name : kDataRecords) {
-    const std::string model = dm::test::sourcePath(std::string("data/models/") + name + ".json");
-    const std::string out = tempPath(std::string(name) + ".csv");
-    const std::string truth = tempPath(std::string(name) + ".truth.json");
-    const std::string cmd = std::string("\"") + DM_CLI_PATH + "\" simulate \"" + model + "\" --out \"" + out +
-                            "\" --truth \"" + truth + "\"";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    // EXPECT_TRUE: a failing EXPECT_EQ would print both files.
-    EXPECT_TRUE(readAll(out) == readAll(dm::test::sourcePath(std::string("data/") + name + ".csv")))
-        << name << ": run data/generate.sh";
-    EXPECT_TRUE(readAll(truth) == readAll(dm::test::sourcePath(std::string("data/") + name + ".truth.json")))
-        << name << ": run data/generate.sh";
-    std::remove(out.c_str());
-    std::remove(truth.c_str());
-  }
-}
-
-TEST(SynthCli, BadModelExitsWithInputErrorNamingTheFile) {
-  const std::string model = tempPath("bad_model.json");
-  { std::ofstream(model) << R"({"pile": {"segments": []}})"; }
-  const std::string err = tempPath("bad_model.err");
-  const std::string cmd = std::string("\"") + DM_CLI_PATH + "\" simulate \"" + model + "\" --out \"" +
-                          tempPath("never.csv") + "\" 2> \"" + err + "\"";
-  const int rc = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(rc));
-  EXPECT_EQ(WEXITSTATUS(rc), 2);
-  const std::string text = readAll(err);
-  EXPECT_NE(text.find(model), std::string::npos) << text;
-  EXPECT_NE(text.find("pile.segments"), std::string::npos) << text;
-  EXPECT_FALSE(std::filesystem::exists(tempPath("never.csv")));
-  std::remove(model.c_str());
-  std::remove(err.c_str());
-}
-
 TEST(SynthData, TruthFilesAreConsistentAndCoverTheCases) {
   int us = 0;
-  for (const char* name : kDataRecords) {
+  for (const std::string& name : dm::test::bundledRecords()) {
     const json t = json::parse(readAll(dm::test::sourcePath(std::string("data/") + name + ".truth.json")));
     double shaft = 0.0, toe = 0.0;
     for (const auto& e : t["soil"]["segments"]) (e["kind"] == "toe" ? toe : shaft) += e["ultimate_N"].get<double>();
