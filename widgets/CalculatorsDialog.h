@@ -25,8 +25,11 @@ class CalculatorForm;
 //! - "freefall-set": set from the cylinder free fall (B.7);
 //! - "selection": pile and hammer selection (4.1)-(4.4);
 //! - "damping": critical toe damping EA/c, (4.9), (4.10);
-//! - "stresses": driving stresses (4.11)-(4.13) from entered Measured Delta values and a top velocity record.
-//! A unit-system combo converts every input and relabels units; the engine always works in SI.
+//! - "stresses": driving stresses (4.11)-(4.13) from entered Measured Delta values and a top velocity record
+//!   (the CLI also takes them from a deltamatch-record).
+//! The tabs are rendered from core's CalculatorSpec::all(), as the CLI's sub-commands are: the same inputs,
+//! defaults, outputs and computation. A unit-system combo converts every input and relabels units; the
+//! engine always works in SI.
 //! Inputs are addressed by the CLI option name without "--" ("wave-speed"), results by the CLI's JSON key
 //! ("f1_Hz", SI). Bad inputs never throw or open a message box: the message appears in red on the tab.
 class CalculatorsDialog : public QDialog {

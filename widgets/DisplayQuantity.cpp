@@ -1,6 +1,13 @@
 #include "widgets/DisplayQuantity.h"
 
+#include "units/DisplayUnit.h"
+
 namespace dm {
+
+DisplayQuantity DisplayQuantity::of(units::Quantity quantity) {
+  const auto u = units::DisplayUnit::of(quantity);
+  return {u.siFactor, u.siLabel, u.usFactor, u.usLabel};
+}
 
 double DisplayQuantity::factor(units::System system) const { return system == units::System::US ? usFactor : siFactor; }
 

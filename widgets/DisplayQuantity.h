@@ -4,6 +4,7 @@
 
 #include <QString>
 
+#include "units/Quantity.h"
 #include "units/Units.h"
 
 namespace dm {
@@ -16,6 +17,8 @@ struct DisplayQuantity {
   double usFactor = 1.0;     //!< SI value of one display unit in the US customary system (0.0254 for in)
   const char* usLabel = "";  //!< label in the US customary system ("in")
 
+  //! The display units of \p quantity (core's units::DisplayUnit table, which the CLI uses too).
+  [[nodiscard]] static DisplayQuantity of(units::Quantity quantity);
   //! SI value of one display unit in \p system.
   [[nodiscard]] double factor(units::System system) const;
   //! The unit label in \p system, with "^2" / "^3" shown as superscripts ("in²"); empty for pure numbers.

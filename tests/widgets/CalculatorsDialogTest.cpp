@@ -11,11 +11,14 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPalette>
+#include <QPlainTextEdit>
 #include <QTabWidget>
 
 #include "TestHelpers.h"
+#include "calc/CalculatorSpec.h"
 #include "units/Units.h"
 #include "widgets/CalculatorsDialog.h"
+#include "widgets/DisplayQuantity.h"
 
 // Readable QString / QStringList values in failure messages (found by argument-dependent lookup).
 static void PrintTo(const QString& s, std::ostream* os) { *os << '"' << s.toStdString() << '"'; }
@@ -386,6 +389,69 @@ TEST_F(CalculatorsDialogTest, DrivingStresses411To413) {
   ASSERT_TRUE(m_dialog.setInput("stresses", "depth", 100.0));
   EXPECT_FALSE(m_dialog.compute("stresses"));
   EXPECT_EQ(m_dialog.errorText("stresses"), QString("(4.12): depth x must lie in [0, L]"));
+}
+
+TEST_F(CalculatorsDialogTest, FieldsAreTheSpecInputsWithTheSpecDefaults) {
+  // The tabs are rendered from core's specs, which `deltamatch-cli calc` renders too.
+  auto* tabs = m_dialog.findChild<QTabWidget*>("calculators");
+  ASSERT_NE(tabs, nullptr);
+  const auto& specs = dm::CalculatorSpec::all();
+  ASSERT_EQ(tabs->count(), static_cast<int>(specs.size()));
+  for (int i = 0; i < tabs->count(); ++i) {
+    const dm::CalculatorSpec& spec = specs[static_cast<std::size_t>(i)];
+    const QString id = QString::fromStdString(spec.id());
+    EXPECT_EQ(m_dialog.calculators().value(i), id);
+    EXPECT_EQ(tabs->tabText(i).replace("&&", "&"), QString::fromStdString(spec.title()));
+    QStringList keys;
+    for (const auto& in : spec.inputs()) keys << QString::fromStdString(in.key);
+    EXPECT_EQ(m_dialog.fields(id), keys);
+    for (const auto& in : spec.inputs()) {
+      const QString name = id + "/" + QString::fromStdString(in.key);
+      const std::string where = name.toStdString();
+      const dm::DisplayQuantity q = dm::DisplayQuantity::of(in.quantity);
+      EXPECT_EQ(m_dialog.unitLabel(id, QString::fromStdString(in.key)), q.label(u::System::SI)) << where;
+      // The label in front of the editor is the spec's.
+      QWidget* editor = m_dialog.findChild<QWidget*>(name);
+      ASSERT_NE(editor, nullptr) << where;
+      QString label;
+      for (const auto* l : m_dialog.findChildren<QLabel*>()) {
+        if (l->buddy() == editor) label = l->text();
+      }
+      EXPECT_EQ(label, QString::fromStdString(in.label)) << where;
+      if (in.kind == dm::CalculatorInput::Kind::Record) {
+        EXPECT_NE(qobject_cast<QPlainTextEdit*>(editor), nullptr) << where;
+        continue;
+      }
+      auto* line = qobject_cast<QLineEdit*>(editor);
+      ASSERT_NE(line, nullptr) << where;
+      // Empty, with the spec's default (in the display unit), "required" or "optional" as placeholder.
+      EXPECT_TRUE(line->text().isEmpty()) << where;
+      const QString expected = in.required    ? QString("required")
+                               : in.defaultSi ? "default " + QString::number(*in.defaultSi / q.siFactor, 'g', 7)
+                                              : QString("optional");
+      EXPECT_EQ(line->placeholderText(), expected) << where;
+    }
+  }
+}
+
+TEST_F(CalculatorsDialogTest, AnEmptyDefaultedFieldComputesWithTheSpecDefault) {
+  // Selection with d_n left empty equals the spec's evaluate() with d_n left out: the default lives there.
+  for (const auto& [key, value] : {std::pair{"modulus", 210.0},
+                                   {"wave-speed", 5000.0},
+                                   {"capacity", 1000.0},
+                                   {"top-velocity", 3.0},
+                                   {"toe-velocity", 1.0}})
+    ASSERT_TRUE(m_dialog.setInput("selection", key, value));
+  ASSERT_TRUE(m_dialog.compute("selection")) << m_dialog.errorText("selection").toStdString();
+  dm::CalculatorValues values;
+  values.set("modulus", 210e9);
+  values.set("wave-speed", 5000.0);
+  values.set("capacity", 1e6);
+  values.set("top-velocity", 3.0);
+  values.set("toe-velocity", 1.0);
+  const auto expected = dm::CalculatorSpec::byId("selection").evaluate(values);
+  ASSERT_EQ(m_dialog.resultKeys("selection").size(), static_cast<int>(expected.size()));
+  for (const auto& r : expected) EXPECT_DOUBLE_EQ(result("selection", r.key.c_str()), r.valueSi) << r.key;
 }
 
 }  // namespace
