@@ -14,7 +14,8 @@ set_target_properties(dm_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8
 set_source_files_properties(
   ${CMAKE_CURRENT_SOURCE_DIR}/calc/CalculatorEvaluation.cpp ${CMAKE_CURRENT_SOURCE_DIR}/calc/CalculatorInput.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/calc/CalculatorSpec.cpp ${CMAKE_CURRENT_SOURCE_DIR}/calc/CalculatorSpecs.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/units/DisplayUnit.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  ${CMAKE_CURRENT_SOURCE_DIR}/calc/TimeValueLines.cpp ${CMAKE_CURRENT_SOURCE_DIR}/units/DisplayUnit.cpp
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(dm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CSV_INCLUDE_DIR})
 target_link_libraries(dm_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${CSV_LIBRARY} dm_warnings)
 target_compile_features(dm_core PUBLIC cxx_std_20)

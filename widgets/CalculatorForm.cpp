@@ -22,6 +22,8 @@
 #include <QTableWidgetItem>
 #include <QVBoxLayout>
 
+#include "calc/TimeValueLines.h"
+
 namespace dm {
 
 namespace {
@@ -52,28 +54,6 @@ bool isNumber(const QString& token) {
 
 std::invalid_argument inputError(const CalculatorField& field, const QString& what) {
   return std::invalid_argument((field.label + what).toStdString());
-}
-
-//! Parses "t_ms, value" lines; lines that do not start with a number (headers, comments) are skipped.
-void parseRecord(const CalculatorField& field, const QString& text, double valueFactor, Eigen::VectorXd& t,
-                 Eigen::VectorXd& v) {
-  std::vector<double> ts, vs;
-  const QStringList lines = text.split(QLatin1Char('\n'));
-  for (int i = 0; i < lines.size(); ++i) {
-    const QStringList tokens = recordTokens(lines[i]);
-    if (tokens.isEmpty() || !isNumber(tokens[0])) continue;
-    if (tokens.size() != 2 || !isNumber(tokens[1]))
-      throw inputError(field, QStringLiteral(", line %1: expected two numbers 't (ms), value'").arg(i + 1));
-    const double a = tokens[0].toDouble(), b = tokens[1].toDouble();
-    if (!std::isfinite(a) || !std::isfinite(b))
-      throw inputError(field, QStringLiteral(", line %1: values must be finite").arg(i + 1));
-    ts.push_back(a * units::ms);
-    vs.push_back(b * valueFactor);
-  }
-  if (ts.size() < 2) throw inputError(field, QStringLiteral(" needs at least 2 samples"));
-  const auto n = static_cast<Eigen::Index>(ts.size());
-  t = Eigen::Map<const Eigen::VectorXd>(ts.data(), n);
-  v = Eigen::Map<const Eigen::VectorXd>(vs.data(), n);
 }
 
 //! Rescales the value column of every data line by \p scale; other lines are kept as they are.
@@ -330,7 +310,7 @@ void CalculatorForm::readInputs() {
     const double factor = in.field.quantity.factor(m_system);
     if (in.record != nullptr) {
       auto& rec = m_records[in.field.key];
-      parseRecord(in.field, value, factor, rec.first, rec.second);
+      parseTimeValueLines(value.toStdString(), factor, in.field.label.toStdString(), rec.first, rec.second);
       continue;
     }
     double v = 0.0;

@@ -21,6 +21,7 @@
 #include "CliCommands.h"
 #include "calc/CalculatorInputError.h"
 #include "calc/CalculatorSpec.h"
+#include "calc/TimeValueLines.h"
 #include "delta/DeltaCurves.h"
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
@@ -98,28 +99,13 @@ std::string optionHelp(const CalculatorInput& in) {
   return help + " [" + unitsOf(in.quantity) + "]";
 }
 
-//! Reads a two-column CSV (time in ms, value in the display unit); lines that do not start with a number
-//! (headers, comments) are skipped.
+//! Reads a record input's CSV file: "time_ms, value" lines, the value in the display unit.
 void readRecordFile(const std::string& path, double valueFactor, Eigen::VectorXd& t, Eigen::VectorXd& v) {
   std::ifstream in(path);
   if (!in) throw InputError("cannot read record '" + path + "'");
-  std::vector<double> ts, vs;
-  std::string line;
-  int lineNo = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::replace(line.begin(), line.end(), ';', ' ');
-    std::istringstream s(line);
-    double a = 0.0, b = 0.0;
-    if (!(s >> a)) continue;
-    if (!(s >> b)) throw InputError(path + ":" + std::to_string(lineNo) + ": expected 'time_ms, value'");
-    ts.push_back(a * units::ms);
-    vs.push_back(b * valueFactor);
-  }
-  if (ts.size() < 2) throw InputError("record '" + path + "' has fewer than 2 samples");
-  t = Eigen::Map<const Eigen::VectorXd>(ts.data(), static_cast<Eigen::Index>(ts.size()));
-  v = Eigen::Map<const Eigen::VectorXd>(vs.data(), static_cast<Eigen::Index>(vs.size()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  parseTimeValueLines(text.str(), valueFactor, "record '" + path + "'", t, v);
 }
 
 //! Linear interpolation of y(t) at tt; outside the record is an input error (the record is too short).

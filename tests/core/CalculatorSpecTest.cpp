@@ -3,10 +3,12 @@
 // spec's defaults where an input is left out.
 
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -19,6 +21,7 @@
 #include "calc/ImpactVelocity.h"
 #include "calc/PileFrequencies.h"
 #include "calc/PileSelection.h"
+#include "calc/TimeValueLines.h"
 #include "statics/DrivingStresses.h"
 #include "units/Units.h"
 
@@ -42,6 +45,13 @@ double defaultOf(const CalculatorSpec& spec, const std::string& key) {
   const dm::CalculatorInput* in = spec.input(key);
   if (in == nullptr || !in->defaultSi) throw std::logic_error(spec.id() + "/" + key + " has no default");
   return *in->defaultSi;
+}
+
+//! Number inputs by key [SI].
+CalculatorValues numbers(std::initializer_list<std::pair<const char*, double>> inputs) {
+  CalculatorValues values;
+  for (const auto& [key, value] : inputs) values.set(key, value);
+  return values;
 }
 
 TEST(CalculatorSpec, TheSixCalculatorsInTabOrder) {
@@ -93,11 +103,7 @@ TEST(CalculatorSpec, FrequenciesWithDefaultQuakeAndDensityEqualDirectCalls) {
   // F-60, blow 26-A (App. B.2): L = 60.5 ft, c = 17,000 ft/s, R_u = 242 kip, A = 9.82 in^2.
   const CalculatorSpec& spec = CalculatorSpec::byId("frequencies");
   const double length = 60.5 * u::ft, wave = 17000.0 * u::ft, ru = 242.0 * u::kip, area = 9.82 * u::in2;
-  CalculatorValues values;
-  values.set("length", length);
-  values.set("wave-speed", wave);
-  values.set("capacity", ru);
-  values.set("area", area);
+  CalculatorValues values = numbers({{"length", length}, {"wave-speed", wave}, {"capacity", ru}, {"area", area}});
   const auto r = run(spec, values);
   const double quake = defaultOf(spec, "quake"), density = defaultOf(spec, "density");
   EXPECT_DOUBLE_EQ(r.at("f1_Hz"), dm::pileNaturalFrequency(length, wave));
@@ -114,13 +120,12 @@ TEST(CalculatorSpec, FrequenciesWithDefaultQuakeAndDensityEqualDirectCalls) {
 
 TEST(CalculatorSpec, FrequenciesTwoDofEqualsTheHammerCushionSystem) {
   const CalculatorSpec& spec = CalculatorSpec::byId("frequencies");
-  CalculatorValues values;
-  values.set("length", 20.0);
-  values.set("wave-speed", 5000.0);
-  values.set("hammer-cushion", 1.6e9);
-  values.set("transducer-cushion", 1.3e9);
-  values.set("upper-weight", 4.71 * u::kip);
-  values.set("lower-weight", 1.10 * u::kip);
+  CalculatorValues values = numbers({{"length", 20.0},
+                                     {"wave-speed", 5000.0},
+                                     {"hammer-cushion", 1.6e9},
+                                     {"transducer-cushion", 1.3e9},
+                                     {"upper-weight", 4.71 * u::kip},
+                                     {"lower-weight", 1.10 * u::kip}});
   const auto r = run(spec, values);
   const auto f = dm::HammerCushionSystem{4.71 * u::kip / u::g, 1.10 * u::kip / u::g, 1.6e9, 1.3e9}.frequencies();
   EXPECT_DOUBLE_EQ(r.at("f3_Hz"), f[0]);
@@ -132,13 +137,8 @@ TEST(CalculatorSpec, FrequenciesTwoDofEqualsTheHammerCushionSystem) {
 TEST(CalculatorSpec, SelectionWithDefaultToeDampingEqualsDirectCalls) {
   const CalculatorSpec& spec = CalculatorSpec::byId("selection");
   const double e = 210e9, c = 5000.0, s0 = 1e6, va = 3.0, a = 0.01, vn = 1.0;
-  CalculatorValues values;
-  values.set("modulus", e);
-  values.set("wave-speed", c);
-  values.set("capacity", s0);
-  values.set("top-velocity", va);
-  values.set("area", a);
-  values.set("toe-velocity", vn);
+  CalculatorValues values = numbers(
+      {{"modulus", e}, {"wave-speed", c}, {"capacity", s0}, {"top-velocity", va}, {"area", a}, {"toe-velocity", vn}});
   const auto r = run(spec, values);
   const double dn = defaultOf(spec, "toe-damping");
   EXPECT_DOUBLE_EQ(r.at("min_area_m2"), dm::PileSelection::minimumArea(s0, va, e, c));
@@ -147,18 +147,14 @@ TEST(CalculatorSpec, SelectionWithDefaultToeDampingEqualsDirectCalls) {
   EXPECT_DOUBLE_EQ(r.at("required_area_m2"), dm::PileSelection::requiredArea(s0, dn, vn, va, e, c));
   EXPECT_DOUBLE_EQ(r.at("required_top_velocity_mps"), dm::PileSelection::requiredTopVelocity(s0, dn, vn, e, a, c));
   // Nothing to select with: the calculator's own message.
-  CalculatorValues bare;
-  bare.set("modulus", e);
-  bare.set("wave-speed", c);
-  bare.set("capacity", s0);
+  CalculatorValues bare = numbers({{"modulus", e}, {"wave-speed", c}, {"capacity", s0}});
   EXPECT_THROW((void)spec.evaluate(bare), std::invalid_argument);
 }
 
 TEST(CalculatorSpec, ImpactVelocityFreeFallImpulseAndRecordEqualDirectCalls) {
   const CalculatorSpec& spec = CalculatorSpec::byId("impact-velocity");
   const double h = 1.5, weight = 19.6133e3, mass = weight / u::g;
-  CalculatorValues values;
-  values.set("drop-height", h);
+  CalculatorValues values = numbers({{"drop-height", h}});
   auto r = run(spec, values);
   EXPECT_DOUBLE_EQ(r.at("v_free_mps"), dm::freeFallImpactVelocity(h));
   EXPECT_EQ(r.count("v_diesel_mps"), 0U);
@@ -167,9 +163,7 @@ TEST(CalculatorSpec, ImpactVelocityFreeFallImpulseAndRecordEqualDirectCalls) {
   r = run(spec, values);
   EXPECT_DOUBLE_EQ(r.at("v_diesel_mps"), dm::dieselImpactVelocity(h, mass, 45.0));
   // A force record without t_a is integrated to its end.
-  CalculatorValues rec;
-  rec.set("drop-height", h);
-  rec.set("ram-weight", weight);
+  CalculatorValues rec = numbers({{"drop-height", h}, {"ram-weight", weight}});
   const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(5, 0.0, 4e-3), f = t * 1e7;
   rec.setRecord("force-record", t, f);
   r = run(spec, rec);
@@ -180,19 +174,17 @@ TEST(CalculatorSpec, ImpactVelocityFreeFallImpulseAndRecordEqualDirectCalls) {
 }
 
 TEST(CalculatorSpec, FreeFallSetAndDampingEqualDirectCalls) {
-  CalculatorValues ff;
-  ff.set("delta-t", 0.054);
+  CalculatorValues ff = numbers({{"delta-t", 0.054}});
   EXPECT_DOUBLE_EQ(run(CalculatorSpec::byId("freefall-set"), ff).at("u_f_m"), dm::freeFallSet(0.054));
 
   const double e = 30000.0 * u::ksi, a = 9.82 * u::in2, c = 17000.0 * u::ft;
-  CalculatorValues d;
-  d.set("modulus", e);
-  d.set("area", a);
-  d.set("wave-speed", c);
-  d.set("toe-damping", 8.0 * u::kipPerFtPerS);
-  d.set("top-velocity", 10.0 * u::ft);
-  d.set("top-force", 165.0 * u::kip);
-  d.set("resistance", 107.0 * u::kip);
+  CalculatorValues d = numbers({{"modulus", e},
+                                {"area", a},
+                                {"wave-speed", c},
+                                {"toe-damping", 8.0 * u::kipPerFtPerS},
+                                {"top-velocity", 10.0 * u::ft},
+                                {"top-force", 165.0 * u::kip},
+                                {"resistance", 107.0 * u::kip}});
   const auto r = run(CalculatorSpec::byId("damping"), d);
   EXPECT_DOUBLE_EQ(r.at("critical_damping_Nspm"), dm::CriticalDamping::coefficient(e, a, c));
   EXPECT_DOUBLE_EQ(r.at("damping_ratio"), dm::CriticalDamping::ratio(8.0 * u::kipPerFtPerS, e, a, c));
@@ -208,13 +200,8 @@ TEST(CalculatorSpec, StressesEqualDirectCalls) {
   v[1] = 2.0;
   v[2] = 4.0;
   v[3] = 2.0;
-  CalculatorValues values;
-  values.set("area", area);
-  values.set("delta-2l", d2l);
-  values.set("modulus", e);
-  values.set("wave-speed", c);
-  values.set("length", length);
-  values.set("depth", depth);
+  CalculatorValues values = numbers(
+      {{"area", area}, {"delta-2l", d2l}, {"modulus", e}, {"wave-speed", c}, {"length", length}, {"depth", depth}});
   values.setRecord("top-velocity", t, v);
   values.set("delta-2x", d2x);
   const auto r = run(CalculatorSpec::byId("stresses"), values);
@@ -229,8 +216,7 @@ TEST(CalculatorSpec, StressesEqualDirectCalls) {
 
 TEST(CalculatorSpec, MissingUnknownAndNonFiniteInputsAreNamed) {
   const CalculatorSpec& spec = CalculatorSpec::byId("frequencies");
-  CalculatorValues values;
-  values.set("wave-speed", 5000.0);
+  CalculatorValues values = numbers({{"wave-speed", 5000.0}});
   try {
     (void)spec.evaluate(values);
     ADD_FAILURE() << "no error for a missing required input";
@@ -261,10 +247,30 @@ TEST(CalculatorSpec, MissingUnknownAndNonFiniteInputsAreNamed) {
   CalculatorValues unknown = values;
   unknown.set("no-such", 1.0);
   EXPECT_THROW((void)spec.evaluate(unknown), std::invalid_argument);
-  CalculatorValues recordAsNumber;
-  recordAsNumber.set("drop-height", 1.0);
-  recordAsNumber.set("force-record", 1.0);
+  CalculatorValues recordAsNumber = numbers({{"drop-height", 1.0}, {"force-record", 1.0}});
   EXPECT_THROW((void)CalculatorSpec::byId("impact-velocity").evaluate(recordAsNumber), std::invalid_argument);
+}
+
+TEST(TimeValueLines, ParsesSamplesSkipsHeadersAndNamesBadLines) {
+  // Commas, semicolons, tabs and spaces separate; t in ms; values scaled to SI (kN here).
+  Eigen::VectorXd t, v;
+  dm::parseTimeValueLines("time_ms,force_kN\n0, 0\n\n1;10\n2\t20\r\n# note\n3 30\n", u::kN, "F(t)", t, v);
+  ASSERT_EQ(t.size(), 4);
+  EXPECT_DOUBLE_EQ(t[3], 3.0 * u::ms);
+  EXPECT_DOUBLE_EQ(v[2], 20.0 * u::kN);
+  const auto message = [](const std::string& text) {
+    Eigen::VectorXd a, b;
+    try {
+      dm::parseTimeValueLines(text, 1.0, "F(t)", a, b);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(message("0, 0\n1\n2, 5"), "F(t), line 2: expected two numbers 't (ms), value'");
+  EXPECT_EQ(message("0, 0\n1, 2, 3"), "F(t), line 2: expected two numbers 't (ms), value'");
+  EXPECT_EQ(message("0, 0\n1, inf"), "F(t), line 2: values must be finite");
+  EXPECT_EQ(message("t, F\n0, 0"), "F(t) needs at least 2 samples");
 }
 
 }  // namespace
