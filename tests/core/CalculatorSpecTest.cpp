@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -214,34 +215,25 @@ TEST(CalculatorSpec, StressesEqualDirectCalls) {
   EXPECT_DOUBLE_EQ(r.at("min_stress_4_13_Pa"), s13.minCoeff());
 }
 
+//! "key|message" of the CalculatorInputError that evaluate() throws, or "no error".
+std::string inputError(const CalculatorSpec& spec, const CalculatorValues& values) {
+  try {
+    (void)spec.evaluate(values);
+  } catch (const dm::CalculatorInputError& e) {
+    return e.key() + "|" + e.what();
+  }
+  return "no error";
+}
+
 TEST(CalculatorSpec, MissingUnknownAndNonFiniteInputsAreNamed) {
   const CalculatorSpec& spec = CalculatorSpec::byId("frequencies");
   CalculatorValues values = numbers({{"wave-speed", 5000.0}});
-  try {
-    (void)spec.evaluate(values);
-    ADD_FAILURE() << "no error for a missing required input";
-  } catch (const dm::CalculatorInputError& e) {
-    EXPECT_EQ(e.key(), "length");
-    EXPECT_EQ(e.reason(), " is required");
-    EXPECT_EQ(std::string(e.what()), "Pile length L is required");
-  }
+  EXPECT_EQ(inputError(spec, values), "length|Pile length L is required");
   values.set("length", 20.0);
   values.set("capacity", 900e3);  // f2 needs A, which has no default
-  try {
-    (void)spec.evaluate(values);
-    ADD_FAILURE() << "no error for an input required by the chosen option";
-  } catch (const dm::CalculatorInputError& e) {
-    EXPECT_EQ(e.key(), "area");
-    EXPECT_EQ(std::string(e.what()), "Pile area A is required here");
-  }
+  EXPECT_EQ(inputError(spec, values), "area|Pile area A is required here");
   values.set("area", std::numeric_limits<double>::infinity());
-  try {
-    (void)spec.evaluate(values);
-    ADD_FAILURE() << "no error for a non-finite input";
-  } catch (const dm::CalculatorInputError& e) {
-    EXPECT_EQ(e.key(), "area");
-    EXPECT_EQ(e.reason(), " must be finite");
-  }
+  EXPECT_EQ(inputError(spec, values), "area|Pile area A must be finite");
   values.set("area", 0.01);
   EXPECT_NO_THROW((void)spec.evaluate(values));
   CalculatorValues unknown = values;
