@@ -1,6 +1,5 @@
 #include "widgets/CalculatorsDialog.h"
 
-#include <stdexcept>
 #include <utility>
 
 #include <QAbstractButton>

@@ -25,7 +25,7 @@ struct CalculatorInput {
   bool required = false;                             //!< the calculator cannot run without it
   std::optional<double> defaultSi;                   //!< SI value used when it is not given
   //! The values the calculation accepts [SI]: lowerSi < v (or <= with #lowerInclusive) and v <= upperSi.
-  //! Descriptive (help texts, tests); the engine's own checks give the error messages.
+  //! Descriptive (the defaults are checked against them); the engine's own checks give the error messages.
   double lowerSi = -std::numeric_limits<double>::infinity();
   bool lowerInclusive = true;                                //!< whether lowerSi itself is accepted
   double upperSi = std::numeric_limits<double>::infinity();  //!< largest accepted value [SI]
