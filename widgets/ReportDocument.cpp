@@ -213,7 +213,7 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
   me += row(QStringLiteral("thesis routine"), QStringLiteral("at most %1 cycles per damping distribution, quake cap %2")
                                                   .arg(d.request.thesis.maxCycles)
                                                   .arg(f.small(d.request.thesis.quakeCap_m)));
-  me += row(QStringLiteral("stopped"), esc(d.match.status));
+  me += row(QStringLiteral("stopped"), esc(d.match.statusMessage));
   me += row(QStringLiteral("iterations, run time"),
             QStringLiteral("%1, %2 s").arg(d.match.iterations).arg(d.match.runtime_s, 0, 'f', 2));
   h += table(me);

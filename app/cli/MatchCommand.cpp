@@ -49,7 +49,7 @@ void printSummary(const std::string& file, const MatchReport& r, const MatchData
   std::printf("  match quality %.4f; E1 %.1f (CR1 %.1f), E2 %.1f (CR2 %.1f), E3 %.1f (CR3 %.1f) kN\n",
               s.quality.quality, s.quality.e1 / 1e3, s.quality.cr1 / 1e3, s.quality.e2 / 1e3, s.quality.cr2 / 1e3,
               s.quality.e3 / 1e3, s.quality.cr3 / 1e3);
-  std::printf("  %s; %d iterations, %.2f s\n", r.status.c_str(), r.iterations, r.runtime_s);
+  std::printf("  %s; %d iterations, %.2f s\n", r.statusMessage.c_str(), r.iterations, r.runtime_s);
   if (dq.report.overall() == QualityStatus::Warn)
     for (const std::string& w : dq.warnings) std::printf("  warning: %s\n", w.c_str());
 }
@@ -145,7 +145,8 @@ void registerMatch(CLI::App& app) {
       try {
         const EffectMatchResult em = matchWithEffects(blow, req.elements, added, *fitEffects, nullptr, req.pileModel);
         rep.solution = em.solution;
-        rep.status = std::string("auto with ") + em.effects.describe();
+        rep.status = em.matchStatus;
+        rep.statusMessage = std::string("auto with ") + em.effects.describe();
         added = em.effects;
       } catch (const std::invalid_argument& ex) {
         throw InputError(std::string("--effect: ") + ex.what());

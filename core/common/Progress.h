@@ -4,26 +4,35 @@
 //! The engine never includes Qt; the widgets layer adapts these callbacks to signals.
 
 #include <algorithm>
-#include <any>
 #include <functional>
 #include <string>
 
 namespace dm {
 
+struct ThesisSnapshot;     // match/ThesisRoutine.h
+struct OptimizerSnapshot;  // match/Optimizer.h
+
 //! Optional callbacks handed to long computations. Every member may be empty.
+//! The partial results are typed, one callback per kind, so that a receiver needs no cast and the compiler
+//! checks what each computation posts.
 struct Progress {
   //! Fraction done in [0, 1] and a short message.
   std::function<void(double, const std::string&)> report;
-  //! A partial result (the concrete type is documented by the computation).
-  std::function<void(const std::any&)> snapshot;
+  //! The thesis routine's state after every lumped-mass analysis.
+  std::function<void(const ThesisSnapshot&)> thesisSnapshot;
+  //! The optimizer's state after every accepted Levenberg-Marquardt step.
+  std::function<void(const OptimizerSnapshot&)> optimizerSnapshot;
   //! Polled often; returning true asks the computation to stop at the next safe point.
   std::function<bool()> isCancelled;
 
   void notify(double fraction, const std::string& message) const {
     if (report) report(fraction, message);
   }
-  void post(const std::any& partial) const {
-    if (snapshot) snapshot(partial);
+  void post(const ThesisSnapshot& partial) const {
+    if (thesisSnapshot) thesisSnapshot(partial);
+  }
+  void post(const OptimizerSnapshot& partial) const {
+    if (optimizerSnapshot) optimizerSnapshot(partial);
   }
   [[nodiscard]] bool cancelled() const { return isCancelled && isCancelled(); }
   //! The same callbacks for a stage that covers [from, to] of the whole: the stage's fractions 0..1 are

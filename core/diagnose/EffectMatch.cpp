@@ -27,6 +27,7 @@ EffectMatchResult matchWithEffects(const BlowSignals& blow, int elements, const 
   out.solution = r.solution;
   out.effects = ext.effects(r.extension);
   out.status = r.status;
+  out.matchStatus = r.matchStatus();
   return out;
 }
 

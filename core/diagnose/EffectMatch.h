@@ -4,6 +4,7 @@
 
 #include "common/Progress.h"
 #include "diagnose/ModelEffects.h"
+#include "match/MatchStatus.h"
 #include "match/Optimizer.h"
 #include "match/Solution.h"
 #include "record/BlowSignals.h"
@@ -17,6 +18,7 @@ struct EffectMatchResult {
   Solution solution;     //!< method "auto"; quality with the effects (and the signal lag) in the model
   ModelEffects effects;  //!< as given, or fitted
   OptimizerStatus status = OptimizerStatus::Converged;
+  MatchStatus matchStatus = MatchStatus::FunctionTolerance;  //!< the criterion that stopped the optimizer
 };
 
 //! The thesis routine's prediction, then the optimizer on \p elements soil elements with \p effects in the

@@ -87,7 +87,8 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
     rep.solution = tr.solution;
     rep.iterations = tr.analyses;
     rep.cancelled = tr.cancelled;
-    rep.status = tr.cancelled ? "cancelled" : "thesis routine finished";
+    rep.status = tr.cancelled ? MatchStatus::Cancelled : MatchStatus::ThesisFinished;
+    rep.statusMessage = criterion(rep.status);  // "cancelled" or "thesis routine finished"
   } else {
     SoilParameters start;
     if (request.start) {
@@ -108,7 +109,8 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
     rep.solution = opt.solution;
     rep.iterations = opt.iterations;
     rep.cancelled = opt.status == OptimizerStatus::Cancelled;
-    rep.status = opt.stopReason;
+    rep.status = opt.matchStatus();
+    rep.statusMessage = opt.stopReason;
   }
   rep.solution.pileModel = model.pileModel();
   rep.solution.soilTop_m = model.params().soilTop_m;

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/Progress.h"
+#include "match/MatchStatus.h"
 #include "match/Optimizer.h"
 #include "match/Solution.h"
 #include "match/ThesisRoutine.h"
@@ -65,11 +66,14 @@ struct MatchReport {
   double maxTopDisplacement_m = 0.0;  //!< from the final analysis
   int iterations = 0;
   double runtime_s = 0.0;
-  std::string status;  //!< how the matcher stopped
-  bool cancelled = false;
+  MatchStatus status = MatchStatus::ThesisFinished;  //!< the criterion that stopped the matcher
+  std::string statusMessage;  //!< how the matcher stopped, in words, with the numbers that decided it
+  bool cancelled = false;     //!< status == Cancelled
 };
 
-//! Matches one blow. Throws std::invalid_argument for unusable input.
+//! Matches one blow. Throws std::invalid_argument for unusable input. Progress: the fraction, a
+//! Progress::thesisSnapshot after every analysis of the thesis routine, then (method auto) a
+//! Progress::optimizerSnapshot after every accepted optimizer step; cancellation keeps the last complete state.
 MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, const Progress* progress = nullptr);
 
 }  // namespace dm

@@ -12,7 +12,8 @@ nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) 
   nlohmann::json j;
   j["method"] = toString(r.method);
   j["pile_model"] = toString(r.solution.pileModel);
-  j["status"] = r.status;
+  j["status"] = r.statusMessage;
+  j["termination"] = toString(r.status);
   j["precompression_N"] = blow.precompression_N;
   j["impact_time_s"] = blow.impactTime_s;
   j["t_max_velocity_s"] = blow.tMaxVelocity_s;

@@ -42,6 +42,31 @@ const char* toString(OptimizerStatus s) {
   return "unknown";
 }
 
+MatchStatus OptimizerResult::matchStatus() const {
+  switch (status) {
+    case OptimizerStatus::Cancelled:
+      return MatchStatus::Cancelled;
+    case OptimizerStatus::TimeLimit:
+      return MatchStatus::TimeLimit;
+    case OptimizerStatus::IterationLimit:
+      return MatchStatus::IterationLimit;
+    case OptimizerStatus::Converged:
+      break;
+  }
+  // Converged: which of the minimizer's convergence criteria stopped the best start.
+  switch (termination) {
+    case LeastSquaresTermination::NoDescentStep:
+      return MatchStatus::NoDescentStep;
+    case LeastSquaresTermination::AllAtBounds:
+      return MatchStatus::AllAtBounds;
+    case LeastSquaresTermination::MaxIterations:  // not a convergence criterion; status says converged
+    case LeastSquaresTermination::Stopped:
+    case LeastSquaresTermination::FunctionTolerance:
+      break;
+  }
+  return MatchStatus::FunctionTolerance;
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -137,6 +162,7 @@ struct FitResult {
   int iterations = 0;
   bool stopped = false;
   bool converged = false;
+  LeastSquaresTermination termination = LeastSquaresTermination::MaxIterations;
   std::string message;  //!< the minimizer's stop criterion with its numbers
 };
 
@@ -148,7 +174,7 @@ FitResult levenbergMarquardt(Problem& prob, const Eigen::VectorXd& theta, const 
   options.threads = prob.threads();
   LeastSquaresCallbacks callbacks;
   callbacks.stop = [&] { return prob.stop(); };
-  if (progress && progress->snapshot)
+  if (progress && progress->optimizerSnapshot)
     callbacks.accepted = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& r, int iteration) {
       OptimizerSnapshot snap{prob.soil(x), prob.misfit(r), iteration, start};
       progress->post(snap);
@@ -164,6 +190,7 @@ FitResult levenbergMarquardt(Problem& prob, const Eigen::VectorXd& theta, const 
   out.iterations = s.iterations;
   out.stopped = s.termination == LeastSquaresTermination::Stopped;
   out.converged = s.converged();
+  out.termination = s.termination;
   out.message = s.message;
   return out;
 }
@@ -351,6 +378,7 @@ OptimizerResult Optimizer::run(const SoilParameters& start, const Eigen::VectorX
   } else {
     res.stopReason = best.message;  // the criterion that stopped the best start, with its numbers
   }
+  res.termination = best.termination;
   return res;
 }
 

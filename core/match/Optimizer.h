@@ -6,7 +6,9 @@
 #include <string>
 
 #include "common/Progress.h"
+#include "match/BoundedLeastSquares.h"
 #include "match/ForwardModel.h"
+#include "match/MatchStatus.h"
 #include "match/ModelExtension.h"
 #include "match/SoilParameterization.h"
 #include "match/Solution.h"
@@ -33,7 +35,7 @@ struct OptimizerParams {
 enum class OptimizerStatus { Converged, IterationLimit, TimeLimit, Cancelled };
 const char* toString(OptimizerStatus s);
 
-//! Snapshot posted through Progress::snapshot after every accepted LM step.
+//! Snapshot posted through Progress::optimizerSnapshot after every accepted LM step.
 struct OptimizerSnapshot {
   SoilParameters soil;
   //! RMS over the matching window of w (F_m - F_c) / max F, with w = lateWeight after t_m + 2L/c and 1 before
@@ -45,12 +47,16 @@ struct OptimizerSnapshot {
 
 struct OptimizerResult {
   OptimizerStatus status = OptimizerStatus::Converged;
-  std::string stopReason;
+  //! The criterion that stopped the best start (Stopped when the time limit or a cancel stopped the fit).
+  LeastSquaresTermination termination = LeastSquaresTermination::FunctionTolerance;
+  std::string stopReason;  //!< the criterion with its numbers
   Solution solution;       //!< method "auto"
   double rmsMisfit = 0.0;  //!< of the best start, weighted as OptimizerSnapshot::rmsMisfit
   int forwardRuns = 0;
   int iterations = 0;
   Eigen::VectorXd extension;  //!< fitted extra unknowns (ModelExtension units); empty without one
+  //! How the fit stopped, as MatchReport says it: status and, when converged, the termination.
+  [[nodiscard]] MatchStatus matchStatus() const;
 };
 
 class Optimizer {

@@ -24,7 +24,7 @@ struct ThesisRoutineParams {
   void validate() const;         //!< throws std::invalid_argument
 };
 
-//! Posted through Progress::snapshot after every lumped-mass analysis.
+//! Posted through Progress::thesisSnapshot after every lumped-mass analysis.
 struct ThesisSnapshot {
   int distribution = 1;  //!< 1 toe damping, 2 uniform skin damping, 3 one skin damper + toe, 4 combination
   int cycle = 0;

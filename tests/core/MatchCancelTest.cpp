@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <any>
 #include <atomic>
 #include <chrono>
 #include <future>
 #include <mutex>
 #include <string>
+#include <type_traits>
 
 #include "TestHelpers.h"
 #include "match/BlowMatcher.h"
@@ -33,16 +33,16 @@ bool valid(const dm::SoilParameters& s) {
          (s.damping_Nspm.array() >= 0).all();
 }
 
-// Cancels at the k-th snapshot; returns the time from the request to the return of run().
-template <typename Run>
-double cancelAfterSnapshots(int k, Run run, std::any& lastSnapshot) {
+// Cancels at the k-th snapshot of type Snapshot; returns the time from the request to the return of run().
+template <typename Snapshot, typename Run>
+double cancelAfterSnapshots(int k, Run run, Snapshot& lastSnapshot) {
   std::atomic<bool> cancel{false};
   std::atomic<int> seen{0};
   Clock::time_point requested;
   std::mutex m;
   dm::Progress p;
   p.isCancelled = [&] { return cancel.load(); };
-  p.snapshot = [&](const std::any& s) {
+  const auto onSnapshot = [&](const Snapshot& s) {
     std::lock_guard<std::mutex> lock(m);
     if (cancel.load()) return;
     lastSnapshot = s;
@@ -51,6 +51,10 @@ double cancelAfterSnapshots(int k, Run run, std::any& lastSnapshot) {
       cancel = true;
     }
   };
+  if constexpr (std::is_same_v<Snapshot, dm::ThesisSnapshot>)
+    p.thesisSnapshot = onSnapshot;
+  else
+    p.optimizerSnapshot = onSnapshot;
   run(p);
   EXPECT_TRUE(cancel.load()) << "the run finished before the cancel request";
   return std::chrono::duration<double>(Clock::now() - requested).count();
@@ -61,14 +65,14 @@ TEST(MatchCancel, OptimizerStopsQuicklyWithTheLastAcceptedParameters) {
   const dm::ForwardModel model(b);
   const dm::SoilParameters start = dm::ThesisRoutine(model).run().solution.soil;
   dm::OptimizerResult result;
-  std::any last;
+  dm::OptimizerSnapshot last;
   const double latency = cancelAfterSnapshots(
       3, [&](const dm::Progress& p) { result = dm::Optimizer(model).run(start, &p); }, last);
   std::printf("optimizer cancel latency %.1f ms\n", 1e3 * latency);
   EXPECT_LE(latency, 0.100);
   EXPECT_EQ(result.status, dm::OptimizerStatus::Cancelled);
   ASSERT_TRUE(valid(result.solution.soil));
-  const auto snap = std::any_cast<dm::OptimizerSnapshot>(last);
+  const dm::OptimizerSnapshot& snap = last;
   EXPECT_TRUE(result.solution.soil.ultimate_N.isApprox(snap.soil.ultimate_N, 1e-12));
   EXPECT_TRUE(result.solution.soil.damping_Nspm.isApprox(snap.soil.damping_Nspm, 1e-12));
 }
@@ -92,7 +96,8 @@ TEST(MatchCancel, TimeLimitSaysUnconvergedAndGivesNoRange) {
   dm::MatchRequest req;
   req.optimizer.timeLimit_s = 0.02;
   const dm::MatchReport rep = dm::matchBlow(b, req);
-  EXPECT_NE(rep.status.find("before convergence"), std::string::npos) << rep.status;
+  EXPECT_NE(rep.statusMessage.find("before convergence"), std::string::npos) << rep.statusMessage;
+  EXPECT_EQ(rep.status, dm::MatchStatus::TimeLimit);
   const nlohmann::json j = dm::matchReportToJson(rep, b);
   EXPECT_TRUE(j.at("capacity_range_N").is_null());
   EXPECT_TRUE(j.at("toe_range_N").is_null());
@@ -102,7 +107,7 @@ TEST(MatchCancel, ThesisRoutineStopsQuicklyWithACompleteState) {
   const dm::BlowSignals b = blow();
   const dm::ForwardModel model(b);
   dm::ThesisResult result;
-  std::any last;
+  dm::ThesisSnapshot last;
   const double latency = cancelAfterSnapshots(
       4, [&](const dm::Progress& p) { result = dm::ThesisRoutine(model).run(&p); }, last);
   std::printf("thesis routine cancel latency %.1f ms\n", 1e3 * latency);
@@ -118,8 +123,7 @@ TEST(MatchCancel, ThesisRoutinePostsLiveSnapshots) {
   int snapshots = 0;
   int lastCycle = 0;
   dm::Progress p;
-  p.snapshot = [&](const std::any& s) {
-    const auto snap = std::any_cast<dm::ThesisSnapshot>(s);
+  p.thesisSnapshot = [&](const dm::ThesisSnapshot& snap) {
     EXPECT_EQ(snap.errorDelta.size(), snap.t.size());
     lastCycle = snap.cycle;
     ++snapshots;

@@ -80,7 +80,7 @@ Summary study(const std::string& folder, dm::PileModelKind matchWith, const char
     r.toeLo = (s.toeRange_N[0] + toeSp) / toe - 1.0;
     r.toeHi = (s.toeRange_N[1] + toeSp) / toe - 1.0;
     r.capacityInRange = s.capacityRange_N[0] <= capacity * (1 + 1e-9) && capacity <= s.capacityRange_N[1] * (1 + 1e-9);
-    r.status = rep.status;
+    r.status = rep.statusMessage;
     rows.push_back(r);
   }
   std::printf("\n%s (%zu blows)\n%-6s %9s %9s %9s %17s %6s %6s  %s\n", label, rows.size(), "blow", "R_o err", "toe err",
