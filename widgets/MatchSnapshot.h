@@ -12,8 +12,9 @@
 
 namespace dm {
 
-//! A copy of what the engine posted through Progress::snapshot: a ThesisSnapshot after every lumped-mass
-//! analysis of the thesis routine, or an OptimizerSnapshot after every accepted optimizer step.
+//! A copy of what the engine posted: a ThesisSnapshot (Progress::thesisSnapshot) after every lumped-mass
+//! analysis of the thesis routine, or an OptimizerSnapshot (Progress::optimizerSnapshot) after every accepted
+//! optimizer step.
 struct MatchSnapshot {
   int sequence = 0;  //!< 1-based number of the snapshot within its run (the analysis number)
   std::variant<ThesisSnapshot, OptimizerSnapshot> data;  //!< what the engine posted
