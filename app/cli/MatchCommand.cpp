@@ -15,7 +15,7 @@
 #include "CliCommands.h"
 #include "ConditioningOptions.h"
 #include "PileModelOptions.h"
-#include "diagnose/EffectMatch.h"
+#include "diagnose/ModelEffects.h"
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
 #include "match/MatchReportJson.h"
@@ -136,22 +136,18 @@ void registerMatch(CLI::App& app) {
     req.elements = *elements;
     req.pileModel = parsePileModelKind(*pileModel);
     pileOptions->applyTo(req);
-    ModelEffects added;
-    for (const std::string& e : *effects) added.add(parseEffectOption(e));
-    if (!added.empty() && req.method != MatchMethod::Auto) throw InputError("--effect needs --method auto");
-    if (req.embedment_m && !added.empty()) throw InputError("--embedment-m/-ft does not combine with --effect yet");
-    MatchReport rep = matchBlow(blow, req);
-    if (!added.empty()) {
-      try {
-        const EffectMatchResult em = matchWithEffects(blow, req.elements, added, *fitEffects, nullptr, req.pileModel);
-        rep.solution = em.solution;
-        rep.status = std::string("auto with ") + em.effects.describe();
-        added = em.effects;
-      } catch (const std::invalid_argument& ex) {
-        throw InputError(std::string("--effect: ") + ex.what());
-      }
-      rep.staticCurve = StaticCurve{};  // the static analysis knows the thesis's soil only
+    for (const std::string& e : *effects) req.effects.add(parseEffectOption(e));
+    if (!req.effects.empty() && req.method != MatchMethod::Auto) throw InputError("--effect needs --method auto");
+    if (req.embedment_m && !req.effects.empty())
+      throw InputError("--embedment-m/-ft does not combine with --effect yet");
+    req.fitEffects = *fitEffects && !req.effects.empty();  // --fit-effects alone fits nothing
+    try {
+      for (const ModelEffect& e : req.effects.effects()) e.validate(blow.pile.length());
+    } catch (const std::invalid_argument& ex) {
+      throw InputError(std::string("--effect: ") + ex.what());
     }
+    MatchReport rep = matchBlow(blow, req);
+    if (!rep.effects.empty()) rep.status = std::string("auto with ") + rep.effects.describe();
     const MatchDataQuality dq = MatchDataQuality::assess(rec, blow, rep.solution, req.elements, {}, screenOptions);
     printSummary(*record, rep, dq);
     if (hasDriftCorrections(screenOptions.conditioning))
@@ -179,15 +175,6 @@ void registerMatch(CLI::App& app) {
                             {"R_d_lower_N", opt(corr->rdLower_N)},
                             {"R_d_upper_N", opt(corr->rdUpper_N)},
                             {"within_bounds", corr->withinBounds()}};
-      }
-      if (!added.empty()) {
-        j["effects"] = nlohmann::json::array();
-        for (const ModelEffect& e : added.effects()) {
-          nlohmann::json p = nlohmann::json::object();
-          const EffectInfo& info = effectInfo(e.kind);
-          for (std::size_t k = 0; k < info.parameters.size(); ++k) p[info.parameters[k].name] = e.values[k];
-          j["effects"].push_back({{"name", info.name}, {"parameters", p}});
-        }
       }
       j["record"] = *record;
       j["name"] = rec.name;

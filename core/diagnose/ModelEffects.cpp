@@ -224,6 +224,13 @@ bool ModelEffects::changesSoil() const {
   });
 }
 
+bool ModelEffects::changesStatics() const {
+  return std::any_of(m_effects.begin(), m_effects.end(), [](const ModelEffect& e) {
+    return e.kind == EffectKind::Hardening || e.kind == EffectKind::ToeGap || e.kind == EffectKind::ResidualForce ||
+           e.kind == EffectKind::ImpedanceChange;
+  });
+}
+
 void applyEffect(const ModelEffect& e, const EffectLawContext& c, ExtendedSoilParams& p) {
   switch (e.kind) {
     case EffectKind::DampingDrop:

@@ -106,6 +106,10 @@ class ModelEffects {
   [[nodiscard]] PileModel pile(const PileModel& nominal) const;
   //! True when some effect changes the soil laws.
   [[nodiscard]] bool changesSoil() const;
+  //! True when some effect changes the response to a slow, monotonic top load (hardening, toe_gap,
+  //! residual_force, impedance_change), which the static analysis (App. A2: elastic-plastic springs on the
+  //! nominal pile) does not model. The other effects act on the blow only (lag, damping, unloading).
+  [[nodiscard]] bool changesStatics() const;
   //! Law parameters of pile-mesh mass \p i of \p n (the last is the toe) for the standard parameters
   //! \p mesh (soil on the pile mesh), with the effects applied. Radiation damping: soil mass mass_ratio x
   //! \p pileMass_kg, support damper support x \p pileMass_kg x \p supportRate_ps (c/L of the pile).

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "delta/DeltaCurves.h"
+#include "diagnose/EffectExtension.h"
 #include "match/ForwardModel.h"
 #include "simplified/SimplifiedMethods.h"
 #include "statics/StaticAnalysis.h"
@@ -32,6 +33,10 @@ void MatchRequest::validate() const {
   if (embedment_m && !(*embedment_m > 0.0 && std::isfinite(*embedment_m)))
     throw std::invalid_argument("embedment must be a positive length");
   if (embedment_m && method != MatchMethod::Auto) throw std::invalid_argument("an embedment needs method auto");
+  if (!effects.empty() && method != MatchMethod::Auto) throw std::invalid_argument("model effects need method auto");
+  if (!effects.empty() && embedment_m)
+    throw std::invalid_argument("model effects do not combine with an embedment yet");
+  if (fitEffects && effects.empty()) throw std::invalid_argument("fitting effects needs effects");
 }
 
 namespace {
@@ -69,6 +74,7 @@ constexpr double kThesisShare = 0.2;
 
 MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, const Progress* progress) {
   request.validate();
+  for (const ModelEffect& e : request.effects.effects()) e.validate(blow.pile.length());
   const auto t0 = std::chrono::steady_clock::now();
   ForwardModelParams fp;
   fp.elements = request.elements;
@@ -104,7 +110,20 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
       op.parameterization.firstSoilElement = model.firstSoilElement();
       for (int e = 0; e < model.firstSoilElement(); ++e) start.ultimate_N(e) = 0.0;  // above the soil
     }
-    const OptimizerResult opt = Optimizer(model, op).run(start, progress ? &fitting : nullptr);
+    OptimizerResult opt;
+    if (request.effects.empty()) {
+      opt = Optimizer(model, op).run(start, progress ? &fitting : nullptr);
+    } else {
+      // The effects' parameters are unknowns next to the soil (fitEffects), else held in the model.
+      std::vector<EffectKind> kinds;
+      if (request.fitEffects)
+        for (const ModelEffect& e : request.effects.effects()) kinds.push_back(e.kind);
+      const EffectExtension ext(model, kinds, request.fitEffects ? ModelEffects{} : request.effects);
+      op.computeRanges = false;  // the profiles are made for the thesis's model, not for one with effects
+      const Eigen::VectorXd x0 = request.fitEffects ? ext.unknowns(request.effects) : Eigen::VectorXd();
+      opt = Optimizer(model, op, &ext).run(start, x0, progress ? &fitting : nullptr);
+      rep.effects = ext.effects(opt.extension);
+    }
     rep.solution = opt.solution;
     rep.iterations = opt.iterations;
     rep.cancelled = opt.status == OptimizerStatus::Cancelled;
@@ -119,9 +138,10 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
     rep.elementTopDepth_m[static_cast<std::size_t>(e)] = model.elementMap().topDepth(e);
   }
   rep.phases = simplifiedPhases(blow, request.caseDamping);
-  const SolverResult fin = model.simulate(model.soilModel(rep.solution.soil));
+  const SolverResult fin = rep.effects.empty() ? model.simulate(model.soilModel(rep.solution.soil))
+                                               : EffectExtension::simulate(model, rep.solution.soil, rep.effects);
   rep.maxTopDisplacement_m = fin.topDisplacement.maxCoeff();
-  if (rep.solution.shearTotal() > 0.0) {
+  if (rep.solution.shearTotal() > 0.0 && !rep.effects.changesStatics()) {
     StaticAnalysisParams sp;
     sp.topSoil = true;  // the parameterization already keeps element 0 free of soil
     const SoilParameters mesh = model.pileMeshParameters(rep.solution.soil);

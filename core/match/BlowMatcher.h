@@ -7,6 +7,7 @@
 #include <string>
 
 #include "common/Progress.h"
+#include "diagnose/ModelEffects.h"
 #include "match/Optimizer.h"
 #include "match/Solution.h"
 #include "match/ThesisRoutine.h"
@@ -41,9 +42,16 @@ struct MatchRequest {
   std::optional<double> embedment_m;
   std::optional<SoilParameters> start;       //!< warm start (e.g. the previous blow's solution); auto only
   double caseDamping = kDefaultCaseDamping;  //!< J_c for the Case RSP reported with the phases
+  //! Model effects added by hand (method auto, no embedment; empty: none). The optimizer then fits the soil
+  //! on the model with these effects, held at their values or, with fitEffects, fitted with the soil from
+  //! them, and without the capacity/toe/shaft profiles (OptimizerParams::computeRanges is ignored: the
+  //! ranges are those of the multi-start spread). The report's solution, final analysis and static curve
+  //! are those of that one fit; MatchReport::effects holds the effects as held or fitted.
+  ModelEffects effects;
+  bool fitEffects = false;  //!< fit the parameters of effects (needs effects)
   OptimizerParams optimizer;
   ThesisRoutineParams thesis;
-  void validate() const;
+  void validate() const;  //!< throws std::invalid_argument (effect bounds: matchBlow, which knows the pile)
 };
 
 //! Simplified-method results (NaN where a method does not apply to the record).
@@ -61,7 +69,11 @@ struct MatchReport {
   std::vector<double> elementDepth_m;     //!< lower end of each soil element below the gauges
   std::vector<double> elementTopDepth_m;  //!< upper end: the element's soil acts over [top, lower end]
   PhaseSummary phases{};
-  StaticCurve staticCurve;            //!< simulated static load test (App. A2) with S_p added (A3.7)
+  //! Simulated static load test (App. A2) with S_p added (A3.7). Empty without shear, and with an effect
+  //! that changes the static response (ModelEffects::changesStatics): the analysis knows the standard
+  //! elastic-plastic springs on the nominal pile only.
+  StaticCurve staticCurve;
+  ModelEffects effects;               //!< MatchRequest::effects as held or fitted (empty without)
   double maxTopDisplacement_m = 0.0;  //!< from the final analysis
   int iterations = 0;
   double runtime_s = 0.0;
@@ -69,7 +81,8 @@ struct MatchReport {
   bool cancelled = false;
 };
 
-//! Matches one blow. Throws std::invalid_argument for unusable input.
+//! Matches one blow (with MatchRequest::effects in the model, if any). Throws std::invalid_argument for
+//! unusable input, effect values outside their bounds included.
 MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, const Progress* progress = nullptr);
 
 }  // namespace dm

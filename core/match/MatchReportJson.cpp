@@ -64,6 +64,16 @@ nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) 
   for (Eigen::Index k = 0; k < c.rows(); ++k) curve.push_back({c(k, 0), c(k, 1)});
   j["static_curve"] = curve;
   j["max_top_displacement_m"] = r.maxTopDisplacement_m;
+  if (!r.effects.empty()) {  // model effects by hand (MatchRequest::effects), as held or fitted
+    nlohmann::json effects = nlohmann::json::array();
+    for (const ModelEffect& e : r.effects.effects()) {
+      nlohmann::json p = nlohmann::json::object();
+      const EffectInfo& info = effectInfo(e.kind);
+      for (std::size_t k = 0; k < info.parameters.size(); ++k) p[info.parameters[k].name] = e.values.at(k);
+      effects.push_back({{"name", info.name}, {"parameters", p}});
+    }
+    j["effects"] = effects;
+  }
   j["iterations"] = r.iterations;
   j["runtime_s"] = r.runtime_s;
   return j;

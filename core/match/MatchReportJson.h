@@ -15,7 +15,8 @@ namespace dm {
 //! toe_range_N, shaft_range_N, max_damping_N, match_quality, E1_N, E2_N, E3_N, CR1_N, CR2_N, CR3_N,
 //! elements_detail [{index, depth_m, S0_N, quake_m, damping_Nspm}], phase {I_N, II_N, IIA_N,
 //! III_shear_N, III_max_damping_N, case_rsp_N} (null where a method does not apply), static_curve
-//! [[load_N, top_displacement_m], ...], max_top_displacement_m, method, status, iterations, runtime_s.
+//! [[load_N, top_displacement_m], ...], max_top_displacement_m, method, status, iterations, runtime_s; with
+//! model effects also effects [{name, parameters {NAME: value}}].
 nlohmann::json matchReportToJson(const MatchReport& report, const BlowSignals& blow);
 
 }  // namespace dm

@@ -107,6 +107,31 @@ TEST_F(CliEffect, MatchWithAnEffectByHandLowersTheGapOnTheLagRecord) {
   EXPECT_NE(tau, 0.0001);
 }
 
+// Issue #17: `match --effect` ran a plain match, threw it away and fitted again with the effects; it printed
+// the plain match's iterations, wrote no static curve and named the characteristics pile model whatever
+// --pile-model said. One fit now, reported with its own iterations, pile model and static curve (left out
+// only where the effect changes the static response, which the static analysis does not model).
+TEST_F(CliEffect, MatchWithAnEffectReportsItsOwnFit) {
+  const auto held = m_dir / "held.json", gap = m_dir / "gap.json";
+  const auto r = cli("match \"" + dm::test::sourcePath("data/doctor/lag_steel18.csv") +
+                     "\" --effect signal_lag:tau=0.0002 --json \"" + held.string() + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const auto jh = nlohmann::json::parse(dm::test::slurp(held));
+  ASSERT_GE(jh["static_curve"].size(), 2u);
+  const double last = jh["static_curve"].back()[0].get<double>();  // [load_N, displacement_m]
+  EXPECT_NEAR(last, jh["capacity_N"].get<double>(), 1e-6 * jh["capacity_N"].get<double>());
+  EXPECT_NE(r.out.find(std::to_string(jh["iterations"].get<int>()) + " iterations"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("auto with signal_lag(tau = 0.2 ms)"), std::string::npos) << r.out;
+
+  const auto g = cli("match \"" + dm::test::sourcePath("data/doctor/gap_conc16.csv") +
+                     "\" --effect toe_gap:g=0.001 --pile-model lumped --json \"" + gap.string() + "\"");
+  ASSERT_EQ(g.exitCode, 0) << g.err;
+  const auto jg = nlohmann::json::parse(dm::test::slurp(gap));
+  EXPECT_EQ(jg["pile_model"], "lumped");
+  EXPECT_NE(g.out.find("lumped pile model"), std::string::npos) << g.out;
+  EXPECT_TRUE(jg["static_curve"].empty());  // a toe gap changes the static response
+}
+
 TEST_F(CliEffect, BadEffectOptionsExitTwoNamingTheProblem) {
   const std::string rec = "\"" + dm::test::sourcePath("data/doctor/lag_steel18.csv") + "\"";
   auto r = cli("match " + rec + " --effect signal_lag");
