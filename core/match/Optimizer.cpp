@@ -24,6 +24,8 @@ void OptimizerParams::validate() const {
   if (!(smoothness >= 0.0) || !std::isfinite(smoothness)) throw std::invalid_argument("smoothness must be >= 0");
   if (!(rangeTolerance > 0.0) || rangeTolerance > 10.0)
     throw std::invalid_argument("rangeTolerance must be in (0, 10]");
+  if (!(profilePenalty > 0.0) || !std::isfinite(profilePenalty))
+    throw std::invalid_argument("profilePenalty must be > 0 and finite");
   if (!(timeLimit_s > 0.0)) throw std::invalid_argument("timeLimit_s must be > 0");
   if (!(lateWeight > 0.0) || lateWeight > 100.0) throw std::invalid_argument("lateWeight must be in (0, 100]");
 }
@@ -108,7 +110,7 @@ class Problem {
       if (target.kind == Target::Total) s = soil.totalUltimate();
       if (target.kind == Target::Toe) s = soil.ultimate_N(n - 1);
       if (target.kind == Target::Shaft) s = soil.totalUltimate() - soil.ultimate_N(n - 1);
-      tr = 30.0 * (s - target.value_N) / m_model.maxMeasuredForce();  // stiff penalty
+      tr = m_p.profilePenalty * (s - target.value_N) / m_model.maxMeasuredForce();
     }
     r(rows() - 1) = tr;
   }

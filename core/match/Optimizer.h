@@ -25,6 +25,12 @@ struct OptimizerParams {
   bool computeRanges = true;  //!< profile capacity, toe and shaft
   //! A solution is "near-equivalent" when its RMS force misfit is within (1 + tolerance) of the best.
   double rangeTolerance = 0.10;
+  //! Weight of the row that holds the profiled quantity Q (total, toe or shaft shear) at its target in the
+  //! constrained refits of the ranges (per max measured force F): missing the target by dQ costs as much as
+  //! an RMS force misfit of profilePenalty x dQ. Stiff, so that a refit moves Q where the range asks and not
+  //! back to the optimum; 30 keeps a miss of 1 % of F as costly as a 0.3 F misfit, many times a typical
+  //! one, while the one row stays within a few orders of the force rows in J'J.
+  double profilePenalty = 30.0;
   double timeLimit_s = 60.0;
   int threads = 0;        //!< Jacobian columns in parallel; 0 = hardware concurrency (at most 4)
   void validate() const;  //!< throws std::invalid_argument
