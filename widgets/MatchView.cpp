@@ -115,10 +115,11 @@ MatchView::MatchView(QWidget* parent) : QWidget(parent) {
 MatchView::~MatchView() = default;
 
 void MatchView::setSolution(const BlowSignals& blow, const Solution& solution, const ForwardModelParams& params) {
-  auto sig = std::make_shared<const SolutionSignals>(simulateSolution(blow, solution, params));
-  // simulateSolution keeps only the extremes along the pile; the profile needs the histories of one run.
+  // One solver run on the GUI thread: the signals keep only the extremes along the pile, and the profile
+  // takes the histories of the same run.
   const ForwardModel model(blow, params);
-  const SolverResult r = model.simulate(model.soilModel(solution.soil));
+  SolverResult r;
+  auto sig = std::make_shared<const SolutionSignals>(simulateSolution(model, solution, &r));
   Eigen::MatrixXd profile = pileForceProfile(model, r, sig->computedForce_N);
   const LumpedPile& pile = model.pile();
   Eigen::VectorXd depth(profile.rows());

@@ -1,6 +1,7 @@
 #include "match/ForwardModel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -132,18 +133,28 @@ double ForwardModel::elementDepth(int e) const {
   return m_map.bottomDepth(e);
 }
 
+namespace {
+std::atomic<long> g_solverRuns{0};  // ForwardModel::solverRuns
+void countRun() { g_solverRuns.fetch_add(1, std::memory_order_relaxed); }
+}  // namespace
+
+long ForwardModel::solverRuns() { return g_solverRuns.load(std::memory_order_relaxed); }
+
 SolverResult ForwardModel::simulate(const SoilModel& soil, const Progress* progress) const {
   SolverResult r;
+  countRun();
   m_solver->run(m_inputTime, m_blow.acceleration, soil, r, progress);
   return r;
 }
 
 void ForwardModel::simulate(const SoilModel& soil, SolverResult& reuse) const {
+  countRun();
   m_solver->run(m_inputTime, m_blow.acceleration, soil, reuse);
 }
 
 Eigen::VectorXd ForwardModel::simulateForce(const SoilModel& soil, double lag_s) const {
   thread_local SolverResult scratch;  // reused buffers; simulateForce may run on several threads
+  countRun();
   m_forceOnlySolver->run(m_inputTime, m_blow.acceleration, soil, scratch);
   return computedForce(scratch, lag_s);
 }
@@ -152,6 +163,7 @@ Eigen::VectorXd ForwardModel::simulateForce(const SoilModel& soil, double lag_s,
   if (accelerationOffset_mps2 == 0.0) return simulateForce(soil, lag_s);
   thread_local SolverResult scratch;
   const Eigen::VectorXd a = m_blow.acceleration.array() + accelerationOffset_mps2;
+  countRun();
   m_forceOnlySolver->run(m_inputTime, a, soil, scratch);
   return computedForce(scratch, lag_s);
 }
@@ -159,6 +171,7 @@ Eigen::VectorXd ForwardModel::simulateForce(const SoilModel& soil, double lag_s,
 SolverResult ForwardModel::simulate(const SoilModel& soil, double accelerationOffset_mps2) const {
   SolverResult r;
   const Eigen::VectorXd a = m_blow.acceleration.array() + accelerationOffset_mps2;
+  countRun();
   m_solver->run(m_inputTime, a, soil, r);
   return r;
 }

@@ -129,6 +129,9 @@ class ForwardModel {
   //! simulate() driven by the measured acceleration plus \p accelerationOffset_mps2.
   [[nodiscard]] SolverResult simulate(const SoilModel& soil, double accelerationOffset_mps2) const;
   void simulate(const SoilModel& soil, SolverResult& reuse) const;
+  //! Solver runs (simulate and simulateForce) of all forward models of the process so far: a diagnostic,
+  //! for tests that check a caller does not run the solver more often than it needs.
+  [[nodiscard]] static long solverRuns();
   //! Computed top force interpolated to time().
   [[nodiscard]] Eigen::VectorXd computedForce(const SolverResult& result) const { return computedForce(result, 0.0); }
   //! Computed top force at time() - \p lag_s (signal_lag: the measured force lags by lag_s).

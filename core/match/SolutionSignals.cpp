@@ -25,8 +25,17 @@ SolutionSignals simulateSolution(const BlowSignals& blow, const Solution& soluti
   if (solution.soil.size() != params.elements)
     throw std::invalid_argument("simulateSolution: the solution has " + std::to_string(solution.soil.size()) +
                                 " elements, the forward model " + std::to_string(params.elements));
-  const ForwardModel model(blow, params);
-  const SolverResult r = model.simulate(model.soilModel(solution.soil));
+  return simulateSolution(ForwardModel(blow, params), solution);
+}
+
+SolutionSignals simulateSolution(const ForwardModel& model, const Solution& solution, SolverResult* analysis) {
+  if (solution.soil.size() != model.elements())
+    throw std::invalid_argument("simulateSolution: the solution has " + std::to_string(solution.soil.size()) +
+                                " elements, the forward model " + std::to_string(model.elements()));
+  const BlowSignals& blow = model.blow();
+  SolverResult own;
+  SolverResult& r = analysis ? *analysis : own;
+  r = model.simulate(model.soilModel(solution.soil));
   const double dt = r.t.size() > 1 ? r.t(1) - r.t(0) : 0.0;
   SolutionSignals s;
   s.t = model.time();
@@ -40,7 +49,7 @@ SolutionSignals simulateSolution(const BlowSignals& blow, const Solution& soluti
   s.toeDisplacement_m = sampleRow(model, r.u, masses - 1, dt);
   s.toeVelocity_mps = sampleRow(model, r.v, masses - 1, dt);
 
-  const int n = params.elements;
+  const int n = model.elements();
   const ElementMap& map = model.elementMap();
   s.elementDepth_m.resize(n);
   s.maxStatic_N = Eigen::VectorXd::Zero(n);

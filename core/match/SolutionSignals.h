@@ -43,5 +43,8 @@ struct SolutionSignals {
 //! SolutionSignals. Throws std::invalid_argument when the solution's size differs from params.elements.
 SolutionSignals simulateSolution(const BlowSignals& blow, const Solution& solution,
                                  const ForwardModelParams& params = {});
+//! The same on \p model (one solver run); with \p analysis the run's histories are handed out as well, for
+//! a caller that draws more of them (the match view's pile force profile) without running the solver again.
+SolutionSignals simulateSolution(const ForwardModel& model, const Solution& solution, SolverResult* analysis = nullptr);
 
 }  // namespace dm

@@ -3,6 +3,7 @@
 // unit switch relabels and rescales by the exact factors, and a second solution overlays its computed force.
 
 #include <cmath>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 #include <qwt_plot_curve.h>
@@ -10,6 +11,7 @@
 #include <QSlider>
 
 #include "AnalysisViewData.h"
+#include "match/ForwardModel.h"
 #include "match/SolutionSignals.h"
 #include "units/Units.h"
 #include "widgets/MatchView.h"
@@ -95,6 +97,29 @@ TEST(MatchView, SliderShowsThePileForceProfileOfThatSample) {
   // Toe velocity readout of this sample.
   EXPECT_TRUE(view.readoutText().contains(QString::number(s.toeVelocity_mps(k), 'f', 3)))
       << view.readoutText().toStdString();
+}
+
+// Issue #17: setSolution ran the solver twice on the GUI thread, once in simulateSolution for the curves
+// and again for the histories of the pile force profile. One update is one solver run, and the profile
+// and the curves come from that run.
+TEST(MatchView, SetSolutionRunsTheSolverOnce) {
+  const auto& blow = dm::test::toledoBlow();
+  const dm::Solution& sol = dm::test::toledoAutoMatch().solution;  // matched before counting
+  MatchView view;
+  const long before = dm::ForwardModel::solverRuns();
+  view.setSolution(blow, sol, dm::test::tenElements());
+  EXPECT_EQ(dm::ForwardModel::solverRuns() - before, 1);
+  ASSERT_TRUE(view.hasProfile());
+  ASSERT_NE(view.solutionSignals(), nullptr);
+  const dm::SolutionSignals& s = *view.solutionSignals();
+  for (int k = 0; k < static_cast<int>(s.t.size()); k += 50)
+    EXPECT_EQ(view.profileForce_N(k)(0), s.computedForce_N(k)) << "sample " << k;
+  // An overlay is one more run; a mismatched solution still throws as simulateSolution does.
+  view.setOverlay(QStringLiteral("again"), blow, sol, dm::test::tenElements());
+  EXPECT_EQ(dm::ForwardModel::solverRuns() - before, 2);
+  dm::ForwardModelParams twelve = dm::test::tenElements();
+  twelve.elements = 12;
+  EXPECT_THROW(view.setSolution(blow, sol, twelve), std::invalid_argument);
 }
 
 TEST(MatchView, UsUnitsRelabelAndRescaleByTheExactFactor) {
