@@ -16,7 +16,7 @@ namespace dm {
 //! elements_detail [{index, depth_m, S0_N, quake_m, damping_Nspm}], phase {I_N, II_N, IIA_N,
 //! III_shear_N, III_max_damping_N, case_rsp_N} (null where a method does not apply), static_curve
 //! [[load_N, top_displacement_m], ...], max_top_displacement_m, method, status (in words), termination (MatchStatus
-//! identifier), iterations, runtime_s.
+//! identifier), iterations, runtime_s; with model effects also effects [{name, parameters {NAME: value}}].
 nlohmann::json matchReportToJson(const MatchReport& report, const BlowSignals& blow);
 
 }  // namespace dm
