@@ -9,13 +9,6 @@ find_library(CSV_LIBRARY csv REQUIRED)
 add_library(dm_core STATIC ${DM_CORE_SOURCES} ${DM_CORE_HEADERS})
 add_library(DeltaMatch::core ALIAS dm_core)
 set_target_properties(dm_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
-# The calculator specs compile on their own: added to the batches they would shift every later source into
-# another batch, and some sources' internal helpers share names (maxAbs in synth/, trim in record/).
-set_source_files_properties(
-  ${CMAKE_CURRENT_SOURCE_DIR}/calc/CalculatorEvaluation.cpp ${CMAKE_CURRENT_SOURCE_DIR}/calc/CalculatorInput.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/calc/CalculatorSpec.cpp ${CMAKE_CURRENT_SOURCE_DIR}/calc/CalculatorSpecs.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/calc/TimeValueLines.cpp ${CMAKE_CURRENT_SOURCE_DIR}/units/DisplayUnit.cpp
-  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(dm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CSV_INCLUDE_DIR})
 target_link_libraries(dm_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE ${CSV_LIBRARY} dm_warnings)
 target_compile_features(dm_core PUBLIC cxx_std_20)

@@ -200,7 +200,12 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
 
   h += QStringLiteral("<h2>Method and settings</h2>");
   QString me;
-  me += row(QStringLiteral("method"), QString::fromLatin1(toString(d.match.method)));
+  // The solution the report is for, as the Solutions dock names it (issue #20: the chosen solution, which
+  // may be one edited by inspection, not only the last automatic run).
+  const Solution& chosen = d.match.solution;
+  if (!chosen.name.empty()) me += row(QStringLiteral("solution"), QStringLiteral("<b>%1</b>").arg(esc(chosen.name)));
+  me += row(QStringLiteral("method"),
+            chosen.method.empty() ? QString::fromLatin1(toString(d.match.method)) : esc(chosen.method));
   me += row(QStringLiteral("soil elements N"), QString::number(d.request.elements));
   if (d.match.method == MatchMethod::Auto) {
     me += row(QStringLiteral("optimizer"),

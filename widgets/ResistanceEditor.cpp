@@ -115,6 +115,11 @@ ResistanceEditor::ResistanceEditor(QWidget* parent)
 
 ResistanceEditor::~ResistanceEditor() = default;
 
+void ResistanceEditor::setUnitsChoiceVisible(bool visible) {
+  m_unitsLabel->setVisible(visible);
+  m_unitsBox->setVisible(visible);
+}
+
 void ResistanceEditor::useUndoActions(QAction* undo, QAction* redo) {
   m_undo->setShortcut(QKeySequence());
   m_redo->setShortcut(QKeySequence());
@@ -153,7 +158,8 @@ QWidget* ResistanceEditor::buildToolbar() {
   auto* bar = new QWidget;
   auto* h = new QHBoxLayout(bar);
   h->setContentsMargins(0, 0, 0, 0);
-  h->addWidget(new QLabel(tr("Units:")));
+  m_unitsLabel = new QLabel(tr("Units:"));
+  h->addWidget(m_unitsLabel);
   m_unitsBox = new QComboBox;
   m_unitsBox->addItem(tr("SI (kN, mm, m)"));
   m_unitsBox->addItem(tr("US customary (kip, in, ft)"));

@@ -85,6 +85,9 @@ class ResistanceEditor : public QWidget {
   //! which records each edit of the editor); the editor's own actions lose their shortcuts, so that Ctrl+Z
   //! is not ambiguous. Its session still keeps its own history, for merging nudges.
   void useUndoActions(QAction* undo, QAction* redo);
+  //! Shows or hides the editor's own Units box (hidden in the main window, where View \u2192 Units sets the
+  //! units of every view at once).
+  void setUnitsChoiceVisible(bool visible);
   //! The merge key of the last edit (-1: none or not mergeable), and its text.
   [[nodiscard]] int lastEditMergeKey() const;
   [[nodiscard]] QString lastEditText() const;
@@ -116,6 +119,7 @@ class ResistanceEditor : public QWidget {
   QToolButton* m_undoButton = nullptr;
   QToolButton* m_redoButton = nullptr;
   QComboBox* m_unitsBox = nullptr;
+  QLabel* m_unitsLabel = nullptr;
   QComboBox* m_dampingBox = nullptr;
   QSpinBox* m_moveFrom = nullptr;
   QSpinBox* m_moveTo = nullptr;

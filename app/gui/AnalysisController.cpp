@@ -22,6 +22,7 @@
 #include "ProjectDocument.h"
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
+#include "match/SolutionReport.h"
 #include "record/RecordError.h"
 #include "report/BlowReportData.h"
 #include "units/Units.h"
@@ -33,6 +34,7 @@
 #include "widgets/RunMonitorView.h"
 #include "widgets/StandardFigures.h"
 #include "widgets/StaticView.h"
+#include "widgets/ViewUnits.h"
 
 namespace dm {
 
@@ -122,11 +124,13 @@ AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* w
       return;
     }
     m_monitor->setProgress(1.0, QStringLiteral("finished"));
-    showReport(*report);
-    // A solution of the blow it ran on (an undo step).
+    // A solution of the blow it ran on (an undo step); the Solutions dock then shows it, and showSolution()
+    // presents this run's report (its iterations and stop) rather than a re-analysis.
+    m_runReport = std::make_shared<const MatchReport>(*report);
     const int blow = m_matchBlow >= 0 ? m_matchBlow : m_document->currentBlow();
     m_matchBlow = -1;
     m_document->addMatch(blow, *report);
+    Q_EMIT matchShown();
   });
   connect(m_runner, &MatchRunner::failed, this, [this](const QString& message) {
     updateActions();
@@ -169,6 +173,7 @@ void AnalysisController::blowChanged() {
   if (m_document->hasBlow()) m_doctor->setBlow(m_document->blow());
   if (!m_runner->isRunning()) m_monitor->reset();
   m_report.reset();
+  m_runReport.reset();
   m_reportData.reset();
   m_static->clear();
   if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
@@ -179,8 +184,54 @@ void AnalysisController::loadTestChanged() {
   m_static->clear();
   if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
   m_reportData.reset();
-  if (m_report) showReport(*m_report);  // R_d for the solution already shown
+  if (m_report) present();  // R_d for the solution already shown
   updateActions();
+}
+
+void AnalysisController::showSolution(int blow, int row) {
+  m_reportData.reset();
+  const auto& blows = m_document->project().blows;
+  const ProjectSolution* s = nullptr;
+  if (blow >= 0 && blow == m_document->currentBlow() && blow < static_cast<int>(blows.size()) && row >= 0 &&
+      row < static_cast<int>(blows[static_cast<std::size_t>(blow)].solutions.size()))
+    s = &blows[static_cast<std::size_t>(blow)].solutions[static_cast<std::size_t>(row)];
+  if (!s || !s->hasResults) {
+    m_report.reset();
+    m_static->clear();
+    if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
+    updateActions();
+    return;
+  }
+  const auto sameSoil = [](const SoilParameters& a, const SoilParameters& b) {
+    return a.size() == b.size() && a.ultimate_N == b.ultimate_N && a.quake_m == b.quake_m &&
+           a.damping_Nspm == b.damping_Nspm;
+  };
+  MatchMethod method = MatchMethod::Auto;
+  if (s->method == "thesis") method = MatchMethod::Thesis;
+  if (m_runReport && sameSoil(m_runReport->solution.soil, s->soil)) {
+    m_report = m_runReport;  // the run just finished: its own report
+    m_reportRequest = m_request;
+  } else {
+    try {
+      m_report = std::make_shared<const MatchReport>(solutionReport(m_document->blow(), *s, method));
+    } catch (const std::exception& e) {
+      m_report.reset();
+      m_window->statusBar()->showMessage(
+          QStringLiteral("No report for %1: %2").arg(QString::fromStdString(s->name), e.what()));
+      updateActions();
+      return;
+    }
+    m_reportRequest = MatchRequest{};
+    m_reportRequest.method = method;
+    m_reportRequest.elements = s->soil.size();
+    m_reportRequest.pileModel = s->pileModel;
+  }
+  // The report names the solution, as the Solutions dock does.
+  auto named = std::make_shared<MatchReport>(*m_report);
+  named->solution.name = s->name;
+  named->solution.method = s->method;
+  m_report = std::move(named);
+  present();
 }
 
 void AnalysisController::setPileModel(PileModelKind kind) { m_document->setPileModel(kind); }
@@ -250,36 +301,40 @@ bool AnalysisController::startMatch(const MatchRequest& request) {
   return true;
 }
 
-void AnalysisController::showReport(const MatchReport& report) {
-  m_report = std::make_shared<const MatchReport>(report);
-  m_reportData.reset();
+void AnalysisController::present() {
+  const MatchReport& report = *m_report;
   const Solution& s = report.solution;
-  if (s.shearTotal() > 0.0) m_static->setPredicted(report.staticCurve);
-  QString rd;
+  m_static->clear();
+  if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
+  if (s.shearTotal() > 0.0 && !report.staticCurve.points.empty()) m_static->setPredicted(report.staticCurve);
   updateActions();
+  const ViewUnits u(m_units);  // the status line in the window's units (issue #20)
+  QString rd;
   const auto& loadTest = m_document->loadTest();
   if (loadTest && m_document->hasBlow() && s.shearTotal() > 0.0) {
     try {
       const CorrelationResult c = correlateWithLoadTest(report, m_document->blow(), *loadTest);
       m_static->setCorrelation(c);
-      rd = c.rd_N ? QStringLiteral(", R_d = %1 kN").arg(*c.rd_N / units::kN, 0, 'f', 0)
+      rd = c.rd_N ? QStringLiteral(", R_d = %1").arg(u.forceText(*c.rd_N, m_units == units::System::US ? 1 : 0))
                   : QStringLiteral(", max d_A outside the load test");
     } catch (const std::exception& e) {
       rd = QStringLiteral(", no R_d: %1").arg(QString::fromStdString(e.what()));
     }
   }
+  const int digits = m_units == units::System::US ? 1 : 0;
+  const bool range = s.capacityRange_N[1] > 0.0 && s.capacityRange_N[1] > s.capacityRange_N[0];
   m_window->statusBar()->showMessage(
-      QStringLiteral("%1%2: R_o = %3 kN (range %4\u2013%5 kN), toe %6 kN, max D %7 kN, MQ %8%9")
-          .arg(QString::fromStdString(toString(report.method)),
-               report.cancelled ? QStringLiteral(" (cancelled)") : QString())
-          .arg(s.capacity() / units::kN, 0, 'f', 0)
-          .arg(s.capacityRange_N[0] / units::kN, 0, 'f', 0)
-          .arg(s.capacityRange_N[1] / units::kN, 0, 'f', 0)
-          .arg(s.toeCapacity() / units::kN, 0, 'f', 0)
-          .arg(s.maxDamping_N / units::kN, 0, 'f', 0)
+      QStringLiteral("%1 (%2): R_o = %3%4, toe %5, max D %6, MQ %7%8")
+          .arg(QString::fromStdString(s.name.empty() ? std::string(toString(report.method)) : s.name),
+               QString::fromStdString(s.method.empty() ? std::string(toString(report.method)) : s.method))
+          .arg(u.forceText(s.capacity(), digits))
+          .arg(range ? QStringLiteral(" (range %1\u2013%2)")
+                           .arg(u.forceText(s.capacityRange_N[0], digits), u.forceText(s.capacityRange_N[1], digits))
+                     : QString())
+          .arg(u.forceText(s.toeCapacity(), digits))
+          .arg(u.forceText(s.maxDamping_N, digits))
           .arg(s.quality.quality, 0, 'f', 4)
           .arg(rd));
-  Q_EMIT matchShown();
 }
 
 bool AnalysisController::loadLoadTest(const QString& path, QString* error) {
@@ -341,7 +396,7 @@ bool AnalysisController::exportFigure(const QString& key, const QString& path, Q
   for (const StandardFigureInfo& info : standardFigures()) {
     if (QString::fromLatin1(info.key) != key) continue;
     QString why;
-    auto fig = makeStandardFigure(info.id, {d}, units::System::SI, &why);
+    auto fig = makeStandardFigure(info.id, {d}, m_units, &why);  // in the window's units (issue #20)
     if (!fig) {
       if (error) *error = QString::fromUtf8(info.title) + QStringLiteral(": ") + why;
       return false;

@@ -58,7 +58,11 @@ class AnalysisController : public QObject {
   //! Writes standard figure \p key (StandardFigureInfo::key) of the shown match (160 x 100 mm, 300 dpi;
   //! format by suffix). Returns false and fills \p error without a dialog.
   bool exportFigure(const QString& key, const QString& path, QString* error);
-  //! The match shown (nullptr before the first one) and the request that produced it.
+  //! Shows solution \p row of blow \p blow (SolutionsController::solutionShown): the report, the static
+  //! view, R_d and the status line are that solution's; -1: none.
+  void showSolution(int blow, int row);
+  //! The report of the solution shown (nullptr: none; the run's own report right after a match, else the
+  //! solution analysed again on the blow) and the request of the run that finished last.
   [[nodiscard]] const std::shared_ptr<const MatchReport>& shownReport() const { return m_report; }
   [[nodiscard]] const MatchRequest& lastRequest() const { return m_request; }
   //! Path of the project's field load test (empty when none).
@@ -88,7 +92,7 @@ class AnalysisController : public QObject {
  Q_SIGNALS:
   //! A match started on the worker.
   void matchStarted();
-  //! A match finished and its results are shown (the document adds it as a solution next).
+  //! A match finished, was added to the document as a solution and is shown.
   void matchShown();
   //! The user set the current blow's embedment (Analysis \u2192 Embedment).
   void embedmentEdited(std::optional<double> embedment_m);
@@ -96,7 +100,8 @@ class AnalysisController : public QObject {
  private:
   void blowChanged();
   void loadTestChanged();
-  void showReport(const MatchReport& report);
+  //! The shown solution's report into the static view and the status line.
+  void present();
   void updateActions();
   void openLoadTestWithDialog();
   void editEmbedmentWithDialog();
@@ -127,7 +132,9 @@ class AnalysisController : public QObject {
   std::shared_ptr<const BlowReportData> m_reportData;
   units::System m_units = units::System::SI;  //!< View \u2192 Units, for the report and the embedment dialog
   QActionGroup* m_pileModelActions = nullptr;
-  std::shared_ptr<const MatchReport> m_report;
+  std::shared_ptr<const MatchReport> m_report;     //!< of the solution shown (exported, correlated)
+  std::shared_ptr<const MatchReport> m_runReport;  //!< of the run that finished last on this blow
+  MatchRequest m_reportRequest;                    //!< the request m_report stands for
 };
 
 }  // namespace dm

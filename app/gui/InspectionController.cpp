@@ -36,6 +36,7 @@ InspectionController::InspectionController(ProjectDocument* document, QMainWindo
   QAction* undo = editMenu->findChild<QAction*>(QStringLiteral("actionUndo"));
   QAction* redo = editMenu->findChild<QAction*>(QStringLiteral("actionRedo"));
   if (undo && redo) m_editor->useUndoActions(undo, redo);
+  m_editor->setUnitsChoiceVisible(false);  // View \u2192 Units sets every view's units (issue #20)
 
   editMenu->addSeparator();
   QAction* fit = editMenu->addAction(QStringLiteral("&Fit by inspection"));

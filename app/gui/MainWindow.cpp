@@ -177,6 +177,7 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   m_quality = new QualityController(m_document, this, m_trace, view);
   connect(m_projects, &ProjectController::fileUsed, m_recent, &RecentFiles::add);
   connect(m_solutions, &SolutionsController::solutionShown, m_inspection, &InspectionController::showSolution);
+  connect(m_solutions, &SolutionsController::solutionShown, m_analysis, &AnalysisController::showSolution);
   connect(m_solutions, &SolutionsController::compareRequested, m_inspection, &InspectionController::setCompared);
   connect(m_analysis, &AnalysisController::matchStarted, m_blows, &BlowController::updateNavigation);
   connect(this, &MainWindow::blowShown, m_traces, &TraceController::blowShown);

@@ -9,6 +9,7 @@
 #include "delta/DeltaCurves.h"
 #include "diagnose/EffectExtension.h"
 #include "match/ForwardModel.h"
+#include "match/SolutionReport.h"
 #include "simplified/SimplifiedMethods.h"
 #include "statics/StaticAnalysis.h"
 
@@ -131,46 +132,7 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
     rep.status = opt.matchStatus();
     rep.statusMessage = opt.stopReason;
   }
-  rep.solution.pileModel = model.pileModel();
-  rep.solution.soilTop_m = model.params().soilTop_m;
-  rep.elementDepth_m.resize(static_cast<std::size_t>(request.elements));
-  rep.elementTopDepth_m.resize(static_cast<std::size_t>(request.elements));
-  for (int e = 0; e < request.elements; ++e) {
-    rep.elementDepth_m[static_cast<std::size_t>(e)] = model.elementDepth(e);
-    rep.elementTopDepth_m[static_cast<std::size_t>(e)] = model.elementMap().topDepth(e);
-  }
-  rep.phases = simplifiedPhases(blow, request.caseDamping);
-  const SolverResult fin = rep.effects.empty() ? model.simulate(model.soilModel(rep.solution.soil))
-                                               : EffectExtension::simulate(model, rep.solution.soil, rep.effects);
-  rep.maxTopDisplacement_m = fin.topDisplacement.maxCoeff();
-  if (rep.solution.shearTotal() > 0.0 && !rep.effects.changesStatics()) {
-    StaticAnalysisParams sp;
-    sp.topSoil = true;  // the parameterization already keeps element 0 free of soil
-    const SoilParameters mesh = model.pileMeshParameters(rep.solution.soil);
-    const double Sp = std::max(0.0, blow.precompression_N);  // a slightly negative pick is zero-line noise
-    // Where S_p sits: before impact the precompression loads the soil statically, and the springs found
-    // by matching have the static stiffness S0/q (a preloaded elastic-plastic spring keeps its stiffness).
-    // So S_p distributes as the elastic load test under P = S_p (A2); the thesis's alternative is "in
-    // proportion to S0" (A3.7), which overloads the toe of a stiff-shaft pile.
-    const StaticCurve elastic = StaticAnalysis(sp).run(model.pile(), mesh);
-    Eigen::VectorXd share = Eigen::VectorXd::Zero(mesh.size());
-    if (Sp > 0.0 && elastic.points.size() >= 2) {
-      std::size_t k = 1;
-      while (k + 1 < elastic.points.size() && elastic.points[k].load_N < Sp) ++k;
-      const StaticPoint& a = elastic.points[k - 1];
-      const StaticPoint& b = elastic.points[k];
-      const double w = b.load_N > a.load_N ? std::clamp((Sp - a.load_N) / (b.load_N - a.load_N), 0.0, 1.0) : 1.0;
-      share = (1.0 - w) * a.soilForce_N + w * b.soilForce_N;
-      if (share.sum() > 0.0) share *= Sp / share.sum();
-    }
-    // Back to soil elements (the inverse of the pile-mesh mapping).
-    const Eigen::VectorXd elementShare =
-        model.subdivisions() == 1 && model.params().soilTop_m < 0.0 ? share : model.elementMap().gather(share);
-    rep.solution.precompressionShare_N = elementShare;
-    SoilParameters staticSoil = mesh;
-    staticSoil.ultimate_N += share;
-    rep.staticCurve = StaticAnalysis(sp).run(model.pile(), staticSoil);
-  }
+  completeMatchReport(model, blow, request.caseDamping, rep);  // (A2, A3.7)
   rep.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.solution.runtime_s = rep.runtime_s;
   return rep;

@@ -50,8 +50,6 @@ double unitFactor(ColumnRole role, const std::string& unit) {
 
 bool isUsUnit(const std::string& unit) { return unit == "kip" || unit == "lbf" || unit == "ftps" || unit == "ftps2"; }
 
-std::string trim(const std::string& s) { return std::string(CsvTokenizer::trim(s)); }
-
 }  // namespace
 
 void CsvImportSpec::validate() const {
@@ -137,7 +135,7 @@ Record importCsv(std::istream& in, const std::string& sourceName, const CsvImpor
   int previousLine = 0;
   while (reader.next(raw)) {
     const int line = reader.lineNumber();
-    if (trim(raw).empty()) continue;
+    if (CsvTokenizer::trim(raw).empty()) continue;
     if (rows >= limits.maxSamples)
       throw RecordError(sourceName, line, "more than " + std::to_string(limits.maxSamples) + " samples");
     if (!tokenizer.split(raw, cells)) throw RecordError(sourceName, line, "malformed row (unbalanced quotes)");

@@ -39,8 +39,6 @@ class Gaussian {
   bool m_hasSpare = false;
 };
 
-double maxAbs(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
-
 //! Lowest circular natural frequency of a chain of masses joined by springs (coupling(i) joins dof i
 //! and i+1) and tied to the ground by \p ground, by inverse iteration with a tridiagonal solve.
 //! Returns 0 when nothing ties the chain to the ground.
@@ -364,8 +362,8 @@ SynthResult RecordGenerator::generate() const {
   rec.sourceUnits = m.units;
   rec.extraMetadata = {{"generator", kGenerator}, {"seed", std::to_string(m.seed)}};
   Gaussian noise(m.seed);
-  const double sdF = m.record.forceNoise * maxAbs(hist.force_N);
-  const double sdA = m.record.accelNoise * maxAbs(hist.acceleration_mps2);
+  const double sdF = m.record.forceNoise * hist.force_N.lpNorm<Eigen::Infinity>();
+  const double sdA = m.record.accelNoise * hist.acceleration_mps2.lpNorm<Eigen::Infinity>();
   // Signal lag: the force channels record the gauge force tau late (linear interpolation between samples).
   double lag = 0.0;
   for (const auto& e : m.effects) lag += e->forceLag_s();

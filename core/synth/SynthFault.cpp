@@ -43,8 +43,6 @@ const std::vector<FaultInfo>& catalogue() {
   return c;
 }
 
-double maxAbs(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
-
 class Fault final : public SynthFault {
  public:
   Fault(std::string name, std::map<std::string, double> values, nlohmann::json spec)
@@ -62,7 +60,7 @@ class Fault final : public SynthFault {
   }
   void apply(Record& rec, const SynthHistory& truth, double impactTime_s) const override {
     const Eigen::Index n = rec.time_s.size();
-    const double fmx = maxAbs(truth.force_N);
+    const double fmx = truth.force_N.lpNorm<Eigen::Infinity>();
     const auto channels = [&](std::vector<Eigen::VectorXd>& chs) {
       std::vector<Eigen::VectorXd*> out;
       const int c = static_cast<int>(v("channel"));
@@ -74,7 +72,7 @@ class Fault final : public SynthFault {
     };
     if (m_name == "accel_zero_shift") {
       for (Eigen::VectorXd* ch : channels(rec.motion)) {
-        const double step = v("shift") * maxAbs(*ch);
+        const double step = v("shift") * ch->lpNorm<Eigen::Infinity>();
         for (Eigen::Index j = 0; j < n; ++j)
           if (rec.time_s(j) >= impactTime_s) (*ch)(j) += step;
       }
@@ -97,7 +95,7 @@ class Fault final : public SynthFault {
       for (Eigen::VectorXd* ch : channels(rec.force_N)) *ch *= v("factor");
     } else if (m_name == "clipping") {
       for (Eigen::VectorXd& ch : rec.motion) {
-        const double level = v("fraction") * maxAbs(ch);
+        const double level = v("fraction") * ch.lpNorm<Eigen::Infinity>();
         ch = ch.cwiseMax(-level).cwiseMin(level);
       }
     } else if (m_name == "strain_offset") {

@@ -71,7 +71,7 @@ void expectSameFit(const dm::MatchReport& rep, const Reference& ref) {
   EXPECT_EQ(a.maxDamping_N, b.maxDamping_N);
   // The report's iterations are those of this fit (the CLI printed those of the thrown-away plain match).
   EXPECT_EQ(rep.iterations, ref.result.iterations);
-  EXPECT_EQ(rep.status, ref.result.stopReason);
+  EXPECT_EQ(rep.statusMessage, ref.result.stopReason);
   ASSERT_EQ(rep.effects.effects().size(), ref.effects.effects().size());
   for (std::size_t k = 0; k < rep.effects.effects().size(); ++k)
     EXPECT_EQ(rep.effects.effects()[k].values, ref.effects.effects()[k].values);
