@@ -94,6 +94,9 @@ DoctorView::DoctorView(QWidget* parent) : QWidget(parent) {
   m_diagnoseButton->setToolTip(
       tr("Fit the base model, locate where it disagrees with the measurement and screen the effect catalogue"));
   m_cancelButton = new QPushButton(tr("Cancel"), this);
+  m_adoptButton = new QPushButton(tr("Adopt as solution"), this);
+  m_adoptButton->setObjectName(QStringLiteral("adoptButton"));
+  m_adoptButton->setToolTip(tr("Add the doctor's refit (its soil with the chosen effects) to the blow's solutions"));
   m_progress = new QProgressBar(this);
   m_progress->setRange(0, kProgressSteps);
   m_progress->setValue(0);
@@ -104,6 +107,7 @@ DoctorView::DoctorView(QWidget* parent) : QWidget(parent) {
   controls->addWidget(m_diagnoseButton);
   controls->addWidget(m_progress, 1);
   controls->addWidget(m_cancelButton);
+  controls->addWidget(m_adoptButton);
 
   auto* plots = new QSplitter(Qt::Vertical, this);
   plots->addWidget(m_overlay);
@@ -139,6 +143,9 @@ DoctorView::DoctorView(QWidget* parent) : QWidget(parent) {
 
   connect(m_diagnoseButton, &QPushButton::clicked, this, [this] { startDiagnosis(); });
   connect(m_cancelButton, &QPushButton::clicked, this, &DoctorView::cancelDiagnosis);
+  connect(m_adoptButton, &QPushButton::clicked, this, [this] {
+    if (m_diagnosis && m_diagnosis->status == DiagnosisStatus::Completed) Q_EMIT adoptRequested(m_diagnosis);
+  });
   connect(m_runner, &DiagnoseRunner::progressChanged, this, [this](double fraction, const QString& message) {
     m_progress->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * kProgressSteps)));
     m_progress->setFormat(message.isEmpty() ? QStringLiteral("%p%") : message + QStringLiteral(" (%p%)"));
@@ -345,6 +352,8 @@ void DoctorView::updateButtons() {
   const bool running = m_runner->isRunning();
   m_diagnoseButton->setEnabled(m_hasBlow && !running);
   m_cancelButton->setEnabled(running);
+  // Only a complete diagnosis of the blow shown is a solution (a cancelled one stopped half way).
+  m_adoptButton->setEnabled(!running && m_diagnosis && m_diagnosis->status == DiagnosisStatus::Completed);
 }
 
 }  // namespace dm

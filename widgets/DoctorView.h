@@ -92,6 +92,8 @@ class DoctorView : public QWidget {
   [[nodiscard]] QPushButton* diagnoseButton() const { return m_diagnoseButton; }
   //! Cancels it.
   [[nodiscard]] QPushButton* cancelButton() const { return m_cancelButton; }
+  //! Adopt as solution (adoptRequested), enabled for a completed diagnosis.
+  [[nodiscard]] QPushButton* adoptButton() const { return m_adoptButton; }
   //! The run's progress (0..1000).
   [[nodiscard]] QProgressBar* progressBar() const { return m_progress; }
   //! The runner the buttons drive.
@@ -100,6 +102,8 @@ class DoctorView : public QWidget {
  Q_SIGNALS:
   //! A diagnosis was shown (setDiagnosis or a run that finished).
   void diagnosisShown();
+  //! Adopt as solution was pressed: \p diagnosis's final refit and chosen effects become a solution.
+  void adoptRequested(const std::shared_ptr<const dm::Diagnosis>& diagnosis);
 
  private:
   void rebuildPlots();
@@ -116,6 +120,7 @@ class DoctorView : public QWidget {
   QLabel* m_headline = nullptr;
   QPushButton* m_diagnoseButton = nullptr;
   QPushButton* m_cancelButton = nullptr;
+  QPushButton* m_adoptButton = nullptr;
   QProgressBar* m_progress = nullptr;
   DiagnoseRunner* m_runner = nullptr;
   std::shared_ptr<const Diagnosis> m_diagnosis;

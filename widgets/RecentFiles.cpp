@@ -52,7 +52,10 @@ void RecentFiles::rebuildMenu() {
     const QString path = list[k];
     // &1 ... &9, then 1&0: keyboard access to the first ten.
     const QString number = k < 9 ? QStringLiteral("&%1").arg(k + 1) : QStringLiteral("1&0");
-    QAction* a = m_menu->addAction(QStringLiteral("%1  %2").arg(number, QFileInfo(path).fileName()));
+    // The folder too (issue #20): piles of one site often have records of the same name in several folders.
+    const QFileInfo info(path);
+    QAction* a = m_menu->addAction(QStringLiteral("%1  %2  \u2014  %3")
+                                       .arg(number, info.fileName(), QDir::toNativeSeparators(info.absolutePath())));
     a->setToolTip(path);
     a->setStatusTip(path);
     a->setData(path);

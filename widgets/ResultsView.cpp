@@ -7,6 +7,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "widgets/ViewUnits.h"
+
 namespace dm {
 
 namespace {
@@ -82,8 +84,7 @@ QString ResultsView::text(Row row) const { return m_table->item(row, 1)->text();
 QString ResultsView::label(Row row) const { return m_table->item(row, 0)->text(); }
 
 QString ResultsView::force(double n) const {
-  const bool us = m_system == units::System::US;
-  return QStringLiteral("%1 %2").arg(n / (us ? units::kip : units::kN), 0, 'f', us ? 1 : 0).arg(us ? "kip" : "kN");
+  return ViewUnits(m_system).forceText(n, m_system == units::System::US ? 1 : 0);  // no "-0 kN"
 }
 
 QString ResultsView::optionalForce(double n) const { return std::isfinite(n) ? force(n) : kDash; }

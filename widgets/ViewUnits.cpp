@@ -1,5 +1,7 @@
 #include "widgets/ViewUnits.h"
 
+#include <cmath>
+
 namespace dm {
 
 ViewUnits::ViewUnits(units::System s)
@@ -14,7 +16,9 @@ ViewUnits::ViewUnits(units::System s)
       velocityName(s == units::System::US ? QStringLiteral("ft/s") : QStringLiteral("m/s")) {}
 
 QString ViewUnits::forceText(double n, int digits) const {
-  return QStringLiteral("%1 %2").arg(n / force, 0, 'f', digits).arg(forceName);
+  double v = n / force;
+  if (std::abs(v) < 0.5 * std::pow(10.0, -digits)) v = 0.0;  // no "-0.0 kN" for a value that rounds to zero
+  return QStringLiteral("%1 %2").arg(v, 0, 'f', digits).arg(forceName);
 }
 
 }  // namespace dm

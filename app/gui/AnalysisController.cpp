@@ -11,11 +11,14 @@
 
 #include <QAction>
 #include <QActionGroup>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QMainWindow>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QTabWidget>
 
@@ -53,7 +56,16 @@ AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* w
   m_doctor = new DoctorView;
   m_doctorDock = new QDockWidget(QStringLiteral("Diagnose"), window);
   m_doctorDock->setObjectName(QStringLiteral("doctorDock"));
-  m_doctorDock->setWidget(m_doctor);
+  // In a scroll area: the doctor's plots and tables want about 1600 x 1000 px, and a dock that asks for that
+  // grew the main window past a smaller screen, pushing the status bar off it (issue #20). Scrolled, the dock
+  // takes the room it is given; floated, it can be made as large as the screen.
+  auto* doctorScroll = new QScrollArea;
+  doctorScroll->setObjectName(QStringLiteral("doctorScroll"));
+  doctorScroll->setWidgetResizable(true);
+  doctorScroll->setFrameShape(QFrame::NoFrame);
+  m_doctor->setMinimumSize(900, 600);  // below that the tables' columns and the plots' axes overlap
+  doctorScroll->setWidget(m_doctor);
+  m_doctorDock->setWidget(doctorScroll);
   window->addDockWidget(Qt::RightDockWidgetArea, m_doctorDock);
   m_doctorDock->hide();  // wide: shown on demand (Analysis \u2192 Diagnose)
 
@@ -135,6 +147,20 @@ AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* w
   connect(m_runner, &MatchRunner::failed, this, [this](const QString& message) {
     updateActions();
     m_window->statusBar()->showMessage(QStringLiteral("Match failed: %1").arg(message));
+  });
+  // The doctor's refit with its effects becomes a solution (issue #20: the doctor's result is adoptable).
+  connect(m_doctor, &DoctorView::adoptRequested, this, [this](const std::shared_ptr<const Diagnosis>& d) {
+    if (!d || !m_document->hasBlow()) return;
+    ProjectSolution s;
+    static_cast<Solution&>(s) = d->final;
+    s.name = d->chosen.empty() ? "doctor (no effect)" : "doctor";
+    s.method = "doctor";
+    s.hasResults = true;
+    m_document->addSolution(m_document->currentBlow(), std::move(s), d->chosen,
+                            QStringLiteral("Adopt the doctor's solution"));
+    m_window->statusBar()->showMessage(QStringLiteral("Adopted the doctor's solution: %1, MQ %2")
+                                           .arg(QString::fromStdString(d->chosen.describe()))
+                                           .arg(d->finalQuality(), 0, 'f', 4));
   });
   connect(m_document, &ProjectDocument::currentBlowChanged, this, &AnalysisController::blowChanged);
   connect(m_document, &ProjectDocument::signalsChanged, this, &AnalysisController::blowChanged);
@@ -412,6 +438,17 @@ bool AnalysisController::exportFigure(const QString& key, const QString& path, Q
   return false;
 }
 
+QString AnalysisController::defaultExportPath(const QString& suffix) const {
+  // "<record>-<solution>.pdf" in the record's folder, not a generic "report.pdf" (issue #20).
+  const QFileInfo record(m_document->recordPath());
+  QString name = record.completeBaseName();
+  if (m_report && !m_report->solution.name.empty())
+    name += QStringLiteral("-") +
+            QString::fromStdString(m_report->solution.name).replace(QLatin1Char(' '), QLatin1Char('_'));
+  if (name.isEmpty()) name = QStringLiteral("report");
+  return QDir(record.absolutePath()).filePath(name + suffix);
+}
+
 void AnalysisController::exportFigureWithDialog() {
   QStringList titles;
   QStringList keys;
@@ -424,8 +461,10 @@ void AnalysisController::exportFigureWithDialog() {
                                               QStringLiteral("Figure:"), titles, 1, false, &ok);
   if (!ok) return;
   const QString key = keys.value(titles.indexOf(which));
-  const QString path = QFileDialog::getSaveFileName(m_window, QStringLiteral("Export standard figure"), key + ".png",
-                                                    QStringLiteral("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
+  const QString path =
+      QFileDialog::getSaveFileName(m_window, QStringLiteral("Export standard figure"),
+                                   defaultExportPath(QStringLiteral("-") + key + QStringLiteral(".png")),
+                                   QStringLiteral("PNG (*.png);;SVG (*.svg);;PDF (*.pdf)"));
   if (path.isEmpty()) return;
   QString error;
   if (exportFigure(key, path, &error))
@@ -435,8 +474,9 @@ void AnalysisController::exportFigureWithDialog() {
 }
 
 void AnalysisController::exportReportWithDialog() {
-  const QString path = QFileDialog::getSaveFileName(m_window, QStringLiteral("Export report"),
-                                                    QStringLiteral("report.pdf"), QStringLiteral("PDF (*.pdf)"));
+  const QString path =
+      QFileDialog::getSaveFileName(m_window, QStringLiteral("Export report"), defaultExportPath(QStringLiteral(".pdf")),
+                                   QStringLiteral("PDF (*.pdf)"));
   if (path.isEmpty()) return;
   QString error;
   if (exportReport(path, &error))

@@ -108,6 +108,8 @@ class AnalysisController : public QObject {
   void showCalculators();
   void exportFigureWithDialog();
   void exportReportWithDialog();
+  //! The file a dialog proposes: the record's name and the shown solution's, with \p suffix.
+  [[nodiscard]] QString defaultExportPath(const QString& suffix) const;
   //! The report data of the shown match (computed on first use), or nullptr with \p error set.
   const BlowReportData* reportData(QString* error);
 

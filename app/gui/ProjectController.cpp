@@ -15,6 +15,7 @@
 #include <QStatusBar>
 #include <QTimer>
 
+#include "ErrorText.h"
 #include "ProjectDocument.h"
 #include "project/ProjectAutosave.h"
 #include "project/ProjectFile.h"
@@ -98,15 +99,8 @@ bool ProjectController::openRecord(const QString& path, QString* error) {
   Record record;
   try {
     record = RecordReader().readFile(path.toStdString());
-  } catch (const RecordError& e) {
-    if (error) {
-      *error = QStringLiteral("File: %1\n").arg(QString::fromStdString(e.file()));
-      if (e.line() > 0) *error += QStringLiteral("Line: %1\n").arg(e.line());
-      *error += QStringLiteral("Reason: %1").arg(QString::fromStdString(e.reason()));
-    }
-    return false;
   } catch (const std::exception& e) {
-    if (error) *error = QStringLiteral("File: %1\nReason: %2").arg(path, QString::fromStdString(e.what()));
+    if (error) *error = recordErrorText(e, path);
     return false;
   }
   Project p;
@@ -147,7 +141,6 @@ void ProjectController::updateTitle() {
   const QString mark = m_document->modified() ? QStringLiteral("*") : QString();
   m_window->setWindowTitle(name.isEmpty() ? QStringLiteral("DeltaMatch") + mark
                                           : QStringLiteral("DeltaMatch \u2014 %1%2").arg(name, mark));
-  m_window->setWindowModified(m_document->modified());
 }
 
 bool ProjectController::openProject(const QString& path, QString* error, bool offerRecovery) {
@@ -167,11 +160,8 @@ bool ProjectController::openProject(const QString& path, QString* error, bool of
         recovered = true;
       }
     }
-  } catch (const RecordError& e) {
-    if (error) *error = QString::fromStdString(e.what());
-    return false;
   } catch (const std::exception& e) {
-    if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
+    if (error) *error = fileErrorText(e, path);
     return false;
   }
   if (!m_document->reset(std::move(p), path, recovered, error)) return false;
@@ -253,11 +243,8 @@ bool ProjectController::importBlows(const std::vector<ImportedBlow>& blows, QStr
     pb.record = b.record;
     try {
       (void)condition(pb.record, pb.conditioning());  // a blow the project cannot show is not added
-    } catch (const RecordError& e) {
-      if (error) *error = QString::fromStdString(e.what());
-      return false;
     } catch (const std::exception& e) {
-      if (error) *error = b.file + QStringLiteral(": ") + QString::fromStdString(e.what());
+      if (error) *error = fileErrorText(e, b.file);
       return false;
     }
     added.push_back(std::move(pb));

@@ -8,7 +8,9 @@
 
 #include "AppendBlowsCommand.h"
 #include "BlowEditCommand.h"
+#include "ErrorText.h"
 #include "SettingsEditCommand.h"
+#include "match/InspectionModel.h"
 #include "match/SolutionSignals.h"
 #include "record/Conditioning.h"
 #include "record/RecordError.h"
@@ -18,16 +20,6 @@
 namespace dm {
 
 namespace {
-
-//! "File / Line / Reason", as the open dialogs show it.
-QString errorText(const std::exception& e, const QString& path) {
-  if (const auto* r = dynamic_cast<const RecordError*>(&e)) {
-    QString text = QStringLiteral("File: %1\n").arg(QString::fromStdString(r->file()));
-    if (r->line() > 0) text += QStringLiteral("Line: %1\n").arg(r->line());
-    return text + QStringLiteral("Reason: %1").arg(QString::fromStdString(r->reason()));
-  }
-  return QStringLiteral("File: %1\nReason: %2").arg(path, QString::fromStdString(e.what()));
-}
 
 //! The markers and switches of \p params into \p b (ProjectBlow::conditioning() the other way).
 void setConditioningOf(ProjectBlow& b, const ConditioningParams& p) {
@@ -129,7 +121,7 @@ bool ProjectDocument::reset(Project project, const QString& path, bool modified,
     const ProjectBlow& b = project.blows.front();
     first = condition(b.record, b.conditioning());
   } catch (const std::exception& e) {
-    if (error) *error = errorText(e, QString::fromStdString(project.blows.front().recordPath));
+    if (error) *error = recordErrorText(e, QString::fromStdString(project.blows.front().recordPath));
     return false;
   }
   QString loadTestError;
@@ -184,7 +176,7 @@ bool ProjectDocument::setCurrentBlow(int index, QString* error) {
     m_blow = conditioned(index, tMax == m_tMax.end() ? std::nullopt : std::optional<double>(tMax->second));
   } catch (const std::exception& e) {
     if (error)
-      *error = errorText(e, QString::fromStdString(m_project.blows[static_cast<std::size_t>(index)].recordPath));
+      *error = recordErrorText(e, QString::fromStdString(m_project.blows[static_cast<std::size_t>(index)].recordPath));
     return false;
   }
   m_current = index;
@@ -262,9 +254,19 @@ bool ProjectDocument::setConditioning(const ConditioningParams& params, const QS
   for (ProjectSolution& s : after.blow.solutions) {
     if (!s.hasResults) continue;
     try {
-      const SolutionSignals sig = simulateSolution(conditionedBlow, s, forwardParamsOf(s));
-      s.quality = sig.quality;
-      s.maxDamping_N = sig.maxDamping_N.sum();
+      const ModelEffects fx = effects(m_current, s.name);
+      if (fx.empty()) {
+        const SolutionSignals sig = simulateSolution(conditionedBlow, s, forwardParamsOf(s));
+        s.quality = sig.quality;
+        s.maxDamping_N = sig.maxDamping_N.sum();
+      } else {  // with its effects, as the editor analyses it
+        InspectionModelParams ip;
+        ip.forward = forwardParamsOf(s);
+        InspectionModel model(conditionedBlow, s.soil, s.precompression_N, ip);
+        model.setEffects(fx);
+        s.quality = model.quality();
+        s.maxDamping_N = model.maxDamping().sum();
+      }
     } catch (const std::exception&) {
       s.hasResults = false;  // evaluated again where it is shown, which says why it cannot be
     }
@@ -304,15 +306,22 @@ int ProjectDocument::addMatch(int index, const MatchReport& report) {
   ProjectSolution s;
   static_cast<Solution&>(s) = report.solution;
   s.method = toString(report.method);
-  s.hasResults = true;
-  SolutionListModel list;  // the one naming rule
-  list.setSolutions(m_project.blows[static_cast<std::size_t>(index)].solutions);
   s.name = methodName(report.method).toStdString();
-  const int row = list.append(std::move(s));  // made unique: "automatic", "automatic 2", ...
-  const std::string name = list.solutions()[static_cast<std::size_t>(row)].name;
-  editSolutions(index, list.solutions(), QStringLiteral("Match (%1)").arg(QString::fromLatin1(toString(report.method))),
-                name);
+  s.hasResults = true;
+  const int row = addSolution(index, std::move(s), report.effects,
+                              QStringLiteral("Match (%1)").arg(QString::fromLatin1(toString(report.method))));
   Q_EMIT matchAdded(index, row);
+  return row;
+}
+
+int ProjectDocument::addSolution(int index, ProjectSolution solution, const ModelEffects& effects,
+                                 const QString& text) {
+  if (index < 0 || index >= static_cast<int>(m_project.blows.size())) return -1;
+  SolutionListModel list;  // the one naming and preferred rule: "automatic", "automatic 2", ...
+  list.setSolutions(m_project.blows[static_cast<std::size_t>(index)].solutions);
+  const int row = list.append(std::move(solution));
+  const std::string name = list.solutions()[static_cast<std::size_t>(row)].name;
+  editSolutions(index, list.solutions(), text, name, effects);
   return row;
 }
 
@@ -388,11 +397,8 @@ bool ProjectDocument::loadLoadTest(const QString& path, QString* error) {
   ProjectSettings after = settings();
   try {
     after.loadTest = FieldLoadTestReader().readFile(path.toStdString());
-  } catch (const RecordError& e) {
-    if (error) *error = QString::fromStdString(e.what());
-    return false;
   } catch (const std::exception& e) {
-    if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
+    if (error) *error = fileErrorText(e, path);
     return false;
   }
   after.loadTestPath = path.toStdString();

@@ -98,6 +98,9 @@ class ProjectDocument : public QObject {
   //! Adds a finished match of blow \p index as a new solution ("automatic", "thesis routine", ...), shown
   //! at once when that blow is shown; one undo step. Returns its row (-1: no such blow).
   int addMatch(int index, const MatchReport& report);
+  //! Adds \p solution (its name made unique) with its model \p effects to blow \p index, shown at once; one
+  //! undo step \p text. Returns its row (-1: no such blow).
+  int addSolution(int index, ProjectSolution solution, const ModelEffects& effects, const QString& text);
   //! Sets the embedment of the blow shown (undoable).
   void setEmbedment(std::optional<double> embedment_m);
   //! Appends \p blows (imported, each conditioned before) and shows the first of them; one undo step.

@@ -103,7 +103,7 @@ TEST(MatchStatus, AutoRunsNameTheCriterionThatStoppedThem) {
   EXPECT_EQ(j.at("termination"), dm::toString(rep.status));
 
   req.optimizer.maxIterations = 60;
-  req.optimizer.timeLimit_s = 0.02;  // a few forward runs
+  req.optimizer.timeLimit_s = 1e-6;  // spent by the first forward run on any machine (0.02 s was not, on a fast one)
   const dm::MatchReport limited = dm::matchBlow(b, req);
   EXPECT_EQ(limited.status, dm::MatchStatus::TimeLimit);
   EXPECT_TRUE(namesItsCriterion(limited));

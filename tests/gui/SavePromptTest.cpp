@@ -48,7 +48,6 @@ TEST_F(SavePrompt, TheTitleMarksUnsavedEditsAndUndoingBackToTheSavedStateClearsI
   EXPECT_FALSE(title.endsWith(QLatin1Char('*'))) << title.toStdString();
   editSomething();
   EXPECT_EQ(m_window->windowTitle(), title + QLatin1Char('*'));
-  EXPECT_TRUE(m_window->isWindowModified());
   m_window->document()->undoStack()->undo();
   EXPECT_EQ(m_window->windowTitle(), title) << "back at the state as opened";
 }

@@ -1,0 +1,81 @@
+// Issue #20, item 6: the doctor's result is not a dead end. Adopt as solution adds its refit with the chosen
+// effects to the blow (one undo step), the Solutions dock shows the doctor's MQ, and the editor shows the
+// solution with those effects ticked.
+
+#include <QCheckBox>
+#include <QDockWidget>
+#include <QPushButton>
+#include <QUndoStack>
+
+#include "AnalysisController.h"
+#include "GuiFixture.h"
+#include "InspectionController.h"
+#include "ProjectController.h"
+#include "ProjectDocument.h"
+#include "diagnose/Diagnosis.h"
+#include "widgets/DiagnoseRunner.h"
+#include "widgets/DoctorView.h"
+#include "widgets/ResistanceEditor.h"
+#include "widgets/SolutionsPanel.h"
+
+namespace {
+
+class AdoptDiagnosis : public dm::test::GuiFixture {};
+
+TEST_F(AdoptDiagnosis, AdoptingTheDoctorsRefitAddsItWithItsEffectsAndMQ) {
+  QString error;
+  ASSERT_TRUE(m_window->openFile(source("data/doctor/lag_steel18.csv"), &error)) << error.toStdString();
+  dm::DoctorView* doctor = m_window->analysis()->doctor();
+  EXPECT_FALSE(doctor->adoptButton()->isEnabled()) << "nothing to adopt before a diagnosis";
+  bool shown = false;
+  QObject::connect(doctor, &dm::DoctorView::diagnosisShown, [&] { shown = true; });
+  ASSERT_TRUE(doctor->startDiagnosis());
+  ASSERT_TRUE(dm::test::waitFor([&] { return shown; }, 300000)) << "the diagnosis did not finish";
+  const auto d = doctor->diagnosis();
+  ASSERT_NE(d, nullptr);
+  ASSERT_TRUE(d->chosen.has(dm::EffectKind::SignalLag)) << d->chosen.describe();
+  ASSERT_TRUE(doctor->adoptButton()->isEnabled());
+
+  const int steps = m_window->document()->undoStack()->index();
+  doctor->adoptButton()->click();
+  QCoreApplication::processEvents();
+  const auto& solutions = m_window->projects()->project().blows[0].solutions;
+  ASSERT_EQ(solutions.size(), 1U);
+  EXPECT_EQ(solutions[0].name, "doctor");
+  EXPECT_EQ(solutions[0].method, "doctor");
+  EXPECT_EQ(solutions[0].quality.quality, d->finalQuality()) << "the Solutions dock shows the doctor's MQ";
+  EXPECT_EQ(solutions[0].soil.ultimate_N, d->final.soil.ultimate_N);
+  EXPECT_EQ(m_window->document()->effects(0, "doctor").describe(), d->chosen.describe());
+  EXPECT_EQ(m_window->document()->undoStack()->index(), steps + 1) << "one undo step";
+  EXPECT_EQ(m_window->solutions()->panel()->currentRow(), 0) << "shown at once";
+  auto* lag = m_window->inspection()->editor()->findChild<QCheckBox*>(QStringLiteral("effect_signal_lag"));
+  ASSERT_NE(lag, nullptr);
+  EXPECT_TRUE(lag->isChecked()) << "the editor analyses it with the doctor's effects";
+
+  m_window->document()->undoStack()->undo();
+  EXPECT_TRUE(m_window->projects()->project().blows[0].solutions.empty());
+}
+
+}  // namespace
+
+namespace {
+
+// Issue #20, item 7: showing the docked Diagnose view does not grow the window past the screen.
+TEST_F(AdoptDiagnosis, TheDiagnoseDockDoesNotGrowTheWindow) {
+  QString error;
+  ASSERT_TRUE(m_window->openFile(source("data/f60_mixed.csv"), &error)) << error.toStdString();
+  m_window->resize(1366, 768);
+  m_window->show();
+  QCoreApplication::processEvents();
+  const QSize before = m_window->size();
+  m_window->analysis()->doctorDock()->show();
+  m_window->analysis()->doctorDock()->raise();
+  for (int k = 0; k < 5; ++k) QCoreApplication::processEvents();
+  EXPECT_LE(m_window->height(), before.height()) << "the window grew to " << m_window->height() << " px";
+  EXPECT_LE(m_window->width(), before.width());
+  m_window->analysis()->doctorDock()->hide();
+  for (int k = 0; k < 5; ++k) QCoreApplication::processEvents();
+  EXPECT_LE(m_window->height(), before.height());
+}
+
+}  // namespace
