@@ -22,6 +22,7 @@
 #include "common/ParallelFor.h"
 #include "match/BlowMatcher.h"
 #include "match/MatchReportJson.h"
+#include "match/WarmStart.h"
 #include "quality/MatchDataQuality.h"
 #include "record/Conditioning.h"
 #include "record/RecordReader.h"
@@ -101,10 +102,9 @@ void registerBatch(CLI::App& app) {
       for (int i = begin; i < end; ++i) {
         MatchRequest req = base;
         req.optimizer.threads = 1;  // one core per run: --jobs decides the parallelism
-        if (i > begin && !inputs[static_cast<std::size_t>(i)].blow.pile.samePileAs(
-                             inputs[static_cast<std::size_t>(i - 1)].blow.pile))
-          previous.reset();
-        req.start = previous;
+        if (i > begin)
+          req.start = warmStart(inputs[static_cast<std::size_t>(i - 1)].blow.pile, previous,
+                                inputs[static_cast<std::size_t>(i)].blow.pile, req.elements);
         try {
           reports[static_cast<std::size_t>(i)] = matchBlow(inputs[static_cast<std::size_t>(i)].blow, req);
           previous = reports[static_cast<std::size_t>(i)].solution.soil;

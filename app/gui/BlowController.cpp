@@ -13,6 +13,7 @@
 #include <QStatusBar>
 
 #include "ProjectDocument.h"
+#include "match/WarmStart.h"
 #include "widgets/BlowListModel.h"
 #include "widgets/BlowNavigator.h"
 #include "widgets/CapacityByBlowView.h"
@@ -185,11 +186,9 @@ void BlowController::startBlow(int index) {
   std::optional<SoilParameters> start;
   if (m_warmFrom >= 0 && m_warmFrom == index - 1) {
     const ProjectBlow& previous = blows[static_cast<std::size_t>(m_warmFrom)];
-    if (m_warmRow >= 0 && m_warmRow < static_cast<int>(previous.solutions.size()) &&
-        previous.record.pile.samePileAs(blows[static_cast<std::size_t>(index)].record.pile)) {
-      const SoilParameters& soil = previous.solutions[static_cast<std::size_t>(m_warmRow)].soil;
-      if (soil.size() == m_template.elements) start = soil;
-    }
+    if (m_warmRow >= 0 && m_warmRow < static_cast<int>(previous.solutions.size()))
+      start = warmStart(previous.record.pile, previous.solutions[static_cast<std::size_t>(m_warmRow)].soil,
+                        blows[static_cast<std::size_t>(index)].record.pile, m_template.elements);
   }
   MatchRequest request = m_template;
   request.method = MatchMethod::Auto;  // the warm start applies to the optimizer only
