@@ -7,8 +7,8 @@
 #include <string>
 
 #include "common/Progress.h"
-#include "match/MatchStatus.h"
 #include "diagnose/ModelEffects.h"
+#include "match/MatchStatus.h"
 #include "match/Optimizer.h"
 #include "match/Solution.h"
 #include "match/ThesisRoutine.h"

@@ -15,14 +15,14 @@
 #include <qwt_plot_canvas.h>
 #include <qwt_scale_map.h>
 #include <qwt_text.h>
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
-#include <QAbstractSpinBox>
 #include <QElapsedTimer>
-#include <QLineEdit>
 #include <QImage>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMouseEvent>
 #include <QPixmap>
 #include <QTableView>
