@@ -26,7 +26,8 @@ BlowSummary BlowSummary::of(const ProjectBlow& blow, int index) {
   s.solutions = static_cast<int>(blow.solutions.size());
   if (const ProjectSolution* p = blow.preferredSolution(); p && p->hasResults) {
     s.capacity_N = p->capacity();
-    if (p->capacityRange_N[1] > 0.0) {  // a range is known only where near-equivalent matches were searched
+    if (Solution::knownRange(
+            p->capacityRange_N)) {  // a range is known only where near-equivalent matches were searched
       s.rangeLow_N = p->capacityRange_N[0];
       s.rangeHigh_N = p->capacityRange_N[1];
     }

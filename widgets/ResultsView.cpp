@@ -106,7 +106,7 @@ void ResultsView::redraw() {
     // The toe and shaft ranges are those of the dynamic shear S_o (S_p excluded, as toe_range_N in the
     // match JSON and the report), so the best S_o is shown beside them: the Toe row above adds S_p's share.
     auto setRange = [&](Row row, const std::array<double, 2>& r, const QString& what, std::optional<double> best) {
-      const bool known = r[1] > 0.0 && r[1] > r[0];
+      const bool known = Solution::knownRange(r);
       QString text = known ? QStringLiteral("%1 \u2013 %2").arg(force(r[0]), force(r[1])) : kDash;
       if (known && best) text += QStringLiteral(" (S_o %1)").arg(force(*best));
       set(row, text,

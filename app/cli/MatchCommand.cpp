@@ -37,7 +37,7 @@ void printSummary(const std::string& file, const MatchReport& r, const MatchData
   }
   std::printf("%s: method %s, %d elements, %s pile model\n", file.c_str(), toString(r.method), s.soil.size(),
               toString(s.pileModel));
-  if (s.capacityRange_N[1] > 0.0)
+  if (Solution::knownRange(s.capacityRange_N))
     std::printf("  capacity R_o = %.1f kN  (range %.1f .. %.1f kN; S_p = %.1f kN); %s\n", s.capacity() / 1e3,
                 s.capacityRange_N[0] / 1e3, s.capacityRange_N[1] / 1e3, s.precompression_N / 1e3,
                 dq.capacityNote().c_str());

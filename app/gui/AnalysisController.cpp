@@ -348,7 +348,7 @@ void AnalysisController::present() {
     }
   }
   const int digits = m_units == units::System::US ? 1 : 0;
-  const bool range = s.capacityRange_N[1] > 0.0 && s.capacityRange_N[1] > s.capacityRange_N[0];
+  const bool range = Solution::knownRange(s.capacityRange_N);
   m_window->statusBar()->showMessage(
       QStringLiteral("%1 (%2): R_o = %3%4, toe %5, max D %6, MQ %7%8")
           .arg(QString::fromStdString(s.name.empty() ? std::string(toString(report.method)) : s.name),

@@ -35,6 +35,10 @@ struct Solution {
   int iterations = 0;
   double runtime_s = 0.0;
 
+  //! A range was searched (the automatic match's near-equivalent matches): a [low, high] of positive width.
+  //! The thesis routine, an edit by inspection or a match stopped early have none; a zero-width "range"
+  //! would claim a certainty no search gave. One rule for the CLI, the Results dock and the report.
+  [[nodiscard]] static bool knownRange(const std::array<double, 2>& r) { return r[1] > 0.0 && r[1] > r[0]; }
   [[nodiscard]] double shearTotal() const { return soil.totalUltimate(); }  //!< S_o
   [[nodiscard]] double toe() const { return soil.size() ? soil.ultimate_N(soil.size() - 1) : 0.0; }
   [[nodiscard]] double shaft() const { return shearTotal() - toe(); }
