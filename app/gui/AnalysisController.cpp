@@ -201,14 +201,17 @@ void AnalysisController::blowChanged() {
   m_report.reset();
   m_runReport.reset();
   m_reportData.reset();
-  m_static->clear();
-  if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
+  clearStaticView();
   updateActions();
 }
 
-void AnalysisController::loadTestChanged() {
+void AnalysisController::clearStaticView() {
   m_static->clear();
   if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
+}
+
+void AnalysisController::loadTestChanged() {
+  clearStaticView();
   m_reportData.reset();
   if (m_report) present();  // R_d for the solution already shown
   updateActions();
@@ -223,8 +226,7 @@ void AnalysisController::showSolution(int blow, int row) {
     s = &blows[static_cast<std::size_t>(blow)].solutions[static_cast<std::size_t>(row)];
   if (!s || !s->hasResults) {
     m_report.reset();
-    m_static->clear();
-    if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
+    clearStaticView();
     updateActions();
     return;
   }
@@ -330,8 +332,7 @@ bool AnalysisController::startMatch(const MatchRequest& request) {
 void AnalysisController::present() {
   const MatchReport& report = *m_report;
   const Solution& s = report.solution;
-  m_static->clear();
-  if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
+  clearStaticView();
   if (s.shearTotal() > 0.0 && !report.staticCurve.points.empty()) m_static->setPredicted(report.staticCurve);
   updateActions();
   const ViewUnits u(m_units);  // the status line in the window's units (issue #20)

@@ -100,6 +100,8 @@ class AnalysisController : public QObject {
  private:
   void blowChanged();
   void loadTestChanged();
+  //! The static view with the project's load test and no predicted curve.
+  void clearStaticView();
   //! The shown solution's report into the static view and the status line.
   void present();
   void updateActions();

@@ -43,7 +43,6 @@ QString methodName(MatchMethod m) {
 
 ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this)) {
   connect(m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
-  connect(m_undo, &QUndoStack::indexChanged, this, [this] { Q_EMIT edited(); });
 }
 
 ProjectDocument::~ProjectDocument() = default;
@@ -228,7 +227,6 @@ void ProjectDocument::applyBlowState(int index, const BlowState& state, unsigned
     else
       Q_EMIT tMaxChanged();
   }
-  if ((changes & kEmbedment) != 0U) Q_EMIT embedmentChanged(index);
   if ((changes & kSolutions) != 0U) Q_EMIT solutionsChanged(index);
 }
 
@@ -345,7 +343,7 @@ void ProjectDocument::insertBlows(const std::vector<ProjectBlow>& blows) {
 void ProjectDocument::removeLastBlows(int count) {
   const int keep = std::max(0, static_cast<int>(m_project.blows.size()) - count);
   m_project.blows.resize(static_cast<std::size_t>(keep));
-  for (auto* map : {&m_tMax}) map->erase(map->lower_bound(keep), map->end());
+  m_tMax.erase(m_tMax.lower_bound(keep), m_tMax.end());
   m_effects.erase(m_effects.lower_bound(keep), m_effects.end());
   m_currentSolution.erase(m_currentSolution.lower_bound(keep), m_currentSolution.end());
   m_phases.erase(m_phases.lower_bound(keep), m_phases.end());

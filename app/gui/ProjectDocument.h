@@ -140,8 +140,6 @@ class ProjectDocument : public QObject {
   void matchAdded(int index, int row);
   //! Blows were added or removed.
   void blowsChanged();
-  //! The embedment of blow \p index changed.
-  void embedmentChanged(int index);
   //! Units, pile model or load test changed.
   void unitSystemChanged(dm::units::System system);
   void pileModelChanged(dm::PileModelKind kind);
@@ -151,8 +149,6 @@ class ProjectDocument : public QObject {
   //! The modified state or the file changed (for the title).
   void modifiedChanged(bool modified);
   void pathChanged(const QString& path);
-  //! An edit was made, undone or redone.
-  void edited();
 
  private:
   //! Conditions blow \p index with its markers and t_m; throws what condition() throws.
