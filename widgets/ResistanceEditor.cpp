@@ -60,8 +60,6 @@ ResistanceEditor::ResistanceEditor(QWidget* parent)
   m_table->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
   m_table->horizontalHeader()->setSectionResizeMode(ResistanceTableModel::LockColumn, QHeaderView::ResizeToContents);
-  // As wide as its header: "Damping d (kN·s/m)" was clipped to "amping d (kN·s/r" (issue #20).
-  m_table->horizontalHeader()->setSectionResizeMode(ResistanceTableModel::DampingColumn, QHeaderView::ResizeToContents);
   m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_table->installEventFilter(this);
   m_table->setToolTip(
