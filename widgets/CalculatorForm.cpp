@@ -34,7 +34,8 @@ constexpr int kRecordLines = 5;  // visible lines of a record box
 //! Inputs: 7 significant digits; conversions keep the exact SI value separately (see Input::shownSi).
 QString formatInput(double v) { return QString::number(v, 'g', 7); }
 //! Results: 6 significant digits, as `deltamatch-cli calc` prints them.
-QString formatResult(double v) { return QString::number(v, 'g', 6); }
+// Four significant digits: field data (blow counts, gauges, pile data) are not known better (issue #20).
+QString formatResult(double v) { return QString::number(v, 'g', 4); }
 //! Record samples: enough digits that a few unit switches do not move the values visibly.
 QString formatSample(double v) { return QString::number(v, 'g', 10); }
 
@@ -264,6 +265,15 @@ bool CalculatorForm::setInput(const QString& key, double value) {
   if (in == nullptr || in->line == nullptr) return false;
   in->shownText = QString::number(value, 'g', 12);
   in->shownSi = value * in->field.quantity.factor(m_system);
+  setText(*in, in->shownText);
+  return true;
+}
+
+bool CalculatorForm::setInputSi(const QString& key, double siValue) {
+  Input* in = input(key);
+  if (in == nullptr || in->line == nullptr) return false;
+  in->shownText = formatInput(siValue / in->field.quantity.factor(m_system));
+  in->shownSi = siValue;
   setText(*in, in->shownText);
   return true;
 }

@@ -55,6 +55,8 @@ class CalculatorForm : public QWidget {
 
   //! Writes \p value (display units) into input \p key. False for an unknown key or a record input.
   bool setInput(const QString& key, double value);
+  //! Sets input \p key to \p siValue [SI], shown in the current units. False if unknown or a record input.
+  bool setInputSi(const QString& key, double siValue);
   //! Writes \p text into input \p key as if typed (records: "t_ms, value" lines). False for an unknown key.
   bool setInputText(const QString& key, const QString& text);
   //! Fills record input \p key from samples \p t_s [s] and \p valuesSi [SI]. False for an unknown key,

@@ -63,9 +63,11 @@ CalculatorsDialog::CalculatorsDialog(QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Field calculators"));
   auto* top = new QVBoxLayout(this);
 
-  auto* unitsRow = new QHBoxLayout;
-  auto* unitsLabel = new QLabel(tr("&Units:"), this);
-  m_units = new QComboBox(this);
+  m_unitsRow = new QWidget(this);
+  auto* unitsRow = new QHBoxLayout(m_unitsRow);
+  unitsRow->setContentsMargins(0, 0, 0, 0);
+  auto* unitsLabel = new QLabel(tr("&Units:"), m_unitsRow);
+  m_units = new QComboBox(m_unitsRow);
   m_units->setObjectName(QStringLiteral("units"));
   m_units->addItem(tr("SI (m, kN, MPa)"), static_cast<int>(units::System::SI));
   m_units->addItem(tr("US customary (ft, kip, ksi)"), static_cast<int>(units::System::US));
@@ -73,7 +75,7 @@ CalculatorsDialog::CalculatorsDialog(QWidget* parent) : QDialog(parent) {
   unitsRow->addWidget(unitsLabel);
   unitsRow->addWidget(m_units);
   unitsRow->addStretch(1);
-  top->addLayout(unitsRow);
+  top->addWidget(m_unitsRow);
 
   m_tabs = new QTabWidget(this);
   m_tabs->setObjectName(QStringLiteral("calculators"));
@@ -139,6 +141,24 @@ QString CalculatorsDialog::currentCalculator() const {
   const auto* f = qobject_cast<const CalculatorForm*>(m_tabs->currentWidget());
   return f == nullptr ? QString() : f->name();
 }
+
+int CalculatorsDialog::fillPileInputs(double length_m, double waveSpeed_mps, double area_m2, double modulus_Pa,
+                                      double density_kgpm3) {
+  const std::pair<QString, double> values[] = {{QStringLiteral("length"), length_m},
+                                               {QStringLiteral("wave-speed"), waveSpeed_mps},
+                                               {QStringLiteral("area"), area_m2},
+                                               {QStringLiteral("modulus"), modulus_Pa},
+                                               {QStringLiteral("density"), density_kgpm3}};
+  int filled = 0;
+  for (auto* f : m_forms)
+    for (const auto& [key, value] : values)
+      if (value > 0.0 && f->fieldKeys().contains(key) && f->inputText(key).trimmed().isEmpty() &&
+          f->setInputSi(key, value))
+        ++filled;
+  return filled;
+}
+
+void CalculatorsDialog::setUnitsChoiceVisible(bool visible) { m_unitsRow->setVisible(visible); }
 
 bool CalculatorsDialog::setInput(const QString& calculator, const QString& field, double valueInDisplayUnits) {
   CalculatorForm* f = form(calculator);

@@ -57,6 +57,11 @@ class CalculatorsDialog : public QDialog {
 
   //! Sets input \p field of \p calculator to \p valueInDisplayUnits (current unit system). False if unknown.
   bool setInput(const QString& calculator, const QString& field, double valueInDisplayUnits);
+  //! Fills the pile inputs (length, wave-speed, area, modulus, density) of every calculator that has them and
+  //! where they are still empty, from the open pile's top segment (SI values). Returns how many were filled.
+  int fillPileInputs(double length_m, double waveSpeed_mps, double area_m2, double modulus_Pa, double density_kgpm3);
+  //! Shows or hides the unit-system combo (the workstation hides it: View \u2192 Units sets every view's units).
+  void setUnitsChoiceVisible(bool visible);
   //! Sets input \p field to \p text as if typed (record inputs: "t_ms, value" lines). False if unknown.
   bool setInputText(const QString& calculator, const QString& field, const QString& text);
   //! Fills record input \p field from \p t_s [s] and \p valuesSi [SI] (e.g. the loaded blow's v_A for
@@ -88,6 +93,7 @@ class CalculatorsDialog : public QDialog {
 
   units::System m_system = units::System::SI;
   QComboBox* m_units = nullptr;
+  QWidget* m_unitsRow = nullptr;
   QTabWidget* m_tabs = nullptr;
   std::vector<CalculatorForm*> m_forms;  // owned by m_tabs
 };

@@ -180,7 +180,7 @@ void DoctorView::setDiagnosis(std::shared_ptr<const Diagnosis> diagnosis) {
   m_diagnosis = std::move(diagnosis);
   m_candidates->setDiagnosis(m_diagnosis);
   m_summary->setDiagnosis(m_diagnosis);
-  m_explanation->setPlainText(m_diagnosis ? QString::fromStdString(m_diagnosis->explanation) : QString());
+  showExplanation();
   // The chosen rows are the interesting ones: show the first of them.
   for (int row = 0; row < m_candidates->rowCount(); ++row)
     if (m_candidates->isChosen(row)) {
@@ -240,9 +240,25 @@ void DoctorView::onFinished() {
 void DoctorView::setUnitSystem(units::System system) {
   if (system == m_system) return;
   m_system = system;
+  m_params.units = system;  // a new diagnosis explains in these units
   m_candidates->setUnitSystem(system);
   m_summary->setUnitSystem(system);
+  showExplanation();
   rebuildPlots();
+}
+
+void DoctorView::showExplanation() {
+  if (!m_diagnosis) {
+    m_explanation->clear();
+    return;
+  }
+  // Explained again in the view's units, so that the words agree with the tables (issue #20); a cancelled
+  // run has only its one-line reason.
+  DiagnoseParams p = m_params;
+  p.units = m_system;
+  m_explanation->setPlainText(QString::fromStdString(m_diagnosis->status == DiagnosisStatus::Cancelled
+                                                         ? m_diagnosis->explanation
+                                                         : explainDiagnosis(*m_diagnosis, p)));
 }
 
 std::vector<WindowZoneItem*> DoctorView::windowZones(const PlotView* plot) {

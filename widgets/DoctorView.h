@@ -126,6 +126,7 @@ class DoctorView : public QWidget {
   std::shared_ptr<const Diagnosis> m_diagnosis;
   BlowSignals m_blow;
   bool m_hasBlow = false;
+  void showExplanation();
   DiagnoseParams m_params;
   QString m_runState;    //!< the run's state or outcome when it did not produce the shown diagnosis
   int m_blowSerial = 0;  //!< incremented by setBlow: a run started on an earlier blow is not shown

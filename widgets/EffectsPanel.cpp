@@ -102,7 +102,7 @@ EffectsPanel::EffectsPanel(InspectionSession* session, QWidget* parent) : QWidge
       spin->setObjectName(QStringLiteral("effect_%1_%2").arg(effectLabel(info), QString::fromStdString(p.name)));
       spin->setKeyboardTracking(false);  // typing commits on Enter or focus-out: one command per value
       spin->setDecimals(decimalsOf(p));
-      spin->setToolTip(tr("%1\nplausible: %2").arg(description, QString::fromStdString(p.plausible)));
+      spin->setToolTip(tr("%1\ntypical: %2").arg(description, QString::fromStdString(p.plausible)));
       spin->setMinimumWidth(110);
       const int column = 1 + 2 * static_cast<int>(k);
       grid->addWidget(name, r, column);

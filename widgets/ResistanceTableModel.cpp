@@ -254,8 +254,10 @@ QVariant ResistanceTableModel::headerData(int section, Qt::Orientation orientati
     default:
       return {};
   }
+  // Name and unit on two lines: "Damping d (kN\u00B7s/m)" on one line was clipped in the editor at 1366x768,
+  // and widening that column clipped the others (issue #20).
   const QString unit = unitLabel(section);
-  return unit.isEmpty() ? tr("%1 (\u2013)").arg(name) : tr("%1 (%2)").arg(name, unit);
+  return unit.isEmpty() ? tr("%1\n(\u2013)").arg(name) : tr("%1\n(%2)").arg(name, unit);
 }
 
 void ResistanceTableModel::setUnitSystem(units::System system) {

@@ -192,6 +192,7 @@ void AnalysisController::setUnitSystem(units::System system) {
   m_static->setUnitSystem(system);
   m_monitor->setUnitSystem(system);
   m_doctor->setUnitSystem(system);
+  if (m_calculators) m_calculators->setUnitSystem(system);
 }
 
 void AnalysisController::blowChanged() {
@@ -382,7 +383,17 @@ void AnalysisController::openLoadTestWithDialog() {
 }
 
 void AnalysisController::showCalculators() {
-  if (!m_calculators) m_calculators = new CalculatorsDialog(m_window);
+  if (!m_calculators) {
+    m_calculators = new CalculatorsDialog(m_window);
+    m_calculators->setUnitsChoiceVisible(false);  // View \u2192 Units sets every view's units (issue #20)
+  }
+  m_calculators->setUnitSystem(m_units);
+  if (m_document->hasBlow() && !m_document->blow().pile.empty()) {
+    // The open pile's data, where the user has not typed a value (the top segment: the gauges' section).
+    const PileModel& pile = m_document->blow().pile;
+    const PileSegment& top = pile.segments().front();
+    m_calculators->fillPileInputs(pile.length(), top.waveSpeed(), top.area_m2, top.modulus_Pa, top.density_kgpm3);
+  }
   m_calculators->show();
   m_calculators->raise();
 }

@@ -175,7 +175,9 @@ std::string percent(double x) {
   return s.str();
 }
 
-std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
+}  // namespace
+
+std::string explainDiagnosis(const Diagnosis& d, const DiagnoseParams& p) {
   std::ostringstream s;
   s.precision(3);
   const bool us = p.units == units::System::US;
@@ -229,8 +231,10 @@ std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
       s << " (";
       for (std::size_t k = 0; k < info.parameters.size(); ++k)
         s << (k ? ", " : "") << info.parameters[k].name << " = "
-          << formatEffectValue(fitted->values[k], info.parameters[k]);
-      s << "; plausible: ";
+          << formatEffectValue(fitted->values[k], info.parameters[k], p.units);
+      // "typical", not "plausible": a named effect is often outside what a sound set-up gives (a lag of 0.19 ms
+      // where matched channels give below 0.1 ms), and that difference is what the field check looks for.
+      s << "; typical: ";
       for (std::size_t k = 0; k < info.parameters.size(); ++k) s << (k ? "; " : "") << info.parameters[k].plausible;
       s << ")";
     }
@@ -242,8 +246,6 @@ std::string explain(const Diagnosis& d, const DiagnoseParams& p) {
     << percent(d.gapReduction()) << ").";
   return s.str();
 }
-
-}  // namespace
 
 double residualCorrelationLength(const Eigen::VectorXd& residual) {
   const Eigen::VectorXd c = residual.array() - residual.mean();
@@ -478,7 +480,7 @@ Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params, const 
     }
     d.windowResiduals.push_back(wr);
   }
-  d.explanation = explain(d, params);
+  d.explanation = explainDiagnosis(d, params);
   if (progress) progress->notify(1.0, "diagnosis finished");
   return d;
 }

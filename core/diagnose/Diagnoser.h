@@ -96,6 +96,10 @@ double preImpactNoise(const BlowSignals& blow);
 //! Runs the workflow on one conditioned blow. Progress: fraction and message; cancellation stops at the next
 //! candidate (the status then says Cancelled and the best so far is kept). Throws std::invalid_argument for
 //! unusable input (as matchBlow).
+//! The diagnosis in words (Diagnosis::explanation), with forces, gaps and depths in \p params.units: the GUI
+//! explains again when the user switches units.
+std::string explainDiagnosis(const Diagnosis& d, const DiagnoseParams& params);
+
 Diagnosis diagnose(const BlowSignals& blow, const DiagnoseParams& params = {}, const Progress* progress = nullptr);
 
 }  // namespace dm

@@ -21,13 +21,21 @@ void EffectInfo::bounds(double length_m, Eigen::VectorXd& lower, Eigen::VectorXd
   }
 }
 
-std::string formatEffectValue(double value, const EffectParameter& p) {
+std::string formatEffectValue(double value, const EffectParameter& p, units::System system) {
   std::ostringstream s;
   s.precision(3);
+  const bool us = system == units::System::US;
   if (p.unit == "s") {
     s << value * 1e3 << " ms";
   } else if (p.unit == "m" && std::fabs(value) < 0.1) {
-    s << value * 1e3 << " mm";
+    if (us)
+      s << value / units::inch << " in";
+    else
+      s << value * 1e3 << " mm";
+  } else if (p.unit == "m" && us) {
+    s << value / units::ft << " ft";
+  } else if (p.unit == "N") {
+    s << (us ? value / units::kip : value / units::kN) << (us ? " kip" : " kN");
   } else {
     s << value << (p.unit.empty() ? "" : " " + p.unit);
   }
@@ -40,7 +48,16 @@ const std::vector<EffectInfo>& effectCatalogue() {
        "signal_lag",
        "the measured force lags the true force by tau (filters or gauge conditioning differ between the force "
        "and the acceleration channels); the model compares F(t - tau)",
-       {{"tau", "s", -0.5e-3, 0.5e-3, 1e-4, false, 0.0, "|tau| below 0.1 ms for matched conditioning", {}, 0.02e-3}},
+       {{"tau",
+         "s",
+         -0.5e-3,
+         0.5e-3,
+         1e-4,
+         false,
+         0.0,
+         "|tau| below 0.1 ms when the force and motion channels are conditioned alike; more points to the filters",
+         {},
+         0.02e-3}},
        "at impact: the rise of F leads or trails Z v",
        "the amplifier and filter settings of the force and acceleration channels, and the gauge bolts"},
       {EffectKind::DampingDrop,

@@ -12,6 +12,7 @@
 #include "pile/PileModel.h"
 #include "soil/ExtendedSoilLaw.h"
 #include "soil/SoilModel.h"
+#include "units/Units.h"
 
 namespace dm {
 
@@ -58,7 +59,7 @@ struct EffectInfo {
 };
 
 //! \p value of parameter \p p with its unit as an engineer reads it: lags in ms, gaps in mm, else SI.
-std::string formatEffectValue(double value, const EffectParameter& p);
+std::string formatEffectValue(double value, const EffectParameter& p, units::System system = units::System::SI);
 
 //! Every effect in catalogue order.
 const std::vector<EffectInfo>& effectCatalogue();

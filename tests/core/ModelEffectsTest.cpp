@@ -201,3 +201,23 @@ TEST(DisagreementWindows, FindTheBumpAndMapItToThePile) {
 }
 
 }  // namespace
+
+// Issue #20: the doctor's words follow the user's units (a toe gap in inches, a depth in feet in US mode).
+TEST(ModelEffects, EffectValuesAreWordedInTheRequestedUnits) {
+  dm::EffectParameter gap;
+  gap.name = "g";
+  gap.unit = "m";
+  EXPECT_EQ(dm::formatEffectValue(0.002, gap), "2 mm");
+  EXPECT_EQ(dm::formatEffectValue(0.002, gap, dm::units::System::US), "0.0787 in");
+  EXPECT_EQ(dm::formatEffectValue(12.0, gap, dm::units::System::US), "39.4 ft");
+  EXPECT_EQ(dm::formatEffectValue(12.0, gap), "12 m");
+  dm::EffectParameter force;
+  force.name = "F";
+  force.unit = "N";
+  EXPECT_EQ(dm::formatEffectValue(250e3, force), "250 kN");
+  EXPECT_EQ(dm::formatEffectValue(250e3, force, dm::units::System::US), "56.2 kip");
+  dm::EffectParameter lag;
+  lag.name = "tau";
+  lag.unit = "s";
+  EXPECT_EQ(dm::formatEffectValue(0.187e-3, lag, dm::units::System::US), "0.187 ms");
+}

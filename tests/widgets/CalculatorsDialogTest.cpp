@@ -89,7 +89,7 @@ TEST_F(CalculatorsDialogTest, FrequenciesOfF60Blow26AInUsUnits) {
   const QStringList keys{"f1_Hz", "k_s_Npm", "f2_Hz", "s", "r", "f3_Hz", "f4_Hz"};
   EXPECT_EQ(m_dialog.resultKeys("frequencies"), keys);
   // Shown in the chosen units.
-  EXPECT_EQ(m_dialog.resultText("frequencies", "f1_Hz"), QString("70.2479 cps"));
+  EXPECT_EQ(m_dialog.resultText("frequencies", "f1_Hz"), QString("70.25 cps"));
   EXPECT_TRUE(m_dialog.resultText("frequencies", "k_s_Npm").endsWith(" kip/in"));
   EXPECT_EQ(m_dialog.unitLabel("frequencies", "length"), QString("ft"));
   EXPECT_EQ(m_dialog.unitLabel("frequencies", "area"), QString("in\u00B2"));
@@ -102,11 +102,11 @@ TEST_F(CalculatorsDialogTest, FreeFallSetB7) {
   // u_f = 386 x 0.054^2 / 2 = 0.562 in (standard g: 0.5629 in).
   EXPECT_NEAR(result("freefall-set", "u_f_m") / u::inch, 0.562, 0.001);
   EXPECT_TRUE(relClose(result("freefall-set", "u_f_m"), 0.5 * u::g * 0.054 * 0.054, 1e-12));
-  EXPECT_TRUE(m_dialog.resultText("freefall-set", "u_f_m").startsWith("0.5629"));
+  EXPECT_TRUE(m_dialog.resultText("freefall-set", "u_f_m").startsWith("0.5629 in"));
   EXPECT_TRUE(m_dialog.resultText("freefall-set", "u_f_m").endsWith(" in"));
   m_dialog.setUnitSystem(u::System::SI);
   EXPECT_EQ(m_dialog.inputText("freefall-set", "delta-t"), QString("54"));  // time is not converted
-  EXPECT_TRUE(m_dialog.resultText("freefall-set", "u_f_m").startsWith("14.298"));
+  EXPECT_TRUE(m_dialog.resultText("freefall-set", "u_f_m").startsWith("14.3 mm"));
   EXPECT_TRUE(m_dialog.resultText("freefall-set", "u_f_m").endsWith(" mm"));
 }
 
@@ -127,7 +127,7 @@ TEST_F(CalculatorsDialogTest, SwitchingUnitsConvertsInputsAndKeepsSiResults) {
   EXPECT_NEAR(m_dialog.inputText("frequencies", "capacity").toDouble(), 242.0 * u::kip / u::kN, 0.01);
   EXPECT_NEAR(m_dialog.inputText("frequencies", "area").toDouble(), 9.82 * u::in2, 1e-9);
   // The shown results are relabelled, their SI values untouched.
-  EXPECT_EQ(m_dialog.resultText("frequencies", "f1_Hz"), QString("70.2479 Hz"));
+  EXPECT_EQ(m_dialog.resultText("frequencies", "f1_Hz"), QString("70.25 Hz"));
   EXPECT_TRUE(m_dialog.resultText("frequencies", "k_s_Npm").endsWith(" kN/mm"));
   for (int i = 0; i < keys.size(); ++i)
     EXPECT_EQ(*m_dialog.resultSi("frequencies", keys[i]), us[static_cast<std::size_t>(i)]) << keys[i].toStdString();
@@ -455,3 +455,31 @@ TEST_F(CalculatorsDialogTest, AnEmptyDefaultedFieldComputesWithTheSpecDefault) {
 }
 
 }  // namespace
+
+// Issue #20: results to four significant digits (the field data are not known better), and the open pile's data
+// filled in where the user typed nothing; a typed value is kept.
+TEST_F(CalculatorsDialogTest, PileInputsAreFilledFromTheOpenPileWhereEmpty) {
+  m_dialog.setUnitSystem(u::System::US);
+  ASSERT_TRUE(m_dialog.setInput("damping", "area", 12.0));  // typed: in^2
+  const int filled = m_dialog.fillPileInputs(17.98, 5180.0, 0.006335, 2.1236e11, 7909.0);
+  EXPECT_GT(filled, 8);
+  EXPECT_NEAR(m_dialog.inputText("frequencies", "length").toDouble(), 17.98 / 0.3048, 1e-4);
+  ASSERT_EQ(m_dialog.unitLabel("selection", "modulus"), QString("ksi"));
+  EXPECT_NEAR(m_dialog.inputText("selection", "modulus").toDouble() * u::ksi, 2.1236e11, 2.1236e11 * 1e-6);
+  EXPECT_EQ(m_dialog.inputText("damping", "area"), QString("12"));  // kept
+  // The filled inputs compute: EA/c of the top segment in kip*s/ft.
+  ASSERT_TRUE(m_dialog.compute("damping")) << m_dialog.errorText("damping").toStdString();
+  ASSERT_TRUE(m_dialog.compute("frequencies") || !m_dialog.errorText("frequencies").isEmpty());
+  EXPECT_EQ(m_dialog.fillPileInputs(17.98, 5180.0, 0.006335, 2.1236e11, 7909.0), 0);  // nothing empty any more
+}
+
+TEST_F(CalculatorsDialogTest, TheUnitsChoiceCanBeHidden) {
+  auto* combo = m_dialog.findChild<QComboBox*>("units");
+  ASSERT_NE(combo, nullptr);
+  m_dialog.show();
+  EXPECT_TRUE(combo->isVisible());
+  m_dialog.setUnitsChoiceVisible(false);
+  EXPECT_FALSE(combo->isVisible());
+  m_dialog.setUnitSystem(u::System::US);  // still switches by code (View -> Units)
+  EXPECT_EQ(m_dialog.unitLabel("frequencies", "length"), QString("ft"));
+}

@@ -238,6 +238,12 @@ TEST(DoctorView, UsUnitsShowKipAndScaleForcesByTheExactFactor) {
     si.push_back(pts);
   }
   view->setUnitSystem(dm::units::System::US);
+  // Issue #20: the explanation's words follow the tables' units.
+  const QString words = view->explanationBrowser()->toPlainText();
+  EXPECT_TRUE(words.contains(QStringLiteral(" kip"))) << words.toStdString();
+  EXPECT_FALSE(words.contains(QStringLiteral(" kN"))) << words.toStdString();
+  EXPECT_FALSE(words.contains(QStringLiteral("plausible"))) << words.toStdString();
+  EXPECT_EQ(view->params().units, dm::units::System::US);
   for (const dm::PlotView* plot : {view->overlayPlot(), view->residualPlot()}) {
     EXPECT_TRUE(plot->axisTitle(QwtPlot::yLeft).text().contains(QStringLiteral("kip")));
     EXPECT_FALSE(plot->axisTitle(QwtPlot::yLeft).text().contains(QStringLiteral("kN")));

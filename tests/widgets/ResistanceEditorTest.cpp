@@ -236,7 +236,7 @@ TEST(ResistanceEditor, UsUnitsConvertHeadersValuesAndEditsByTheExactFactors) {
   ResistanceTableModel* model = editor->tableModel();
   auto header = [&](int c) { return model->headerData(c, Qt::Horizontal, Qt::DisplayRole).toString(); };
   auto value = [&](int r, int c) { return model->data(model->index(r, c), Qt::EditRole).toDouble(); };
-  EXPECT_EQ(header(ResistanceTableModel::UltimateColumn), QStringLiteral("S\u2080 (kN)"));
+  EXPECT_EQ(header(ResistanceTableModel::UltimateColumn), QStringLiteral("S\u2080\n(kN)"));
   const int e = 3;
   const double s0kN = value(e, ResistanceTableModel::UltimateColumn);
   const double quakeMm = value(e, ResistanceTableModel::QuakeColumn);
@@ -244,10 +244,10 @@ TEST(ResistanceEditor, UsUnitsConvertHeadersValuesAndEditsByTheExactFactors) {
   const double depthM = value(e, ResistanceTableModel::DepthColumn);
 
   editor->setUnitSystem(dm::units::System::US);
-  EXPECT_EQ(header(ResistanceTableModel::DepthColumn), QStringLiteral("Depth (ft)"));
-  EXPECT_EQ(header(ResistanceTableModel::UltimateColumn), QStringLiteral("S\u2080 (kip)"));
-  EXPECT_EQ(header(ResistanceTableModel::QuakeColumn), QStringLiteral("Quake (in)"));
-  EXPECT_EQ(header(ResistanceTableModel::DampingColumn), QStringLiteral("Damping d (kip\u00B7s/ft)"));
+  EXPECT_EQ(header(ResistanceTableModel::DepthColumn), QStringLiteral("Depth\n(ft)"));
+  EXPECT_EQ(header(ResistanceTableModel::UltimateColumn), QStringLiteral("S\u2080\n(kip)"));
+  EXPECT_EQ(header(ResistanceTableModel::QuakeColumn), QStringLiteral("Quake\n(in)"));
+  EXPECT_EQ(header(ResistanceTableModel::DampingColumn), QStringLiteral("Damping d\n(kip\u00B7s/ft)"));
   EXPECT_DOUBLE_EQ(s0kN / value(e, ResistanceTableModel::UltimateColumn), 4.4482216152605);
   EXPECT_DOUBLE_EQ(quakeMm / value(e, ResistanceTableModel::QuakeColumn), 25.4);
   EXPECT_DOUBLE_EQ(depthM / value(e, ResistanceTableModel::DepthColumn), 0.3048);
@@ -265,12 +265,12 @@ TEST(ResistanceEditor, UsUnitsConvertHeadersValuesAndEditsByTheExactFactors) {
   const double d = editor->soil().damping_Nspm(e);
   const double s0 = editor->soil().ultimate_N(e);
   editor->setDampingDisplay(dm::DampingDisplay::SmithJ);
-  EXPECT_EQ(header(ResistanceTableModel::DampingColumn), QStringLiteral("Smith J (s/ft)"));
+  EXPECT_EQ(header(ResistanceTableModel::DampingColumn), QStringLiteral("Smith J\n(s/ft)"));
   EXPECT_DOUBLE_EQ(value(e, ResistanceTableModel::DampingColumn), d / s0 * 0.3048);
   ASSERT_TRUE(model->setData(model->index(e, ResistanceTableModel::DampingColumn), 0.05));
   EXPECT_DOUBLE_EQ(editor->soil().damping_Nspm(e), 0.05 / 0.3048 * s0);
   editor->setDampingDisplay(dm::DampingDisplay::Dimensionless);
-  EXPECT_EQ(header(ResistanceTableModel::DampingColumn), QStringLiteral("d\u00B7c/EA (\u2013)"));
+  EXPECT_EQ(header(ResistanceTableModel::DampingColumn), QStringLiteral("d\u00B7c/EA\n(\u2013)"));
   const double z = toledo().blow.impedance_Nspm;
   EXPECT_DOUBLE_EQ(value(e, ResistanceTableModel::DampingColumn), editor->soil().damping_Nspm(e) / z);
   ASSERT_TRUE(model->setData(model->index(e, ResistanceTableModel::DampingColumn), 0.2));
