@@ -14,6 +14,7 @@
 #include <QBrush>
 #include <QColor>
 
+#include "match/ThesisRoutine.h"
 #include "widgets/EigenSeriesData.h"
 #include "widgets/Palette.h"
 #include "widgets/PlotTitle.h"
@@ -78,6 +79,8 @@ DeltaView::DeltaView(QWidget* parent) : PlotView(parent) {
   m_windowText->setMargin(6);
   m_windowText->setVisible(false);
   m_windowText->attach(this);
+  setLegendToggles(true);
+  connect(this, &PlotView::curveToggled, this, [this](const QString& id, bool on) { m_visible[id] = on; });
 }
 
 DeltaView::~DeltaView() = default;
@@ -104,6 +107,7 @@ void DeltaView::setDelta(MeasuredDelta delta, const BlowSignals& blow) {
                     Qt::AlignTop | Qt::AlignRight);
   setVerticalMarker(kTMaxPlus2L, (blow.tMaxVelocity_s + blow.twoLoverC()) * kMsPerS, QStringLiteral("t_m + 2L/c"),
                     palette::kTwoL, false, Qt::AlignTop | Qt::AlignRight);
+  setTravelTimeAxis(blow.travelTime_s * kMsPerS);
   rebuildCurves();
   updateGuides();
   rescale();
@@ -120,6 +124,7 @@ void DeltaView::clear() {
   for (QwtPlotZoneItem* z : m_zones) z->setVisible(false);
   m_windowText->setVisible(false);
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
+  setTravelTimeAxis(0.0);
   m_hasBlow = false;
   replot();
 }
@@ -257,6 +262,15 @@ void DeltaView::showResistanceDeltas(const ForwardModel& model, const SoilParame
   replot();
 }
 
+void DeltaView::showModelCurves(const ForwardModel& model, const SoilParameters& soil) {
+  ThesisResult curves = ThesisRoutine(model).initialCurves();
+  std::vector<int> loaded;
+  for (int e = 0; e < soil.size(); ++e)
+    if (soil.ultimate_N(e) > 0.0) loaded.push_back(e);
+  m_reduced = Series{share(curves.t), share(curves.reducedDelta)};
+  showResistanceDeltas(model, soil, loaded);  // rebuilds and replots
+}
+
 void DeltaView::clearResistanceDeltaOverlays() {
   for (const auto& [e, s] : m_overlays) removeCurve(kOverlayPrefix + QString::number(e));
   m_overlays.clear();
@@ -298,6 +312,15 @@ void DeltaView::rebuildCurves() {
   for (const auto& [e, s] : m_overlays)
     draw(kOverlayPrefix + QString::number(e), QStringLiteral("Resistance \u0394, element %1").arg(e + 1), s,
          QPen(palette::kOverlays[k++ % std::size(palette::kOverlays)], 1.2, Qt::DotLine));
+  applyVisibility();
+}
+
+void DeltaView::applyVisibility() {
+  for (const QString& id : curveIds()) {
+    const auto it = m_visible.find(id);
+    // Single-element overlays are many and thin: shown on request.
+    setCurveVisible(id, it != m_visible.end() ? it->second : !id.startsWith(kOverlayPrefix));
+  }
 }
 
 void DeltaView::updateGuides() {

@@ -30,7 +30,8 @@ namespace dm {
 //! Plots a MeasuredDelta (Ch. II.2-4) in kN (or kip) against t in ms, with markers at t_m and t_m + 2L/c,
 //! between which the Delta curve is read, and optional guides t_i = t_m + 2 x_i / c for resistance
 //! at depths x_i (the wave travel time to x_i is summed over the pile segments), labelled by element number.
-//! Curve ids: "F", "Ffree", "Delta", "Reduced", "Error" and kOverlayPrefix + element (0-based).
+//! Curve ids: "F", "Ffree", "Delta", "Reduced", "Error" and kOverlayPrefix + element (0-based). A click on a
+//! legend entry shows or hides its curve; the choice is kept while the view shows other blows and solutions.
 class DeltaView : public PlotView {
   Q_OBJECT
 
@@ -95,6 +96,12 @@ class DeltaView : public PlotView {
   void showResistanceDeltas(const ForwardModel& model, const SoilParameters& soil, const std::vector<int>& elements);
   //! Removes all Resistance Delta overlays.
   void clearResistanceDeltaOverlays();
+
+  //! The model curves of a solution with soil \p soil on its forward model \p model: the Reduced Delta of the
+  //! thesis routine's initial prediction (ThesisRoutine::initialCurves(), the same curve as the delta_curves
+  //! figure of the report) and a Resistance Delta overlay for every element of \p soil with S0 > 0. The
+  //! overlays start hidden; the legend entries show and hide every curve. Throws as elementResistanceDelta.
+  void showModelCurves(const ForwardModel& model, const SoilParameters& soil);
   //! Elements (0-based) with an overlay, ascending.
   [[nodiscard]] std::vector<int> overlayElements() const;
 
@@ -110,12 +117,15 @@ class DeltaView : public PlotView {
   };
 
   void rebuildCurves();
+  //! Visibility chosen with the legend (or overlays hidden by default) back onto the curves.
+  void applyVisibility();
   void updateGuides();
   void updateWindowText();
 
   Series m_force, m_free, m_delta;
   std::optional<Series> m_reduced, m_error;
   std::map<int, Series> m_overlays;
+  std::map<QString, bool> m_visible;  //!< curve id -> shown, as last chosen in the legend
   std::vector<double> m_guideDepths;
   BlowSignals m_blowInfo;  //!< scalars and pile of the shown blow (signal arrays are not kept)
   bool m_hasBlow = false;

@@ -18,6 +18,9 @@
 
 namespace dm {
 
+const QString MarkerPanel::kImpactLabel = QStringLiteral("Impact (record clock)");
+const QString MarkerPanel::kTMaxLabel = QStringLiteral("t_m (after impact)");
+
 namespace {
 
 constexpr double kMsPerS = 1.0 / units::ms;
@@ -46,21 +49,23 @@ MarkerPanel::MarkerPanel(QWidget* parent) : QWidget(parent) {
   auto* layout = new QVBoxLayout(this);
   auto* markers = new QGroupBox(QStringLiteral("Markers"));
   auto* form = new QFormLayout(markers);
+  // One time base, the plots': t = 0 at impact. Only the impact itself is given on the record's clock (it
+  // defines that zero).
   m_impact = entryBox(4);
-  m_impact->setToolTip(QStringLiteral("Impact time on the record's own time axis"));
+  m_impact->setToolTip(QStringLiteral("Impact on the record's own clock; it is t = 0 on the plots and for t_m"));
   m_precompression = entryBox(2);
   m_tMax = entryBox(4);
-  m_tMax->setToolTip(QStringLiteral("Time of maximum velocity after impact"));
+  m_tMax->setToolTip(QStringLiteral("Time of maximum velocity, measured from impact (t = 0 as on the plots)"));
   m_resetImpact = new QPushButton(QStringLiteral("Reset to automatic"));
   m_resetPrecompression = new QPushButton(QStringLiteral("Reset to automatic"));
   m_resetTMax = new QPushButton(QStringLiteral("Reset to automatic"));
   m_precompressionUnit = new QLabel(ViewUnits(m_system).forceName);
-  form->addRow(QStringLiteral("Impact"), entryRow(m_impact, new QLabel(QStringLiteral("ms")), m_resetImpact));
+  form->addRow(kImpactLabel, entryRow(m_impact, new QLabel(QStringLiteral("ms")), m_resetImpact));
   form->addRow(QStringLiteral("S_p"), entryRow(m_precompression, m_precompressionUnit, m_resetPrecompression));
-  form->addRow(QStringLiteral("t_m"), entryRow(m_tMax, new QLabel(QStringLiteral("ms")), m_resetTMax));
+  form->addRow(kTMaxLabel, entryRow(m_tMax, new QLabel(QStringLiteral("ms")), m_resetTMax));
   m_axis = new QComboBox;
-  m_axis->addItem(QStringLiteral("t (ms)"));
-  m_axis->addItem(QStringLiteral("t / (L/c)"));
+  m_axis->addItem(QStringLiteral("t after impact (ms)"));
+  m_axis->addItem(QStringLiteral("t after impact / (L/c)"));
   form->addRow(QStringLiteral("Time axis"), m_axis);
   layout->addWidget(markers);
 

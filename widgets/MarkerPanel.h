@@ -23,13 +23,18 @@ class QPushButton;
 
 namespace dm {
 
-//! Shows the markers of the blow in ms (impact on the record's own axis, t_m on the blow axis) and S_p in
-//! kN or kip; a value the user enters is emitted (never for values set by setBlow()). The channel rows have
+//! Shows the markers of the blow in ms and S_p in kN or kip. Times are after impact (t = 0 at impact, as on
+//! every plot) except the impact itself, which defines that zero and is given on the record's own clock; each
+//! label says which; a value the user enters is emitted (never for values set by setBlow()). The channel rows have
 //! a "show" and an "average" box; the last averaged channel of a kind cannot be switched off.
 class MarkerPanel : public QWidget {
   Q_OBJECT
 
  public:
+  //! Labels of the time rows, which name their time base.
+  static const QString kImpactLabel;  //!< "Impact (record clock)"
+  static const QString kTMaxLabel;    //!< "t_m (after impact)"
+
   //! An empty panel (disabled until setBlow()).
   explicit MarkerPanel(QWidget* parent = nullptr);
 
@@ -58,7 +63,7 @@ class MarkerPanel : public QWidget {
   void impactEntered(double recordTime_s);
   //! S_p entered (N).
   void precompressionEntered(double precompression_N);
-  //! t_m entered (s, blow axis).
+  //! t_m entered (s after impact).
   void tMaxEntered(double t_s);
   //! "Reset to automatic" pressed.
   void resetImpact();

@@ -232,6 +232,7 @@ void MatchView::rebuild() {
                          Qt::AlignTop | Qt::AlignRight);
     p->setVerticalMarker(QStringLiteral("t_m+2L/c"), w.ti(w.elements) / units::ms, QStringLiteral("t_m + 2L/c"),
                          kOrange, false, Qt::AlignTop | Qt::AlignRight);
+    p->setTravelTimeAxis(w.travelTime / units::ms);
   }
 
   m_displacement->setCurve(QStringLiteral("top"), QStringLiteral("top"),

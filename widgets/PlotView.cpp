@@ -1,9 +1,12 @@
 #include "widgets/PlotView.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <qwt_interval.h>
 #include <qwt_legend.h>
+#include <qwt_legend_data.h>
+#include <qwt_legend_label.h>
 #include <qwt_picker_machine.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
@@ -15,6 +18,7 @@
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_engine.h>
 #include <qwt_scale_map.h>
+#include <qwt_scale_widget.h>
 #include <qwt_text.h>
 #include <QBrush>
 #include <QFont>
@@ -105,6 +109,10 @@ PlotView::PlotView(QWidget* parent) : QwtPlot(parent) {
     if (it != m_markers.constEnd() && it->vertical) Q_EMIT markerReleased(id, it->item->xValue());
   });
   canvas()->setCursor(Qt::CrossCursor);
+  // The L/c axis follows zoom, pan and autoscale of the bottom one: updateAxes() lays out xBottom before xTop,
+  // so the top axis takes the new interval in the same replot.
+  connect(axisWidget(QwtPlot::xBottom), &QwtScaleWidget::scaleDivChanged, this, &PlotView::syncTravelTimeAxis);
+  enableAxis(QwtPlot::xTop, false);
 }
 
 PlotView::~PlotView() = default;
@@ -132,6 +140,7 @@ QwtPlotCurve* PlotView::setCurve(const QString& id, const QString& title, EigenS
   c->setTitle(title);
   c->setPen(pen);
   c->setData(series);  // the curve owns the series and deletes the previous one
+  syncLegendEntry(c);
   return c;
 }
 
@@ -144,6 +153,44 @@ void PlotView::removeCurve(const QString& id) {
   if (c == nullptr) return;
   c->detach();
   delete c;
+}
+
+void PlotView::setLegendToggles(bool on) {
+  auto* lg = qobject_cast<QwtLegend*>(legend());
+  if (!lg) return;
+  lg->setDefaultItemMode(on ? QwtLegendData::Checkable : QwtLegendData::ReadOnly);
+  disconnect(lg, &QwtLegend::checked, this, nullptr);
+  m_legendToggles = on;
+  if (!on) return;
+  connect(lg, &QwtLegend::checked, this, [this](const QVariant& info, bool checked, int) {
+    if (m_syncingLegend) return;  // an entry ticked to match its curve, not a click
+    const QwtPlotItem* item = infoToItem(info);
+    for (auto it = m_curves.constBegin(); it != m_curves.constEnd(); ++it)
+      if (it.value() == item) {
+        it.value()->setVisible(checked);
+        replot();
+        Q_EMIT curveToggled(it.key(), checked);
+      }
+  });
+  updateLegend();
+  for (QwtPlotCurve* c : m_curves) syncLegendEntry(c);
+}
+
+bool PlotView::setCurveVisible(const QString& id, bool visible) {
+  QwtPlotCurve* c = m_curves.value(id, nullptr);
+  if (c == nullptr) return false;
+  c->setVisible(visible);
+  syncLegendEntry(c);
+  return true;
+}
+
+void PlotView::syncLegendEntry(QwtPlotCurve* c) {
+  // Views with a legend logic of their own (TraceView's channels) are left alone.
+  auto* lg = m_legendToggles ? qobject_cast<QwtLegend*>(legend()) : nullptr;
+  if (!lg) return;
+  m_syncingLegend = true;
+  if (auto* label = qobject_cast<QwtLegendLabel*>(lg->legendWidget(itemToInfo(c)))) label->setChecked(c->isVisible());
+  m_syncingLegend = false;
 }
 
 QwtPlotMarker* PlotView::ensureMarker(const QString& id, bool vertical) {
@@ -237,6 +284,22 @@ void PlotView::rescale() {
   updateAxes();
   replot();
   m_zoomer->setZoomBase(false);
+}
+
+void PlotView::setTravelTimeAxis(double travelTime_x) {
+  m_travelTime_x = std::isfinite(travelTime_x) && travelTime_x > 0.0 ? travelTime_x : 0.0;
+  const bool on = m_travelTime_x > 0.0;
+  enableAxis(QwtPlot::xTop, on);
+  if (!on) return;
+  setAxisTitle(QwtPlot::xTop, QStringLiteral("t/(L/c)"));
+  setAxisMaxMajor(QwtPlot::xTop, 12);
+  syncTravelTimeAxis();
+}
+
+void PlotView::syncTravelTimeAxis() {
+  if (!(m_travelTime_x > 0.0)) return;
+  const QwtInterval x = axisInterval(QwtPlot::xBottom);
+  setAxisScale(QwtPlot::xTop, x.minValue() / m_travelTime_x, x.maxValue() / m_travelTime_x);
 }
 
 QString PlotView::readoutText(const QPointF& point) const {

@@ -53,6 +53,10 @@ class PlotView : public QwtPlot {
   [[nodiscard]] QStringList curveIds() const;
   //! Removes curve \p id (no-op when absent).
   void removeCurve(const QString& id);
+  //! Makes the legend entries check boxes that show and hide their curves (curveToggled() reports a click).
+  void setLegendToggles(bool on);
+  //! Shows or hides curve \p id and ticks its legend entry accordingly; false for an unknown id.
+  bool setCurveVisible(const QString& id, bool visible);
 
   //! Adds or updates a vertical marker at x (display units) with a text label.
   //! \p labelAlignment positions the label relative to the line (see QwtPlotMarker::setLabelAlignment);
@@ -83,6 +87,13 @@ class PlotView : public QwtPlot {
   //! Autoscales both axes to the data, replots and makes this view the zoomer's base.
   void rescale();
 
+  //! Shows a second time axis above the canvas in units of L/c ("t/(L/c)"), which follows every zoom and pan
+  //! of the bottom axis. \p travelTime_x is L/c in the bottom axis's display units (ms on a time plot); 0, a
+  //! negative or a non-finite value removes the axis. Every time plot calls this with its blow's L/c.
+  void setTravelTimeAxis(double travelTime_x);
+  //! L/c in display units of the top axis; 0 when it is not shown.
+  [[nodiscard]] double travelTimeAxis() const { return m_travelTime_x; }
+
   //! The readout for a point in display units, e.g. "t = 12.35 ms, F = 1234.5 kN".
   [[nodiscard]] QString readoutText(const QPointF& point) const;
 
@@ -106,6 +117,8 @@ class PlotView : public QwtPlot {
   void markerReleased(const QString& id, double x);
   //! The cursor moved over the canvas; point in display units.
   void cursorMoved(double x, double y);
+  //! The user showed or hid curve \p id with its legend entry (setLegendToggles()).
+  void curveToggled(const QString& id, bool visible);
 
  protected:
   //! What the marker dragger may grab: the draggable markers, sorted by id. Views with handles of their own
@@ -120,6 +133,10 @@ class PlotView : public QwtPlot {
   };
 
   QwtPlotMarker* ensureMarker(const QString& id, bool vertical);
+  //! Ticks the legend entry of \p c as it is visible.
+  void syncLegendEntry(QwtPlotCurve* c);
+  //! Puts the top axis on the bottom axis's interval divided by L/c.
+  void syncTravelTimeAxis();
 
   QMap<QString, QwtPlotCurve*> m_curves;
   QMap<QString, Marker> m_markers;
@@ -131,6 +148,9 @@ class PlotView : public QwtPlot {
   QString m_xUnit;
   QString m_yName;
   QString m_yUnit;
+  bool m_legendToggles = false;  //!< setLegendToggles(true)
+  bool m_syncingLegend = false;  //!< syncLegendEntry() is ticking an entry
+  double m_travelTime_x = 0.0;   //!< L/c in x display units; 0: no top axis
 };
 
 }  // namespace dm

@@ -101,6 +101,7 @@ RunMonitorView::~RunMonitorView() = default;
 
 void RunMonitorView::setBlow(const BlowSignals& blow, const ForwardModelParams& params) {
   m_model = std::make_unique<ForwardModel>(blow, params);
+  for (PlotView* p : {m_forcePlot, m_errorPlot}) p->setTravelTimeAxis(blow.travelTime_s / units::ms);
 }
 
 void RunMonitorView::attach(MatchRunner* runner) {

@@ -84,6 +84,11 @@ double TraceView::xScale() const {
   return kMsPerS;
 }
 
+void TraceView::updateTravelTimeAxis() {
+  // On the L/c axis the bottom scale is already in L/c units.
+  setTravelTimeAxis(m_hasBlow && m_axis == TimeAxis::Milliseconds ? m_travelTime_s * kMsPerS : 0.0);
+}
+
 void TraceView::setAxisTitles() {
   const bool lc = m_axis == TimeAxis::TravelTimes;
   setAxisQuantities(lc ? QStringLiteral("t/(L/c)") : QStringLiteral("t"), lc ? QString() : QStringLiteral("ms"),
@@ -114,11 +119,13 @@ void TraceView::setBlow(const BlowSignals& blow) {
   for (const QString& id : m_channelIds) removeCurve(id);
   m_channelIds.clear();
   setAxisTitles();
+  updateTravelTimeAxis();
   drawCurves();
 
   // Labels of markers that sit close together go to different corners (impact and t_m are often
   // less than a millisecond apart).
-  setVerticalMarker(kImpact, 0.0, QStringLiteral("impact"), palette::kImpact, true, Qt::AlignBottom | Qt::AlignLeft);
+  setVerticalMarker(kImpact, 0.0, QStringLiteral("impact, t = 0"), palette::kImpact, true,
+                    Qt::AlignBottom | Qt::AlignLeft);
   setVerticalMarker(kTMax, displayX(m_tMax_s), QStringLiteral("t_m"), palette::kTMax, true,
                     Qt::AlignTop | Qt::AlignRight);
   updateDerivedMarkers(displayX(m_tMax_s));
@@ -222,6 +229,7 @@ void TraceView::clear() {
   m_channelVelocity.clear();
   m_channelIds.clear();
   m_hasBlow = false;
+  setTravelTimeAxis(0.0);
   replot();
 }
 
@@ -305,6 +313,7 @@ void TraceView::setUnitSystem(units::System system) {
 void TraceView::setTimeAxis(TimeAxis axis) {
   if (axis == m_axis) return;
   m_axis = axis;
+  updateTravelTimeAxis();
   if (!redrawTraces()) return;
   setMarkerValue(kTMax, displayX(m_tMax_s));
   updateDerivedMarkers(displayX(m_tMax_s));

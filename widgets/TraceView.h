@@ -117,6 +117,8 @@ class TraceView : public PlotView {
   void drawChannels();
   void syncLegend();
   void setAxisTitles();
+  //! The top L/c axis on the ms axis; none on the L/c axis.
+  void updateTravelTimeAxis();
   //! Axis titles, curves, channels and the raw force in the current units and time axis; false (after a
   //! replot) without a blow.
   bool redrawTraces();

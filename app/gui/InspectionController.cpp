@@ -67,6 +67,7 @@ void InspectionController::clearSolution() {
   m_row = -1;
   m_match->clear();
   m_delta->clearDerivedCurves();
+  m_delta->clearResistanceDeltaOverlays();
   m_delta->clearMatchWindows();
   m_editor->setEnabled(false);
 }
@@ -84,6 +85,7 @@ void InspectionController::showSolution(int blow, int row) {
     const ForwardModelParams fp = forwardParamsOf(*s);  // as matched: its pile model and soil top
     m_match->setSolution(m_document->blow(), *s, fp);
     m_delta->setSolutionSignals(*m_match->solutionSignals());
+    m_delta->showModelCurves(ForwardModel(m_document->blow(), fp), s->soil);
     InspectionModelParams ip;
     ip.forward = fp;
     m_editor->setBlow(m_document->blow(), s->soil, s->precompression_N, ip);
@@ -133,6 +135,7 @@ void InspectionController::applyEdit() {
   try {
     m_match->setSolution(m_document->blow(), result, forwardParamsOf(result));
     m_delta->setSolutionSignals(*m_match->solutionSignals());
+    m_delta->showModelCurves(ForwardModel(m_document->blow(), forwardParamsOf(result)), result.soil);
   } catch (const std::exception& e) {
     showMessage(QStringLiteral("Edited solution cannot be analysed: %1").arg(e.what()));
   }

@@ -2,7 +2,8 @@
 //! \file InspectionController.h
 //! Fit by inspection in the main window (issue 4 §4-6): the match view of the shown solution and the
 //! resistance editor (tabs of the central area; the editor needs the full height for its table, chart and
-//! E1-E3 panel), the Error Delta curve and E1-E3 windows of the solution in the Delta view, and the overlay
+//! E1-E3 panel), the Error, Reduced and Resistance Delta curves and E1-E3 windows of the solution in the Delta
+//! view, and the overlay
 //! of a compared solution. Each edit in the editor is an undo step of the document.
 
 #include <string>

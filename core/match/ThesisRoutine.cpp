@@ -82,6 +82,14 @@ class Routine {
     return res;
   }
 
+  //! The initial prediction alone (A3.58-A3.67), no analysis.
+  ThesisResult initialOnly() {
+    ThesisResult res;
+    initialPrediction();
+    record(res);
+    return res;
+  }
+
   int analyses() const { return m_analyses; }
   std::string log() const { return m_log.str(); }
   //! The initial prediction's curves, the windows and the cycle history into \p res.
@@ -568,5 +576,7 @@ ThesisResult ThesisRoutine::run(const Progress* progress) const {
   if (progress && progress->cancelled()) res.cancelled = true;
   return res;
 }
+
+ThesisResult ThesisRoutine::initialCurves() const { return Routine(m_model, m_params, nullptr).initialOnly(); }
 
 }  // namespace dm

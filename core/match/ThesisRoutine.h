@@ -131,6 +131,9 @@ class ThesisRoutine {
  public:
   ThesisRoutine(const ForwardModel& model, ThesisRoutineParams params = {});
   [[nodiscard]] ThesisResult run(const Progress* progress = nullptr) const;
+  //! The initial prediction's curves only, as run() records them (t, measuredDelta, reducedDelta, windows; no
+  //! analysis, so solution and cycles stay empty): the Delta view draws these without running the routine.
+  [[nodiscard]] ThesisResult initialCurves() const;
 
  private:
   const ForwardModel& m_model;

@@ -1,8 +1,11 @@
 // Trace view §2 in the main window: channels, per-channel averaging, numeric marker entry and reset,
 // the cursor readout and the channel switches in the project.
+#include <cmath>
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFormLayout>
 #include <QLabel>
 #include <QPushButton>
 #include <QStatusBar>
@@ -125,6 +128,38 @@ TEST_F(TraceChannels, NumericEntryEqualsDraggingAndResetRestoresTheAutomaticValu
   panel()->resetTMaxButton()->click();
   EXPECT_EQ(m_window->blow().tMaxVelocity_s, automatic.tMaxVelocity_s);
   EXPECT_EQ(m_window->blow().force, automatic.force);
+}
+
+TEST_F(TraceChannels, DockTimesNameTheirBaseAndAnEnteredTmLandsOnThePlotsAtThatTime) {
+  ASSERT_TRUE(openMixed());
+  // Labels: the impact on the record's clock, t_m after impact (t = 0 at impact, as the plots show).
+  auto label = [](const QWidget* field) {
+    for (const QFormLayout* form : field->window()->findChildren<QFormLayout*>())
+      for (const QWidget* w = field; w; w = w->parentWidget())
+        if (auto* l = qobject_cast<QLabel*>(form->labelForField(const_cast<QWidget*>(w)))) return l->text();
+    return QString();
+  };
+  EXPECT_TRUE(label(panel()->impactBox()).contains(QStringLiteral("record clock")));
+  EXPECT_TRUE(label(panel()->tMaxBox()).contains(QStringLiteral("after impact")));
+  const dm::BlowSignals& b = m_window->blow();
+  EXPECT_NEAR(panel()->impactBox()->value(), b.impactTime_s * 1e3, 1e-4);
+  EXPECT_NEAR(panel()->tMaxBox()->value(), b.tMaxVelocity_s * 1e3, 1e-4);
+  EXPECT_GT(b.impactTime_s, b.tMaxVelocity_s) << "f60_mixed has its impact late on its own clock";
+  dm::TraceView* trace = m_window->traceView();
+  EXPECT_EQ(trace->markerValue(dm::TraceView::kImpact).value(), 0.0);
+  // A t_m typed in ms after impact is at that x (ms) on the traces and the Delta view, 2L/c before its
+  // t_m + 2L/c marker, which the L/c axis of both plots reads 2 further right.
+  const double tm_ms = std::round(b.tMaxVelocity_s * 1e4 + 3.0) / 10.0;
+  panel()->tMaxBox()->setValue(tm_ms);
+  EXPECT_NEAR(trace->markerValue(dm::TraceView::kTMax).value(), tm_ms, 1e-9);
+  EXPECT_NEAR(m_window->deltaView()->markerValue(dm::DeltaView::kTMax).value(), tm_ms, 1e-9);
+  for (dm::PlotView* p : {static_cast<dm::PlotView*>(trace), static_cast<dm::PlotView*>(m_window->deltaView())}) {
+    ASSERT_TRUE(p->axisEnabled(QwtPlot::xTop));
+    EXPECT_NEAR(p->travelTimeAxis(), m_window->blow().travelTime_s * 1e3, 1e-9);
+    EXPECT_NEAR(p->markerValue(dm::TraceView::kTMaxPlus2L).value() / p->travelTimeAxis() -
+                    p->markerValue(dm::TraceView::kTMax).value() / p->travelTimeAxis(),
+                2.0, 1e-9);
+  }
 }
 
 TEST_F(TraceChannels, TimeAxisComboSwitchesToTravelTimes) {

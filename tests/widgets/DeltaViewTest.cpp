@@ -2,6 +2,8 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <qwt_legend.h>
+#include <qwt_legend_label.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_zoneitem.h>
 #include <qwt_text.h>
@@ -161,6 +163,61 @@ TEST(DeltaView, ReducedDeltaAndResistanceDeltaOverlays) {
   view.clearResistanceDeltaOverlays();
   EXPECT_TRUE(view.overlayElements().empty());
   EXPECT_EQ(view.curve(DeltaView::kOverlayPrefix + "8"), nullptr);
+}
+
+TEST(DeltaView, ModelCurvesOfAMatchedBlowAreTheCoreCurvesAndToggleInTheLegend) {
+  const auto& blow = dm::test::toledoBlow();
+  const dm::Solution& sol = dm::test::toledoAutoMatch().solution;
+  const dm::ForwardModel model(blow, dm::test::tenElements());
+  DeltaView view;
+  view.setDelta(dm::measuredDelta(blow), blow);
+  view.showModelCurves(model, sol.soil);
+  // The Reduced Delta is the thesis routine's (A3.65), the one the report's delta_curves figure draws.
+  const dm::ThesisResult full = dm::ThesisRoutine(model).run();
+  const QwtPlotCurve* red = view.curve("Reduced");
+  ASSERT_NE(red, nullptr);
+  ASSERT_EQ(red->dataSize(), static_cast<size_t>(full.t.size()));
+  for (Eigen::Index k = 0; k < full.t.size(); k += 11) {
+    EXPECT_NEAR(red->data()->sample(static_cast<size_t>(k)).x(), full.t(k) * 1e3, 1e-9);
+    EXPECT_NEAR(red->data()->sample(static_cast<size_t>(k)).y(), full.reducedDelta(k) / 1e3, 1e-9);
+  }
+  EXPECT_TRUE(red->isVisible());
+  // One Resistance Delta overlay per element with S0 > 0, each the core's single-element curve.
+  std::vector<int> loaded;
+  for (int e = 0; e < sol.soil.size(); ++e)
+    if (sol.soil.ultimate_N(e) > 0.0) loaded.push_back(e);
+  ASSERT_GE(loaded.size(), 2u);
+  EXPECT_EQ(view.overlayElements(), loaded);
+  for (const int e : {loaded.front(), loaded.back()}) {
+    const dm::ResistanceDelta rd = DeltaView::elementResistanceDelta(model, sol.soil, e);
+    const QwtPlotCurve* c = view.curve(DeltaView::kOverlayPrefix + QString::number(e));
+    ASSERT_NE(c, nullptr);
+    ASSERT_EQ(c->dataSize(), static_cast<size_t>(rd.t.size()));
+    for (Eigen::Index k = 0; k < rd.t.size(); k += 13) {
+      EXPECT_NEAR(c->data()->sample(static_cast<size_t>(k)).x(), rd.t(k) * 1e3, 1e-9);
+      EXPECT_NEAR(c->data()->sample(static_cast<size_t>(k)).y(), rd.delta(k) / 1e3, 1e-9);
+    }
+    EXPECT_FALSE(c->isVisible()) << "single-element overlays are shown on request";
+  }
+  // A legend click shows an overlay; the choice survives a new solution.
+  const QString last = DeltaView::kOverlayPrefix + QString::number(loaded.back());
+  int toggled = 0;
+  QObject::connect(&view, &dm::PlotView::curveToggled, [&](const QString& id, bool on) {
+    EXPECT_EQ(id, last);
+    EXPECT_TRUE(on);
+    ++toggled;
+  });
+  auto* legend = qobject_cast<QwtLegend*>(view.legend());
+  ASSERT_NE(legend, nullptr);
+  auto* label = qobject_cast<QwtLegendLabel*>(legend->legendWidget(view.itemToInfo(view.curve(last))));
+  ASSERT_NE(label, nullptr);
+  EXPECT_FALSE(label->isChecked());
+  label->setChecked(true);  // what a click on the entry does (QwtLegendLabel in Checkable mode)
+  ASSERT_EQ(toggled, 1);
+  EXPECT_TRUE(view.curve(last)->isVisible());
+  view.showModelCurves(model, sol.soil);
+  EXPECT_TRUE(view.curve(last)->isVisible());
+  EXPECT_FALSE(view.curve(DeltaView::kOverlayPrefix + QString::number(loaded.front()))->isVisible());
 }
 
 TEST(DeltaView, UsUnitsShowKipByTheExactFactor) {
