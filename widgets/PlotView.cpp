@@ -1,5 +1,6 @@
 #include "widgets/PlotView.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -40,6 +41,30 @@ QwtText markerText(const QString& label, const QColor& color) {
   font.setPointSizeF(font.pointSizeF() > 0 ? font.pointSizeF() * 0.9 : 8.0);
   text.setFont(font);
   return text;
+}
+
+//! Gives the bottom and the top time scale the same end margins (each would keep room for its own end labels),
+//! so that both backbones span the same pixels and a time on one stands over the same time on the other.
+void alignTimeScales(QwtPlot& plot, bool on) {
+  QwtScaleWidget* bottom = plot.axisWidget(QwtPlot::xBottom);
+  QwtScaleWidget* top = plot.axisWidget(QwtPlot::xTop);
+  int oldStart = 0, oldEnd = 0;
+  bottom->getMinBorderDist(oldStart, oldEnd);
+  bottom->setMinBorderDist(0, 0);
+  top->setMinBorderDist(0, 0);
+  if (on) {
+    int bottomStart = 0, bottomEnd = 0, topStart = 0, topEnd = 0;
+    bottom->getBorderDistHint(bottomStart, bottomEnd);
+    top->getBorderDistHint(topStart, topEnd);
+    const int start = std::max(bottomStart, topStart);
+    const int end = std::max(bottomEnd, topEnd);
+    bottom->setMinBorderDist(start, end);
+    top->setMinBorderDist(start, end);
+    if (start == oldStart && end == oldEnd) return;
+  } else if (oldStart == 0 && oldEnd == 0) {
+    return;
+  }
+  plot.updateLayout();
 }
 
 //! Tracker picker whose text is PlotView::readoutText (Qwt gives no other hook for the text).
@@ -112,6 +137,10 @@ PlotView::PlotView(QWidget* parent) : QwtPlot(parent) {
   // The L/c axis follows zoom, pan and autoscale of the bottom one: updateAxes() lays out xBottom before xTop,
   // so the top axis takes the new interval in the same replot.
   connect(axisWidget(QwtPlot::xBottom), &QwtScaleWidget::scaleDivChanged, this, &PlotView::syncTravelTimeAxis);
+  // Either scale's labels can change the margins both need (the top one need not change when the bottom does).
+  for (const int axis : {QwtPlot::xBottom, QwtPlot::xTop})
+    connect(axisWidget(axis), &QwtScaleWidget::scaleDivChanged, this,
+            [this] { alignTimeScales(*this, m_travelTime_x > 0.0); });
   enableAxis(QwtPlot::xTop, false);
 }
 
@@ -188,6 +217,8 @@ void PlotView::syncLegendEntry(QwtPlotCurve* c) {
   // Views with a legend logic of their own (TraceView's channels) are left alone.
   auto* lg = m_legendToggles ? qobject_cast<QwtLegend*>(legend()) : nullptr;
   if (!lg) return;
+  // Qwt 6.1's QwtLegendLabel::setChecked() blocks its signals; the guard keeps a version that does not from
+  // reporting this as a click.
   m_syncingLegend = true;
   if (auto* label = qobject_cast<QwtLegendLabel*>(lg->legendWidget(itemToInfo(c)))) label->setChecked(c->isVisible());
   m_syncingLegend = false;
@@ -290,10 +321,14 @@ void PlotView::setTravelTimeAxis(double travelTime_x) {
   m_travelTime_x = std::isfinite(travelTime_x) && travelTime_x > 0.0 ? travelTime_x : 0.0;
   const bool on = m_travelTime_x > 0.0;
   enableAxis(QwtPlot::xTop, on);
-  if (!on) return;
+  if (!on) {
+    alignTimeScales(*this, false);
+    return;
+  }
   setAxisTitle(QwtPlot::xTop, QStringLiteral("t/(L/c)"));
   setAxisMaxMajor(QwtPlot::xTop, 12);
   syncTravelTimeAxis();
+  alignTimeScales(*this, true);  // for when neither scale changes at the next replot
 }
 
 void PlotView::syncTravelTimeAxis() {

@@ -7,6 +7,8 @@
 #include <qwt_plot_curve.h>
 #include <qwt_plot_zoneitem.h>
 #include <qwt_text.h>
+#include <QApplication>
+#include <QMouseEvent>
 
 #include "AnalysisViewData.h"
 #include "SyntheticBlow.h"
@@ -212,7 +214,11 @@ TEST(DeltaView, ModelCurvesOfAMatchedBlowAreTheCoreCurvesAndToggleInTheLegend) {
   auto* label = qobject_cast<QwtLegendLabel*>(legend->legendWidget(view.itemToInfo(view.curve(last))));
   ASSERT_NE(label, nullptr);
   EXPECT_FALSE(label->isChecked());
-  label->setChecked(true);  // what a click on the entry does (QwtLegendLabel in Checkable mode)
+  for (const QEvent::Type type : {QEvent::MouseButtonPress, QEvent::MouseButtonRelease}) {
+    QMouseEvent click(type, QPointF(4.0, 4.0), Qt::LeftButton,
+                      type == QEvent::MouseButtonPress ? Qt::LeftButton : Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(label, &click);
+  }
   ASSERT_EQ(toggled, 1);
   EXPECT_TRUE(view.curve(last)->isVisible());
   view.showModelCurves(model, sol.soil);
