@@ -26,6 +26,7 @@ const QString DeltaView::kTMax = QStringLiteral("t_m");
 const QString DeltaView::kTMaxPlus2L = QStringLiteral("t_m+2L/c");
 const QString DeltaView::kGuidePrefix = QStringLiteral("t_i:");
 const QString DeltaView::kOverlayPrefix = QStringLiteral("R:");
+const QString DeltaView::kOverlaysEntry = QStringLiteral("Resistance");
 
 namespace {
 
@@ -80,7 +81,13 @@ DeltaView::DeltaView(QWidget* parent) : PlotView(parent) {
   m_windowText->setVisible(false);
   m_windowText->attach(this);
   setLegendToggles(true);
-  connect(this, &PlotView::curveToggled, this, [this](const QString& id, bool on) { m_visible[id] = on; });
+  connect(this, &PlotView::curveToggled, this, [this](const QString& id, bool on) {
+    m_visible[id] = on;
+    if (id == kOverlaysEntry) {
+      applyVisibility();
+      replot();
+    }
+  });
 }
 
 DeltaView::~DeltaView() = default;
@@ -273,6 +280,7 @@ void DeltaView::showModelCurves(const ForwardModel& model, const SoilParameters&
 
 void DeltaView::clearResistanceDeltaOverlays() {
   for (const auto& [e, s] : m_overlays) removeCurve(kOverlayPrefix + QString::number(e));
+  removeCurve(kOverlaysEntry);
   m_overlays.clear();
   replot();
 }
@@ -306,21 +314,37 @@ void DeltaView::rebuildCurves() {
     draw(QStringLiteral("Reduced"), QStringLiteral("Reduced \u0394 (A3.65)"), *m_reduced,
          QPen(palette::kPurple, 1.5, Qt::DashDotLine));
   if (m_error)
-    draw(QStringLiteral("Error"), QStringLiteral("Error \u0394 = F measured \u2212 F computed"), *m_error,
+    draw(QStringLiteral("Error"), QStringLiteral("Error \u0394 = F \u2212 F_computed"), *m_error,
          QPen(palette::kRed, 1.5));
   std::size_t k = 0;
-  for (const auto& [e, s] : m_overlays)
-    draw(kOverlayPrefix + QString::number(e), QStringLiteral("Resistance \u0394, element %1").arg(e + 1), s,
+  for (const auto& [e, s] : m_overlays) {
+    const QString id = kOverlayPrefix + QString::number(e);
+    draw(id, QStringLiteral("Resistance \u0394, element %1").arg(e + 1), s,
          QPen(palette::kOverlays[k++ % std::size(palette::kOverlays)], 1.2, Qt::DotLine));
+    curve(id)->setItemAttribute(QwtPlotItem::Legend, false);
+    updateLegend(curve(id));  // Qwt 6.1 updates a legend only for items that have the attribute
+  }
+  // One legend entry for all of them: one per element would take the plot's height at 1366 x 768.
+  if (m_overlays.empty()) {
+    removeCurve(kOverlaysEntry);
+  } else {
+    QwtPlotCurve* entry = setCurve(kOverlaysEntry, QStringLiteral("Resistance \u0394 \u00d7 %1").arg(m_overlays.size()),
+                                   new EigenSeriesData(Eigen::VectorXd(), Eigen::VectorXd()),
+                                   QPen(palette::kOverlays[0], 1.2, Qt::DotLine));
+    entry->setItemAttribute(QwtPlotItem::AutoScale, false);
+  }
   applyVisibility();
 }
 
 void DeltaView::applyVisibility() {
-  for (const QString& id : curveIds()) {
+  const auto shown = [this](const QString& id, bool byDefault) {
     const auto it = m_visible.find(id);
-    // Single-element overlays are many and thin: shown on request.
-    setCurveVisible(id, it != m_visible.end() ? it->second : !id.startsWith(kOverlayPrefix));
-  }
+    return it != m_visible.end() ? it->second : byDefault;
+  };
+  // Single-element overlays are many and thin: shown on request, all together.
+  const bool overlays = shown(kOverlaysEntry, false);
+  for (const QString& id : curveIds())
+    setCurveVisible(id, id == kOverlaysEntry || id.startsWith(kOverlayPrefix) ? overlays : shown(id, true));
 }
 
 void DeltaView::updateGuides() {

@@ -43,6 +43,8 @@ class DeltaView : public PlotView {
   static const QString kGuidePrefix;
   //! Prefix of the Resistance Delta overlay curve ids ("R:0" for the top element).
   static const QString kOverlayPrefix;
+  //! Id of the one legend entry (a curve without data) that shows and hides all the overlays together.
+  static const QString kOverlaysEntry;
 
   //! An empty view.
   explicit DeltaView(QWidget* parent = nullptr);
@@ -100,7 +102,8 @@ class DeltaView : public PlotView {
   //! The model curves of a solution with soil \p soil on its forward model \p model: the Reduced Delta of the
   //! thesis routine's initial prediction (ThesisRoutine::initialCurves(), the same curve as the delta_curves
   //! figure of the report) and a Resistance Delta overlay for every element of \p soil with S0 > 0. The
-  //! overlays start hidden; the legend entries show and hide every curve. Throws as elementResistanceDelta.
+  //! overlays start hidden and share one legend entry (kOverlaysEntry); the legend entries show and hide the curves.
+  //! Throws as elementResistanceDelta.
   void showModelCurves(const ForwardModel& model, const SoilParameters& soil);
   //! Elements (0-based) with an overlay, ascending.
   [[nodiscard]] std::vector<int> overlayElements() const;

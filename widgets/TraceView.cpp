@@ -125,7 +125,7 @@ void TraceView::setBlow(const BlowSignals& blow) {
   // Labels of markers that sit close together go to different corners (impact and t_m are often
   // less than a millisecond apart).
   setVerticalMarker(kImpact, 0.0, QStringLiteral("impact, t = 0"), palette::kImpact, true,
-                    Qt::AlignBottom | Qt::AlignLeft);
+                    Qt::AlignBottom | Qt::AlignRight);
   setVerticalMarker(kTMax, displayX(m_tMax_s), QStringLiteral("t_m"), palette::kTMax, true,
                     Qt::AlignTop | Qt::AlignRight);
   updateDerivedMarkers(displayX(m_tMax_s));

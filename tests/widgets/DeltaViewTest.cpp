@@ -201,18 +201,23 @@ TEST(DeltaView, ModelCurvesOfAMatchedBlowAreTheCoreCurvesAndToggleInTheLegend) {
     }
     EXPECT_FALSE(c->isVisible()) << "single-element overlays are shown on request";
   }
-  // A legend click shows an overlay; the choice survives a new solution.
-  const QString last = DeltaView::kOverlayPrefix + QString::number(loaded.back());
+  // The overlays share one legend entry; a click on it shows them all, and the choice survives a new solution.
   int toggled = 0;
   QObject::connect(&view, &dm::PlotView::curveToggled, [&](const QString& id, bool on) {
-    EXPECT_EQ(id, last);
+    EXPECT_EQ(id, DeltaView::kOverlaysEntry);
     EXPECT_TRUE(on);
     ++toggled;
   });
   auto* legend = qobject_cast<QwtLegend*>(view.legend());
   ASSERT_NE(legend, nullptr);
-  auto* label = qobject_cast<QwtLegendLabel*>(legend->legendWidget(view.itemToInfo(view.curve(last))));
+  int entries = 0;  // the labels the legend shows (removed ones are hidden before they are deleted)
+  for (const QwtLegendLabel* l : legend->findChildren<QwtLegendLabel*>())
+    if (l->isVisibleTo(legend)) ++entries;
+  EXPECT_EQ(entries, view.curveIds().size() - static_cast<int>(loaded.size()));
+  auto* label =
+      qobject_cast<QwtLegendLabel*>(legend->legendWidget(view.itemToInfo(view.curve(DeltaView::kOverlaysEntry))));
   ASSERT_NE(label, nullptr);
+  EXPECT_TRUE(label->text().text().contains(QString::number(loaded.size())));
   EXPECT_FALSE(label->isChecked());
   for (const QEvent::Type type : {QEvent::MouseButtonPress, QEvent::MouseButtonRelease}) {
     QMouseEvent click(type, QPointF(4.0, 4.0), Qt::LeftButton,
@@ -220,10 +225,10 @@ TEST(DeltaView, ModelCurvesOfAMatchedBlowAreTheCoreCurvesAndToggleInTheLegend) {
     QApplication::sendEvent(label, &click);
   }
   ASSERT_EQ(toggled, 1);
-  EXPECT_TRUE(view.curve(last)->isVisible());
+  for (const int e : loaded) EXPECT_TRUE(view.curve(DeltaView::kOverlayPrefix + QString::number(e))->isVisible());
   view.showModelCurves(model, sol.soil);
-  EXPECT_TRUE(view.curve(last)->isVisible());
-  EXPECT_FALSE(view.curve(DeltaView::kOverlayPrefix + QString::number(loaded.front()))->isVisible());
+  for (const int e : loaded) EXPECT_TRUE(view.curve(DeltaView::kOverlayPrefix + QString::number(e))->isVisible());
+  EXPECT_TRUE(view.curve("Reduced")->isVisible());
 }
 
 TEST(DeltaView, UsUnitsShowKipByTheExactFactor) {
