@@ -18,8 +18,9 @@
 
 namespace dm {
 
-const QString MarkerPanel::kImpactLabel = QStringLiteral("Impact (record clock)");
-const QString MarkerPanel::kTMaxLabel = QStringLiteral("t_m (after impact)");
+// Two lines: one line would widen the dock area by ~100 px and narrow the plots.
+const QString MarkerPanel::kImpactLabel = QStringLiteral("Impact\n(record clock)");
+const QString MarkerPanel::kTMaxLabel = QStringLiteral("t_m\n(after impact)");
 
 namespace {
 
@@ -64,8 +65,8 @@ MarkerPanel::MarkerPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(QStringLiteral("S_p"), entryRow(m_precompression, m_precompressionUnit, m_resetPrecompression));
   form->addRow(kTMaxLabel, entryRow(m_tMax, new QLabel(QStringLiteral("ms")), m_resetTMax));
   m_axis = new QComboBox;
-  m_axis->addItem(QStringLiteral("t after impact (ms)"));
-  m_axis->addItem(QStringLiteral("t after impact / (L/c)"));
+  m_axis->addItem(QStringLiteral("t (ms)"));
+  m_axis->addItem(QStringLiteral("t / (L/c)"));
   form->addRow(QStringLiteral("Time axis"), m_axis);
   layout->addWidget(markers);
 

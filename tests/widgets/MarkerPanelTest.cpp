@@ -30,8 +30,6 @@ TEST(MarkerPanel, TimeLabelsNameTheirBase) {
   EXPECT_TRUE(rowLabel(panel.impactBox()).contains(QStringLiteral("record clock")));
   EXPECT_EQ(rowLabel(panel.tMaxBox()), dm::MarkerPanel::kTMaxLabel);
   EXPECT_TRUE(rowLabel(panel.tMaxBox()).contains(QStringLiteral("after impact")));
-  for (int i = 0; i < panel.timeAxisBox()->count(); ++i)
-    EXPECT_TRUE(panel.timeAxisBox()->itemText(i).contains(QStringLiteral("after impact")));
 }
 
 TEST(MarkerPanel, ShowsTmAfterImpactAndImpactOnTheRecordClock) {
