@@ -2,9 +2,13 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <qwt_legend.h>
+#include <qwt_legend_label.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_zoneitem.h>
 #include <qwt_text.h>
+#include <QApplication>
+#include <QMouseEvent>
 
 #include "AnalysisViewData.h"
 #include "SyntheticBlow.h"
@@ -161,6 +165,70 @@ TEST(DeltaView, ReducedDeltaAndResistanceDeltaOverlays) {
   view.clearResistanceDeltaOverlays();
   EXPECT_TRUE(view.overlayElements().empty());
   EXPECT_EQ(view.curve(DeltaView::kOverlayPrefix + "8"), nullptr);
+}
+
+TEST(DeltaView, ModelCurvesOfAMatchedBlowAreTheCoreCurvesAndToggleInTheLegend) {
+  const auto& blow = dm::test::toledoBlow();
+  const dm::Solution& sol = dm::test::toledoAutoMatch().solution;
+  const dm::ForwardModel model(blow, dm::test::tenElements());
+  DeltaView view;
+  view.setDelta(dm::measuredDelta(blow), blow);
+  view.showModelCurves(model, sol.soil);
+  // The Reduced Delta is the thesis routine's (A3.65), the one the report's delta_curves figure draws.
+  const dm::ThesisResult full = dm::ThesisRoutine(model).run();
+  const QwtPlotCurve* red = view.curve("Reduced");
+  ASSERT_NE(red, nullptr);
+  ASSERT_EQ(red->dataSize(), static_cast<size_t>(full.t.size()));
+  for (Eigen::Index k = 0; k < full.t.size(); k += 11) {
+    EXPECT_NEAR(red->data()->sample(static_cast<size_t>(k)).x(), full.t(k) * 1e3, 1e-9);
+    EXPECT_NEAR(red->data()->sample(static_cast<size_t>(k)).y(), full.reducedDelta(k) / 1e3, 1e-9);
+  }
+  EXPECT_TRUE(red->isVisible());
+  // One Resistance Delta overlay per element with S0 > 0, each the core's single-element curve.
+  std::vector<int> loaded;
+  for (int e = 0; e < sol.soil.size(); ++e)
+    if (sol.soil.ultimate_N(e) > 0.0) loaded.push_back(e);
+  ASSERT_GE(loaded.size(), 2u);
+  EXPECT_EQ(view.overlayElements(), loaded);
+  for (const int e : {loaded.front(), loaded.back()}) {
+    const dm::ResistanceDelta rd = DeltaView::elementResistanceDelta(model, sol.soil, e);
+    const QwtPlotCurve* c = view.curve(DeltaView::kOverlayPrefix + QString::number(e));
+    ASSERT_NE(c, nullptr);
+    ASSERT_EQ(c->dataSize(), static_cast<size_t>(rd.t.size()));
+    for (Eigen::Index k = 0; k < rd.t.size(); k += 13) {
+      EXPECT_NEAR(c->data()->sample(static_cast<size_t>(k)).x(), rd.t(k) * 1e3, 1e-9);
+      EXPECT_NEAR(c->data()->sample(static_cast<size_t>(k)).y(), rd.delta(k) / 1e3, 1e-9);
+    }
+    EXPECT_FALSE(c->isVisible()) << "single-element overlays are shown on request";
+  }
+  // The overlays share one legend entry; a click on it shows them all, and the choice survives a new solution.
+  int toggled = 0;
+  QObject::connect(&view, &dm::PlotView::curveToggled, [&](const QString& id, bool on) {
+    EXPECT_EQ(id, DeltaView::kOverlaysEntry);
+    EXPECT_TRUE(on);
+    ++toggled;
+  });
+  auto* legend = qobject_cast<QwtLegend*>(view.legend());
+  ASSERT_NE(legend, nullptr);
+  int entries = 0;  // the labels the legend shows (removed ones are hidden before they are deleted)
+  for (const QwtLegendLabel* l : legend->findChildren<QwtLegendLabel*>())
+    if (l->isVisibleTo(legend)) ++entries;
+  EXPECT_EQ(entries, view.curveIds().size() - static_cast<int>(loaded.size()));
+  auto* label =
+      qobject_cast<QwtLegendLabel*>(legend->legendWidget(view.itemToInfo(view.curve(DeltaView::kOverlaysEntry))));
+  ASSERT_NE(label, nullptr);
+  EXPECT_TRUE(label->text().text().contains(QString::number(loaded.size())));
+  EXPECT_FALSE(label->isChecked());
+  for (const QEvent::Type type : {QEvent::MouseButtonPress, QEvent::MouseButtonRelease}) {
+    QMouseEvent click(type, QPointF(4.0, 4.0), Qt::LeftButton,
+                      type == QEvent::MouseButtonPress ? Qt::LeftButton : Qt::NoButton, Qt::NoModifier);
+    QApplication::sendEvent(label, &click);
+  }
+  ASSERT_EQ(toggled, 1);
+  for (const int e : loaded) EXPECT_TRUE(view.curve(DeltaView::kOverlayPrefix + QString::number(e))->isVisible());
+  view.showModelCurves(model, sol.soil);
+  for (const int e : loaded) EXPECT_TRUE(view.curve(DeltaView::kOverlayPrefix + QString::number(e))->isVisible());
+  EXPECT_TRUE(view.curve("Reduced")->isVisible());
 }
 
 TEST(DeltaView, UsUnitsShowKipByTheExactFactor) {
