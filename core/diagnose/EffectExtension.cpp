@@ -9,13 +9,14 @@ namespace dm {
 
 namespace {
 
-// The forward model of the pile with impedance_change applied, or none when the pile is nominal.
+// The forward model of the pile with impedance_change or plug applied, or none when the pile is nominal.
 std::optional<ForwardModel> changedPileModel(const ForwardModel& base, const ModelEffects& effects) {
-  if (!effects.has(EffectKind::ImpedanceChange)) return std::nullopt;
+  if (!effects.changesPile()) return std::nullopt;
   BlowSignals blow = base.blow();
   blow.pile = effects.pile(base.blow().pile);  // Z and L/c of the record stay the nominal ones
   ForwardModelParams params = base.params();
-  params.blendSegmentBoundaries = true;  // x is fitted: the model must move with it
+  // x is fitted: the model must move with it
+  if (effects.has(EffectKind::ImpedanceChange)) params.blendSegmentBoundaries = true;
   return ForwardModel(blow, params);
 }
 

@@ -122,6 +122,15 @@ const std::vector<EffectInfo>& effectCatalogue() {
        {{"rho", "", 0.0, 0.9, 1.0, false, 0.0, "rho = 0.1 to 0.5 in long friction piles", {}, 0.05}},
        "around 2L/c: the toe yields early and the skin late",
        "whether the gauges were zeroed between blows; long piles in dense soils keep residual forces"},
+      {EffectKind::Plug,
+       "plug",
+       "a soil plug inside an open-ended pipe pile moves with the toe: its mass m adds m a to the toe force, "
+       "and a dashpot c adds c v (the plug's friction on the pipe wall); a bar ending in a mass reflects a "
+       "step as 2 F_i exp(-(Z + c) t / m) at the toe",
+       {{"mass", "kg", 0.0, 5000.0, 500.0, false, 0.0, "m = rho_soil A_inside L_plug, up to a few tonnes", {}, 25.0},
+        {"damping", "N s/m", 0.0, 1.0e6, 1.0e5, false, 0.0, "c below the pile impedance EA/c", {}, 0.0}},
+       "around 2L/c: the toe reflection rises slowly and late, as from a mass, not a spring",
+       "whether the pile is open-ended, and the plug height measured inside the pipe after driving"},
   };
   return catalogue;
 }
@@ -213,14 +222,25 @@ PileModel ModelEffects::pile(const PileModel& nominal) const {
       }
       top = bottom;
     }
+    const PileModel before = pile;
     pile = PileModel(out);
+    pile.copyAttachments(before);
   }
+  for (const ModelEffect& e : m_effects)
+    if (e.kind == EffectKind::Plug) {
+      PilePlug plug = pile.plug();
+      plug.mass_kg += e.values.at(0);
+      plug.damping_Nspm += e.values.at(1);
+      pile.setPlug(plug);
+    }
   return pile;
 }
 
+bool ModelEffects::changesPile() const { return has(EffectKind::ImpedanceChange) || has(EffectKind::Plug); }
+
 bool ModelEffects::changesSoil() const {
   return std::any_of(m_effects.begin(), m_effects.end(), [](const ModelEffect& e) {
-    return e.kind != EffectKind::SignalLag && e.kind != EffectKind::ImpedanceChange;
+    return e.kind != EffectKind::SignalLag && e.kind != EffectKind::ImpedanceChange && e.kind != EffectKind::Plug;
   });
 }
 
@@ -265,6 +285,7 @@ void applyEffect(const ModelEffect& e, const EffectLawContext& c, ExtendedSoilPa
     }
     case EffectKind::SignalLag:
     case EffectKind::ImpedanceChange:
+    case EffectKind::Plug:  // on the pile (ModelEffects::pile)
       break;
   }
 }

@@ -25,7 +25,8 @@ enum class EffectKind {
   ImpedanceChange,   //!< impedance_change: from depth x down, EA/c is ratio x nominal
   SmithDamping,      //!< smith_damping: D = J S(t) v with J = d/S0 (Smith's R_s (1 + J v))
   RadiationDamping,  //!< radiation_damping: soil mass and support damper behind the skin
-  ResidualForce      //!< residual_force: locked-in toe force balanced by negative skin friction
+  ResidualForce,     //!< residual_force: locked-in toe force balanced by negative skin friction
+  Plug               //!< plug: a soil plug mass (and dashpot) moving with the toe (PilePlug)
 };
 
 //! One parameter of an effect: name, unit, bounds and the scale the optimizer moves it on.
@@ -102,8 +103,10 @@ class ModelEffects {
   [[nodiscard]] bool has(EffectKind kind) const;
   //! Total signal lag tau, s (0 without signal_lag).
   [[nodiscard]] double signalLag_s() const;
-  //! The pile below the gauges with impedance_change applied (the nominal pile without it).
+  //! The pile below the gauges with impedance_change and plug applied (the nominal pile without them).
   [[nodiscard]] PileModel pile(const PileModel& nominal) const;
+  //! True when some effect changes the pile below the gauges (impedance_change, plug).
+  [[nodiscard]] bool changesPile() const;
   //! True when some effect changes the soil laws.
   [[nodiscard]] bool changesSoil() const;
   //! True when some effect changes the response to a slow, monotonic top load (hardening, toe_gap,

@@ -23,6 +23,19 @@ CharacteristicsMesh sized(int cells, double dt) {
   return m;
 }
 
+//! The pile's plug, and its splices at the interior node nearest each depth.
+void attach(const PileModel& pile, CharacteristicsMesh& m) {
+  m.plug = pile.plug();
+  const int cells = m.cells();
+  for (const PileSplice& s : pile.splices()) {
+    if (cells < 2) throw std::invalid_argument("characteristics mesh: a splice needs at least 2 cells");
+    const double* z = m.nodeDepth_m.data();
+    int j = static_cast<int>(std::lower_bound(z, z + cells + 1, s.depth_m) - z);
+    if (j > 0 && s.depth_m - z[j - 1] < z[std::min(j, cells)] - s.depth_m) --j;
+    m.splices.push_back({std::clamp(j, 1, cells - 1), s.slack_m, s.tensionLimit_N});
+  }
+}
+
 }  // namespace
 
 CharacteristicsMesh CharacteristicsMesh::build(const PileModel& pile, double maxCellTime_s) {
@@ -54,6 +67,7 @@ CharacteristicsMesh CharacteristicsMesh::build(const PileModel& pile, double max
     }
   }
   m.nodeDepth_m(total) = pile.length();  // no round-off at the toe
+  attach(pile, m);
   return m;
 }
 
@@ -103,6 +117,7 @@ CharacteristicsMesh CharacteristicsMesh::buildBlended(const PileModel& pile, dou
     m.nodeDepth_m(j + 1) = m.nodeDepth_m(j) + length;
   }
   m.nodeDepth_m(total) = pile.length();
+  attach(pile, m);
   return m;
 }
 

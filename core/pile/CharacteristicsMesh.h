@@ -10,6 +10,8 @@
 
 #include "pile/LumpedPile.h"
 #include "pile/PileModel.h"
+#include "pile/PilePlug.h"
+#include "pile/SpliceJoint.h"
 
 namespace dm {
 
@@ -19,13 +21,15 @@ namespace dm {
 //! so a boundary between segments moves by at most half a cell in travel time, and the whole pile's L/c is
 //! exact. A uniform pile is represented exactly.
 struct CharacteristicsMesh {
-  double dt = 0.0;                 //!< travel time of every cell, s
-  Eigen::VectorXd cellLength_m;    //!< dx_j
-  Eigen::VectorXd cellImpedance;   //!< Z_j = EA/c of the segment the cell lies in, N s/m
-  Eigen::VectorXd cellWaveSpeed;   //!< c_j, m/s (the segment's; dx_j / dt differs by the rounding above)
-  Eigen::VectorXd cellArea_m2;     //!< A_j
-  Eigen::VectorXd cellModulus_Pa;  //!< E_j
-  Eigen::VectorXd nodeDepth_m;     //!< z_j below the gauges, z_0 = 0, z_cells = L
+  double dt = 0.0;                   //!< travel time of every cell, s
+  Eigen::VectorXd cellLength_m;      //!< dx_j
+  Eigen::VectorXd cellImpedance;     //!< Z_j = EA/c of the segment the cell lies in, N s/m
+  Eigen::VectorXd cellWaveSpeed;     //!< c_j, m/s (the segment's; dx_j / dt differs by the rounding above)
+  Eigen::VectorXd cellArea_m2;       //!< A_j
+  Eigen::VectorXd cellModulus_Pa;    //!< E_j
+  Eigen::VectorXd nodeDepth_m;       //!< z_j below the gauges, z_0 = 0, z_cells = L
+  PilePlug plug;                     //!< at the toe node
+  std::vector<SpliceJoint> splices;  //!< index: the interior node nearest the splice's depth
 
   [[nodiscard]] int cells() const { return static_cast<int>(cellLength_m.size()); }
   [[nodiscard]] int nodes() const { return cells() + 1; }

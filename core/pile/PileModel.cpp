@@ -115,7 +115,27 @@ LumpedPile PileModel::discretize(int n) const {
                                          [](const PileSegment& s) { return 1.0 / (s.modulus_Pa * s.area_m2); });
     p.stiffness(i) = 1.0 / flexibility;  // (A1.1) for a uniform pile: EA / dL
   }
+  p.plug = m_plug;
+  for (const PileSplice& s : m_splices) {  // the spring spanning the splice's depth
+    const int spring = std::clamp(static_cast<int>(std::floor(s.depth_m / dx)), 0, n - 2);
+    p.splices.push_back({spring, s.slack_m, s.tensionLimit_N});
+  }
   return p;
+}
+
+void PileModel::setPlug(const PilePlug& plug) {
+  plug.validate();
+  m_plug = plug;
+}
+
+void PileModel::setSplices(std::vector<PileSplice> splices) {
+  for (const PileSplice& s : splices) s.validate(length());
+  m_splices = std::move(splices);
+}
+
+void PileModel::copyAttachments(const PileModel& other) {
+  setPlug(other.m_plug);
+  setSplices(other.m_splices);
 }
 
 bool PileModel::samePileAs(const PileModel& other) const {

@@ -5,7 +5,9 @@
 #include <vector>
 
 #include "pile/LumpedPile.h"
+#include "pile/PilePlug.h"
 #include "pile/PileSegment.h"
+#include "pile/PileSplice.h"
 
 namespace dm {
 
@@ -37,8 +39,21 @@ class PileModel {
   //! each element; springs join element centres in series. Throws std::invalid_argument if n < 2 or n > 2000.
   [[nodiscard]] LumpedPile discretize(int n) const;
 
+  //! The soil plug at the toe (none by default); both pile models carry it (PilePlug).
+  [[nodiscard]] const PilePlug& plug() const { return m_plug; }
+  //! Throws std::invalid_argument for a negative or non-finite mass or damping.
+  void setPlug(const PilePlug& plug);
+  //! Splices with slack (none by default), in any order; both pile models carry them (PileSplice).
+  [[nodiscard]] const std::vector<PileSplice>& splices() const { return m_splices; }
+  //! Throws std::invalid_argument for a splice outside the pile or a negative slack or limit.
+  void setSplices(std::vector<PileSplice> splices);
+  //! The same plug and splices as \p other (after the segments were rebuilt, e.g. impedance_change).
+  void copyAttachments(const PileModel& other);
+
  private:
   std::vector<PileSegment> m_segments;
+  PilePlug m_plug;
+  std::vector<PileSplice> m_splices;
 };
 
 }  // namespace dm

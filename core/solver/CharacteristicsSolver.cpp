@@ -42,7 +42,7 @@ bool hasAvx512() {
 
 //! The interior nodes fall into runs of one kind each: the standard skin law (ElastoPlasticLaw without the
 //! toe flag) in structure-of-arrays form, no soil, or the per-node path (any other law; a toe-flagged law).
-enum class RunKind { Skin, NoSoil, PerNode };
+enum class RunKind { Skin, NoSoil, PerNode, Splice };
 struct NodeRun {
   RunKind kind;
   int begin, end;  // nodes begin..end-1
@@ -202,6 +202,15 @@ CharacteristicsSolver::CharacteristicsSolver(CharacteristicsMesh mesh, SolverPar
   if (m_mesh.cellImpedance.size() != c || m_mesh.nodeDepth_m.size() != c + 1 ||
       !(m_mesh.cellImpedance.array() > 0.0).all() || !m_mesh.cellImpedance.allFinite())
     throw std::invalid_argument("characteristics solver: impedances must be finite and positive, one per cell");
+  m_mesh.plug.validate();
+  std::vector<bool> taken(static_cast<std::size_t>(c + 1), false);
+  for (const SpliceJoint& j : m_mesh.splices) {
+    if (j.index < 1 || j.index >= c || taken[static_cast<std::size_t>(j.index)] || !(j.slack_m >= 0.0) ||
+        !(j.tensionLimit_N >= 0.0))
+      throw std::invalid_argument(
+          "characteristics solver: a splice must be at its own interior node, with slack and limit >= 0");
+    taken[static_cast<std::size_t>(j.index)] = true;
+  }
 }
 
 SolverResult CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
@@ -252,6 +261,19 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   std::vector<ResistanceLaw*> laws(static_cast<std::size_t>(n), nullptr);
   std::vector<NodeRun> runs;  // the interior nodes 1..cells-1 in order
   standard.reserve(static_cast<std::size_t>(n));
+  // Splices: two faces at one node, the soil on the upper one; the lower face's state and the joint's here.
+  struct SpliceState {
+    double slack = 0.0, limit = 0.0;
+    double wT = 0.0;              // tension engagement w_t (moves down as the joint slips)
+    double uLo = 0.0, vLo = 0.0;  // the lower face
+    double force = 0.0;           // the joint force, compression +
+  };
+  std::vector<SpliceState> splices;
+  std::vector<int> spliceAt(static_cast<std::size_t>(n), -1);
+  for (const SpliceJoint& jt : m_mesh.splices) {
+    spliceAt[static_cast<std::size_t>(jt.index)] = static_cast<int>(splices.size());
+    splices.push_back({jt.slack_m, jt.tensionLimit_N});
+  }
   for (int i = 0; i < n; ++i) {
     const auto idx = static_cast<std::size_t>(i);
     const ResistanceLaw* law = soil.size() != 0 ? soil.law(i) : nullptr;
@@ -260,6 +282,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     if (i > 0 && i < cells) {
       if (law == nullptr) kind = RunKind::NoSoil;
       if (ep != nullptr && !ep->params().toe) kind = RunKind::Skin;
+      if (spliceAt[idx] >= 0) kind = RunKind::Splice;
       if (!runs.empty() && runs.back().kind == kind && runs.back().end == i)
         ++runs.back().end;
       else
@@ -276,12 +299,12 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       at(InvPlastic) = c.plastic;
       at(Damping) = ep->dampingCoefficient();
       at(Offset) = ep->initialOffset();  // reset()
-    } else if (kind == RunKind::PerNode && ep != nullptr) {
+    } else if (kind != RunKind::NoSoil && ep != nullptr) {
       standard.push_back(*ep);
       standard.back().reset();
       plain[idx] = &standard.back();  // no reallocation: reserved for n
       laws[idx] = plain[idx];
-    } else if (kind == RunKind::PerNode && law != nullptr) {
+    } else if (kind != RunKind::NoSoil && law != nullptr) {
       generic.push_back(law->clone());
       generic.back()->reset();
       laws[idx] = generic.back().get();
@@ -289,6 +312,14 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   }
 
   res.start(n, steps, dt, store);
+
+  // The plug at the toe: m (v - v_old)/dt = (G + G_old)/2 with G = 2 W_d - (Z + c) v - R (trapezoidal, so
+  // that a bar ending in a mass reflects as the closed form to O(dt^2)): the toe equation keeps its form with
+  // the impedance Z + c + 2m/dt and the drive 2 W_d + 2m v_old/dt + G_old.
+  const PilePlug& plug = m_mesh.plug;
+  const bool hasPlug = !plug.empty();
+  const double plugImpedance = Z(cells - 1) + plug.damping_Nspm + 2.0 * plug.mass_kg / dt;
+  double plugInertia = 0.0;  // G_old = m a at the last step
 
   // Waves leaving each cell's ends at the last step: down(j) from node j into cell j, up(j) from node j+1
   // into cell j. They arrive at the far end of the cell one step later.
@@ -352,8 +383,12 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   // For the standard law, the reciprocals of its branch slopes: constant over the run.
   std::vector<ElastoPlasticLaw::ImplicitCoefficients> coeff(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
-    if (const ElastoPlasticLaw* law = plain[static_cast<std::size_t>(i)])
-      coeff[static_cast<std::size_t>(i)] = law->implicitCoefficients(zNode(i), h);
+    if (const ElastoPlasticLaw* law = plain[static_cast<std::size_t>(i)]) {
+      const double zi = spliceAt[static_cast<std::size_t>(i)] >= 0 ? Z(i - 1)  // the upper face of a splice
+                        : (i == cells && hasPlug)                  ? plugImpedance
+                                                                   : zNode(i);
+      coeff[static_cast<std::size_t>(i)] = law->implicitCoefficients(zi, h);
+    }
   // v at node i from  impedance v + R(u(v), v) = drive.
   const auto nodeVelocity = [&](int i, double impedance, double drive, double tj) {
     const auto idx = static_cast<std::size_t>(i);
@@ -392,6 +427,66 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     if (!toe) downNew(i) = fBelow(i) - wu;
     return std::fabs(v(i)) <= kDivergence;  // false for NaN too
   };
+  // The toe with the plug; false when its velocity diverged.
+  const auto plugToeStep = [&](double tj) {
+    const int i = cells;
+    const double wd = down(i - 1), za = Z(i - 1);
+    const double drive = 2.0 * wd + 2.0 * plug.mass_kg / dt * vOld(i) + plugInertia;
+    v(i) = nodeVelocity(i, plugImpedance, drive, tj);
+    u(i) += h * (vOld(i) + v(i));
+    acceptSoil(i, tj);
+    plugInertia = 2.0 * wd - (za + plug.damping_Nspm) * v(i) - rs(i) - rd(i);
+    fAbove(i) = 2.0 * wd - za * v(i);
+    upNew(i - 1) = fAbove(i) - wd;
+    fBelow(i) = 0.0;
+    return std::fabs(v(i)) <= kDivergence;
+  };
+  // A splice node: the joint force F from the shortening w(F) = u_up(F) - u_lo(F), which falls as F grows
+  // (the upper face solves Z_a v + R = 2 W_d - F, the lower one Z_b v = F - 2 W_u): contact, F > 0 with
+  // w = s (rigid); slack, F = 0; tension, F < 0 with w = w_t, at most T, beyond which the joint slips (w_t
+  // follows w). false when a velocity diverged.
+  const auto spliceStep = [&](int i, double tj) {
+    const auto idx = static_cast<std::size_t>(i);
+    SpliceState& s = splices[static_cast<std::size_t>(spliceAt[idx])];
+    const double wd = down(i - 1), wu = up(i);
+    const double za = Z(i - 1), zb = Z(i);
+    const double uBase = u(i) + h * vOld(i);
+    const double loBase = s.uLo + h * s.vLo;
+    const bool soilHere = laws[idx] != nullptr;
+    const auto upperVelocity = [&](double force) { return nodeVelocity(i, za, 2.0 * wd - force, tj); };
+    const auto shortening = [&](double force) {
+      return uBase + h * upperVelocity(force) - (loBase + h * (force - 2.0 * wu) / zb);
+    };
+    const double compliance = h * (1.0 / za + 1.0 / zb);  // -dw/dF without soil
+    const auto forceAt = [&](double w0, double target, double guess) {
+      if (!soilHere) return (w0 - target) / compliance;
+      return solveNodeEquation([&](double force) { return target - shortening(force); }, h / zb, guess);
+    };
+    const double w0 = shortening(0.0);
+    double force = 0.0;
+    bool slip = false;
+    if (w0 > s.slack) {
+      force = forceAt(w0, s.slack, std::max(s.force, 0.0));
+    } else if (w0 < s.wT) {
+      force = forceAt(w0, s.wT, std::min(s.force, 0.0));
+      if (force < -s.limit) {
+        force = -s.limit;
+        slip = true;
+      }
+    }
+    v(i) = upperVelocity(force);
+    u(i) = uBase + h * v(i);
+    acceptSoil(i, tj);
+    s.vLo = (force - 2.0 * wu) / zb;
+    s.uLo = loBase + h * s.vLo;
+    if (slip) s.wT = u(i) - s.uLo;
+    s.force = force;
+    fAbove(i) = 2.0 * wd - za * v(i);
+    upNew(i - 1) = fAbove(i) - wd;
+    fBelow(i) = force;
+    downNew(i) = force - wu;
+    return std::fabs(v(i)) <= kDivergence && std::fabs(s.vLo) <= kDivergence;
+  };
 #if DM_SKIN_AVX2
   const bool avx2 = hasAvx2();
   const bool avx512 = hasAvx512();
@@ -420,6 +515,11 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
                      : noSoilSpan<false>(a, b, h, zNode.data(), down.data(), up.data(), downNew.data(), upNew.data(),
                                          Z.data(), u.data(), v.data(), vOld.data(), rs.data(), rd.data(), fAbove.data(),
                                          fBelow.data());
+      case RunKind::Splice: {
+        bool bad = false;
+        for (int i = a; i < b; ++i) bad |= !spliceStep(i, tj);
+        return bad;
+      }
       case RunKind::PerNode:
         break;
     }
@@ -480,7 +580,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     // The interior nodes run by run, then the toe.
     bool bad = !std::isfinite(fTop);
     for (const NodeRun& run : runs) bad |= runStep(run, tj);
-    bad |= !perNodeStep(cells, tj);
+    bad |= hasPlug ? !plugToeStep(tj) : !perNodeStep(cells, tj);
     down.swap(downNew);
     up.swap(upNew);
     if (bad || !std::isfinite(v(0))) {

@@ -26,7 +26,13 @@ LumpedMassSolver::LumpedMassSolver(LumpedPile pile, SolverParams params) : m_pil
   if ((m_pile.mass.array() <= 0.0).any() || (m_pile.stiffness.array() <= 0.0).any() || !m_pile.mass.allFinite() ||
       !m_pile.stiffness.allFinite())
     throw std::invalid_argument("lumped pile: masses and stiffnesses must be finite and positive");
-  m_dt = m_pile.criticalTimeStep() / m_params.phi;  // (A1.13)
+  m_pile.plug.validate();
+  for (const SpliceJoint& j : m_pile.splices)
+    if (j.index < 0 || j.index + 1 >= m_pile.size() || !(j.slack_m >= 0.0) || !(j.tensionLimit_N >= 0.0))
+      throw std::invalid_argument("lumped pile: a splice must be on a spring, with slack and limit >= 0");
+  m_mass = m_pile.mass;
+  m_mass(m_mass.size() - 1) += m_pile.plug.mass_kg;  // the plug moves with the toe
+  m_dt = m_pile.criticalTimeStep() / m_params.phi;   // (A1.13)
 }
 
 SolverResult LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
@@ -38,7 +44,17 @@ SolverResult LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
 }
 
 void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::VectorXd>& input,
-                           const SoilModel& soilIn, SolverResult& res, const Progress* progress) const {
+                           const SoilModel& soil, SolverResult& res, const Progress* progress) const {
+  if (m_pile.splices.empty() && m_pile.plug.damping_Nspm == 0.0)
+    runImpl<false>(t, input, soil, res, progress);
+  else
+    runImpl<true>(t, input, soil, res, progress);
+}
+
+template <bool Attached>
+void LumpedMassSolver::runImpl(const Eigen::Ref<const Eigen::VectorXd>& t,
+                               const Eigen::Ref<const Eigen::VectorXd>& input, const SoilModel& soilIn,
+                               SolverResult& res, const Progress* progress) const {
   validateSolverInput(t, input);
   const int n = m_pile.size();
   if (soilIn.size() != 0 && soilIn.size() != n)
@@ -67,7 +83,7 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
       if (!law || law->params().ultimate_N <= 0.0) continue;
       const double kChain = (i > 0 ? m_pile.stiffness(i - 1) : 0.0) + (i + 1 < n ? m_pile.stiffness(i) : 0.0);
       const double kSoil = law->params().ultimate_N / law->params().quake_m;
-      omegaMax = std::max(omegaMax, std::sqrt((kChain + kSoil) / m_pile.mass(i)));
+      omegaMax = std::max(omegaMax, std::sqrt((kChain + kSoil) / m_mass(i)));
     }
     if (omegaMax * dt > 3.0) dt = m_dt / std::ceil(omegaMax * m_dt / 3.0);
   }
@@ -82,8 +98,8 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
   // State at the previous step (j-1) and the current iterate (j).
   Eigen::VectorXd u0 = Eigen::VectorXd::Zero(n), v0 = u0, a0 = u0;
   Eigen::VectorXd u = u0, v = u0, a = u0, p = u0, q = u0;
-  Eigen::VectorXd rs = u0, rd = u0;        // static and damping soil forces at the iterate
-  const Eigen::VectorXd& M = m_pile.mass;  // M(0): the half of the top element below the gauges
+  Eigen::VectorXd rs = u0, rd = u0;   // static and damping soil forces at the iterate
+  const Eigen::VectorXd& M = m_mass;  // M(0): the half of the top element below the gauges; plug at the toe
   const Eigen::VectorXd& k = m_pile.stiffness;
   // Diagonal of the implicit equation for each element: M_i + (k_up + k_down) beta dt^2 (A1.7-A1.9).
   Eigen::VectorXd diag(n), kUp(n), kDn(n);
@@ -100,6 +116,40 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
   const Eigen::VectorXd invDiag = diag.cwiseInverse();
   const Eigen::VectorXd invDiagDamped = (diag + dampG).cwiseInverse();
 
+  // Splices: the spring across one carries the joint's force, k (w - s) in contact, 0 in the slack,
+  // max(k (w - w_t), -T) in tension. The difference from the linear spring, corr = k w - F, acts on its two
+  // masses as a pair of forces from the last iterate (its slope k is small against the diagonal, k beta dt^2 /
+  // M ~ 1/(6 phi^2), so the fixed point converges). wT: the tension engagement w_t, moved by slips.
+  const std::size_t nSplices = Attached ? m_pile.splices.size() : 0;
+  std::vector<double> wT(nSplices, 0.0), corr(nSplices, 0.0);
+  Eigen::VectorXd ext = Eigen::VectorXd::Zero(Attached ? n : 0);  // corr_below - corr_above per mass
+  const double plugC = Attached ? m_pile.plug.damping_Nspm : 0.0;
+  const auto jointForce = [&](std::size_t s, double w) {
+    const SpliceJoint& jt = m_pile.splices[s];
+    const double kk = k(jt.index);
+    if (w > jt.slack_m) return kk * (w - jt.slack_m);
+    if (w < wT[s]) return std::max(kk * (w - wT[s]), -jt.tensionLimit_N);
+    return 0.0;
+  };
+  const auto spliceCorrections = [&] {
+    ext.setZero();
+    for (std::size_t s = 0; s < nSplices; ++s) {
+      const int i = m_pile.splices[s].index;
+      const double w = u(i) - u(i + 1);
+      corr[s] = k(i) * w - jointForce(s, w);
+      ext(i) += corr[s];
+      ext(i + 1) -= corr[s];
+    }
+  };
+  // Force in spring i at the current state.
+  const auto springForce = [&](int i) {
+    double f = k(i) * (u(i) - u(i + 1));
+    if constexpr (Attached)
+      for (std::size_t s = 0; s < nSplices; ++s)
+        if (m_pile.splices[s].index == i) f -= corr[s];
+    return f;
+  };
+
   InputSampler sampler(t, input);
   auto storeStep = [&](int j, double force) {
     res.topForce(j) = force;
@@ -109,7 +159,7 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
     res.u.col(j) = u;
     res.v.col(j) = v;
     res.a.col(j) = a;
-    for (int i = 0; i + 1 < n; ++i) res.springForce(i, j) = k(i) * (u(i) - u(i + 1));
+    for (int i = 0; i + 1 < n; ++i) res.springForce(i, j) = springForce(i);
     res.staticSoil.col(j) = rs;
     res.dampingSoil.col(j) = rd;
   };
@@ -150,6 +200,7 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
       fOld = f;
       double vMax = 0.0;
       double dvMax = 0.0;
+      if constexpr (Attached) spliceCorrections();
       // Gauss-Seidel sweep top to bottom: u_{i-1} from this sweep, a_{i+1} from the last one (A1.7).
       for (int i = 0; i < n; ++i) {
         const double uPrev = u(i);
@@ -187,7 +238,15 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
             g = gen->dampingTangent(uPrev, vPrev) * 0.5 * dt;
             if (g != 0.0) inv = 1.0 / (diag(i) + g);
           }
+          if constexpr (Attached) {
+            if (i == n - 1 && plugC > 0.0) {  // the plug dashpot, implicit as the soil damper
+              r += plugC * vPrev;
+              g += plugC * 0.5 * dt;
+              inv = 1.0 / (diag(i) + g);
+            }
+          }
           double rhs = -r + g * a(i);
+          if constexpr (Attached) rhs += ext(i);
           double kSum = 0.0;
           if (i > 0) {
             rhs += kUp(i) * u(i - 1);
@@ -206,7 +265,7 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
         dvMax = std::max(dvMax, std::fabs(v(i) - vPrev));
       }
       // Top force: (A1.10) with velocity prescribed, the input otherwise.
-      f = velocityTop ? M(0) * a(0) + k(0) * (u(0) - u(1)) + rs(0) + rd(0) : prescribed;
+      f = velocityTop ? M(0) * a(0) + springForce(0) + rs(0) + rd(0) : prescribed;
       // (A1.11), relative to the largest element velocity so that elements at rest do not stall it.
       const double vScale = std::max(vMax, 1e-9);
       const double fScale = std::max(std::fabs(f), m_pile.impedance(0) * vScale);
@@ -214,6 +273,14 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
         converged = true;
         ++it;
         break;
+      }
+    }
+    if constexpr (Attached) {
+      spliceCorrections();  // the accepted state's joint forces; a joint pulled past its limit slips
+      for (std::size_t s = 0; s < nSplices; ++s) {
+        const SpliceJoint& jt = m_pile.splices[s];
+        const double w = u(jt.index) - u(jt.index + 1);
+        if (w < wT[s] && k(jt.index) * (w - wT[s]) < -jt.tensionLimit_N) wT[s] = w + jt.tensionLimit_N / k(jt.index);
       }
     }
     res.iterations += it;
@@ -261,5 +328,12 @@ void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eig
                   std::to_string(m_params.maxIterations) + " iterations";
   }
 }
+
+template void LumpedMassSolver::runImpl<false>(const Eigen::Ref<const Eigen::VectorXd>&,
+                                               const Eigen::Ref<const Eigen::VectorXd>&, const SoilModel&,
+                                               SolverResult&, const Progress*) const;
+template void LumpedMassSolver::runImpl<true>(const Eigen::Ref<const Eigen::VectorXd>&,
+                                              const Eigen::Ref<const Eigen::VectorXd>&, const SoilModel&, SolverResult&,
+                                              const Progress*) const;
 
 }  // namespace dm

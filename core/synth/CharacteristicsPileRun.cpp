@@ -59,6 +59,12 @@ void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& his
   std::unique_ptr<CushionSpring> pileCushion;
   if (separateHelmet) pileCushion = std::make_unique<CushionSpring>(*h.pileCushion);
 
+  // The plug at the toe node (PilePlug), trapezoidal in its inertia as in CharacteristicsSolver:
+  // (Z + c + 2m/dt) v + R = 2 W_d + 2m v_old/dt + G_old, G = m a = 2 W_d - (Z + c) v - R.
+  const PilePlug& plug = run.pile->plug();
+  const double plugImpedance = plug.damping_Nspm + 2.0 * plug.mass_kg / dt;
+  double plugInertia = 0.0;
+
   Eigen::VectorXd down = Eigen::VectorXd::Zero(cells), up = down, downNew = down, upNew = down;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(nodes), v = u, vOld = u;
   double uh = 0.0, vh = 0.0, ur = 0.0, vr = 0.0;
@@ -102,8 +108,9 @@ void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& his
       const bool isToe = i == cells;
       const double wd = down(i - 1);
       const double wu = isToe ? 0.0 : up(i);
-      const double zs = Z(i - 1) + (isToe ? 0.0 : Z(i));
-      const double drive = 2.0 * (wd - wu);
+      const bool plugHere = isToe && !plug.empty();
+      const double zs = Z(i - 1) + (isToe ? 0.0 : Z(i)) + (plugHere ? plugImpedance : 0.0);
+      const double drive = 2.0 * (wd - wu) + (plugHere ? 2.0 * plug.mass_kg / dt * vOld(i) + plugInertia : 0.0);
       const auto& laws = at[static_cast<std::size_t>(i)];
       if (laws.empty()) {
         v(i) = drive / zs;
@@ -117,10 +124,12 @@ void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& his
         v(i) = solveNodeEquation(g, zs, vOld(i));
       }
       u(i) += hh * (vOld(i) + v(i));
+      double nodeSoil = 0.0;
       for (std::size_t q = 0; q < laws.size(); ++q) {
         const SoilForce r = laws[q]->trial(u(i), v(i), tRec);
         laws[q]->commit(u(i), v(i), tRec);
         soilSum += r.total();
+        nodeSoil += r.total();
         const std::size_t e = elementAt[static_cast<std::size_t>(i)][q];
         maxD[e] = std::max(maxD[e], std::fabs(r.dampingForce));
         if (laws[q] == run.toe) {
@@ -128,6 +137,7 @@ void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& his
           toeDamping = r.dampingForce;
         }
       }
+      if (plugHere) plugInertia = 2.0 * wd - (Z(i - 1) + plug.damping_Nspm) * v(i) - nodeSoil;
       const double fAbove = 2.0 * wd - Z(i - 1) * v(i);
       upNew(i - 1) = fAbove - wd;
       if (!isToe) downNew(i) = 2.0 * wu + Z(i) * v(i) - wu;

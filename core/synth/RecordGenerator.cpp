@@ -97,6 +97,7 @@ SynthResult RecordGenerator::generate() const {
   const bool separateHelmet = h.pileCushion.has_value();
   Eigen::VectorXd mass = chain.mass;
   if (!separateHelmet) mass(0) += h.helmetMass_kg;
+  mass(n) += pile.plug().mass_kg;  // the plug moves with the toe node (its dashpot acts there too)
 
   // Soil laws through the ResistanceLaw interface.
   const SynthSoilElements dist = SynthSoilElements::distribute(m.soil, n, L);
@@ -133,7 +134,7 @@ SynthResult RecordGenerator::generate() const {
     double d = dist.skinDamping_Nspm[kk];
     if (k == n - 1) {
       if (m.soil.toeUltimate_N > 0.0) ks += m.soil.toeUltimate_N / m.soil.toeQuake_m;
-      d += m.soil.toeDamping_Nspm;
+      d += m.soil.toeDamping_Nspm + pile.plug().damping_Nspm;
     }
     limitOmega(ks, nodeMass);
     if (d > 0.0) dtMax = std::min(dtMax, 0.2 * nodeMass / d);
@@ -263,7 +264,7 @@ SynthResult RecordGenerator::generate() const {
         md = std::max(md, std::fabs(r.dampingForce));
       }
       toeForce = toe->trial(u(n), v(n), tRec);
-      f(n) -= toeForce.total();
+      f(n) -= toeForce.total() + pile.plug().damping_Nspm * v(n);
       maxD[static_cast<std::size_t>(n)] = std::max(maxD[static_cast<std::size_t>(n)], std::fabs(toeForce.dampingForce));
 
       // Commit the laws at (u_n, v_{n-1/2}).

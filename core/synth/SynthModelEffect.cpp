@@ -27,14 +27,16 @@ SynthModelEffect::SynthModelEffect(ModelEffect effect) : m_effect(std::move(effe
 std::string SynthModelEffect::name() const { return toString(m_effect.kind); }
 
 PileModel SynthModelEffect::modifyPile(const PileModel& pile) const {
-  if (m_effect.kind != EffectKind::ImpedanceChange) return pile;
+  if (m_effect.kind != EffectKind::ImpedanceChange && m_effect.kind != EffectKind::Plug) return pile;
   m_effect.validate(pile.length());
   return ModelEffects({m_effect}).pile(pile);
 }
 
 std::unique_ptr<ResistanceLaw> SynthModelEffect::decorate(int /*element*/, bool toe,
                                                           std::unique_ptr<ResistanceLaw> law) const {
-  if (!law || m_effect.kind == EffectKind::SignalLag || m_effect.kind == EffectKind::ImpedanceChange) return law;
+  if (!law || m_effect.kind == EffectKind::SignalLag || m_effect.kind == EffectKind::ImpedanceChange ||
+      m_effect.kind == EffectKind::Plug)
+    return law;
   ExtendedSoilParams p;
   if (const auto* plain = dynamic_cast<const ElastoPlasticLaw*>(law.get())) {
     const ElastoPlasticParams& e = plain->params();
