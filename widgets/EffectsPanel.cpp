@@ -84,6 +84,8 @@ EffectsPanel::EffectsPanel(InspectionSession* session, QWidget* parent) : QWidge
   grid->setVerticalSpacing(2);
   int r = 0;
   for (const EffectInfo& info : effectCatalogue()) {
+    // Not shown yet: a tenth row changes the editor's layout (golden gui_resistance_editor.png); #18 section 5.
+    if (info.kind == EffectKind::Plug) continue;
     Row row;
     row.kind = info.kind;
     const QString description = QString::fromStdString(info.description);

@@ -291,7 +291,7 @@ double preImpactNoise(const BlowSignals& blow) {
 std::vector<EffectKind> defaultCandidates() {
   std::vector<EffectKind> out;
   for (const EffectInfo& e : effectCatalogue())
-    if (e.kind != EffectKind::SmithDamping) out.push_back(e.kind);
+    if (e.kind != EffectKind::SmithDamping && e.kind != EffectKind::Plug) out.push_back(e.kind);
   return out;
 }
 

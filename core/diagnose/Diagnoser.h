@@ -44,7 +44,8 @@ struct DiagnoseParams {
   //! Effects screened; empty: defaultCandidates(). smith_damping is not screened by default: it is a
   //! different damping law with the same unknowns, not an effect added to the thesis's model, and on
   //! records without a hidden effect it removes 20-30 % of the N = 10 discretization gap, so its BIC gain
-  //! cannot be told from model resolution. Users screen it by naming it (CLI --candidates).
+  //! cannot be told from model resolution. Users screen it by naming it (CLI --candidates). Nor is plug:
+  //! only open-ended pipe piles carry one (name it for those).
   std::vector<EffectKind> candidates;
   int fitIterations = 25;    //!< LM iterations per candidate refit
   int scanPoints = 5;        //!< start values per parameter scanned before a refit
@@ -63,7 +64,7 @@ struct DiagnoseParams {
   void validate() const;
 };
 
-//! The catalogue without smith_damping (see DiagnoseParams::candidates).
+//! The catalogue without smith_damping and plug (see DiagnoseParams::candidates).
 std::vector<EffectKind> defaultCandidates();
 
 // The doctor's scoring and decision rules on their own (diagnose() applies them), for tests on hand-made inputs.

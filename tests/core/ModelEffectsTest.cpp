@@ -20,11 +20,11 @@ namespace {
 
 TEST(ModelEffects, TheCatalogueHasTheIssuesNamesAndParameters) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> expected = {
-      {"signal_lag", {"tau"}},    {"damping_drop", {"r"}},
-      {"unloading_quake", {"C"}}, {"hardening", {"h"}},
-      {"toe_gap", {"g"}},         {"impedance_change", {"x", "ratio"}},
-      {"smith_damping", {}},      {"radiation_damping", {"mass_ratio", "support"}},
-      {"residual_force", {"rho"}}};
+      {"signal_lag", {"tau"}},     {"damping_drop", {"r"}},
+      {"unloading_quake", {"C"}},  {"hardening", {"h"}},
+      {"toe_gap", {"g"}},          {"impedance_change", {"x", "ratio"}},
+      {"smith_damping", {}},       {"radiation_damping", {"mass_ratio", "support"}},
+      {"residual_force", {"rho"}}, {"plug", {"mass", "damping"}}};
   ASSERT_EQ(dm::effectCatalogue().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const dm::EffectInfo& e = dm::effectCatalogue()[i];
