@@ -94,6 +94,28 @@ nlohmann::json plugModel(double mass_kg, double damping_Nspm) {
   return m;
 }
 
+// The generator's two pile models carry the same plug: their gauge forces agree with each other far better
+// than either agrees with the record without the plug (an independent check of the characteristics
+// generator's trapezoidal toe against the lumped chain's toe mass).
+TEST(PilePlug, TheGeneratorsTwoPileModelsAgreeOnThePlug) {
+  const auto force = [](nlohmann::json m, const char* model) {
+    m["pile_model"] = model;
+    return dm::RecordGenerator(dm::SynthModel::fromJson(m)).generate().signals.force_N;
+  };
+  const nlohmann::json plugged = plugModel(800.0, 1.0e5);
+  nlohmann::json plain = plugged;
+  plain["effects"] = nlohmann::json::array();
+  const Eigen::VectorXd lumped = force(plugged, "lumped"), chars = force(plugged, "characteristics");
+  const Eigen::VectorXd without = force(plain, "characteristics");
+  ASSERT_EQ(lumped.size(), chars.size());
+  const double peak = lumped.cwiseAbs().maxCoeff();
+  const double models = (lumped - chars).norm() / std::sqrt(static_cast<double>(lumped.size())) / peak;
+  const double effect = (without - chars).norm() / std::sqrt(static_cast<double>(chars.size())) / peak;
+  std::printf("generator with a plug: lumped vs characteristics RMS %.4f of peak; with vs without the plug %.4f\n",
+              models, effect);
+  EXPECT_LT(models, 0.2 * effect);
+}
+
 // Generated with the lumped-mass model at 300 elements (gap_pipe15's pile, hammer and soil, the toe gap
 // replaced by a plug), diagnosed with the doctor's default pile model (characteristics, 48 cells per L/c):
 // another model, no inverse crime. The plug is screened with the default candidates.
