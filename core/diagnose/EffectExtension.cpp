@@ -21,7 +21,7 @@ std::optional<ForwardModel> changedPileModel(const ForwardModel& base, const Mod
 
 SoilModel effectSoil(const ForwardModel& fm, const SoilParameters& soil, const ModelEffects& effects) {
   if (!effects.changesSoil()) return fm.soilModel(soil);
-  return effects.soilModel(fm.pileMeshParameters(soil), fm.pile());
+  return effects.soilModel(fm.pileMeshParameters(soil), fm.pile(), fm.params().lockedIn_N);
 }
 
 }  // namespace

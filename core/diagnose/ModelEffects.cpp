@@ -283,15 +283,20 @@ ExtendedSoilParams ModelEffects::lawParameters(const SoilParameters& mesh, int i
   return p;
 }
 
-SoilModel ModelEffects::soilModel(const SoilParameters& mesh, const LumpedPile& pile) const {
+SoilModel ModelEffects::soilModel(const SoilParameters& mesh, const LumpedPile& pile,
+                                  const Eigen::VectorXd& lockedIn_N) const {
   mesh.validate();
   if (pile.size() != mesh.size()) throw std::invalid_argument("soil and pile mesh differ in size");
+  if (lockedIn_N.size() != 0 && lockedIn_N.size() != mesh.size())
+    throw std::invalid_argument("locked-in forces and pile mesh differ in size");
   const double L = pile.depth_m(pile.size() - 1);
   const double rate = L > 0.0 ? pile.waveSpeed(0) / L : 0.0;  // c/L
   SoilModel model(mesh.size());
   for (int i = 0; i < mesh.size(); ++i) {
     if (mesh.ultimate_N(i) <= 0.0 && mesh.damping_Nspm(i) <= 0.0) continue;
-    model.set(i, std::make_unique<ExtendedSoilLaw>(lawParameters(mesh, i, pile.mass(i), rate)));
+    ExtendedSoilParams p = lawParameters(mesh, i, pile.mass(i), rate);
+    if (lockedIn_N.size() != 0) p.lockIn(p.initialForce_N + lockedIn_N(i));
+    model.set(i, std::make_unique<ExtendedSoilLaw>(p));
   }
   return model;
 }

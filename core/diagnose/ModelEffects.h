@@ -116,8 +116,10 @@ class ModelEffects {
   [[nodiscard]] ExtendedSoilParams lawParameters(const SoilParameters& mesh, int i, double pileMass_kg,
                                                  double supportRate_ps) const;
   //! The soil model on \p pile (the lumped pile the soil \p mesh is given on), ExtendedSoilLaw wherever
-  //! there is soil. The radiation support damper is support x (mass) x c/L.
-  [[nodiscard]] SoilModel soilModel(const SoilParameters& mesh, const LumpedPile& pile) const;
+  //! there is soil. The radiation support damper is support x (mass) x c/L. \p lockedIn_N (one per mesh
+  //! point, or empty): the residual forces of RSA, added to residual_force's and held by ExtendedSoilParams::lockIn.
+  [[nodiscard]] SoilModel soilModel(const SoilParameters& mesh, const LumpedPile& pile,
+                                    const Eigen::VectorXd& lockedIn_N = {}) const;
   //! "signal_lag(tau = 0.2 ms) + ..." for messages; "none" when empty.
   [[nodiscard]] std::string describe() const;
 

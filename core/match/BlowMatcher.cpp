@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 #include "delta/DeltaCurves.h"
@@ -38,6 +39,13 @@ void MatchRequest::validate() const {
   if (!effects.empty() && embedment_m)
     throw std::invalid_argument("model effects do not combine with an embedment yet");
   if (fitEffects && effects.empty()) throw std::invalid_argument("fitting effects needs effects");
+  if (rsa && method != MatchMethod::Auto) throw std::invalid_argument("RSA needs method auto");
+  if (rsa && effects.has(EffectKind::ResidualForce))
+    throw std::invalid_argument("RSA finds the residual forces itself: it does not combine with residual_force");
+  if (rsa) rsaOptions.validate();
+  if (rsa && (rsaMatches < 1 || rsaMatches > 20)) throw std::invalid_argument("RSA matches must be in [1, 20]");
+  if (lockedIn_N.size() != 0 && method != MatchMethod::Auto)
+    throw std::invalid_argument("locked-in forces need method auto");
 }
 
 namespace {
@@ -73,8 +81,13 @@ namespace {
 constexpr double kThesisShare = 0.2;
 }  // namespace
 
+namespace {
+MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, const Progress* progress);
+}  // namespace
+
 MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, const Progress* progress) {
   request.validate();
+  if (request.rsa) return matchWithRsa(blow, request, progress);
   for (const ModelEffect& e : request.effects.effects()) e.validate(blow.pile.length());
   const auto t0 = std::chrono::steady_clock::now();
   ForwardModelParams fp;
@@ -84,6 +97,7 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
   fp.pileModel = request.method == MatchMethod::Thesis ? PileModelKind::Lumped : request.pileModel;
   if (request.method == MatchMethod::Auto && request.lumpedPileMasses > 0) fp.minPileMasses = request.lumpedPileMasses;
   if (request.embedment_m) fp.soilTop_m = std::max(0.0, blow.pile.length() - *request.embedment_m);
+  fp.lockedIn_N = request.lockedIn_N;  // RSA: the blow from the residual state
   const ForwardModel matchModel(blow, fp);
   const ForwardModel& model = request.method == MatchMethod::Thesis ? thesisModel : matchModel;
   MatchReport rep;
@@ -137,5 +151,79 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
   rep.solution.runtime_s = rep.runtime_s;
   return rep;
 }
+
+namespace {
+
+// The match of RSA: see MatchRequest::rsa.
+MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, const Progress* progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  MatchRequest plain = request;
+  plain.rsa = false;
+  plain.lockedIn_N.resize(0);
+  const int stages = request.rsaMatches + 1;
+  const auto stage = [&](int k) { return progress ? progress->within(double(k) / stages, double(k + 1) / stages) : Progress{}; };
+  Progress p0 = stage(0);
+  MatchReport rep = matchBlow(blow, plain, progress ? &p0 : nullptr);
+  RsaReport rsa;
+  rsa.capacityWithout_N = rep.solution.capacity();
+  rsa.toeWithout_N = rep.solution.toeCapacity();
+  rsa.shaftWithout_N = rep.solution.shaftCapacity();
+  // The residual state on the forward model of the match (its mesh), without locked-in forces of its own.
+  ForwardModelParams fp;
+  fp.elements = request.elements;
+  fp.pileModel = request.pileModel;
+  if (request.lumpedPileMasses > 0) fp.minPileMasses = request.lumpedPileMasses;
+  if (request.embedment_m) fp.soilTop_m = std::max(0.0, blow.pile.length() - *request.embedment_m);
+  const ForwardModel model(blow, fp);
+  RsaResult state = residualState(model, rep.solution.soil, rep.effects, request.rsaOptions);
+  std::ostringstream msg;
+  bool stopped = false;
+  for (int k = 1; k <= request.rsaMatches && !rep.cancelled; ++k) {
+    if (!state.converged()) {
+      msg << "RSA not converged for the soil of match " << k - 1 << ": " << state.message;
+      stopped = true;
+      break;
+    }
+    MatchRequest held = plain;
+    held.start = rep.solution.soil;
+    held.lockedIn_N = state.meshForce_N;
+    if (request.fitEffects) held.effects = rep.effects;  // go on from the fitted values
+    Progress pk = stage(k);
+    rep = matchBlow(blow, held, progress ? &pk : nullptr);
+    rsa.matches = k;
+    RsaResult next = residualState(model, rep.solution.soil, rep.effects, request.rsaOptions, state.meshForce_N);
+    rsa.changeBetweenMatches_N = (next.meshForce_N - state.meshForce_N).cwiseAbs().maxCoeff();
+    state = std::move(next);
+    if (!state.converged()) {
+      msg << "RSA not converged for the soil of match " << k << ": " << state.message;
+      stopped = true;
+      break;
+    }
+    if (rsa.changeBetweenMatches_N <= state.tolerance_N) {
+      rsa.converged = true;
+      msg << "RSA converged: " << k << " matches from the residual state; the residual forces of the final soil "
+          << "differ from those the match started from by at most " << rsa.changeBetweenMatches_N << " N <= "
+          << request.rsaOptions.tolerance * 100.0 << " % of R_o = " << state.tolerance_N << " N (" << state.blows
+          << " blows for the last state)";
+      break;
+    }
+  }
+  if (!rsa.converged && !stopped)
+    msg << "RSA did not converge in " << request.rsaMatches << " matches: the residual forces still changed by "
+        << rsa.changeBetweenMatches_N << " N > " << state.tolerance_N << " N over the last";
+  rsa.message = msg.str();
+  rsa.capacityWith_N = rep.solution.capacity();
+  rsa.toeWith_N = rep.solution.toeCapacity();
+  rsa.shaftWith_N = rep.solution.shaftCapacity();
+  const double toeS0 = rep.solution.toe();
+  rsa.rhoEquivalent = toeS0 > 0.0 ? state.toeForce_N / toeS0 : 0.0;
+  rsa.state = std::move(state);
+  rep.rsa = std::move(rsa);
+  rep.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rep.solution.runtime_s = rep.runtime_s;
+  return rep;
+}
+
+}  // namespace
 
 }  // namespace dm

@@ -12,6 +12,7 @@
 #include "match/Optimizer.h"
 #include "match/Solution.h"
 #include "match/ThesisRoutine.h"
+#include "rsa/ResidualAnalysis.h"
 #include "record/BlowSignals.h"
 #include "simplified/SimplifiedMethods.h"
 #include "solver/PileSolver.h"
@@ -50,6 +51,17 @@ struct MatchRequest {
   //! are those of that one fit; MatchReport::effects holds the effects as held or fitted.
   ModelEffects effects;
   bool fitEffects = false;  //!< fit the parameters of effects (needs effects)
+  //! Residual stress analysis (method auto): the blow starts from the residual state of the soil model itself
+  //! (RsaOptions: the blow repeated until the residual forces change by less than the tolerance). The match
+  //! holds the residual forces of the last soil and is repeated from its solution, the residual state of the
+  //! new soil recomputed, until that state changes by less than the same tolerance (at most rsaMatches
+  //! matches after the one without RSA, which is reported beside it). Combines with every option and effect
+  //! except residual_force, the one-parameter stand-in for the same locked-in forces.
+  bool rsa = false;
+  RsaOptions rsaOptions;
+  int rsaMatches = 4;
+  //! Residual forces held in the forward model (mesh points; ForwardModelParams::lockedIn_N). Set by RSA.
+  Eigen::VectorXd lockedIn_N;
   OptimizerParams optimizer;
   ThesisRoutineParams thesis;
   void validate() const;  //!< throws std::invalid_argument (effect bounds: matchBlow, which knows the pile)
@@ -63,6 +75,20 @@ struct PhaseSummary {
 //! Phase I, II, IIA (zero velocity, else minimum velocity), III and the Case RSP with damping \p caseDamping
 //! of \p blow, as matchBlow reports them in MatchReport::phases (NaN where a method does not apply).
 PhaseSummary simplifiedPhases(const BlowSignals& blow, double caseDamping);
+
+//! What RSA found (MatchRequest::rsa). Forces positive upwards on the pile (skin < 0 holds it down).
+struct RsaReport {
+  bool converged = false;  //!< the residual state of the final soil and the match's agree within the tolerance
+  std::string message;     //!< the criterion and the numbers, or why not
+  int matches = 0;         //!< matches with RSA
+  RsaResult state;         //!< the residual state of the final soil (mesh points, elements, toe)
+  double changeBetweenMatches_N = 0.0;  //!< largest change of a residual force over the last match
+  //! Without RSA (the first match) and with it (the reported solution): R_o, toe and shaft.
+  double capacityWithout_N = 0.0, toeWithout_N = 0.0, shaftWithout_N = 0.0;
+  double capacityWith_N = 0.0, toeWith_N = 0.0, shaftWith_N = 0.0;
+  //! The residual toe force over the toe resistance: the doctor's residual_force rho for the same state.
+  double rhoEquivalent = 0.0;
+};
 
 struct MatchReport {
   MatchMethod method = MatchMethod::Auto;
@@ -81,6 +107,7 @@ struct MatchReport {
   MatchStatus status = MatchStatus::ThesisFinished;  //!< the criterion that stopped the matcher
   std::string statusMessage;  //!< how the matcher stopped, in words, with the numbers that decided it
   bool cancelled = false;     //!< status == Cancelled
+  std::optional<RsaReport> rsa;  //!< with MatchRequest::rsa
 };
 
 //! Matches one blow (with MatchRequest::effects in the model, if any). Throws std::invalid_argument for

@@ -48,6 +48,11 @@ struct ForwardModelParams {
   //! soil elements act over the embedded part of their ranges only (ElementMap::byDepth), the lumped model
   //! included, and the top element carries soil where the embedment reaches into it.
   double soilTop_m = -1.0;
+  //! Residual forces locked into the soil at the start of the blow, one per mesh point (positive upwards;
+  //! empty: none): the blow starts from that rest state (RSA, ResidualAnalysis). The pile starts unstrained
+  //! and the laws report the change from their locked-in force (ResistanceLaw::lockedInForce), which for a
+  //! linear pile in equilibrium with those forces is the blow from the rest state; the gauges read the change.
+  Eigen::VectorXd lockedIn_N;
   void validate() const;  //!< throws std::invalid_argument
 };
 
@@ -110,7 +115,8 @@ class ForwardModel {
 
   //! The pile-mesh soil model for n-element soil parameters (ElementMap::spread): each skin element's S0
   //! and d are spread over its mesh points (same quake); the toe element's resistance acts on the toe, and
-  //! the lowest skin element extends over the rest of the toe element.
+  //! the lowest skin element extends over the rest of the toe element. With ForwardModelParams::lockedIn_N
+  //! the laws are ExtendedSoilLaw holding those forces.
   [[nodiscard]] SoilModel soilModel(const SoilParameters& soil) const;
   //! The same mapping as parameters on the pile mesh (for static analysis and along-pile output).
   [[nodiscard]] SoilParameters pileMeshParameters(const SoilParameters& soil) const;

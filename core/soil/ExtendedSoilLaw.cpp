@@ -20,6 +20,10 @@ constexpr double kRestVelocity_mps = 1e-3;
 constexpr double kPastPeak = 0.90;
 }  // namespace
 
+void ExtendedSoilParams::lockIn(double force_N) {
+  initialForce_N = std::clamp(force_N, toe ? 0.0 : -ultimate_N, ultimate_N);
+}
+
 void ExtendedSoilParams::validate() const {
   ElastoPlasticParams{ultimate_N, quake_m, damping_Nspm, toe}.validate();
   require(std::isfinite(unloadingFactor) && unloadingFactor > 0.0 && unloadingFactor <= 1.0,

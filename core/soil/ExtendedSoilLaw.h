@@ -29,6 +29,9 @@ struct ExtendedSoilParams {
   //! residual_force: static force locked in at the start of the blow (toe >= 0, skin may be < 0). The law
   //! reports the change from it: the gauges are zeroed on the locked-in state.
   double initialForce_N = 0.0;
+  //! Sets initialForce_N to \p force_N within what the spring can hold, [-S0, S0] on the skin (C.4), [0, S0] at
+  //! the toe (C.5): the one rule for locking a residual force into a spring (residual_force, RSA).
+  void lockIn(double force_N);
   void validate() const;  //!< throws std::invalid_argument naming the parameter
 };
 
@@ -44,6 +47,7 @@ class ExtendedSoilLaw final : public ResistanceLaw {
   void commit(double u, double v, double t) override;
   [[nodiscard]] double dampingTangent(double u, double v) const override;
   [[nodiscard]] double ultimate() const override { return m_params.ultimate_N; }
+  [[nodiscard]] double lockedInForce() const override { return m_params.initialForce_N; }
   [[nodiscard]] std::string describe() const override;
   [[nodiscard]] const ExtendedSoilParams& params() const { return m_params; }
   //! True once the damping has dropped to r d (damping_drop).

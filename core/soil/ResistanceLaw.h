@@ -31,6 +31,10 @@ class ResistanceLaw {
   }
   //! Accept the step that ended at (u, v, t).
   virtual void commit(double u, double v, double t) = 0;
+  //! The static force the law reports as zero: the force locked in at the start of the blow (residual_force,
+  //! RSA), N. The pile starts unstrained and the law reports the change from it: with the locked-in forces in
+  //! equilibrium with the pile (a rest state), the pile is linear, so this is the blow from that state.
+  [[nodiscard]] virtual double lockedInForce() const { return 0.0; }
   //! Ultimate static resistance, N (for reporting and static analysis).
   [[nodiscard]] virtual double ultimate() const = 0;
   //! Short human-readable description.

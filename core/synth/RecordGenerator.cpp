@@ -5,10 +5,13 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "rsa/RestStateSolver.h"
 #include "soil/ElastoPlasticLaw.h"
+#include "soil/ExtendedSoilLaw.h"
 #include "synth/CharacteristicsPileRun.h"
 #include "synth/CushionSpring.h"
 
@@ -72,12 +75,56 @@ double lowestFrequency(const Eigen::VectorXd& mass, const Eigen::VectorXd& coupl
   return std::sqrt(kx / x.cwiseProduct(mass).dot(x));
 }
 
+//! The standard law, or in a blow sequence the same law holding a locked-in force (ExtendedSoilLaw with its
+//! defaults is the standard law; it reports the change from the locked-in force).
+std::unique_ptr<ResistanceLaw> lockedLaw(const ElastoPlasticParams& p, double locked_N, bool sequence) {
+  if (!sequence) return std::make_unique<ElastoPlasticLaw>(p);
+  ExtendedSoilParams e{p.ultimate_N, p.quake_m, p.damping_Nspm, p.toe};
+  e.lockIn(locked_N);
+  return std::make_unique<ExtendedSoilLaw>(e);
+}
+
+//! 1 / (integral of dx / EA) between depths \p a < \p b below the gauges: the static stiffness of the rod.
+double rodStiffness(const PileModel& pile, double a, double b) {
+  double flex = 0.0, top = 0.0;
+  for (const PileSegment& seg : pile.segments()) {
+    const double lo = std::max(a, top), hi = std::min(b, top + seg.length_m);
+    if (hi > lo) flex += (hi - lo) / (seg.modulus_Pa * seg.area_m2);
+    top += seg.length_m;
+  }
+  return 1.0 / flex;
+}
+
 }  // namespace
 
 RecordGenerator::RecordGenerator(SynthModel model) : m_model(std::move(model)) { m_model.validate(); }
 
-SynthResult RecordGenerator::generate() const {
-  const SynthModel& m = m_model;
+SynthResult RecordGenerator::generate() const { return generateBlow({}, 0.0, 0); }
+
+std::vector<SynthResult> RecordGenerator::generateSequence(int blows) const {
+  if (blows < 1 || blows > 100) throw std::invalid_argument("a blow sequence needs 1 to 100 blows");
+  if (m_model.precompression_N > 0.0)
+    throw std::invalid_argument("a blow sequence does not take a precompression (the head is not free at rest)");
+  if (!m_model.effects.empty() || !m_model.faults.empty())
+    throw std::invalid_argument("a blow sequence takes the soil and gauges without effects or faults");
+  std::vector<SynthResult> out;
+  std::vector<double> skin;
+  double toe = 0.0;
+  for (int b = 1; b <= blows; ++b) {
+    out.push_back(generateBlow(skin, toe, b));
+    skin = out.back().truth.residualSkinEnd_N;
+    toe = out.back().truth.residualToeEnd_N;
+  }
+  return out;
+}
+
+SynthResult RecordGenerator::generateBlow(const std::vector<double>& skinStart_N, double toeStart_N,
+                                          int sequenceBlow) const {
+  SynthModel m = m_model;
+  if (sequenceBlow > 0) {
+    m.seed += static_cast<std::uint64_t>(sequenceBlow - 1);
+    m.blow = std::to_string(sequenceBlow);
+  }
   const HammerParams& h = m.hammer;
 
   // Pile below the gauges after effects, and the generator's lumped chain with one element above the gauges.
@@ -103,12 +150,12 @@ SynthResult RecordGenerator::generate() const {
   std::vector<std::unique_ptr<ResistanceLaw>> skin(static_cast<std::size_t>(n));
   for (int k = 0; k < n; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    skin[kk] = std::make_unique<ElastoPlasticLaw>(
-        ElastoPlasticParams{dist.skinUltimate_N[kk], m.soil.skinQuake_m, dist.skinDamping_Nspm[kk], false});
+    skin[kk] = lockedLaw({dist.skinUltimate_N[kk], m.soil.skinQuake_m, dist.skinDamping_Nspm[kk], false},
+                         skinStart_N.empty() ? 0.0 : skinStart_N.at(kk), sequenceBlow > 0);
     for (const auto& e : m.effects) skin[kk] = e->decorate(k, false, std::move(skin[kk]));
   }
-  std::unique_ptr<ResistanceLaw> toe = std::make_unique<ElastoPlasticLaw>(
-      ElastoPlasticParams{m.soil.toeUltimate_N, m.soil.toeQuake_m, m.soil.toeDamping_Nspm, true});
+  std::unique_ptr<ResistanceLaw> toe =
+      lockedLaw({m.soil.toeUltimate_N, m.soil.toeQuake_m, m.soil.toeDamping_Nspm, true}, toeStart_N, sequenceBlow > 0);
   for (const auto& e : m.effects) toe = e->decorate(n - 1, true, std::move(toe));
 
   // Time step: 0.25 of the element transit time, and small against hammer, soil and damper time scales.
@@ -321,6 +368,38 @@ SynthResult RecordGenerator::generate() const {
   // Truth.
   SynthResult res;
   SynthTruth& t = res.truth;
+  if (sequenceBlow > 0) {
+    // The rest state on the generator's own pile: the characteristics pile's soil acts at the element
+    // centres and the toe at L (springs of the rod between them); the lumped chain's at its nodes.
+    std::vector<RestSpring> springs;
+    Eigen::VectorXd k;
+    if (m.pileModel == PileModelKind::Characteristics) {
+      k.resize(n);
+      std::vector<double> x;
+      for (int e = 0; e < n; ++e) x.push_back(0.5 * ((e == 0 ? 0.0 : dist.bottom_m[static_cast<std::size_t>(e - 1)]) +
+                                                     dist.bottom_m[static_cast<std::size_t>(e)]));
+      x.push_back(L);
+      for (int e = 0; e < n; ++e)
+        k(e) = rodStiffness(pile, x[static_cast<std::size_t>(e)], x[static_cast<std::size_t>(e) + 1]);
+      for (int e = 0; e < n; ++e) springs.push_back({e, skin[static_cast<std::size_t>(e)].get()});
+      springs.push_back({n, toe.get()});
+    } else {
+      k = chain.stiffness;
+      for (int e = 0; e < n; ++e) springs.push_back({e + 1, skin[static_cast<std::size_t>(e)].get()});
+      springs.push_back({n, toe.get()});
+    }
+    const RestState rest = RestStateSolver(k).solve(springs, Eigen::VectorXd(), static_cast<double>(kEnd) * dt);
+    if (!rest.converged()) throw std::runtime_error("blow " + std::to_string(sequenceBlow) + ": " + rest.message);
+    t.sequenceBlow = sequenceBlow;
+    t.restMessage = rest.message;
+    for (int e = 0; e < n; ++e) {
+      const auto ee = static_cast<std::size_t>(e);
+      t.residualSkinStart_N.push_back(skin[ee]->lockedInForce());
+      t.residualSkinEnd_N.push_back(skin[ee]->lockedInForce() + rest.springForce_N(e));
+    }
+    t.residualToeStart_N = toe->lockedInForce();
+    t.residualToeEnd_N = toe->lockedInForce() + rest.springForce_N(n);
+  }
   t.generator = kGenerator;
   t.seed = m.seed;
   t.model = m.source.is_null() ? m.toJson() : m.source;

@@ -34,6 +34,8 @@
 //!   sample by sample, through a Box-Muller transform written here (std::normal_distribution differs
 //!   between standard libraries).
 
+#include <vector>
+
 #include "synth/SynthModel.h"
 #include "synth/SynthResult.h"
 
@@ -49,8 +51,18 @@ class RecordGenerator {
   [[nodiscard]] const SynthModel& model() const { return m_model; }
   //! Runs the simulation and adds the gauge imperfections.
   [[nodiscard]] SynthResult generate() const;
+  //! \p blows blows on one pile (RSA): each starts from the rest state of the blow before (RestStateSolver on
+  //! the generator's pile with every law's committed state; the residual forces are locked into the springs,
+  //! the pile starts unstrained, the gauges read the change, as when they are zeroed before each blow).
+  //! Blow b (1-based) has seed + b - 1 and blow name "b"; its truth holds the residual forces. Throws
+  //! std::invalid_argument for blows < 1, a precompression (the head is not free at rest), or effects.
+  [[nodiscard]] std::vector<SynthResult> generateSequence(int blows) const;
 
  private:
+  //! One blow from the locked-in forces \p skinStart_N (per element; empty: none) and \p toeStart_N; fills the
+  //! residual part of the truth (the rest state after the blow) when \p sequenceBlow > 0.
+  [[nodiscard]] SynthResult generateBlow(const std::vector<double>& skinStart_N, double toeStart_N,
+                                         int sequenceBlow) const;
   SynthModel m_model;
 };
 

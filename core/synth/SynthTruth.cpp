@@ -57,6 +57,12 @@ nlohmann::json SynthTruth::toJson() const {
   j["elements"] = elements;
   j["effects"] = effects;
   if (!faults.empty()) j["faults"] = faults;
+  if (sequenceBlow > 0) {
+    j["residual"] = {{"blow", sequenceBlow},
+                     {"start", {{"skin_N", residualSkinStart_N}, {"toe_N", residualToeStart_N}}},
+                     {"end", {{"skin_N", residualSkinEnd_N}, {"toe_N", residualToeEnd_N}}},
+                     {"rest_state", restMessage}};
+  }
   return j;
 }
 

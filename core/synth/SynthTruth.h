@@ -49,6 +49,14 @@ struct SynthTruth {
   //! Measurement faults with their drawn magnitudes and the check that must flag each (written only when present).
   nlohmann::json faults = nlohmann::json::array();
   units::System units = units::System::SI;  //!< units of the record file
+  //! Blow sequences (RecordGenerator::generateSequence): the blow's number (1 = the first; 0 = a single blow,
+  //! no residual keys written) and the residual forces (RSA), positive upwards on the pile: the skin holds the
+  //! pile down (< 0) against the toe (> 0). At the start of the blow (the rest state of the blow before) and at
+  //! rest after it, per generator element (skin) and at the toe.
+  int sequenceBlow = 0;
+  std::vector<double> residualSkinStart_N, residualSkinEnd_N;
+  double residualToeStart_N = 0.0, residualToeEnd_N = 0.0;
+  std::string restMessage;  //!< how the rest state after the blow was found (RestStateSolver)
 
   [[nodiscard]] double capacity_N() const { return totalUltimate_N; }
   //! R_o - S_p: the shear resistance a dynamic analysis of the record minus S_p sees (App. A3, B).
