@@ -2,7 +2,7 @@
 // [--load-test FILE] [--zero-line none|velocity_zero_at_end|final_set] [--set-mm S | --set-in S]
 // [--strain-zero-after-blow] [--force-calibration F1,F2] [--motion-calibration A1,A2]
 // [--lumped-masses M] [--embedment-m E | --embedment-ft E]
-//                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects]
+//                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects] [--rsa]
 
 #include <cmath>
 #include <cstdio>
@@ -101,6 +101,7 @@ void registerMatch(CLI::App& app) {
   auto loadTest = std::make_shared<std::string>();
   auto effects = std::make_shared<std::vector<std::string>>();
   auto fitEffects = std::make_shared<bool>(false);
+  auto rsa = std::make_shared<bool>(false);
   auto pileModel = std::make_shared<std::string>("characteristics");
   auto conditioning = std::make_shared<ConditioningOptions>();
   auto pileOptions = std::make_shared<PileModelOptions>();
@@ -116,6 +117,9 @@ void registerMatch(CLI::App& app) {
   cmd->add_option("--effect", *effects,
                   "add a model effect by hand, e.g. toe_gap:g=0.002 (SI values; repeatable; method auto)");
   cmd->add_flag("--fit-effects", *fitEffects, "fit the --effect parameters with the soil (else they are held)");
+  cmd->add_flag("--rsa", *rsa,
+                "residual stress analysis: the blow starts from the residual state of the soil model (the blow "
+                "repeated until the residual forces change by < 0.5 % of R_o, at most 10 blows); method auto");
   conditioning->addTo(cmd);
   cmd->callback([=] {
     const Record rec = RecordReader().readFile(*record);
@@ -141,6 +145,10 @@ void registerMatch(CLI::App& app) {
     if (req.embedment_m && !req.effects.empty())
       throw InputError("--embedment-m/-ft does not combine with --effect yet");
     req.fitEffects = *fitEffects && !req.effects.empty();  // --fit-effects alone fits nothing
+    req.rsa = *rsa;
+    if (req.rsa && req.method != MatchMethod::Auto) throw InputError("--rsa needs --method auto");
+    if (req.rsa && req.effects.has(EffectKind::ResidualForce))
+      throw InputError("--rsa finds the residual forces itself: it does not combine with --effect residual_force");
     try {
       for (const ModelEffect& e : req.effects.effects()) e.validate(blow.pile.length());
     } catch (const std::invalid_argument& ex) {
@@ -150,6 +158,17 @@ void registerMatch(CLI::App& app) {
     if (!rep.effects.empty()) rep.statusMessage = std::string("auto with ") + rep.effects.describe();
     const MatchDataQuality dq = MatchDataQuality::assess(rec, blow, rep.solution, req.elements, {}, screenOptions);
     printSummary(*record, rep, dq);
+    if (rep.rsa) {
+      const RsaReport& a = *rep.rsa;
+      std::printf("  RSA: %s
+", a.message.c_str());
+      std::printf("  RSA residual forces: toe %.1f kN (rho = %.2f of the toe), skin %.1f kN; per element (kN):",
+                  a.state.toeForce_N / 1e3, a.rhoEquivalent, a.state.skinForce_N / 1e3);
+      for (Eigen::Index e = 0; e < a.state.elementForce_N.size(); ++e) std::printf(" %.1f", a.state.elementForce_N(e) / 1e3);
+      std::printf("\n  without RSA: R_o %.1f kN, toe %.1f kN, shaft %.1f kN; with RSA: R_o %.1f kN, toe %.1f kN, shaft %.1f kN\n",
+                  a.capacityWithout_N / 1e3, a.toeWithout_N / 1e3, a.shaftWithout_N / 1e3, a.capacityWith_N / 1e3,
+                  a.toeWith_N / 1e3, a.shaftWith_N / 1e3);
+    }
     if (hasDriftCorrections(screenOptions.conditioning))
       std::printf("  conditioning: %s\n", describeDriftCorrections(screenOptions.conditioning, blow).c_str());
     std::optional<CorrelationResult> corr;

@@ -161,7 +161,10 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
   plain.rsa = false;
   plain.lockedIn_N.resize(0);
   const int stages = request.rsaMatches + 1;
-  const auto stage = [&](int k) { return progress ? progress->within(double(k) / stages, double(k + 1) / stages) : Progress{}; };
+  const auto stage = [&](int k) {
+    return progress ? progress->within(static_cast<double>(k) / stages, static_cast<double>(k + 1) / stages)
+                    : Progress{};
+  };
   Progress p0 = stage(0);
   MatchReport rep = matchBlow(blow, plain, progress ? &p0 : nullptr);
   RsaReport rsa;
@@ -188,6 +191,10 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
     held.start = rep.solution.soil;
     held.lockedIn_N = state.meshForce_N;
     if (request.fitEffects) held.effects = rep.effects;  // go on from the fitted values
+    // From the last solution: no seeded restarts; no capacity profiles (they are made for the model without
+    // locked-in forces), so the RSA solution has no ranges.
+    held.optimizer.restarts = 0;
+    held.optimizer.computeRanges = false;
     Progress pk = stage(k);
     rep = matchBlow(blow, held, progress ? &pk : nullptr);
     rsa.matches = k;
@@ -202,9 +209,9 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
     if (rsa.changeBetweenMatches_N <= state.tolerance_N) {
       rsa.converged = true;
       msg << "RSA converged: " << k << " matches from the residual state; the residual forces of the final soil "
-          << "differ from those the match started from by at most " << rsa.changeBetweenMatches_N << " N <= "
-          << request.rsaOptions.tolerance * 100.0 << " % of R_o = " << state.tolerance_N << " N (" << state.blows
-          << " blows for the last state)";
+          << "differ from those the match started from by at most " << rsa.changeBetweenMatches_N
+          << " N <= " << request.rsaOptions.tolerance * 100.0 << " % of R_o = " << state.tolerance_N << " N ("
+          << state.blows << " blows for the last state)";
       break;
     }
   }

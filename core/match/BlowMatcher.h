@@ -12,8 +12,8 @@
 #include "match/Optimizer.h"
 #include "match/Solution.h"
 #include "match/ThesisRoutine.h"
-#include "rsa/ResidualAnalysis.h"
 #include "record/BlowSignals.h"
+#include "rsa/ResidualAnalysis.h"
 #include "simplified/SimplifiedMethods.h"
 #include "solver/PileSolver.h"
 #include "statics/StaticCurve.h"
@@ -105,8 +105,8 @@ struct MatchReport {
   int iterations = 0;
   double runtime_s = 0.0;
   MatchStatus status = MatchStatus::ThesisFinished;  //!< the criterion that stopped the matcher
-  std::string statusMessage;  //!< how the matcher stopped, in words, with the numbers that decided it
-  bool cancelled = false;     //!< status == Cancelled
+  std::string statusMessage;     //!< how the matcher stopped, in words, with the numbers that decided it
+  bool cancelled = false;        //!< status == Cancelled
   std::optional<RsaReport> rsa;  //!< with MatchRequest::rsa
 };
 

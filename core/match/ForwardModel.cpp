@@ -93,7 +93,8 @@ ForwardModel::ForwardModel(const BlowSignals& blow, ForwardModelParams params)
     m_forceOnlySolver = std::make_shared<CharacteristicsSolver>(mesh, solverParams(params, duration, false));
     m_map = ElementMap::byDepth(params.elements, m_pile, params.soilTop_m);
   }
-  if (m_params.lockedIn_N.size() != 0 && (m_params.lockedIn_N.size() != m_pile.size() || !m_params.lockedIn_N.allFinite()))
+  if (m_params.lockedIn_N.size() != 0 &&
+      (m_params.lockedIn_N.size() != m_pile.size() || !m_params.lockedIn_N.allFinite()))
     throw std::invalid_argument("locked-in forces: " + std::to_string(m_params.lockedIn_N.size()) +
                                 " finite values needed one per mesh point (" + std::to_string(m_pile.size()) + ")");
   m_start = -analysisLead(blow, params);
@@ -129,7 +130,8 @@ SoilParameters ForwardModel::pileMeshParameters(const SoilParameters& soil) cons
 }
 
 SoilModel ForwardModel::soilModel(const SoilParameters& soil) const {
-  if (m_params.lockedIn_N.size() != 0) return ModelEffects{}.soilModel(pileMeshParameters(soil), m_pile, m_params.lockedIn_N);
+  if (m_params.lockedIn_N.size() != 0)
+    return ModelEffects{}.soilModel(pileMeshParameters(soil), m_pile, m_params.lockedIn_N);
   return SoilModel::fromParameters(pileMeshParameters(soil), true);
 }
 

@@ -79,20 +79,21 @@ nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) 
     const RsaReport& a = *r.rsa;
     std::vector<double> perElement(a.state.elementForce_N.data(),
                                    a.state.elementForce_N.data() + a.state.elementForce_N.size());
-    j["rsa"] = {{"converged", a.converged},
-                {"message", a.message},
-                {"matches", a.matches},
-                {"iterations", a.state.blows},
-                {"state_converged", a.state.converged()},
-                {"state_message", a.state.message},
-                {"tolerance_N", a.state.tolerance_N},
-                {"change_between_matches_N", a.changeBetweenMatches_N},
-                {"residual_element_N", perElement},
-                {"residual_toe_N", a.state.toeForce_N},
-                {"residual_skin_N", a.state.skinForce_N},
-                {"rho_equivalent", a.rhoEquivalent},
-                {"without", {{"capacity_N", a.capacityWithout_N}, {"toe_N", a.toeWithout_N}, {"shaft_N", a.shaftWithout_N}}},
-                {"with", {{"capacity_N", a.capacityWith_N}, {"toe_N", a.toeWith_N}, {"shaft_N", a.shaftWith_N}}}};
+    j["rsa"] = {
+        {"converged", a.converged},
+        {"message", a.message},
+        {"matches", a.matches},
+        {"iterations", a.state.blows},
+        {"state_converged", a.state.converged()},
+        {"state_message", a.state.message},
+        {"tolerance_N", a.state.tolerance_N},
+        {"change_between_matches_N", a.changeBetweenMatches_N},
+        {"residual_element_N", perElement},
+        {"residual_toe_N", a.state.toeForce_N},
+        {"residual_skin_N", a.state.skinForce_N},
+        {"rho_equivalent", a.rhoEquivalent},
+        {"without", {{"capacity_N", a.capacityWithout_N}, {"toe_N", a.toeWithout_N}, {"shaft_N", a.shaftWithout_N}}},
+        {"with", {{"capacity_N", a.capacityWith_N}, {"toe_N", a.toeWith_N}, {"shaft_N", a.shaftWith_N}}}};
   }
   j["iterations"] = r.iterations;
   j["runtime_s"] = r.runtime_s;

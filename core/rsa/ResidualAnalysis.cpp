@@ -62,7 +62,8 @@ RsaResult residualState(const ForwardModel& model, const SoilParameters& soil, c
   RsaResult res;
   res.capacity_N = soil.totalUltimate();
   res.tolerance_N = options.tolerance * res.capacity_N;
-  Eigen::VectorXd locked = start.size() == points ? start : Eigen::VectorXd::Zero(points);
+  Eigen::VectorXd locked = Eigen::VectorXd::Zero(points);
+  if (start.size() == points) locked = start;
   std::ostringstream msg;
   res.termination = RsaTermination::BlowLimit;
   for (int b = 1; b <= options.maxBlows; ++b) {

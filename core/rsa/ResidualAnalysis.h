@@ -27,10 +27,10 @@ struct RsaOptions {
 };
 
 enum class RsaTermination {
-  Converged,        //!< the residual forces changed by less than the tolerance
-  BlowLimit,        //!< maxBlows blows without meeting it
-  NoRestState,      //!< the pile found no static equilibrium after a blow (RestStateTermination)
-  AnalysisFailed,   //!< the dynamic analysis failed (SolverStatus)
+  Converged,       //!< the residual forces changed by less than the tolerance
+  BlowLimit,       //!< maxBlows blows without meeting it
+  NoRestState,     //!< the pile found no static equilibrium after a blow (RestStateTermination)
+  AnalysisFailed,  //!< the dynamic analysis failed (SolverStatus)
   Cancelled,
 };
 const char* toString(RsaTermination t);
@@ -40,8 +40,8 @@ const char* toString(RsaTermination t);
 //! to zero at rest (no head force).
 struct RsaResult {
   RsaTermination termination = RsaTermination::BlowLimit;
-  std::string message;  //!< the criterion and the numbers
-  int blows = 0;        //!< blows analysed
+  std::string message;              //!< the criterion and the numbers
+  int blows = 0;                    //!< blows analysed
   std::vector<double> maxChange_N;  //!< largest change of a mesh point's residual force, per blow
   Eigen::VectorXd meshForce_N;      //!< residual soil force per mesh point (the locked-in forces of the next blow)
   Eigen::VectorXd pileForce_N;      //!< residual pile force between mesh points, compression positive

@@ -42,7 +42,8 @@ RestState RestStateSolver::solve(const std::vector<RestSpring>& springs, const E
   const double tol = m_options.relativeTolerance * std::max(scale, 1.0);
 
   RestState rs;
-  Eigen::VectorXd u = start.size() == n ? Eigen::VectorXd(start) : Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
+  if (start.size() == n) u = start;
   Eigen::VectorXd soil(n), tangent(n), r(n);
   // Out-of-balance node forces (internal + soil; the head is free) and, with \p withTangent, the soil tangents.
   const auto residual = [&](const Eigen::VectorXd& x, bool withTangent) {
@@ -76,8 +77,7 @@ RestState RestStateSolver::solve(const std::vector<RestSpring>& springs, const E
     // matrix invertible where every spring yields (the step then moves the pile as a body).
     const double reg = 1e-12 * kMax;
     Eigen::VectorXd diag(n), c(n), d(n), du(n);
-    for (int i = 0; i < n; ++i)
-      diag(i) = (i > 0 ? m_k(i - 1) : 0.0) + (i + 1 < n ? m_k(i) : 0.0) + tangent(i) + reg;
+    for (int i = 0; i < n; ++i) diag(i) = (i > 0 ? m_k(i - 1) : 0.0) + (i + 1 < n ? m_k(i) : 0.0) + tangent(i) + reg;
     c(0) = n > 1 ? -m_k(0) / diag(0) : 0.0;
     d(0) = -r(0) / diag(0);
     for (int i = 1; i < n; ++i) {
@@ -130,8 +130,8 @@ RestState RestStateSolver::solve(const std::vector<RestSpring>& springs, const E
   } else if (holding <= 0.0 || stalled) {
     rs.termination = RestStateTermination::NoEquilibrium;
     msg << "no rest state: after " << it << " Newton steps a node force of " << norm << " N is left (tolerance " << tol
-        << " N) and " << (holding <= 0.0 ? "no soil spring holds the pile (all yield or have lifted off)"
-                                         : "no step reduces it");
+        << " N) and "
+        << (holding <= 0.0 ? "no soil spring holds the pile (all yield or have lifted off)" : "no step reduces it");
   } else {
     rs.termination = RestStateTermination::IterationLimit;
     msg << "rest state not converged in " << it << " Newton steps: largest node force " << norm << " N (tolerance "

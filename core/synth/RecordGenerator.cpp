@@ -79,7 +79,11 @@ double lowestFrequency(const Eigen::VectorXd& mass, const Eigen::VectorXd& coupl
 //! defaults is the standard law; it reports the change from the locked-in force).
 std::unique_ptr<ResistanceLaw> lockedLaw(const ElastoPlasticParams& p, double locked_N, bool sequence) {
   if (!sequence) return std::make_unique<ElastoPlasticLaw>(p);
-  ExtendedSoilParams e{p.ultimate_N, p.quake_m, p.damping_Nspm, p.toe};
+  ExtendedSoilParams e;
+  e.ultimate_N = p.ultimate_N;
+  e.quake_m = p.quake_m;
+  e.damping_Nspm = p.damping_Nspm;
+  e.toe = p.toe;
   e.lockIn(locked_N);
   return std::make_unique<ExtendedSoilLaw>(e);
 }
@@ -376,8 +380,9 @@ SynthResult RecordGenerator::generateBlow(const std::vector<double>& skinStart_N
     if (m.pileModel == PileModelKind::Characteristics) {
       k.resize(n);
       std::vector<double> x;
-      for (int e = 0; e < n; ++e) x.push_back(0.5 * ((e == 0 ? 0.0 : dist.bottom_m[static_cast<std::size_t>(e - 1)]) +
-                                                     dist.bottom_m[static_cast<std::size_t>(e)]));
+      for (int e = 0; e < n; ++e)
+        x.push_back(0.5 * ((e == 0 ? 0.0 : dist.bottom_m[static_cast<std::size_t>(e - 1)]) +
+                           dist.bottom_m[static_cast<std::size_t>(e)]));
       x.push_back(L);
       for (int e = 0; e < n; ++e)
         k(e) = rodStiffness(pile, x[static_cast<std::size_t>(e)], x[static_cast<std::size_t>(e) + 1]);

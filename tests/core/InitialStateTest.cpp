@@ -31,8 +31,11 @@ SoilModel soilOn(int points, const Eigen::VectorXd& locked) {
   SoilModel soil(points);
   for (int i = 0; i < points; ++i) {
     const bool toe = i == points - 1;
-    ExtendedSoilParams p{toe ? 3.0e5 : 4.0e5 / (points - 1), toe ? 6.0e-3 : 2.5e-3,
-                         toe ? 2.0e5 : 6.0e5 / (points - 1), toe};
+    ExtendedSoilParams p;
+    p.ultimate_N = toe ? 3.0e5 : 4.0e5 / (points - 1);
+    p.quake_m = toe ? 6.0e-3 : 2.5e-3;
+    p.damping_Nspm = toe ? 2.0e5 : 6.0e5 / (points - 1);
+    p.toe = toe;
     if (locked.size() != 0) p.lockIn(locked(i));
     soil.set(i, std::make_unique<ExtendedSoilLaw>(p));
   }
@@ -70,7 +73,7 @@ void checkSecondBlow(const PileSolver& solver, const LumpedPile& chain, int poin
     EXPECT_NEAR(whole.staticSoil(i, jRest), residual(i), 1e-3 * residual(points - 1)) << "point " << i;
 
   const Eigen::VectorXd t2 = t.head(static_cast<int>(kAfter_s / ts));
-  const Eigen::VectorXd second = t2.unaryExpr(&pulse);
+  const Eigen::VectorXd second = t2.unaryExpr([](double x) { return pulse(x); });
   const SolverResult next = solver.run(t2, second, soilOn(points, residual));
   ASSERT_TRUE(next.ok()) << next.message;
   double diff = 0.0, peak = 0.0;

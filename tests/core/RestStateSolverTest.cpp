@@ -65,14 +65,21 @@ TEST(RestStateSolver, SkinSlippingUpwardsLimitsTheToeForceToTheSkinCapacity) {
   EXPECT_NEAR(rs.pileForce_N(0), 2.0e5, 1e-3);
 }
 
+ExtendedSoilParams params(double s0, double q, bool toe, double unloadingFactor) {
+  ExtendedSoilParams p;
+  p.ultimate_N = s0;
+  p.quake_m = q;
+  p.toe = toe;
+  p.unloadingFactor = unloadingFactor;
+  return p;
+}
+
 TEST(RestStateSolver, UsesTheUnloadingBranchOfTheLaw) {
   // unloading_quake C on the skin: it unloads with stiffness S0/(C q), so its zero-force position after the
   // blow is uMax - C q instead of uMax - q, and the residual forces differ from the standard law's.
   const double k = 1.0e9, uMax = 0.02, skinQ = 2.5e-3, toeQ = 5.0e-3;
   const auto restToe = [&](double c) {
-    ExtendedSoilParams sp{2.0e6, skinQ, 0.0, false};
-    sp.unloadingFactor = c;
-    ExtendedSoilLaw skin(sp), toe(ExtendedSoilParams{1.0e6, toeQ, 0.0, true});
+    ExtendedSoilLaw skin(params(2.0e6, skinQ, false, c)), toe(params(1.0e6, toeQ, true, 1.0));
     for (double u = 0.0; u <= uMax + 1e-12; u += 1e-4) {  // load past the quakes
       skin.commit(u, 0.1, u);
       toe.commit(u, 0.1, u);

@@ -1,0 +1,43 @@
+// RSA converges on every bundled record (data/*.csv), or says why not: the residual state of the soil the
+// thesis routine finds for each record, on the matcher's default forward model (characteristics, N = 10).
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+
+#include "TestHelpers.h"
+#include "match/ForwardModel.h"
+#include "match/ThesisRoutine.h"
+#include "record/Conditioning.h"
+#include "record/RecordReader.h"
+#include "rsa/ResidualAnalysis.h"
+
+namespace dm {
+namespace {
+
+TEST(RsaBundledRecords, ResidualStateConvergesOrSaysWhy) {
+  int records = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(sourcePath("data"))) {
+    if (entry.path().extension() != ".csv") continue;
+    ++records;
+    const BlowSignals blow = condition(RecordReader().readFile(entry.path().string()));
+    ForwardModelParams lumped;
+    lumped.pileModel = PileModelKind::Lumped;
+    const SoilParameters soil = ThesisRoutine(ForwardModel(blow, lumped), {}).run().solution.soil;
+    const RsaResult r = residualState(ForwardModel(blow), soil, ModelEffects{});
+    std::printf("%-28s R_o %6.0f kN: %-10s blows %2d, residual toe %6.1f kN, skin %6.1f kN; %s\n",
+                entry.path().filename().string().c_str(), r.capacity_N / 1e3, toString(r.termination), r.blows,
+                r.toeForce_N / 1e3, r.skinForce_N / 1e3, r.message.c_str());
+    EXPECT_FALSE(r.message.empty());
+    EXPECT_TRUE(r.converged()) << entry.path() << ": " << r.message;
+    // At rest the head carries no force: the skin holds what the toe pushes.
+    EXPECT_NEAR(r.toeForce_N + r.skinForce_N, 0.0, 1e-6 * r.capacity_N) << entry.path();
+    EXPECT_GE(r.toeForce_N, 0.0);  // the toe carries no tension (C.5)
+  }
+  EXPECT_GE(records, 5);
+}
+
+}  // namespace
+}  // namespace dm

@@ -1,0 +1,123 @@
+// When residual stress analysis (RSA) matters: issue #18, section 1. Two piles are each driven by five blows
+// in a generated sequence (RecordGenerator::generateSequence: every blow starts from the rest state of the
+// blow before; the truth holds the residual forces). Blow 5 is matched with and without --rsa.
+// NO INVERSE CRIME: the sequence is generated with the generator's characteristics pile at 100 soil elements
+// (its own hammer, cushion and cell grid, the rest state on its own rod); it is matched with the matcher's
+// default, the characteristics model with N = 10 soil elements on its own mesh (96 cells over L/c).
+// - a long, flexible friction pile (40 m steel pipe, 80 % shaft): the skin locks a large toe force in, and a
+//   match that starts from zero must explain the early toe response with a larger toe (the bias);
+// - a short end-bearing pile (12 m concrete, 20 % shaft): little skin to hold a residual toe force.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "match/BlowMatcher.h"
+#include "record/Conditioning.h"
+#include "synth/RecordGenerator.h"
+#include "synth/SynthModel.h"
+
+namespace dm {
+namespace {
+
+nlohmann::json sequenceModel(const std::string& name, nlohmann::json segment, double shaft_kN, double toe_kN,
+                             double toeQuake_mm, double ramMass_kg, double drop_m) {
+  return {{"name", name},
+          {"blow", "1"},
+          {"seed", 1801},
+          {"units", "si"},
+          {"pile_model", "characteristics"},
+          {"pile", {{"segments", {segment}}, {"elements", 100}}},
+          {"hammer",
+           {{"name", "drop hammer"},
+            {"ram_mass_kg", ramMass_kg},
+            {"drop_height_m", drop_m},
+            {"cushion", {{"stiffness_Npm", 1.5e9}, {"restitution", 0.8}}},
+            {"helmet_mass_kg", 800.0}}},
+          {"soil",
+           {{"shaft", {{"ultimate_kN", shaft_kN}, {"shape", "uniform"}, {"quake_mm", 2.5}, {"damping_Z", 0.3}}},
+            {"toe", {{"ultimate_kN", toe_kN}, {"quake_mm", toeQuake_mm}, {"damping_Z", 0.3}}}}},
+          {"record", {{"sampling_Hz", 20000}, {"pre_impact_ms", 5.0}, {"duration_Lc", 10.0}}},
+          {"effects", nlohmann::json::array()}};
+}
+
+struct Row {
+  std::string pile;
+  double truthToe = 0.0, truthShaft = 0.0, truthResidualToe = 0.0;
+  double toeWithout = 0.0, shaftWithout = 0.0, toeWith = 0.0, shaftWith = 0.0, residualToe = 0.0;
+  bool converged = false;
+  std::string message;
+};
+
+double err(double v, double truth) { return (v - truth) / truth; }
+
+Row study(const std::string& name, const nlohmann::json& model) {
+  const std::vector<SynthResult> blows = RecordGenerator(SynthModel::fromJson(model)).generateSequence(5);
+  const SynthResult& b5 = blows.back();
+  EXPECT_EQ(b5.truth.sequenceBlow, 5);
+  MatchRequest req;  // the matcher's defaults: characteristics, N = 10
+  req.rsa = true;
+  const MatchReport rep = matchBlow(condition(b5.record), req);
+  EXPECT_TRUE(rep.rsa.has_value());
+  Row r;
+  r.pile = name;
+  r.truthToe = b5.truth.toeUltimate_N;
+  r.truthShaft = b5.truth.shaftUltimate_N;
+  r.truthResidualToe = b5.truth.residualToeStart_N;
+  if (!rep.rsa) return r;
+  r.toeWithout = rep.rsa->toeWithout_N;
+  r.shaftWithout = rep.rsa->shaftWithout_N;
+  r.toeWith = rep.rsa->toeWith_N;
+  r.shaftWith = rep.rsa->shaftWith_N;
+  r.residualToe = rep.rsa->state.toeForce_N;
+  r.converged = rep.rsa->converged;
+  r.message = rep.rsa->message;
+  return r;
+}
+
+void print(const Row& r) {
+  std::printf(
+      "%-26s %7.0f %7.0f %7.0f | %7.0f (%+5.1f%%) %7.0f (%+5.1f%%) | %7.0f (%+5.1f%%) %7.0f (%+5.1f%%) %7.0f "
+      "(%+5.1f%%)\n",
+      r.pile.c_str(), r.truthToe / 1e3, r.truthShaft / 1e3, r.truthResidualToe / 1e3, r.toeWithout / 1e3,
+      100 * err(r.toeWithout, r.truthToe), r.shaftWithout / 1e3, 100 * err(r.shaftWithout, r.truthShaft),
+      r.toeWith / 1e3, 100 * err(r.toeWith, r.truthToe), r.shaftWith / 1e3, 100 * err(r.shaftWith, r.truthShaft),
+      r.residualToe / 1e3, 100 * err(r.residualToe, r.truthResidualToe));
+  std::printf("  %s\n", r.message.c_str());
+}
+
+TEST(RsaStudy, Blow5OfASequenceWithAndWithoutRsa) {
+  const nlohmann::json steel = {
+      {"length_m", 40.0}, {"area_cm2", 150.0}, {"modulus_GPa", 210.0}, {"density_kgpm3", 7850.0}};
+  const nlohmann::json concrete = {
+      {"length_m", 12.0}, {"area_m2", 0.1225}, {"modulus_GPa", 35.0}, {"density_kgpm3", 2450.0}};
+  const Row friction =
+      study("friction 40 m steel, 80 %", sequenceModel("RSA friction", steel, 1600.0, 400.0, 5.0, 4000.0, 1.0));
+  const Row bearing =
+      study("end-bearing 12 m concrete", sequenceModel("RSA end bearing", concrete, 250.0, 1000.0, 5.0, 5000.0, 0.6));
+  std::printf(
+      "RSA study: blow 5 of a 5-blow sequence; generated: characteristics pile, 100 soil elements; matched: "
+      "characteristics, N = 10 (kN; errors against the truth)\n");
+  std::printf("%-26s %7s %7s %7s | %16s %16s | %16s %16s %16s\n", "pile", "toe", "shaft", "res.toe", "toe no RSA",
+              "shaft no RSA", "toe RSA", "shaft RSA", "res.toe RSA");
+  print(friction);
+  print(bearing);
+  // The friction pile: RSA recovers toe and shaft within 10 % and the residual toe force within 20 %.
+  EXPECT_TRUE(friction.converged) << friction.message;
+  EXPECT_LT(std::fabs(err(friction.toeWith, friction.truthToe)), 0.10);
+  EXPECT_LT(std::fabs(err(friction.shaftWith, friction.truthShaft)), 0.10);
+  EXPECT_LT(std::fabs(err(friction.residualToe, friction.truthResidualToe)), 0.20);
+  // ... and without RSA the same blow shows the bias RSA removes: a larger toe error.
+  EXPECT_GT(std::fabs(err(friction.toeWithout, friction.truthToe)),
+            std::fabs(err(friction.toeWith, friction.truthToe)));
+  // The end-bearing pile: RSA converges, and the residual toe force is a small part of its toe.
+  EXPECT_TRUE(bearing.converged) << bearing.message;
+  EXPECT_LT(bearing.truthResidualToe / bearing.truthToe, friction.truthResidualToe / friction.truthToe);
+}
+
+}  // namespace
+}  // namespace dm
