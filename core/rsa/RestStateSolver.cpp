@@ -70,14 +70,15 @@ RestState RestStateSolver::solve(const std::vector<RestSpring>& springs, const E
   r = residual(u, true);
   double norm = r.cwiseAbs().maxCoeff();
   const double kMax = m_k.maxCoeff();
-  int it = 0;
-  bool stalled = false;
-  for (; it < m_options.maxIterations && norm > tol; ++it) {
-    // Newton step: (K + diag(tangent)) du = -r by the Thomas algorithm; a tiny regularization keeps the
-    // matrix invertible where every spring yields (the step then moves the pile as a body).
+  Eigen::VectorXd safe = Eigen::VectorXd::Zero(n);  // the laws' unloading stiffnesses, for the fallback step
+  for (const RestSpring& s : springs) safe(s.node) += s.law->unloadingStiffness();
+  // Thomas algorithm for (K + diag(soil)) du = -r; a tiny regularization keeps it invertible where no
+  // spring holds (the step then moves the pile as a body).
+  const auto step = [&](const Eigen::VectorXd& soilTangent) {
     const double reg = 1e-12 * kMax;
     Eigen::VectorXd diag(n), c(n), d(n), du(n);
-    for (int i = 0; i < n; ++i) diag(i) = (i > 0 ? m_k(i - 1) : 0.0) + (i + 1 < n ? m_k(i) : 0.0) + tangent(i) + reg;
+    for (int i = 0; i < n; ++i)
+      diag(i) = (i > 0 ? m_k(i - 1) : 0.0) + (i + 1 < n ? m_k(i) : 0.0) + soilTangent(i) + reg;
     c(0) = n > 1 ? -m_k(0) / diag(0) : 0.0;
     d(0) = -r(0) / diag(0);
     for (int i = 1; i < n; ++i) {
@@ -87,24 +88,27 @@ RestState RestStateSolver::solve(const std::vector<RestSpring>& springs, const E
     }
     du(n - 1) = d(n - 1);
     for (int i = n - 2; i >= 0; --i) du(i) = d(i) - c(i) * du(i + 1);
-    // Halve the step until the out-of-balance force decreases (the piecewise-linear laws change branch).
-    double step = 1.0;
-    bool accepted = false;
-    for (int h = 0; h < 40; ++h, step *= 0.5) {
-      const Eigen::VectorXd trialU = u + step * du;
-      const Eigen::VectorXd trialR = residual(trialU, false);
-      const double trialNorm = trialR.cwiseAbs().maxCoeff();
-      if (trialNorm < norm || trialNorm <= tol) {
-        u = trialU;
-        accepted = true;
+    return du;
+  };
+  int it = 0;
+  bool stalled = false;
+  for (; it < m_options.maxIterations && norm > tol; ++it) {
+    // Newton on the current tangent, taken when it reduces the largest node force. Otherwise (a branch
+    // change overshoots) the step on the stiffer of the current and the unloading stiffness: with every
+    // slope of the law below it, that step cannot overshoot the convex energy's minimum (the initial-stiffness
+    // method), so it always makes progress.
+    Eigen::VectorXd trialU = u + step(tangent);
+    Eigen::VectorXd trialR = residual(trialU, false);
+    if (trialR.cwiseAbs().maxCoeff() >= norm) {
+      trialU = u + step(tangent.cwiseMax(safe));
+      trialR = residual(trialU, false);
+      if (!(trialR.cwiseAbs().maxCoeff() < norm) && safe.sum() <= 0.0) {
+        stalled = true;
+        ++it;
         break;
       }
     }
-    if (!accepted) {
-      stalled = true;
-      ++it;
-      break;
-    }
+    u = trialU;
     r = residual(u, true);
     norm = r.cwiseAbs().maxCoeff();
   }

@@ -21,7 +21,7 @@ struct RestSpring {
 struct RestStateOptions {
   //! Converged when every node force is below relativeTolerance times the largest spring capacity (S0).
   double relativeTolerance = 1e-9;
-  int maxIterations = 100;  //!< Newton steps
+  int maxIterations = 500;  //!< Newton (or fallback) steps
   void validate() const;
 };
 
@@ -29,8 +29,8 @@ struct RestStateOptions {
 //! chain (A1.1, A1.5) at rest, no head force, S_j the static force of each law at velocity 0 from its committed
 //! history: loading, unloading branch, plastic slip at +-S0 (A3.30, C.4), toe lift-off (C.5)). The laws' static
 //! forces do not decrease with u, so the problem is the minimum of a convex energy: Newton on the tridiagonal
-//! tangent stiffness, the soil tangents by central differences of trial(), halving the step until the
-//! out-of-balance force decreases.
+//! tangent stiffness, the soil tangents by central differences of trial(); where a Newton step does not reduce
+//! the out-of-balance force, a step on the laws' unloading stiffness (ResistanceLaw::unloadingStiffness).
 class RestStateSolver {
  public:
   //! \p chainStiffness_Npm: the n-1 springs of the pile (all > 0); throws std::invalid_argument.

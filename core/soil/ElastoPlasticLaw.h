@@ -38,6 +38,7 @@ class ElastoPlasticLaw final : public ResistanceLaw {
   //! trial() and commit() at once, for the solver's end of step: the force at the accepted state.
   SoilForce accept(double u, double v, double t);
   [[nodiscard]] double ultimate() const override { return m_params.ultimate_N; }
+  [[nodiscard]] double unloadingStiffness() const override { return m_stiffness; }
   [[nodiscard]] std::string describe() const override;
   [[nodiscard]] const ElastoPlasticParams& params() const { return m_params; }
   //! Plastic offset: the displacement at which the spring is unstressed.

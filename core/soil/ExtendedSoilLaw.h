@@ -3,6 +3,8 @@
 //! The thesis's soil (A3.30, A3.38) with the model effects of the discrepancy workflow (core/diagnose):
 //! unloading quake, hardening, toe gap, damping drop, Smith damping, radiation damping and residual force.
 
+#include <algorithm>
+
 #include "soil/ResistanceLaw.h"
 
 namespace dm {
@@ -48,6 +50,10 @@ class ExtendedSoilLaw final : public ResistanceLaw {
   [[nodiscard]] double dampingTangent(double u, double v) const override;
   [[nodiscard]] double ultimate() const override { return m_params.ultimate_N; }
   [[nodiscard]] double lockedInForce() const override { return m_params.initialForce_N; }
+  //! S0/(C q), with hardening h S0/q on first loading if larger.
+  [[nodiscard]] double unloadingStiffness() const override {
+    return std::max(m_k / m_params.unloadingFactor, m_params.hardening * m_k);
+  }
   [[nodiscard]] std::string describe() const override;
   [[nodiscard]] const ExtendedSoilParams& params() const { return m_params; }
   //! True once the damping has dropped to r d (damping_drop).

@@ -35,6 +35,9 @@ class ResistanceLaw {
   //! RSA), N. The pile starts unstrained and the law reports the change from it: with the locked-in forces in
   //! equilibrium with the pile (a rest state), the pile is linear, so this is the blow from that state.
   [[nodiscard]] virtual double lockedInForce() const { return 0.0; }
+  //! The largest slope dS/du the static force can have (the unloading branch), N/m; 0: not known. The rest
+  //! state's fallback tangent (RestStateSolver): a stiffness no smaller than the law's makes a safe step.
+  [[nodiscard]] virtual double unloadingStiffness() const { return 0.0; }
   //! Ultimate static resistance, N (for reporting and static analysis).
   [[nodiscard]] virtual double ultimate() const = 0;
   //! Short human-readable description.

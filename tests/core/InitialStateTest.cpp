@@ -21,7 +21,7 @@
 namespace dm {
 namespace {
 
-constexpr double kPulse_s = 1.0e-3, kPeak_N = 2.5e6;
+constexpr double kPulse_s = 4.0e-3, kPeak_N = 2.5e6;
 constexpr double kAfter_s = 0.012;
 
 double pulse(double t) { return t >= 0.0 && t <= kPulse_s ? kPeak_N * std::sin(std::numbers::pi * t / kPulse_s) : 0.0; }
@@ -33,7 +33,7 @@ SoilModel soilOn(int points, const Eigen::VectorXd& locked) {
     const bool toe = i == points - 1;
     ExtendedSoilParams p;
     p.ultimate_N = toe ? 3.0e5 : 4.0e5 / (points - 1);
-    p.quake_m = toe ? 6.0e-3 : 2.5e-3;
+    p.quake_m = toe ? 4.0e-3 : 2.0e-3;
     p.damping_Nspm = toe ? 2.0e5 : 6.0e5 / (points - 1);
     p.toe = toe;
     if (locked.size() != 0) p.lockIn(locked(i));
@@ -47,7 +47,7 @@ SoilModel soilOn(int points, const Eigen::VectorXd& locked) {
 void checkSecondBlow(const PileSolver& solver, const LumpedPile& chain, int points) {
   // The second pulse on a step, after the first blow has died out (damping ratio about 0.3).
   const double kSecond_s = std::ceil(0.15 / solver.timeStep()) * solver.timeStep();
-  const double ts = 1.0e-5;
+  const double ts = solver.timeStep() / 4.0;  // both pulses start on an input sample
   const int samples = static_cast<int>((kSecond_s + kAfter_s) / ts) + 1;
   Eigen::VectorXd t(samples), both(samples), first(samples);
   for (int j = 0; j < samples; ++j) {
@@ -72,7 +72,7 @@ void checkSecondBlow(const PileSolver& solver, const LumpedPile& chain, int poin
   for (int i = 0; i < points; ++i)
     EXPECT_NEAR(whole.staticSoil(i, jRest), residual(i), 1e-3 * residual(points - 1)) << "point " << i;
 
-  const Eigen::VectorXd t2 = t.head(static_cast<int>(kAfter_s / ts));
+  const Eigen::VectorXd t2 = t.head(static_cast<Eigen::Index>(kAfter_s / ts));
   const Eigen::VectorXd second = t2.unaryExpr([](double x) { return pulse(x); });
   const SolverResult next = solver.run(t2, second, soilOn(points, residual));
   ASSERT_TRUE(next.ok()) << next.message;

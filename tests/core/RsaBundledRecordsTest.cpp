@@ -19,7 +19,7 @@ namespace {
 
 TEST(RsaBundledRecords, ResidualStateConvergesOrSaysWhy) {
   int records = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(sourcePath("data"))) {
+  for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath("data"))) {
     if (entry.path().extension() != ".csv") continue;
     ++records;
     const BlowSignals blow = condition(RecordReader().readFile(entry.path().string()));
