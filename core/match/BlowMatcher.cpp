@@ -11,6 +11,7 @@
 #include "diagnose/EffectExtension.h"
 #include "match/ForwardModel.h"
 #include "match/SolutionReport.h"
+#include "rsa/RsaExtension.h"
 #include "simplified/SimplifiedMethods.h"
 #include "statics/StaticAnalysis.h"
 
@@ -187,16 +188,36 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
       stopped = true;
       break;
     }
-    MatchRequest held = plain;
-    held.start = rep.solution.soil;
-    held.lockedIn_N = state.meshForce_N;
-    if (request.fitEffects) held.effects = rep.effects;  // go on from the fitted values
-    // From the last solution: no seeded restarts; no capacity profiles (they are made for the model without
-    // locked-in forces), so the RSA solution has no ranges.
-    held.optimizer.restarts = 0;
-    held.optimizer.computeRanges = false;
-    Progress pk = stage(k);
-    rep = matchBlow(blow, held, progress ? &pk : nullptr);
+    if (request.effects.empty()) {
+      // Each trial soil starts from its own residual state (RsaExtension: from the last state, with the blows
+      // that state took plus one), so that the optimizer sees how the locked-in toe force grows with the toe.
+      OptimizerParams op = request.optimizer;
+      op.restarts = 0;           // from the last solution
+      op.computeRanges = false;  // the profiles are made for the model without locked-in forces
+      const RsaExtension ext(model, ModelEffects{}, state.meshForce_N,
+                             std::min(state.blows + 1, request.rsaOptions.maxBlows));
+      Progress pk = stage(k);
+      const OptimizerResult opt =
+          Optimizer(model, op, &ext).run(rep.solution.soil, Eigen::VectorXd(), progress ? &pk : nullptr);
+      rep.solution = opt.solution;
+      rep.iterations += opt.iterations;
+      rep.cancelled = opt.status == OptimizerStatus::Cancelled;
+      rep.status = opt.matchStatus();
+      rep.statusMessage = opt.stopReason;
+      ForwardModelParams held = fp;
+      held.lockedIn_N = ext.lockedIn(rep.solution.soil);
+      completeMatchReport(ForwardModel(blow, held), blow, request.caseDamping, rep);
+    } else {
+      // With effects: the match holds the residual state of the last soil (EffectExtension's model).
+      MatchRequest held = plain;
+      held.start = rep.solution.soil;
+      held.lockedIn_N = state.meshForce_N;
+      if (request.fitEffects) held.effects = rep.effects;  // go on from the fitted values
+      held.optimizer.restarts = 0;
+      held.optimizer.computeRanges = false;
+      Progress pk = stage(k);
+      rep = matchBlow(blow, held, progress ? &pk : nullptr);
+    }
     rsa.matches = k;
     RsaResult next = residualState(model, rep.solution.soil, rep.effects, request.rsaOptions, state.meshForce_N);
     rsa.changeBetweenMatches_N = (next.meshForce_N - state.meshForce_N).cwiseAbs().maxCoeff();
