@@ -160,14 +160,16 @@ void registerMatch(CLI::App& app) {
     printSummary(*record, rep, dq);
     if (rep.rsa) {
       const RsaReport& a = *rep.rsa;
-      std::printf("  RSA: %s
-", a.message.c_str());
+      std::printf("  RSA: %s\n", a.message.c_str());
       std::printf("  RSA residual forces: toe %.1f kN (rho = %.2f of the toe), skin %.1f kN; per element (kN):",
                   a.state.toeForce_N / 1e3, a.rhoEquivalent, a.state.skinForce_N / 1e3);
-      for (Eigen::Index e = 0; e < a.state.elementForce_N.size(); ++e) std::printf(" %.1f", a.state.elementForce_N(e) / 1e3);
-      std::printf("\n  without RSA: R_o %.1f kN, toe %.1f kN, shaft %.1f kN; with RSA: R_o %.1f kN, toe %.1f kN, shaft %.1f kN\n",
-                  a.capacityWithout_N / 1e3, a.toeWithout_N / 1e3, a.shaftWithout_N / 1e3, a.capacityWith_N / 1e3,
-                  a.toeWith_N / 1e3, a.shaftWith_N / 1e3);
+      for (Eigen::Index e = 0; e < a.state.elementForce_N.size(); ++e)
+        std::printf(" %.1f", a.state.elementForce_N(e) / 1e3);
+      std::printf(
+          "\n  without RSA: R_o %.1f kN, toe %.1f kN, shaft %.1f kN; with RSA: R_o %.1f kN, toe %.1f kN, shaft %.1f "
+          "kN\n",
+          a.capacityWithout_N / 1e3, a.toeWithout_N / 1e3, a.shaftWithout_N / 1e3, a.capacityWith_N / 1e3,
+          a.toeWith_N / 1e3, a.shaftWith_N / 1e3);
     }
     if (hasDriftCorrections(screenOptions.conditioning))
       std::printf("  conditioning: %s\n", describeDriftCorrections(screenOptions.conditioning, blow).c_str());
