@@ -155,6 +155,9 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
 
 namespace {
 
+// The analysis length of RSA's repeated blows, L/c after t_m.
+constexpr double kRsaAnalysis_Lc = 8.0;
+
 // The match of RSA: see MatchRequest::rsa.
 MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, const Progress* progress) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -179,7 +182,12 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
   if (request.lumpedPileMasses > 0) fp.minPileMasses = request.lumpedPileMasses;
   if (request.embedment_m) fp.soilTop_m = std::max(0.0, blow.pile.length() - *request.embedment_m);
   const ForwardModel model(blow, fp);
-  RsaResult state = residualState(model, rep.solution.soil, rep.effects, request.rsaOptions);
+  // The repeated blows run to 8 L/c after t_m where the record allows (the match window stays at 4 L/c):
+  // the rest state is taken nearer rest. The mesh is the same (the cells come from the record).
+  ForwardModelParams sp = fp;
+  sp.windowEnd_Lc = std::max(fp.windowEnd_Lc, kRsaAnalysis_Lc);
+  const ForwardModel stateModel(blow, sp);
+  RsaResult state = residualState(stateModel, rep.solution.soil, rep.effects, request.rsaOptions);
   std::ostringstream msg;
   bool stopped = false;
   for (int k = 1; k <= request.rsaMatches && !rep.cancelled; ++k) {
@@ -194,7 +202,7 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
       OptimizerParams op = request.optimizer;
       op.restarts = 0;           // from the last solution
       op.computeRanges = false;  // the profiles are made for the model without locked-in forces
-      const RsaExtension ext(model, ModelEffects{}, state.meshForce_N,
+      const RsaExtension ext(model, stateModel, ModelEffects{}, state.meshForce_N,
                              std::min(state.blows + 1, request.rsaOptions.maxBlows));
       Progress pk = stage(k);
       const OptimizerResult opt =
@@ -219,7 +227,7 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
       rep = matchBlow(blow, held, progress ? &pk : nullptr);
     }
     rsa.matches = k;
-    RsaResult next = residualState(model, rep.solution.soil, rep.effects, request.rsaOptions, state.meshForce_N);
+    RsaResult next = residualState(stateModel, rep.solution.soil, rep.effects, request.rsaOptions, state.meshForce_N);
     rsa.changeBetweenMatches_N = (next.meshForce_N - state.meshForce_N).cwiseAbs().maxCoeff();
     state = std::move(next);
     if (!state.converged()) {

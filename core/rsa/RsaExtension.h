@@ -13,8 +13,10 @@ namespace dm {
 //! optimizer's difference quotients), then the blow from it. Thread-safe (nothing is changed).
 class RsaExtension final : public ModelExtension {
  public:
-  //! \p base: the forward model without locked-in forces; it must outlive this object.
-  RsaExtension(const ForwardModel& base, ModelEffects effects, Eigen::VectorXd start, int blows);
+  //! \p base: the forward model without locked-in forces; \p stateModel: the same mesh, for the repeated blows
+  //! (a longer analysis, so that the pile is nearer rest when the rest state is taken). Both must outlive this.
+  RsaExtension(const ForwardModel& base, const ForwardModel& stateModel, ModelEffects effects, Eigen::VectorXd start,
+               int blows);
   [[nodiscard]] int size() const override { return 0; }
   [[nodiscard]] Eigen::VectorXd lower() const override { return {}; }
   [[nodiscard]] Eigen::VectorXd upper() const override { return {}; }
@@ -29,6 +31,7 @@ class RsaExtension final : public ModelExtension {
 
  private:
   const ForwardModel& m_base;
+  const ForwardModel& m_state;
   ModelEffects m_effects;
   Eigen::VectorXd m_start;
   int m_blows = 1;
