@@ -3,6 +3,8 @@
 //! The thesis's soil (A3.30, A3.38) with the model effects of the discrepancy workflow (core/diagnose):
 //! unloading quake, hardening, toe gap, damping drop, Smith damping, radiation damping and residual force.
 
+#include <algorithm>
+
 #include "soil/ResistanceLaw.h"
 
 namespace dm {
@@ -29,6 +31,9 @@ struct ExtendedSoilParams {
   //! residual_force: static force locked in at the start of the blow (toe >= 0, skin may be < 0). The law
   //! reports the change from it: the gauges are zeroed on the locked-in state.
   double initialForce_N = 0.0;
+  //! Sets initialForce_N to \p force_N within what the spring can hold, [-S0, S0] on the skin (C.4), [0, S0] at
+  //! the toe (C.5): the one rule for locking a residual force into a spring (residual_force, RSA).
+  void lockIn(double force_N);
   void validate() const;  //!< throws std::invalid_argument naming the parameter
 };
 
@@ -44,6 +49,11 @@ class ExtendedSoilLaw final : public ResistanceLaw {
   void commit(double u, double v, double t) override;
   [[nodiscard]] double dampingTangent(double u, double v) const override;
   [[nodiscard]] double ultimate() const override { return m_params.ultimate_N; }
+  [[nodiscard]] double lockedInForce() const override { return m_params.initialForce_N; }
+  //! S0/(C q), with hardening h S0/q on first loading if larger.
+  [[nodiscard]] double unloadingStiffness() const override {
+    return std::max(m_k / m_params.unloadingFactor, m_params.hardening * m_k);
+  }
   [[nodiscard]] std::string describe() const override;
   [[nodiscard]] const ExtendedSoilParams& params() const { return m_params; }
   //! True once the damping has dropped to r d (damping_drop).
