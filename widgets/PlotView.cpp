@@ -343,7 +343,11 @@ QString PlotView::readoutText(const QPointF& point) const {
     const QString withUnit = unit.isEmpty() ? value : value + QLatin1Char(' ') + unit;
     return name.isEmpty() ? withUnit : name + QStringLiteral(" = ") + withUnit;
   };
-  return part(m_xName, m_xUnit, point.x()) + QStringLiteral(", ") + part(m_yName, m_yUnit, point.y());
+  // An axis shared by several quantities ("F, Z\u00B7v") names none of them: the cursor's height is a level in
+  // the axis unit, not a value of F or of Z\u00B7v (issue #20).
+  const bool shared = m_yName.contains(QLatin1Char(','));
+  return part(m_xName, m_xUnit, point.x()) + QStringLiteral(", ") +
+         part(shared ? QString() : m_yName, m_yUnit, point.y());
 }
 
 void PlotView::renderTo(QPaintDevice& device) {

@@ -50,6 +50,14 @@ TEST_F(PlotViewFixture, ReadoutNamesQuantitiesAndUnits) {
   EXPECT_EQ(m_view.axisTitle(QwtPlot::xBottom).text(), QStringLiteral("t (ms)"));
 }
 
+// Issue #20: the cursor height on an axis of several quantities is a level in its unit, not "F, Z*v = ...".
+TEST_F(PlotViewFixture, ReadoutOfASharedAxisNamesNoQuantity) {
+  m_view.setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("F, Z\u00B7v"),
+                           QStringLiteral("kN"));
+  EXPECT_EQ(m_view.readoutText(QPointF(12.5, -3.25)), QStringLiteral("t = 12.5 ms, -3.25 kN"));
+  EXPECT_EQ(m_view.axisTitle(QwtPlot::yLeft).text(), QStringLiteral("F, Z\u00B7v (kN)"));
+}
+
 TEST_F(PlotViewFixture, RescaleCoversTheData) {
   const QwtScaleMap map = m_view.canvasMap(QwtPlot::xBottom);
   EXPECT_LE(map.s1(), 0.0);
