@@ -6,7 +6,9 @@
 #include <utility>
 
 #include <qwt_plot_curve.h>
+#include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
+#include <qwt_scale_widget.h>
 #include <qwt_text.h>
 #include <QFont>
 #include <QHBoxLayout>
@@ -75,9 +77,11 @@ void depthSteps(const Eigen::VectorXd& depth, const Eigen::VectorXd& v, Eigen::V
 
 MatchView::MatchView(QWidget* parent) : QWidget(parent) {
   m_force = new PlotView(this);
+  m_waves = new PlotView(this);
   m_profilePlot = new PlotView(this);
   m_displacement = new PlotView(this);
   setBoldTitle(*m_force, QStringLiteral("Measured and computed top force"));
+  setBoldTitle(*m_waves, QStringLiteral("Z\u00b7v and wave up WU = (F \u2212 Z\u00b7v)/2"));
   setBoldTitle(*m_profilePlot, QStringLiteral("Forces in the pile"));
   setBoldTitle(*m_displacement, QStringLiteral("Displacement at top, middle and toe (Fig. 3.4)"));
   m_profilePlot->axisScaleEngine(QwtPlot::yLeft)->setAttribute(QwtScaleEngine::Inverted, true);
@@ -89,17 +93,23 @@ MatchView::MatchView(QWidget* parent) : QWidget(parent) {
   auto* pick = new QHBoxLayout;
   pick->addWidget(new QLabel(tr("Time:"), this));
   pick->addWidget(m_slider, 1);
+  auto* upper = new QHBoxLayout;
+  upper->addWidget(m_force, 3);
+  upper->addWidget(m_waves, 2);
   auto* lower = new QHBoxLayout;
   lower->addWidget(m_profilePlot, 2);
   lower->addWidget(m_displacement, 3);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(m_force, 3);
+  layout->addLayout(upper, 3);
   layout->addLayout(pick);
   layout->addWidget(m_readout);
   layout->addLayout(lower, 3);
 
   connect(m_slider, &QSlider::valueChanged, this, &MatchView::setTimeIndex);
+  // One time axis for the force and the waves side by side: a zoom or pan of the force plot moves both.
+  connect(m_force->axisWidget(QwtPlot::xBottom), &QwtScaleWidget::scaleDivChanged, this,
+          &MatchView::followForceTimeAxis);
   connect(m_force, &PlotView::markerMoved, this, [this](const QString& id, double x_ms) {
     if (id != kPicked || !m_sig || m_sig->t.size() == 0) return;
     const Eigen::VectorXd& t = m_sig->t;
@@ -147,7 +157,7 @@ void MatchView::clear() {
   m_overlayName.clear();
   m_profile.resize(0, 0);
   m_profileDepth.resize(0);
-  for (PlotView* p : {m_force, m_profilePlot, m_displacement}) {
+  for (PlotView* p : {m_force, m_waves, m_profilePlot, m_displacement}) {
     for (const QString& id : p->curveIds()) p->removeCurve(id);
     p->clearMarkers();
     p->replot();
@@ -198,6 +208,7 @@ void MatchView::setAxisLabels() {
   m_force->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"),
                              m_showWaves ? QStringLiteral("F, Z\u00b7v, WU") : QStringLiteral("F, Z\u00b7v"),
                              u.forceName);
+  m_waves->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("Z\u00b7v, WU"), u.forceName);
   m_profilePlot->setAxisQuantities(QStringLiteral("force in the pile"), u.forceName,
                                    QStringLiteral("depth below gauges"), u.depthName);
   m_displacement->setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("displacement"),
@@ -226,8 +237,9 @@ void MatchView::rebuild() {
                       QPen(kPurple, 1.5, Qt::DashDotLine));
   }
   updateWaves();
+  updateWavesPlot();
   const MatchWindows& w = s->windows;
-  for (PlotView* p : {m_force, m_displacement}) {
+  for (PlotView* p : {m_force, m_waves, m_displacement}) {
     p->setVerticalMarker(QStringLiteral("t_m"), w.tm / units::ms, QStringLiteral("t_m"), kGreen, false,
                          Qt::AlignTop | Qt::AlignRight);
     p->setVerticalMarker(QStringLiteral("t_m+2L/c"), w.ti(w.elements) / units::ms, QStringLiteral("t_m + 2L/c"),
@@ -269,7 +281,9 @@ void MatchView::rebuild() {
     m_slider->setValue(m_index);
   }
   updatePicked();
+  m_waves->rescale();
   m_force->rescale();
+  followForceTimeAxis();
   m_displacement->rescale();
   m_profilePlot->rescale();
 }
@@ -305,6 +319,35 @@ void MatchView::updateWaves() {
                     QPen(kOrange, 1.5, Qt::DashLine));
 }
 
+void MatchView::updateWavesPlot() {
+  const ViewUnits u(m_system);
+  const SeriesMap ms = ViewUnits::msMap();
+  const Shared t = member(m_sig, &SolutionSignals::t);
+  m_waves->setCurve(QStringLiteral("Zv_measured"), QStringLiteral("Z\u00b7v measured"),
+                    new EigenSeriesData(t, member(m_sig, &SolutionSignals::measuredZv_N), ms, u.forceMap()),
+                    QPen(kGreen, 1.5));
+  // Signals without the computed top motion (setSignals from an older caller) draw the measured Z v only.
+  if (m_sig->computedZv_N.size() == m_sig->t.size())
+    m_waves->setCurve(QStringLiteral("Zv_computed"), QStringLiteral("Z\u00b7v computed"),
+                      new EigenSeriesData(t, member(m_sig, &SolutionSignals::computedZv_N), ms, u.forceMap()),
+                      QPen(kRed, 1.2, Qt::DashLine));
+  else
+    m_waves->removeCurve(QStringLiteral("Zv_computed"));
+  m_waves->setCurve(
+      QStringLiteral("WU_measured"), QStringLiteral("WU measured"),
+      new EigenSeriesData(t, std::make_shared<const Eigen::VectorXd>(m_sig->measuredWaveUp_N()), ms, u.forceMap()),
+      QPen(kPurple, 1.4));
+  m_waves->setCurve(
+      QStringLiteral("WU_computed"), QStringLiteral("WU computed"),
+      new EigenSeriesData(t, std::make_shared<const Eigen::VectorXd>(m_sig->computedWaveUp_N()), ms, u.forceMap()),
+      QPen(kOrange, 1.5, Qt::DashLine));
+}
+
+void MatchView::followForceTimeAxis() {
+  m_waves->setAxisScaleDiv(QwtPlot::xBottom, m_force->axisScaleDiv(QwtPlot::xBottom));
+  m_waves->replot();
+}
+
 void MatchView::setTimeIndex(int k) {
   if (!m_sig || m_sig->t.size() == 0) return;
   m_index = std::clamp(k, 0, static_cast<int>(m_sig->t.size()) - 1);
@@ -314,6 +357,7 @@ void MatchView::setTimeIndex(int k) {
   }
   updatePicked();
   m_force->replot();
+  m_waves->replot();
   m_displacement->replot();
   m_profilePlot->replot();
   Q_EMIT timePicked(m_sig->t(m_index));
@@ -326,6 +370,7 @@ void MatchView::updatePicked() {
   const int k = m_index;
   const double t_ms = s.t(k) / units::ms;
   m_force->setVerticalMarker(kPicked, t_ms, QStringLiteral("t"), kBlack, true, Qt::AlignBottom | Qt::AlignRight);
+  m_waves->setVerticalMarker(kPicked, t_ms, QStringLiteral("t"), kBlack, false, Qt::AlignBottom | Qt::AlignRight);
   m_displacement->setVerticalMarker(kPicked, t_ms, QStringLiteral("t"), kBlack, false,
                                     Qt::AlignBottom | Qt::AlignRight);
   if (hasProfile())

@@ -1,8 +1,9 @@
 #pragma once
 //! \file MatchView.h
-//! The match of one solution: measured vs computed top force with Z v, the computed pile forces along the
-//! pile at a time picked with a slider (with the toe velocity), and the top, middle and toe displacement
-//! (thesis Fig. 3.4). A second solution's computed force can be overlaid for comparison.
+//! The match of one solution: measured vs computed top force with Z v, beside it the measured and computed
+//! Z v and upward wave WU = (F - Z v)/2 on the same time axis, the computed pile forces along the pile at a
+//! time picked with a slider (with the toe velocity), and the top, middle and toe displacement (thesis
+//! Fig. 3.4). A second solution's computed force can be overlaid for comparison.
 
 #include <memory>
 #include <optional>
@@ -25,9 +26,10 @@ namespace dm {
 
 //! Three PlotViews and a time slider over one analysed solution (SolutionSignals, SI inside).
 //! Force plot curve ids: "measured", "computed", "Zv", "overlay" and, with setShowWaves(), "WU_measured" and
-//! "WU_computed"; displacement plot: "top", "middle", "toe";
+//! "WU_computed"; waves plot (issue #20): "Zv_measured", "Zv_computed", "WU_measured", "WU_computed";
+//! displacement plot: "top", "middle", "toe";
 //! profile plot: "force" (pile force at the picked time), "maxCompression", "maxTension". The picked time is
-//! the vertical marker kPicked in the force and displacement plots (draggable in the force plot).
+//! the vertical marker kPicked in the force, waves and displacement plots (draggable in the force plot).
 class MatchView : public QWidget {
   Q_OBJECT
 
@@ -83,6 +85,9 @@ class MatchView : public QWidget {
   [[nodiscard]] const SolutionSignals* solutionSignals() const { return m_sig.get(); }
   //! Measured and computed force with Z v.
   [[nodiscard]] PlotView* forcePlot() const { return m_force; }
+  //! Measured and computed Z v (SolutionSignals::measuredZv_N, computedZv_N) and WU (measuredWaveUp_N,
+  //! computedWaveUp_N), in force units; its time axis follows the force plot's (zoom and pan included).
+  [[nodiscard]] PlotView* wavesPlot() const { return m_waves; }
   //! Pile force along the pile at the picked time.
   [[nodiscard]] PlotView* profilePlot() const { return m_profilePlot; }
   //! Top, middle and toe displacement.
@@ -102,10 +107,14 @@ class MatchView : public QWidget {
  private:
   void rebuild();
   void updateWaves();
+  void updateWavesPlot();
+  //! The waves plot's time axis set to the force plot's.
+  void followForceTimeAxis();
   void updatePicked();
   void setAxisLabels();
 
   PlotView* m_force = nullptr;
+  PlotView* m_waves = nullptr;
   PlotView* m_profilePlot = nullptr;
   PlotView* m_displacement = nullptr;
   QSlider* m_slider = nullptr;

@@ -3,12 +3,14 @@
 // [--strain-zero-after-blow] [--force-calibration F1,F2] [--motion-calibration A1,A2]
 // [--lumped-masses M] [--embedment-m E | --embedment-ft E]
 //                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects]
+//                          [--match-csv FILE] [--resistance-csv FILE] [--csv-units si|us]
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -19,11 +21,15 @@
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
 #include "match/MatchReportJson.h"
+#include "match/SolutionSignals.h"
 #include "quality/MatchDataQuality.h"
 #include "record/Conditioning.h"
 #include "record/ConditioningJson.h"
 #include "record/RecordReader.h"
+#include "report/MatchDataCsv.h"
+#include "report/ResistanceTableCsv.h"
 #include "statics/FieldLoadTestReader.h"
+#include "units/Units.h"
 
 namespace dm::cli {
 
@@ -104,6 +110,9 @@ void registerMatch(CLI::App& app) {
   auto pileModel = std::make_shared<std::string>("characteristics");
   auto conditioning = std::make_shared<ConditioningOptions>();
   auto pileOptions = std::make_shared<PileModelOptions>();
+  auto matchCsv = std::make_shared<std::string>();
+  auto resistanceCsv = std::make_shared<std::string>();
+  auto csvUnits = std::make_shared<std::string>("si");
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
@@ -116,6 +125,12 @@ void registerMatch(CLI::App& app) {
   cmd->add_option("--effect", *effects,
                   "add a model effect by hand, e.g. toe_gap:g=0.002 (SI values; repeatable; method auto)");
   cmd->add_flag("--fit-effects", *fitEffects, "fit the --effect parameters with the soil (else they are held)");
+  cmd->add_option("--match-csv", *matchCsv,
+                  "write the match data as CSV: t, F measured and computed, Zv and WU measured and computed");
+  cmd->add_option("--resistance-csv", *resistanceCsv,
+                  "write the resistance table as CSV: element, depth, S0, quake, damping d, Smith J, max S, max D");
+  cmd->add_option("--csv-units", *csvUnits, "units of the CSV files: si (default: ms, kN, m, mm, kN s/m) or us")
+      ->check(CLI::IsMember({"si", "us"}));
   conditioning->addTo(cmd);
   cmd->callback([=] {
     const Record rec = RecordReader().readFile(*record);
@@ -181,6 +196,25 @@ void registerMatch(CLI::App& app) {
       j["blow"] = rec.blow;
       writeFileAtomically(*json, j.dump(2) + "\n");
       std::cout << "wrote " << *json << "\n";
+    }
+    if (!matchCsv->empty() || !resistanceCsv->empty()) {
+      // The final analysis of the solution, as the report and the GUI's exports take it.
+      ForwardModelParams fp = forwardParamsOf(rep.solution);
+      fp.elements = req.elements;
+      const SolutionSignals sig = simulateSolution(blow, rep.solution, fp);
+      const units::System system = units::parseSystem(*csvUnits);
+      if (!matchCsv->empty()) {
+        std::ostringstream text;
+        MatchDataCsv::write(text, sig, system);
+        writeFileAtomically(*matchCsv, text.str());
+        std::cout << "wrote " << *matchCsv << "\n";
+      }
+      if (!resistanceCsv->empty()) {
+        std::ostringstream text;
+        ResistanceTableCsv::write(text, rep.solution, sig, system);
+        writeFileAtomically(*resistanceCsv, text.str());
+        std::cout << "wrote " << *resistanceCsv << "\n";
+      }
     }
   });
 }

@@ -28,6 +28,8 @@
 #include "match/SolutionReport.h"
 #include "record/RecordError.h"
 #include "report/BlowReportData.h"
+#include "report/MatchDataCsv.h"
+#include "report/ResistanceTableCsv.h"
 #include "units/Units.h"
 #include "widgets/CalculatorsDialog.h"
 #include "widgets/DoctorView.h"
@@ -113,8 +115,25 @@ AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* w
   m_exportReport = new QAction(QStringLiteral("Export &report (PDF)\u2026"), this);
   m_exportReport->setObjectName(QStringLiteral("actionExportReport"));
   connect(m_exportReport, &QAction::triggered, this, &AnalysisController::exportReportWithDialog);
+  m_exportMatchCsv = new QAction(QStringLiteral("Export &match data (CSV)\u2026"), this);
+  m_exportMatchCsv->setObjectName(QStringLiteral("actionExportMatchCsv"));
+  m_exportMatchCsv->setStatusTip(QStringLiteral("t, F measured and computed, Z\u00b7v and WU of the shown solution"));
+  connect(m_exportMatchCsv, &QAction::triggered, this, [this] {
+    exportCsvWithDialog(QStringLiteral("Export match data"), QStringLiteral("-match.csv"),
+                        &AnalysisController::exportMatchDataCsv);
+  });
+  m_exportResistanceCsv = new QAction(QStringLiteral("Export resistance &table (CSV)\u2026"), this);
+  m_exportResistanceCsv->setObjectName(QStringLiteral("actionExportResistanceCsv"));
+  m_exportResistanceCsv->setStatusTip(
+      QStringLiteral("Depth, S0, quake and damping per soil element of the shown solution"));
+  connect(m_exportResistanceCsv, &QAction::triggered, this, [this] {
+    exportCsvWithDialog(QStringLiteral("Export resistance table"), QStringLiteral("-resistance.csv"),
+                        &AnalysisController::exportResistanceTableCsv);
+  });
   fileMenu->insertAction(before, m_exportFigure);
   fileMenu->insertAction(before, m_exportReport);
+  fileMenu->insertAction(before, m_exportMatchCsv);
+  fileMenu->insertAction(before, m_exportResistanceCsv);
 
   QMenu* tools = window->menuBar()->addMenu(QStringLiteral("&Tools"));
   QAction* calculators = tools->addAction(QStringLiteral("Field &calculators\u2026"));
@@ -439,6 +458,30 @@ bool AnalysisController::exportFigure(const QString& key, const QString& path, Q
   return false;
 }
 
+bool AnalysisController::exportMatchDataCsv(const QString& path, QString* error) {
+  const BlowReportData* d = reportData(error);
+  if (!d) return false;
+  try {
+    MatchDataCsv::writeFile(path.toStdString(), d->signals, m_units);
+  } catch (const std::exception& e) {
+    if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
+}
+
+bool AnalysisController::exportResistanceTableCsv(const QString& path, QString* error) {
+  const BlowReportData* d = reportData(error);
+  if (!d) return false;
+  try {
+    ResistanceTableCsv::writeFile(path.toStdString(), d->match.solution, d->signals, m_units);
+  } catch (const std::exception& e) {
+    if (error) *error = path + QStringLiteral(": ") + QString::fromStdString(e.what());
+    return false;
+  }
+  return true;
+}
+
 QString AnalysisController::defaultExportPath(const QString& suffix) const {
   // "<record>-<solution>.pdf" in the record's folder, not a generic "report.pdf" (issue #20).
   const QFileInfo record(m_document->recordPath());
@@ -486,10 +529,22 @@ void AnalysisController::exportReportWithDialog() {
     QMessageBox::warning(m_window, QStringLiteral("Export failed"), error);
 }
 
+void AnalysisController::exportCsvWithDialog(const QString& title, const QString& suffix,
+                                             bool (AnalysisController::*write)(const QString&, QString*)) {
+  const QString path =
+      QFileDialog::getSaveFileName(m_window, title, defaultExportPath(suffix), QStringLiteral("CSV (*.csv)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if ((this->*write)(path, &error))
+    m_window->statusBar()->showMessage(QStringLiteral("Exported %1").arg(path), 5000);
+  else
+    QMessageBox::warning(m_window, QStringLiteral("Export failed"), error);
+}
+
 void AnalysisController::updateActions() {
   const bool running = m_runner->isRunning();
-  m_exportFigure->setEnabled(m_report != nullptr && !running);
-  m_exportReport->setEnabled(m_report != nullptr && !running);
+  for (QAction* a : {m_exportFigure, m_exportReport, m_exportMatchCsv, m_exportResistanceCsv})
+    a->setEnabled(m_report != nullptr && !running);
   const bool blow = m_document->hasBlow();
   m_matchAuto->setEnabled(blow && !running);
   m_matchThesis->setEnabled(blow && !running);

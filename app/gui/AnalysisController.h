@@ -58,6 +58,13 @@ class AnalysisController : public QObject {
   //! Writes standard figure \p key (StandardFigureInfo::key) of the shown match (160 x 100 mm, 300 dpi;
   //! format by suffix). Returns false and fills \p error without a dialog.
   bool exportFigure(const QString& key, const QString& path, QString* error);
+  //! Writes the match data of the shown solution as CSV (MatchDataCsv: t, F measured and computed, Z v and WU
+  //! measured and computed) in the window's units (View \u2192 Units), atomically. Returns false and fills
+  //! \p error without a dialog.
+  bool exportMatchDataCsv(const QString& path, QString* error);
+  //! Writes the shown solution's resistance table (ResistanceTableCsv: one row per soil element) as CSV in
+  //! the window's units, atomically. Returns false and fills \p error without a dialog.
+  bool exportResistanceTableCsv(const QString& path, QString* error);
   //! Shows solution \p row of blow \p blow (SolutionsController::solutionShown): the report, the static
   //! view, R_d and the status line are that solution's; -1: none.
   void showSolution(int blow, int row);
@@ -110,6 +117,9 @@ class AnalysisController : public QObject {
   void showCalculators();
   void exportFigureWithDialog();
   void exportReportWithDialog();
+  //! Asks for a CSV file named after the record and the solution with \p suffix, then runs \p write.
+  void exportCsvWithDialog(const QString& title, const QString& suffix,
+                           bool (AnalysisController::*write)(const QString&, QString*));
   //! The file a dialog proposes: the record's name and the shown solution's, with \p suffix.
   [[nodiscard]] QString defaultExportPath(const QString& suffix) const;
   //! The report data of the shown match (computed on first use), or nullptr with \p error set.
@@ -131,6 +141,8 @@ class AnalysisController : public QObject {
   QAction* m_diagnose = nullptr;
   QAction* m_exportFigure = nullptr;
   QAction* m_exportReport = nullptr;
+  QAction* m_exportMatchCsv = nullptr;
+  QAction* m_exportResistanceCsv = nullptr;
   MatchRequest m_request;
   int m_matchBlow = -1;  //!< the blow the running match belongs to
   std::shared_ptr<const BlowReportData> m_reportData;

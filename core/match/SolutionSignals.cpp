@@ -43,6 +43,7 @@ SolutionSignals simulateSolution(const ForwardModel& model, const Solution& solu
   s.computedForce_N = model.computedForce(r);
   s.measuredZv_N = blow.impedance_Nspm * model.measuredVelocity();
   const int masses = static_cast<int>(r.u.rows());
+  s.computedZv_N = blow.impedance_Nspm * sampleRow(model, r.v, 0, dt);
   s.topDisplacement_m = sampleRow(model, r.u, 0, dt);
   // The mass nearest L/2: the pile mesh is uniform in soil elements and subdivisions.
   s.middleDisplacement_m = sampleRow(model, r.u, std::clamp(masses / 2, 0, masses - 1), dt);

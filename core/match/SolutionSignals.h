@@ -14,10 +14,13 @@ namespace dm {
 
 //! Histories on the matching window (t = 0 at impact) and per-element maxima. SI.
 struct SolutionSignals {
-  Eigen::VectorXd t;                     //!< the forward model's samples, [0, t_m + 4L/c]
-  Eigen::VectorXd measuredForce_N;       //!< F at the gauges (S_p removed, as matched)
-  Eigen::VectorXd computedForce_N;       //!< F of the lumped-mass analysis of the solution
-  Eigen::VectorXd measuredZv_N;          //!< Z v at the gauges
+  Eigen::VectorXd t;                //!< the forward model's samples, [0, t_m + 4L/c]
+  Eigen::VectorXd measuredForce_N;  //!< F at the gauges (S_p removed, as matched)
+  Eigen::VectorXd computedForce_N;  //!< F of the lumped-mass analysis of the solution
+  Eigen::VectorXd measuredZv_N;     //!< Z v at the gauges
+  //! Z v of the computed top mass. The measured motion drives the model (Ch. II.5), so it follows the
+  //! measured Z v up to the integration; where the two part, the model did not take the input as measured.
+  Eigen::VectorXd computedZv_N;
   Eigen::VectorXd topDisplacement_m;     //!< computed, top mass (Fig. 3.4)
   Eigen::VectorXd middleDisplacement_m;  //!< computed, mass nearest L/2
   Eigen::VectorXd toeDisplacement_m;     //!< computed, toe mass

@@ -231,3 +231,50 @@ TEST(MatchView, PrecomputedSignalsShowTheEnvelopesWithoutAProfile) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue #20: beside the force match, the waves plot draws the measured and computed Z v and WU of the matched
+// blow: the engine's arrays (SolutionSignals) in the user's force units, on the force plot's time axis.
+TEST(MatchView, WavesPlotDrawsMeasuredAndComputedZvAndWaveUpOfTheMatch) {
+  const auto& blow = dm::test::toledoBlow();
+  const dm::Solution& sol = dm::test::toledoAutoMatch().solution;
+  MatchView view;
+  view.resize(1200, 800);
+  view.setSolution(blow, sol, dm::test::tenElements());
+  const dm::SolutionSignals s = dm::simulateSolution(blow, sol, dm::test::tenElements());
+  ASSERT_EQ(s.computedZv_N.size(), s.t.size());
+  dm::PlotView* w = view.wavesPlot();
+  ASSERT_NE(w, nullptr);
+  EXPECT_EQ(w->curveIds().size(), 4);
+  const double ms = 1e3, kn = 1e-3;
+  expectCurveEquals(w->curve("Zv_measured"), s.t, s.measuredZv_N, ms, kn);
+  expectCurveEquals(w->curve("Zv_computed"), s.t, s.computedZv_N, ms, kn);
+  expectCurveEquals(w->curve("WU_measured"), s.t, s.measuredWaveUp_N(), ms, kn);
+  expectCurveEquals(w->curve("WU_computed"), s.t, s.computedWaveUp_N(), ms, kn);
+  // The computed Z v is the model's own top motion: close to the measured input, not the same array.
+  EXPECT_GT((s.computedZv_N - s.measuredZv_N).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_LT((s.computedZv_N - s.measuredZv_N).cwiseAbs().maxCoeff(), 0.05 * s.measuredZv_N.cwiseAbs().maxCoeff());
+  EXPECT_TRUE(w->axisTitle(QwtPlot::yLeft).text().contains("kN"));
+  // One time axis: the waves plot shows the force plot's, also after a zoom of the force plot.
+  auto interval = [](const dm::PlotView* p) { return p->axisScaleDiv(QwtPlot::xBottom).interval(); };
+  EXPECT_DOUBLE_EQ(interval(w).minValue(), interval(view.forcePlot()).minValue());
+  EXPECT_DOUBLE_EQ(interval(w).maxValue(), interval(view.forcePlot()).maxValue());
+  view.forcePlot()->setAxisScale(QwtPlot::xBottom, 2.0, 9.0);
+  view.forcePlot()->replot();
+  EXPECT_DOUBLE_EQ(interval(w).minValue(), 2.0);
+  EXPECT_DOUBLE_EQ(interval(w).maxValue(), 9.0);
+  // The picked time is marked here too.
+  view.setTimeIndex(150);
+  ASSERT_TRUE(w->markerValue(MatchView::kPicked).has_value());
+  EXPECT_NEAR(w->markerValue(MatchView::kPicked).value(), s.t(150) * ms, 1e-9);
+  // US customary: kip, by the exact factor.
+  view.setUnitSystem(dm::units::System::US);
+  EXPECT_TRUE(w->axisTitle(QwtPlot::yLeft).text().contains("kip"));
+  expectCurveEquals(w->curve("Zv_computed"), s.t, s.computedZv_N, ms, 1.0 / dm::units::kip);
+  expectCurveEquals(w->curve("WU_computed"), s.t, s.computedWaveUp_N(), ms, 1.0 / dm::units::kip);
+  view.clear();
+  EXPECT_TRUE(w->curveIds().isEmpty());
+}
+
+}  // namespace
