@@ -6,7 +6,9 @@
 #include <stdexcept>
 
 #include <gtest/gtest.h>
+#include <qwt_interval.h>
 #include <qwt_plot_curve.h>
+#include <qwt_scale_div.h>
 #include <qwt_text.h>
 #include <QSlider>
 
