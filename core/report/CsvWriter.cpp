@@ -27,8 +27,10 @@ std::string CsvWriter::quote(const std::string& value) {
 
 std::string CsvWriter::number(std::optional<double> value) {
   if (!value || !std::isfinite(*value)) return {};
+  // to_chars, not printf: a GUI process runs with the user's locale (Qt sets it), which may write "0,5".
   std::array<char, 32> buf{};
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), *value);
+  const auto [end, ec] =
+      std::to_chars(buf.data(), buf.data() + buf.size(), *value, std::chars_format::general, kSignificantDigits);
   if (ec != std::errc()) return {};
   return {buf.data(), end};
 }

@@ -2,6 +2,8 @@
 // customary units (--csv-units), one row per sample and per soil element, the resistance table equal to the
 // match's JSON, and a bad output path a clear error with exit code 2 and nothing written.
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -30,6 +32,9 @@ std::string firstLine(const fs::path& p) {
   return line;
 }
 
+//! The CSV's 10 significant digits (and the JSON's full ones).
+::testing::AssertionResult same(double csv, double value) { return dm::test::relClose(csv, value, 1e-9, 1e-9); }
+
 std::string q(const fs::path& p) { return "\"" + p.string() + "\""; }
 
 TEST_F(CliMatchCsv, WritesTheMatchDataAndTheResistanceTableWithTheirHeaders) {
@@ -49,8 +54,9 @@ TEST_F(CliMatchCsv, WritesTheMatchDataAndTheResistanceTableWithTheirHeaders) {
   for (int k = 1; k < m.rowCount(); ++k) ASSERT_GT(m.number(k, 0).value(), m.number(k - 1, 0).value()) << k;
   // WU = (F - Z v)/2 in every row, measured and computed.
   for (int k = 0; k < m.rowCount(); k += 37) {
-    EXPECT_NEAR(m.number(k, 5).value(), 0.5 * (m.number(k, 1).value() - m.number(k, 3).value()), 1e-9) << k;
-    EXPECT_NEAR(m.number(k, 6).value(), 0.5 * (m.number(k, 2).value() - m.number(k, 3).value()), 1e-9) << k;
+    const double scale = 1e-8 * std::max(1.0, std::fabs(m.number(k, 1).value()) + std::fabs(m.number(k, 3).value()));
+    EXPECT_NEAR(m.number(k, 5).value(), 0.5 * (m.number(k, 1).value() - m.number(k, 3).value()), scale) << k;
+    EXPECT_NEAR(m.number(k, 6).value(), 0.5 * (m.number(k, 2).value() - m.number(k, 3).value()), scale) << k;
   }
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
   const auto& el = j["elements_detail"];
@@ -58,10 +64,10 @@ TEST_F(CliMatchCsv, WritesTheMatchDataAndTheResistanceTableWithTheirHeaders) {
   ASSERT_EQ(t.rowCount(), static_cast<int>(el.size()));
   for (int e = 0; e < t.rowCount(); ++e) {
     EXPECT_EQ(t.cell(e, 0), std::to_string(e + 1));
-    EXPECT_NEAR(t.number(e, 1).value(), el[e]["depth_m"].get<double>(), 1e-9);
-    EXPECT_NEAR(t.number(e, 2).value(), el[e]["S0_N"].get<double>() / 1e3, 1e-9);
-    EXPECT_NEAR(t.number(e, 3).value(), el[e]["quake_m"].get<double>() * 1e3, 1e-9);
-    EXPECT_NEAR(t.number(e, 4).value(), el[e]["damping_Nspm"].get<double>() / 1e3, 1e-9);
+    EXPECT_TRUE(same(t.number(e, 1).value(), el[e]["depth_m"].get<double>()));
+    EXPECT_TRUE(same(t.number(e, 2).value(), el[e]["S0_N"].get<double>() / 1e3));
+    EXPECT_TRUE(same(t.number(e, 3).value(), el[e]["quake_m"].get<double>() * 1e3));
+    EXPECT_TRUE(same(t.number(e, 4).value(), el[e]["damping_Nspm"].get<double>() / 1e3));
   }
 }
 
@@ -81,10 +87,10 @@ TEST_F(CliMatchCsv, UsCustomaryUnitsOnRequest) {
   ASSERT_EQ(t.rowCount(), static_cast<int>(j["elements_detail"].size()));
   const auto& toe = j["elements_detail"].back();
   const int last = t.rowCount() - 1;
-  EXPECT_NEAR(t.number(last, 1).value(), toe["depth_m"].get<double>() / dm::units::ft, 1e-9);
-  EXPECT_NEAR(t.number(last, 2).value(), toe["S0_N"].get<double>() / dm::units::kip, 1e-9);
-  EXPECT_NEAR(t.number(last, 3).value(), toe["quake_m"].get<double>() / dm::units::inch, 1e-9);
-  EXPECT_NEAR(t.number(last, 4).value(), toe["damping_Nspm"].get<double>() / dm::units::kipPerFtPerS, 1e-9);
+  EXPECT_TRUE(same(t.number(last, 1).value(), toe["depth_m"].get<double>() / dm::units::ft));
+  EXPECT_TRUE(same(t.number(last, 2).value(), toe["S0_N"].get<double>() / dm::units::kip));
+  EXPECT_TRUE(same(t.number(last, 3).value(), toe["quake_m"].get<double>() / dm::units::inch));
+  EXPECT_TRUE(same(t.number(last, 4).value(), toe["damping_Nspm"].get<double>() / dm::units::kipPerFtPerS));
 }
 
 TEST_F(CliMatchCsv, ABadOutputPathIsAClearErrorAndWritesNothing) {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -58,13 +59,18 @@ double cell(const dm::CsvTable& t, int row, int column) {
   return v.value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
+//! The CSV's 10 significant digits.
+::testing::AssertionResult same(double csv, double value) { return dm::test::relClose(csv, value, 1e-9, 1e-12); }
+
 TEST(CsvWriter, QuotesFieldsWithCommasQuotesAndLineBreaksAndWritesExactNumbers) {
   EXPECT_EQ(dm::CsvWriter::quote("plain"), "plain");
   EXPECT_EQ(dm::CsvWriter::quote("a,b"), "\"a,b\"");
   EXPECT_EQ(dm::CsvWriter::quote("say \"hi\""), "\"say \"\"hi\"\"\"");
   EXPECT_EQ(dm::CsvWriter::quote("two\nlines"), "\"two\nlines\"");
-  const double x = 0.1 + 0.2;
-  EXPECT_EQ(std::stod(dm::CsvWriter::number(x)), x) << "round trip";
+  EXPECT_EQ(dm::CsvWriter::number(0.1 + 0.2), "0.3") << "10 significant digits, not the exact round trip";
+  EXPECT_EQ(dm::CsvWriter::number(1234.5), "1234.5");
+  EXPECT_EQ(dm::CsvWriter::number(-3e-5), "-3e-05");
+  EXPECT_TRUE(dm::test::relClose(std::stod(dm::CsvWriter::number(M_PI)), M_PI, 1e-9));
   EXPECT_EQ(dm::CsvWriter::number(std::nullopt), "");
   EXPECT_EQ(dm::CsvWriter::number(std::numeric_limits<double>::quiet_NaN()), "");
   std::ostringstream out;
@@ -102,13 +108,13 @@ TEST(MatchDataCsv, ColumnsUnitsAndValuesAreTheSolutionsSignalsInSIAndUS) {
     EXPECT_EQ(t.columns(), expected);
     ASSERT_EQ(t.rowCount(), s.t.size());
     for (const int k : {0, static_cast<int>(s.t.size() / 2), static_cast<int>(s.t.size() - 1)}) {
-      EXPECT_DOUBLE_EQ(cell(t, k, 0), s.t(k) / dm::units::ms);
-      EXPECT_DOUBLE_EQ(cell(t, k, 1), s.measuredForce_N(k) / force);
-      EXPECT_DOUBLE_EQ(cell(t, k, 2), s.computedForce_N(k) / force);
-      EXPECT_DOUBLE_EQ(cell(t, k, 3), s.measuredZv_N(k) / force);
-      EXPECT_DOUBLE_EQ(cell(t, k, 4), s.computedZv_N(k) / force);
-      EXPECT_DOUBLE_EQ(cell(t, k, 5), wuM(k) / force);
-      EXPECT_DOUBLE_EQ(cell(t, k, 6), wuC(k) / force);
+      EXPECT_TRUE(same(cell(t, k, 0), s.t(k) / dm::units::ms));
+      EXPECT_TRUE(same(cell(t, k, 1), s.measuredForce_N(k) / force));
+      EXPECT_TRUE(same(cell(t, k, 2), s.computedForce_N(k) / force));
+      EXPECT_TRUE(same(cell(t, k, 3), s.measuredZv_N(k) / force));
+      EXPECT_TRUE(same(cell(t, k, 4), s.computedZv_N(k) / force));
+      EXPECT_TRUE(same(cell(t, k, 5), wuM(k) / force));
+      EXPECT_TRUE(same(cell(t, k, 6), wuC(k) / force));
     }
   }
 }
@@ -139,21 +145,21 @@ TEST(ResistanceTableCsv, ColumnsUnitsAndValuesAreTheSolutionsSoilInSIAndUS) {
     int withJ = 0;
     for (int e = 0; e < soil.size(); ++e) {
       EXPECT_EQ(t.cell(e, 0), std::to_string(e + 1));
-      EXPECT_DOUBLE_EQ(cell(t, e, 1), m.signals.elementDepth_m(e) / depth);
-      EXPECT_DOUBLE_EQ(cell(t, e, 2), soil.ultimate_N(e) / force);
-      EXPECT_DOUBLE_EQ(cell(t, e, 3), soil.quake_m(e) / quake);
-      EXPECT_DOUBLE_EQ(cell(t, e, 4), soil.damping_Nspm(e) / damping);
+      EXPECT_TRUE(same(cell(t, e, 1), m.signals.elementDepth_m(e) / depth));
+      EXPECT_TRUE(same(cell(t, e, 2), soil.ultimate_N(e) / force));
+      EXPECT_TRUE(same(cell(t, e, 3), soil.quake_m(e) / quake));
+      EXPECT_TRUE(same(cell(t, e, 4), soil.damping_Nspm(e) / damping));
       if (soil.ultimate_N(e) > 0.0) {
-        EXPECT_DOUBLE_EQ(cell(t, e, 5), soil.damping_Nspm(e) / soil.ultimate_N(e) / smithJ);
+        EXPECT_TRUE(same(cell(t, e, 5), soil.damping_Nspm(e) / soil.ultimate_N(e) / smithJ));
         ++withJ;
       } else {
         EXPECT_EQ(t.cell(e, 5), "") << "J = d/S0 is undefined without S0";
       }
-      EXPECT_DOUBLE_EQ(cell(t, e, 6), m.signals.maxStatic_N(e) / force);
-      EXPECT_DOUBLE_EQ(cell(t, e, 7), m.signals.maxDamping_N(e) / force);
+      EXPECT_TRUE(same(cell(t, e, 6), m.signals.maxStatic_N(e) / force));
+      EXPECT_TRUE(same(cell(t, e, 7), m.signals.maxDamping_N(e) / force));
     }
     EXPECT_GT(withJ, 0);
-    EXPECT_NEAR(cell(t, soil.size() - 1, 1) * depth, m.signals.elementDepth_m(soil.size() - 1), 1e-9)
+    EXPECT_NEAR(cell(t, soil.size() - 1, 1) * depth, m.signals.elementDepth_m(soil.size() - 1), 1e-6)
         << "the toe element ends at the pile's length";
   }
 }

@@ -46,7 +46,7 @@ TEST_F(MatchCsvExportGui, ExportsWriteTheShownMatchInTheWindowsUnits) {
   EXPECT_EQ(m.columns().at(4), "Zv computed (kN)");
   ASSERT_EQ(m.rowCount(), shown->t.size()) << "the samples the Match tab draws";
   for (const int k : {0, m.rowCount() / 3, m.rowCount() - 1}) {
-    EXPECT_TRUE(dm::test::relClose(number(m, k, 0), shown->t(k) * 1e3, 1e-12, 1e-9)) << k;
+    EXPECT_TRUE(dm::test::relClose(number(m, k, 0), shown->t(k) * 1e3, 1e-9, 1e-9)) << k;
     EXPECT_TRUE(dm::test::relClose(number(m, k, 2), shown->computedForce_N(k) / 1e3, 1e-9, 1e-6)) << k;
     EXPECT_TRUE(dm::test::relClose(number(m, k, 4), shown->computedZv_N(k) / 1e3, 1e-9, 1e-6)) << k;
     EXPECT_TRUE(dm::test::relClose(number(m, k, 6), shown->computedWaveUp_N()(k) / 1e3, 1e-9, 1e-6)) << k;
@@ -61,7 +61,7 @@ TEST_F(MatchCsvExportGui, ExportsWriteTheShownMatchInTheWindowsUnits) {
   const dm::SoilParameters& soil = m_window->analysis()->shownReport()->solution.soil;
   ASSERT_EQ(t.rowCount(), soil.size());
   for (int e = 0; e < soil.size(); ++e)
-    EXPECT_TRUE(dm::test::relClose(number(t, e, 2), soil.ultimate_N(e) / dm::units::kip, 1e-12, 1e-9)) << e;
+    EXPECT_TRUE(dm::test::relClose(number(t, e, 2), soil.ultimate_N(e) / dm::units::kip, 1e-9, 1e-9)) << e;
 
   const QString bad = dir("missing folder/resistance.csv");
   error.clear();
