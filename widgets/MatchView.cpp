@@ -81,10 +81,12 @@ MatchView::MatchView(QWidget* parent) : QWidget(parent) {
   m_profilePlot = new PlotView(this);
   m_displacement = new PlotView(this);
   setBoldTitle(*m_force, QStringLiteral("Measured and computed top force"));
-  setBoldTitle(*m_waves, QStringLiteral("Z\u00b7v and wave up WU = (F \u2212 Z\u00b7v)/2"));
+  setBoldTitle(*m_waves, QStringLiteral("Z\u00b7v and wave up"));  // short: the plot is narrow at 1366 px
   setBoldTitle(*m_profilePlot, QStringLiteral("Forces in the pile"));
-  setBoldTitle(*m_displacement, QStringLiteral("Displacement at top, middle and toe (Fig. 3.4)"));
+  setBoldTitle(*m_displacement, QStringLiteral("Displacement (Fig. 3.4)"));  // the legend names top, middle, toe
   m_profilePlot->axisScaleEngine(QwtPlot::yLeft)->setAttribute(QwtScaleEngine::Inverted, true);
+  // Force ticks of four digits: at 1366 x 768 PlotView's 12 ticks ran into each other in this narrow plot.
+  m_profilePlot->setAxisMaxMajor(QwtPlot::xBottom, 5);
   m_slider = new QSlider(Qt::Horizontal, this);
   m_slider->setEnabled(false);
   m_readout = new QLabel(this);
