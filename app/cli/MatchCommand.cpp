@@ -3,6 +3,7 @@
 // [--strain-zero-after-blow] [--force-calibration F1,F2] [--motion-calibration A1,A2]
 // [--lumped-masses M] [--embedment-m E | --embedment-ft E]
 //                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects]
+// [--tension-ratio R] [--results-csv FILE] [--units si|us] [--perimeter-m P | --perimeter-ft P]
 
 #include <cmath>
 #include <cstdio>
@@ -19,11 +20,14 @@
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
 #include "match/MatchReportJson.h"
+#include "match/SolutionReport.h"
 #include "quality/MatchDataQuality.h"
 #include "record/Conditioning.h"
 #include "record/ConditioningJson.h"
 #include "record/RecordReader.h"
 #include "statics/FieldLoadTestReader.h"
+#include "statics/ResultsTableCsv.h"
+#include "units/Units.h"
 
 namespace dm::cli {
 
@@ -104,6 +108,11 @@ void registerMatch(CLI::App& app) {
   auto pileModel = std::make_shared<std::string>("characteristics");
   auto conditioning = std::make_shared<ConditioningOptions>();
   auto pileOptions = std::make_shared<PileModelOptions>();
+  auto tensionRatio = std::make_shared<double>(1.0);
+  auto resultsCsv = std::make_shared<std::string>();
+  auto unitsText = std::make_shared<std::string>("si");
+  auto perimeterM = std::make_shared<double>(0.0);
+  auto perimeterFt = std::make_shared<double>(0.0);
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
@@ -116,6 +125,15 @@ void registerMatch(CLI::App& app) {
   cmd->add_option("--effect", *effects,
                   "add a model effect by hand, e.g. toe_gap:g=0.002 (SI values; repeatable; method auto)");
   cmd->add_flag("--fit-effects", *fitEffects, "fit the --effect parameters with the soil (else they are held)");
+  cmd->add_option("--tension-ratio", *tensionRatio,
+                  "simulated uplift test: tension / compression skin resistance (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--results-csv", *resultsCsv, "write the standard results table as CSV (header row with units)");
+  cmd->add_option("--units", *unitsText, "units of the results CSV: si (default) or us")
+      ->check(CLI::IsMember({"si", "us"}));
+  auto* pm = cmd->add_option("--perimeter-m", *perimeterM, "shaft perimeter in m, for the unit resistance per area")
+                 ->check(CLI::PositiveNumber);
+  cmd->add_option("--perimeter-ft", *perimeterFt, "shaft perimeter in ft")->check(CLI::PositiveNumber)->excludes(pm);
   conditioning->addTo(cmd);
   cmd->callback([=] {
     const Record rec = RecordReader().readFile(*record);
@@ -146,6 +164,9 @@ void registerMatch(CLI::App& app) {
     } catch (const std::invalid_argument& ex) {
       throw InputError(std::string("--effect: ") + ex.what());
     }
+    req.tensionRatio = *tensionRatio;
+    ResultsTableParams tableParams;
+    tableParams.perimeter_m = *perimeterFt > 0.0 ? *perimeterFt * units::ft : *perimeterM;
     MatchReport rep = matchBlow(blow, req);
     if (!rep.effects.empty()) rep.statusMessage = std::string("auto with ") + rep.effects.describe();
     const MatchDataQuality dq = MatchDataQuality::assess(rec, blow, rep.solution, req.elements, {}, screenOptions);
@@ -161,7 +182,7 @@ void registerMatch(CLI::App& app) {
           corr->lowerDisplacement_m * 1e3, corr->upperDisplacement_m * 1e3);
     }
     if (!json->empty()) {
-      nlohmann::json j = matchReportToJson(rep, blow);
+      nlohmann::json j = matchReportToJson(rep, blow, tableParams);
       j["data_quality"] = dq.toJson();
       j["conditioning"] = conditioningToJson(screenOptions.conditioning, blow);
       j["warnings"] = dq.warnings;
@@ -181,6 +202,10 @@ void registerMatch(CLI::App& app) {
       j["blow"] = rec.blow;
       writeFileAtomically(*json, j.dump(2) + "\n");
       std::cout << "wrote " << *json << "\n";
+    }
+    if (!resultsCsv->empty()) {
+      writeResultsTableCsvFile(*resultsCsv, resultsTableOf(rep, blow, tableParams), units::parseSystem(*unitsText));
+      std::cout << "wrote " << *resultsCsv << "\n";
     }
   });
 }

@@ -26,6 +26,8 @@ const char* toString(MatchMethod m) { return m == MatchMethod::Auto ? "auto" : "
 void MatchRequest::validate() const {
   if (elements < 3 || elements > 200) throw std::invalid_argument("elements must be in [3, 200]");
   if (!(caseDamping >= 0.0 && caseDamping <= kMaxCaseDamping)) throw std::invalid_argument("J_c must be in [0, 1.5]");
+  if (!(std::isfinite(tensionRatio) && tensionRatio > 0.0))
+    throw std::invalid_argument("the tension/compression skin ratio must be finite and > 0");
   optimizer.validate();
   thesis.validate();
   if (start && start->size() != elements) throw std::invalid_argument("warm start has the wrong number of elements");
@@ -132,7 +134,7 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
     rep.status = opt.matchStatus();
     rep.statusMessage = opt.stopReason;
   }
-  completeMatchReport(model, blow, request.caseDamping, rep);  // (A2, A3.7)
+  completeMatchReport(model, blow, request.caseDamping, rep, request.tensionRatio);  // (A2, A3.7)
   rep.runtime_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rep.solution.runtime_s = rep.runtime_s;
   return rep;

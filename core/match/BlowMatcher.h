@@ -15,6 +15,7 @@
 #include "record/BlowSignals.h"
 #include "simplified/SimplifiedMethods.h"
 #include "solver/PileSolver.h"
+#include "statics/PileExtrema.h"
 #include "statics/StaticCurve.h"
 
 namespace dm {
@@ -43,6 +44,8 @@ struct MatchRequest {
   std::optional<double> embedment_m;
   std::optional<SoilParameters> start;       //!< warm start (e.g. the previous blow's solution); auto only
   double caseDamping = kDefaultCaseDamping;  //!< J_c for the Case RSP reported with the phases
+  //! Simulated uplift test: tension / compression skin resistance (StaticAnalysisParams::tensionRatio).
+  double tensionRatio = 1.0;
   //! Model effects added by hand (method auto, no embedment; empty: none). The optimizer then fits the soil
   //! on the model with these effects, held at their values or, with fitEffects, fitted with the soil from
   //! them, and without the capacity/toe/shaft profiles (OptimizerParams::computeRanges is ignored: the
@@ -74,8 +77,15 @@ struct MatchReport {
   //! that changes the static response (ModelEffects::changesStatics): the analysis knows the standard
   //! elastic-plastic springs on the nominal pile only.
   StaticCurve staticCurve;
-  ModelEffects effects;               //!< MatchRequest::effects as held or fitted (empty without)
-  double maxTopDisplacement_m = 0.0;  //!< from the final analysis
+  //! Simulated uplift test (StaticAnalysis::uplift) on the same static skin, S_p share included, with
+  //! MatchRequest::tensionRatio; empty whenever staticCurve is, or without skin resistance.
+  StaticCurve upliftCurve;
+  double tensionRatio = 1.0;  //!< the ratio upliftCurve was computed with
+  //! Extrema along the pile over the final analysis (PileExtrema; empty if the analysis kept no histories).
+  PileExtrema extrema;
+  ModelEffects effects;                 //!< MatchRequest::effects as held or fitted (empty without)
+  double maxTopDisplacement_m = 0.0;    //!< from the final analysis
+  double finalTopDisplacement_m = 0.0;  //!< top displacement at the end of the final analysis
   int iterations = 0;
   double runtime_s = 0.0;
   MatchStatus status = MatchStatus::ThesisFinished;  //!< the criterion that stopped the matcher

@@ -4,10 +4,90 @@
 #include <cmath>
 
 #include "common/JsonNumber.h"
+#include "match/SolutionReport.h"
+#include "statics/ResultsTable.h"
 
 namespace dm {
 
-nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) {
+namespace {
+//! [[load_N, displacement of mesh point \p point (the last for -1)], ...] of \p c.
+nlohmann::json curveJson(const StaticCurve& c, int point) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const StaticPoint& p : c.points) {
+    const Eigen::Index i = point < 0 ? p.displacement_m.size() - 1 : point;
+    out.push_back({p.load_N, p.displacement_m.size() ? p.displacement_m(i) : p.topDisplacement_m});
+  }
+  return out;
+}
+
+nlohmann::json extremaJson(const PileExtrema& x) {
+  nlohmann::json rows = nlohmann::json::array();
+  const Eigen::VectorXd cs = x.empty() ? Eigen::VectorXd() : x.maxCompressionStress();
+  const Eigen::VectorXd ts = x.empty() ? Eigen::VectorXd() : x.maxTensionStress();
+  for (int s = 0; s < x.size(); ++s)
+    rows.push_back({{"depth_m", x.depth()(s)},
+                    {"max_compression_N", x.maxCompression()(s)},
+                    {"max_tension_N", x.maxTension()(s)},
+                    {"max_compression_Pa", cs(s)},
+                    {"max_tension_Pa", ts(s)},
+                    {"max_velocity_mps", x.maxVelocity()(s)},
+                    {"max_displacement_m", x.maxDisplacement()(s)},
+                    {"max_energy_J", x.maxEnergy()(s)}});
+  return rows;
+}
+
+nlohmann::json peaksJson(const PileExtrema& x) {
+  if (x.empty()) return nullptr;
+  const auto peak = [](const PileExtrema::Peak& p) {
+    return nlohmann::json{{"value", p.value}, {"depth_m", p.depth_m}, {"time_s", p.time_s}};
+  };
+  return {{"compression_N", peak(x.peakCompression())},
+          {"tension_N", peak(x.peakTension())},
+          {"compression_Pa", peak(x.peakCompressionStress())},
+          {"tension_Pa", peak(x.peakTensionStress())},
+          {"velocity_mps", peak(x.peakVelocity())},
+          {"displacement_m", peak(x.peakDisplacement())},
+          {"energy_J", peak(x.peakEnergy())}};
+}
+
+nlohmann::json positiveOrNull(double v) { return v > 0.0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+nlohmann::json resultsTableJson(const ResultsTable& table) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const ResultsTable::Row& r : table.rows())
+    rows.push_back({{"index", r.index},
+                    {"toe", r.toe},
+                    {"depth_top_m", r.depthTop_m},
+                    {"depth_m", r.depth_m},
+                    {"Ru_N", r.ultimate_N},
+                    {"pile_force_N", r.pileForce_N},
+                    {"sum_Ru_N", r.runningSum_N},
+                    {"unit_resistance_Npm", jsonNumber(r.perLength_Npm)},
+                    {"unit_resistance_Pa", jsonNumber(r.perArea_Pa)},
+                    {"smith_damping_spm", jsonNumber(r.smithDamping_spm)},
+                    {"quake_m", r.quake_m},
+                    {"damping_Nspm", r.damping_Nspm}});
+  const ResultsTable::Totals& t = table.totals();
+  return {{"elements", rows},
+          {"totals",
+           {{"Ru_N", t.ultimate_N},
+            {"Rs_N", t.shaft_N},
+            {"Rb_N", t.toe_N},
+            {"smith_damping_shaft_spm", jsonNumber(t.smithShaft_spm)},
+            {"smith_damping_toe_spm", jsonNumber(t.smithToe_spm)},
+            {"case_damping_shaft", t.caseShaft},
+            {"case_damping_toe", t.caseToe},
+            {"case_damping_total", t.caseTotal},
+            {"quake_shaft_m", jsonNumber(t.quakeShaft_m)},
+            {"quake_toe_m", t.quakeToe_m},
+            {"max_displacement_m", t.maxDisplacement_m},
+            {"final_displacement_m", t.finalDisplacement_m}}},
+          {"perimeter_m", positiveOrNull(table.params().perimeter_m)},  // 0: not known
+          {"toe_area_m2", positiveOrNull(table.params().toeArea_m2)}};
+}
+}  // namespace
+
+nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow, const ResultsTableParams& table) {
   const Solution& s = r.solution;
   nlohmann::json j;
   j["method"] = toString(r.method);
@@ -65,6 +145,16 @@ nlohmann::json matchReportToJson(const MatchReport& r, const BlowSignals& blow) 
   for (Eigen::Index k = 0; k < c.rows(); ++k) curve.push_back({c(k, 0), c(k, 1)});
   j["static_curve"] = curve;
   j["max_top_displacement_m"] = r.maxTopDisplacement_m;
+  j["final_top_displacement_m"] = r.finalTopDisplacement_m;
+  j["static_toe_curve"] = curveJson(r.staticCurve, -1);
+  j["uplift_curve"] = curveJson(r.upliftCurve, 0);
+  j["uplift_toe_curve"] = curveJson(r.upliftCurve, -1);
+  j["tension_ratio"] = r.tensionRatio;
+  j["extrema"] = extremaJson(r.extrema);
+  j["extrema_peaks"] = peaksJson(r.extrema);
+  j["results_table"] = s.soil.size() >= 2 && r.elementDepth_m.size() == static_cast<std::size_t>(s.soil.size())
+                           ? resultsTableJson(resultsTableOf(r, blow, table))
+                           : nlohmann::json(nullptr);
   if (!r.effects.empty()) {  // model effects by hand (MatchRequest::effects), as held or fitted
     nlohmann::json effects = nlohmann::json::array();
     for (const ModelEffect& e : r.effects.effects()) {

@@ -1,6 +1,7 @@
 #include "match/SolutionReport.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "diagnose/EffectExtension.h"
 #include "match/ForwardModel.h"
@@ -9,7 +10,8 @@
 
 namespace dm {
 
-void completeMatchReport(const ForwardModel& model, const BlowSignals& blow, double caseDamping, MatchReport& report) {
+void completeMatchReport(const ForwardModel& model, const BlowSignals& blow, double caseDamping, MatchReport& report,
+                         double tensionRatio) {
   const int elements = model.elements();
   report.solution.pileModel = model.pileModel();
   report.solution.soilTop_m = model.params().soilTop_m;
@@ -24,6 +26,13 @@ void completeMatchReport(const ForwardModel& model, const BlowSignals& blow, dou
                                ? model.simulate(model.soilModel(report.solution.soil))
                                : EffectExtension::simulate(model, report.solution.soil, report.effects);
   report.maxTopDisplacement_m = fin.topDisplacement.maxCoeff();
+  report.finalTopDisplacement_m = fin.topDisplacement(fin.topDisplacement.size() - 1);
+  report.tensionRatio = tensionRatio;
+  report.upliftCurve = StaticCurve{};
+  // An effect may run on another mesh (its histories then do not fit the model's pile): no extrema then.
+  report.extrema = fin.v.rows() == model.meshPoints() && fin.steps() >= 2
+                       ? PileExtrema(fin, model.pile(), blow.pile, model.analysisStart())
+                       : PileExtrema{};
   if (report.solution.shearTotal() > 0.0 && !report.effects.changesStatics()) {
     StaticAnalysisParams sp;
     sp.topSoil = true;  // the parameterization already keeps element 0 free of soil
@@ -51,10 +60,16 @@ void completeMatchReport(const ForwardModel& model, const BlowSignals& blow, dou
     SoilParameters staticSoil = mesh;
     staticSoil.ultimate_N += share;
     report.staticCurve = StaticAnalysis(sp).run(model.pile(), staticSoil);
+    // The uplift test on the same static skin (toe excluded), scaled by the user's ratio.
+    sp.tensionRatio = tensionRatio;
+    Eigen::VectorXd skin = staticSoil.ultimate_N;
+    skin(skin.size() - 1) = 0.0;
+    if (skin.sum() > 0.0) report.upliftCurve = StaticAnalysis(sp).uplift(model.pile(), skin, staticSoil.quake_m);
   }
 }
 
-MatchReport solutionReport(const BlowSignals& blow, const Solution& solution, MatchMethod method, double caseDamping) {
+MatchReport solutionReport(const BlowSignals& blow, const Solution& solution, MatchMethod method, double caseDamping,
+                           double tensionRatio) {
   const ForwardModel model(blow, forwardParamsOf(solution));  // as it was found
   MatchReport report;
   report.method = method;
@@ -62,8 +77,23 @@ MatchReport solutionReport(const BlowSignals& blow, const Solution& solution, Ma
   report.solution.precompressionShare_N.resize(0);  // distributed again below, as for a new match
   report.statusMessage = "not matched again: the stored solution \"" + solution.name + "\" (" + solution.method +
                          ") analysed on this blow";
-  completeMatchReport(model, blow, caseDamping, report);
+  completeMatchReport(model, blow, caseDamping, report, tensionRatio);
   return report;
+}
+
+ResultsTable resultsTableOf(const MatchReport& report, const BlowSignals& blow, ResultsTableParams params) {
+  const int n = report.solution.soil.size();
+  if (report.elementDepth_m.size() != static_cast<std::size_t>(n))
+    throw std::invalid_argument("results table: the report has no element depths for its solution");
+  const Eigen::VectorXd bottom = Eigen::Map<const Eigen::VectorXd>(report.elementDepth_m.data(), n);
+  const Eigen::VectorXd top =
+      report.elementTopDepth_m.size() == report.elementDepth_m.size()
+          ? Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(report.elementTopDepth_m.data(), n))
+          : bottom;
+  if (params.toeArea_m2 == 0.0 && !blow.pile.empty())
+    params.toeArea_m2 = blow.pile.segmentAt(blow.pile.length()).area_m2;
+  return ResultsTable::build(report.solution.soil, top, bottom, blow.impedance_Nspm, report.maxTopDisplacement_m,
+                             report.finalTopDisplacement_m, params);
 }
 
 }  // namespace dm

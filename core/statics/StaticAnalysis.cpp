@@ -47,6 +47,18 @@ StaticCurve StaticAnalysis::run(const LumpedPile& pile, const SoilParameters& so
   return run(pile, soil.ultimate_N, soil.quake_m);
 }
 
+StaticCurve StaticAnalysis::uplift(const LumpedPile& pile, const Eigen::Ref<const Eigen::VectorXd>& ultimate_N,
+                                   const Eigen::Ref<const Eigen::VectorXd>& quake_m) const {
+  validateInputs(pile, ultimate_N, quake_m);
+  Eigen::VectorXd skin = m_params.tensionRatio * ultimate_N;
+  skin(skin.size() - 1) = 0.0;  // the toe carries no tension (C.5)
+  if (!m_params.topSoil) skin(0) = 0.0;
+  if (!(skin.sum() > 0.0)) throw std::invalid_argument("uplift: no skin resistance on the loaded elements");
+  StaticAnalysisParams p = m_params;
+  p.precompression_N = 0.0;  // S_p is a compression preload
+  return StaticAnalysis(p).run(pile, skin, quake_m);
+}
+
 StaticCurve StaticAnalysis::run(const LumpedPile& pile, const Eigen::Ref<const Eigen::VectorXd>& ultimate_N,
                                 const Eigen::Ref<const Eigen::VectorXd>& quake_m) const {
   validateInputs(pile, ultimate_N, quake_m);

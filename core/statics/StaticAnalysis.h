@@ -39,6 +39,15 @@ class StaticAnalysis {
   //! Same with the ultimate_N and quake_m of \p soil (damping is ignored).
   [[nodiscard]] StaticCurve run(const LumpedPile& pile, const SoilParameters& soil) const;
 
+  //! Simulated uplift (tension) test: the pile pulled at the top against its skin only. The toe element
+  //! (the last, n-1) carries no tension; every other element resists with S_t,i = tensionRatio S_{0,i} and
+  //! the same quake q_i, so k_si = S_t,i / q_i (A2.1). The springs are linear up to the quake and the pile
+  //! elastic, so the problem is that of run() with the signs reversed (A2.2-A2.6): the curve's loads are
+  //! the upward pull, its displacements upward. Precompression is not applied (S_p loads in compression);
+  //! topSoil is honoured. Same errors as run(), plus no skin resistance at all.
+  [[nodiscard]] StaticCurve uplift(const LumpedPile& pile, const Eigen::Ref<const Eigen::VectorXd>& ultimate_N,
+                                   const Eigen::Ref<const Eigen::VectorXd>& quake_m) const;
+
   [[nodiscard]] const StaticAnalysisParams& params() const { return m_params; }  //!< the validated options
 
  private:

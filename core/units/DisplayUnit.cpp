@@ -34,6 +34,14 @@ DisplayUnit DisplayUnit::of(Quantity quantity) {
       return {ms, "ms", ms, "ms"};
     case Quantity::Frequency:
       return {1.0, "Hz", 1.0, "cps"};
+    case Quantity::ForcePerLength:
+      return {kN, "kN/m", kip / ft, "kip/ft"};
+    case Quantity::SkinFriction:
+      return {kN, "kPa", kip / ft2, "ksf"};
+    case Quantity::SmithDamping:
+      return {1.0, "s/m", 1.0 / ft, "s/ft"};
+    case Quantity::Energy:
+      return {kN, "kJ", kip * ft, "kip ft"};
   }
   throw std::invalid_argument("DisplayUnit::of: unknown quantity");
 }
