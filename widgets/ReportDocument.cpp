@@ -13,8 +13,11 @@
 #include <QSaveFile>
 #include <QTextDocument>
 
+#include "match/SolutionReport.h"
 #include "quality/QualityCheckText.h"
 #include "record/ConditioningJson.h"
+#include "statics/ResultsTable.h"
+#include "units/DisplayUnit.h"
 #include "widgets/StandardFigures.h"
 #include "widgets/StatusLight.h"
 
@@ -155,6 +158,78 @@ QString pdaHtml(const PdaQuantities& q, const Fmt& f) {
          rows + QStringLiteral("</table>");
 }
 
+//! A value in the display unit of \p q (DisplayUnit) with its label; a dash where it does not apply.
+QString shown(double si, units::Quantity q, units::System system, int digits) {
+  if (!std::isfinite(si)) return QStringLiteral("\u2014");
+  const units::DisplayUnit du = units::DisplayUnit::of(q);
+  return QStringLiteral("%1 %2").arg(si / du.factor(system), 0, 'f', digits).arg(QString::fromLatin1(du.label(system)));
+}
+
+//! The standard results table (issue #18, item 4): per soil element and the shaft and toe totals.
+QString resultsTableHtml(const BlowReportData& d, const Fmt& f, units::System system) {
+  if (d.match.solution.soil.size() < 2) return {};
+  ResultsTable t;
+  try {
+    t = resultsTableOf(d.match, d.blow);
+  } catch (const std::invalid_argument&) {
+    return {};
+  }
+  using units::Quantity;
+  QString h = QStringLiteral("<h2>Results table</h2>");
+  QString el = QStringLiteral(
+      "<tr><th>element</th><th>depth</th><th>R_u</th><th>force in pile at R_u</th><th>sum of R_u</th>"
+      "<th>R_u per length</th><th>R_u per area</th><th>Smith J = d/R_u</th><th>quake</th></tr>");
+  const QString cell = QStringLiteral("<td align=\"right\">%1</td>");
+  for (const ResultsTable::Row& r : t.rows()) {
+    el += QStringLiteral("<tr><td>%1</td>").arg(r.toe ? QStringLiteral("toe") : QString::number(r.index));
+    el += cell.arg(f.length(r.depth_m)) + cell.arg(f.force(r.ultimate_N)) + cell.arg(f.force(r.pileForce_N)) +
+          cell.arg(f.force(r.runningSum_N)) + cell.arg(shown(r.perLength_Npm, Quantity::ForcePerLength, system, 1)) +
+          cell.arg(shown(r.perArea_Pa, Quantity::SkinFriction, system, 1)) +
+          cell.arg(shown(r.smithDamping_spm, Quantity::SmithDamping, system, 3)) + cell.arg(f.small(r.quake_m));
+    el += QStringLiteral("</tr>");
+  }
+  h += QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"2\" width=\"100%\">") + el +
+       QStringLiteral("</table>");
+  const ResultsTable::Totals& s = t.totals();
+  QString to;
+  to += row(QStringLiteral("R_u = R_s + R_b"), f.force(s.ultimate_N));
+  to += row(QStringLiteral("shaft R_s / toe R_b"), QStringLiteral("%1 / %2").arg(f.force(s.shaft_N), f.force(s.toe_N)));
+  to += row(QStringLiteral("Smith damping J_s / J_t"),
+            QStringLiteral("%1 / %2").arg(shown(s.smithShaft_spm, Quantity::SmithDamping, system, 3),
+                                          shown(s.smithToe_spm, Quantity::SmithDamping, system, 3)));
+  to += row(
+      QStringLiteral("equivalent Case damping sum d / Z: shaft, toe, total"),
+      QStringLiteral("%1, %2, %3").arg(s.caseShaft, 0, 'f', 3).arg(s.caseToe, 0, 'f', 3).arg(s.caseTotal, 0, 'f', 3));
+  to += row(QStringLiteral("quakes Q_s / Q_t"),
+            QStringLiteral("%1 / %2").arg(f.small(s.quakeShaft_m), f.small(s.quakeToe_m)));
+  to += row(QStringLiteral("max / final top displacement"),
+            QStringLiteral("%1 / %2").arg(f.small(s.maxDisplacement_m), f.small(s.finalDisplacement_m)));
+  if (!d.match.upliftCurve.points.empty())
+    to += row(QStringLiteral("uplift capacity (tension ratio %1)").arg(d.match.tensionRatio, 0, 'f', 2),
+              f.force(d.match.upliftCurve.ultimate_N));
+  return h + table(to);
+}
+
+//! Where and when the global maxima along the pile occur (PileExtrema).
+QString extremaHtml(const BlowReportData& d, const Fmt& f) {
+  const PileExtrema& x = d.match.extrema;
+  if (x.empty()) return {};
+  const auto at = [&](const PileExtrema::Peak& p, const QString& value) {
+    return QStringLiteral("%1 at %2, t = %3").arg(value, f.length(p.depth_m), Fmt::ms(p.time_s));
+  };
+  QString ex;
+  ex += row(QStringLiteral("max compression force / stress"),
+            at(x.peakCompression(), f.force(x.peakCompression().value)) + QStringLiteral("; ") +
+                at(x.peakCompressionStress(), f.stress(x.peakCompressionStress().value)));
+  ex += row(QStringLiteral("max tension force / stress"),
+            at(x.peakTension(), f.force(x.peakTension().value)) + QStringLiteral("; ") +
+                at(x.peakTensionStress(), f.stress(x.peakTensionStress().value)));
+  ex += row(QStringLiteral("max velocity"), at(x.peakVelocity(), f.velocity(x.peakVelocity().value)));
+  ex += row(QStringLiteral("max displacement"), at(x.peakDisplacement(), f.small(x.peakDisplacement().value)));
+  ex += row(QStringLiteral("max transferred energy"), at(x.peakEnergy(), f.energy(x.peakEnergy().value)));
+  return QStringLiteral("<h2>Extrema along the pile over the blow</h2>") + table(ex);
+}
+
 QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
   const Solution& s = d.match.solution;
   const BlowSignals& b = d.blow;
@@ -262,6 +337,9 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
                    f.force(sg.maxCompression_N(e)), f.force(sg.maxTension_N(e)));
   h += QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"2\" width=\"100%\">") + el +
        QStringLiteral("</table>");
+
+  h += resultsTableHtml(d, f, f.us ? units::System::US : units::System::SI);
+  h += extremaHtml(d, f);
 
   h += QStringLiteral("<h2>Simplified methods (App. D) and Case</h2>");
   QString ph;

@@ -196,6 +196,7 @@ std::unique_ptr<PlotView> staticFigure(const BlowReportData& d, units::System sy
   auto v = std::make_unique<StaticView>();
   v->setUnitSystem(system);
   if (d.match.solution.shearTotal() > 0.0) v->setPredicted(d.match.staticCurve);
+  if (!d.match.upliftCurve.points.empty()) v->setUplift(d.match.upliftCurve);
   if (d.loadTest) v->setLoadTest(*d.loadTest);
   if (d.correlation) v->setCorrelation(*d.correlation);
   return v;
@@ -249,6 +250,41 @@ std::unique_ptr<PlotView> pileForcesFigure(const BlowReportData& d, const Units&
   line(*p, QStringLiteral("compression"), QStringLiteral("max dynamic compression"), xc, yc, u.f(), u.x(),
        QPen(kGreen, 1.2));
   line(*p, QStringLiteral("tension"), QStringLiteral("max dynamic tension"), xt, yt, u.f(), u.x(), QPen(kPurple, 1.2));
+  return p;
+}
+
+//! Max compression and tension stress per section over the whole blow, with where and when the largest
+//! tension occurs (the driving-stress check for concrete piles, Ch. III.4).
+std::unique_ptr<PlotView> extremaFigure(const BlowReportData& d, const Units& u) {
+  const PileExtrema& x = d.match.extrema;
+  if (x.empty()) return nullptr;
+  auto p = std::make_unique<PlotView>();
+  const double stress = u.us ? units::ksi : 1e6;
+  const QString stressName = u.us ? QStringLiteral("ksi") : QStringLiteral("MPa");
+  depthDown(*p, u, QStringLiteral("max stress over the blow"), stressName);
+  const SeriesMap s{1.0 / stress, 0.0};
+  line(*p, QStringLiteral("compression"), QStringLiteral("max compression stress"), x.maxCompressionStress(), x.depth(),
+       s, u.x(), QPen(kGreen, 1.8));
+  line(*p, QStringLiteral("tension"), QStringLiteral("max tension stress"), x.maxTensionStress(), x.depth(), s, u.x(),
+       QPen(kPurple, 1.8));
+  const PileExtrema::Peak c = x.peakCompressionStress();
+  const PileExtrema::Peak t = x.peakTensionStress();
+  p->setHorizontalMarker(QStringLiteral("max compression"), c.depth_m / u.depth,
+                         QStringLiteral("max compression %1 %2 at %3 %4, t = %5 ms")
+                             .arg(c.value / stress, 0, 'f', u.us ? 2 : 1)
+                             .arg(stressName)
+                             .arg(c.depth_m / u.depth, 0, 'f', 2)
+                             .arg(u.depthName)
+                             .arg(c.time_s / units::ms, 0, 'f', 2),
+                         kGreen, Qt::AlignBottom | Qt::AlignRight);
+  p->setHorizontalMarker(QStringLiteral("max tension"), t.depth_m / u.depth,
+                         QStringLiteral("max tension %1 %2 at %3 %4, t = %5 ms")
+                             .arg(t.value / stress, 0, 'f', u.us ? 2 : 1)
+                             .arg(stressName)
+                             .arg(t.depth_m / u.depth, 0, 'f', 2)
+                             .arg(u.depthName)
+                             .arg(t.time_s / units::ms, 0, 'f', 2),
+                         kPurple, Qt::AlignTop | Qt::AlignRight);
   return p;
 }
 
@@ -322,6 +358,7 @@ const std::vector<StandardFigureInfo>& standardFigures() {
       {StandardFigure::ErrorDelta, "error_delta", "Error Delta curves by iteration cycle"},
       {StandardFigure::StaticResults, "static", "Static load test: predicted and measured"},
       {StandardFigure::PileForces, "pile_forces", "Forces in the pile"},
+      {StandardFigure::Extrema, "extrema", "Extreme stresses along the pile"},
       {StandardFigure::Displacements, "displacements", "Top, middle and toe displacement"},
       {StandardFigure::Resistance, "resistance", "Resistance distribution along the pile"},
       {StandardFigure::CapacityByBlow, "capacity_by_blow", "Capacity by blow"},
@@ -367,6 +404,13 @@ std::unique_ptr<PlotView> makeStandardFigure(StandardFigure id, const std::vecto
       break;
     case StandardFigure::Displacements:
       p = displacementFigure(d, u);
+      break;
+    case StandardFigure::Extrema:
+      p = extremaFigure(d, u);
+      if (!p) {
+        if (why) *why = QStringLiteral("the final analysis kept no histories along the pile");
+        return nullptr;
+      }
       break;
     case StandardFigure::Resistance:
       p = resistanceFigure(d, u);

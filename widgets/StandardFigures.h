@@ -27,7 +27,8 @@ enum class StandardFigure {
   Displacements,   //!< top, middle and toe displacement (Fig. 3.4)
   Resistance,      //!< S0, max damping force and quake along the pile
   CapacityByBlow,  //!< R_o with its range per blow
-  Regression       //!< predicted R_o against R_d with the fit and +-sigma lines (Figs. 3.50-3.52)
+  Regression,      //!< predicted R_o against R_d with the fit and +-sigma lines (Figs. 3.50-3.52)
+  Extrema          //!< max compression and tension stress along the pile over the blow (PileExtrema, Ch. III.4)
 };
 
 //! Name (file stem) and title of a figure.
@@ -44,7 +45,8 @@ const StandardFigureInfo& standardFigureInfo(StandardFigure id);
 
 //! Builds figure \p id for \p blows (the single-blow figures use the first one) in \p system units, with
 //! the caption block (pile, blow, method, date) as footer. Returns nullptr and sets \p why when the
-//! figure does not apply (Regression needs at least three blows with R_d). Throws std::invalid_argument
+//! figure does not apply (Regression needs at least three blows with R_d; Extrema a final analysis with
+//! histories). Throws std::invalid_argument
 //! when \p blows is empty.
 std::unique_ptr<PlotView> makeStandardFigure(StandardFigure id, const std::vector<const BlowReportData*>& blows,
                                              units::System system, QString* why = nullptr);

@@ -14,6 +14,25 @@ namespace dm {
 
 const QString StaticView::kPredicted = QStringLiteral("predicted");
 const QString StaticView::kLoadTest = QStringLiteral("load test");
+const QString StaticView::kPredictedToe = QStringLiteral("predicted toe");
+const QString StaticView::kUplift = QStringLiteral("uplift");
+const QString StaticView::kUpliftToe = QStringLiteral("uplift toe");
+
+namespace {
+//! (load, displacement of mesh point \p point) of every curve point, then the plateau at R_u to \p end.
+void curveOf(const StaticCurve& c, Eigen::Index point, double end, Eigen::VectorXd& load, Eigen::VectorXd& disp) {
+  const auto m = static_cast<Eigen::Index>(c.points.size());
+  load.resize(m + 1);
+  disp.resize(m + 1);
+  for (Eigen::Index k = 0; k < m; ++k) {
+    const StaticPoint& p = c.points[static_cast<std::size_t>(k)];
+    load(k) = p.load_N;
+    disp(k) = p.displacement_m.size() > point ? p.displacement_m(point) : p.topDisplacement_m;
+  }
+  load(m) = c.ultimate_N;
+  disp(m) = std::max(end, disp(m - 1));
+}
+}  // namespace
 const QString StaticView::kMaxDisplacement = QStringLiteral("max d_A");
 const QString StaticView::kLowerBound = QStringLiteral("(3.4) lower");
 const QString StaticView::kUpperBound = QStringLiteral("(3.4) upper");
@@ -38,6 +57,12 @@ void StaticView::setPredicted(const StaticCurve& curve) {
   redraw();
 }
 
+void StaticView::setUplift(const StaticCurve& curve) {
+  if (curve.points.empty()) throw std::invalid_argument("StaticView::setUplift: empty static curve");
+  m_uplift = curve;
+  redraw();
+}
+
 void StaticView::setLoadTest(const LoadTestCurve& test) {
   test.validate();
   m_loadTest = test;
@@ -51,6 +76,7 @@ void StaticView::setCorrelation(const CorrelationResult& result) {
 
 void StaticView::clear() {
   m_predicted.reset();
+  m_uplift.reset();
   m_loadTest.reset();
   m_correlation.reset();
   redraw();
@@ -67,6 +93,9 @@ void StaticView::redraw() {
   const SeriesMap toLength{1.0 / length, 0.0};
   removeCurve(kPredicted);
   removeCurve(kLoadTest);
+  removeCurve(kPredictedToe);
+  removeCurve(kUplift);
+  removeCurve(kUpliftToe);
   clearMarkers();
 
   double maxDisplacement = 0.0;
@@ -90,6 +119,23 @@ void StaticView::redraw() {
         kRo, m_predicted->ultimate_N / force,
         QStringLiteral("R_o = %1 %2").arg(QString::number(m_predicted->ultimate_N / force, 'f', 0), forceName),
         palette::kRed, false, Qt::AlignBottom | Qt::AlignLeft);
+    Eigen::VectorXd toeLoad, toeDisp;
+    const Eigen::Index toe = m_predicted->resistance_N.size() - 1;
+    curveOf(*m_predicted, toe, end, toeLoad, toeDisp);
+    setCurve(kPredictedToe, QStringLiteral("predicted, toe displacement"),
+             new EigenSeriesData(std::move(toeLoad), std::move(toeDisp), toForce, toLength),
+             QPen(palette::kRed, 1.2, Qt::DashLine));
+  }
+  if (m_uplift) {
+    const double last = m_uplift->ultimatePoint().topDisplacement_m;
+    Eigen::VectorXd load, disp, toeLoad, toeDisp;
+    curveOf(*m_uplift, 0, 1.5 * last, load, disp);
+    curveOf(*m_uplift, m_uplift->resistance_N.size() - 1, 1.5 * last, toeLoad, toeDisp);
+    setCurve(kUplift, QStringLiteral("uplift test, top (upward)"),
+             new EigenSeriesData(std::move(load), std::move(disp), toForce, toLength), QPen(palette::kPurple, 2.0));
+    setCurve(kUpliftToe, QStringLiteral("uplift test, toe (upward)"),
+             new EigenSeriesData(std::move(toeLoad), std::move(toeDisp), toForce, toLength),
+             QPen(palette::kPurple, 1.2, Qt::DashLine));
   }
   if (m_loadTest)
     setCurve(kLoadTest, QStringLiteral("field load test"),

@@ -22,8 +22,11 @@ class StaticView : public PlotView {
 
  public:
   //! Curve ids.
-  static const QString kPredicted;  //!< the static analysis of the solution (App. A2)
-  static const QString kLoadTest;   //!< the field static load test
+  static const QString kPredicted;     //!< the static analysis of the solution (App. A2)
+  static const QString kLoadTest;      //!< the field static load test
+  static const QString kPredictedToe;  //!< the same analysis against the toe displacement (issue #18)
+  static const QString kUplift;        //!< the simulated uplift test against the top's upward displacement
+  static const QString kUpliftToe;     //!< the uplift test against the toe's upward displacement
   //! Marker ids.
   static const QString kMaxDisplacement;  //!< horizontal: max d_A of the blow
   static const QString kLowerBound;       //!< horizontal: (3.4) 1/2 L R_o / EA + q_1
@@ -36,8 +39,12 @@ class StaticView : public PlotView {
 
   //! Unit system of the axes; redraws what is shown.
   void setUnitSystem(units::System system);
-  //! Shows the predicted curve (and R_o = its ultimate load). Throws std::invalid_argument if empty.
+  //! Shows the predicted curve (and R_o = its ultimate load) against the top and, dashed, the toe displacement. Throws
+  //! std::invalid_argument if empty.
   void setPredicted(const StaticCurve& curve);
+  //! Shows the simulated uplift test (StaticAnalysis::uplift: pull against upward displacement, both drawn
+  //! positive, top and toe). Throws std::invalid_argument if empty.
+  void setUplift(const StaticCurve& curve);
   //! Shows the field load test. Throws std::invalid_argument if it is invalid.
   void setLoadTest(const LoadTestCurve& test);
   //! Shows max d_A, the (3.4) bounds and R_d (where the load test reaches them).
@@ -50,6 +57,7 @@ class StaticView : public PlotView {
 
   units::System m_system = units::System::SI;
   std::optional<StaticCurve> m_predicted;
+  std::optional<StaticCurve> m_uplift;
   std::optional<LoadTestCurve> m_loadTest;
   std::optional<CorrelationResult> m_correlation;
 };

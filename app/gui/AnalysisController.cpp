@@ -31,9 +31,11 @@
 #include "units/Units.h"
 #include "widgets/CalculatorsDialog.h"
 #include "widgets/DoctorView.h"
+#include "widgets/ExtremaView.h"
 #include "widgets/FigureExporter.h"
 #include "widgets/MatchRunner.h"
 #include "widgets/ReportDocument.h"
+#include "widgets/ResultsTableView.h"
 #include "widgets/RunMonitorView.h"
 #include "widgets/StandardFigures.h"
 #include "widgets/StaticView.h"
@@ -50,6 +52,16 @@ AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* w
   m_dock->setObjectName(QStringLiteral("staticDock"));
   m_dock->setWidget(m_static);
   window->addDockWidget(Qt::RightDockWidgetArea, m_dock);
+  m_extrema = new ExtremaView;
+  m_extremaDock = new QDockWidget(QStringLiteral("Extrema along the pile"), window);
+  m_extremaDock->setObjectName(QStringLiteral("extremaDock"));
+  m_extremaDock->setWidget(m_extrema);
+  window->addDockWidget(Qt::RightDockWidgetArea, m_extremaDock);
+  m_resultsTable = new ResultsTableView;
+  m_resultsTableDock = new QDockWidget(QStringLiteral("Results table"), window);
+  m_resultsTableDock->setObjectName(QStringLiteral("resultsTableDock"));
+  m_resultsTableDock->setWidget(m_resultsTable);
+  window->addDockWidget(Qt::RightDockWidgetArea, m_resultsTableDock);
   m_monitor = new RunMonitorView;
   m_monitor->attach(m_runner);
   tabs->addTab(m_monitor, QStringLiteral("Run monitor"));
@@ -190,6 +202,8 @@ std::optional<double> AnalysisController::embedment() const {
 void AnalysisController::setUnitSystem(units::System system) {
   m_units = system;
   m_static->setUnitSystem(system);
+  m_extrema->setUnitSystem(system);
+  m_resultsTable->setUnitSystem(system);
   m_monitor->setUnitSystem(system);
   m_doctor->setUnitSystem(system);
 }
@@ -207,6 +221,8 @@ void AnalysisController::blowChanged() {
 
 void AnalysisController::clearStaticView() {
   m_static->clear();
+  m_extrema->clear();
+  m_resultsTable->clearTable();
   if (const auto& test = m_document->loadTest()) m_static->setLoadTest(*test);
 }
 
@@ -334,6 +350,15 @@ void AnalysisController::present() {
   const Solution& s = report.solution;
   clearStaticView();
   if (s.shearTotal() > 0.0 && !report.staticCurve.points.empty()) m_static->setPredicted(report.staticCurve);
+  if (!report.upliftCurve.points.empty()) m_static->setUplift(report.upliftCurve);
+  m_extrema->setExtrema(report.extrema);
+  if (m_document->hasBlow()) {
+    try {
+      m_resultsTable->setTable(resultsTableOf(report, m_document->blow()));
+    } catch (const std::invalid_argument&) {
+      m_resultsTable->clearTable();  // a report without element depths: nothing to tabulate
+    }
+  }
   updateActions();
   const ViewUnits u(m_units);  // the status line in the window's units (issue #20)
   QString rd;

@@ -31,6 +31,8 @@ class DoctorView;
 class MatchRunner;
 class RunMonitorView;
 class StaticView;
+class ExtremaView;
+class ResultsTableView;
 struct BlowReportData;
 
 //! Owns the match runner and the static dock; follows the document's blow shown, load test and pile
@@ -79,6 +81,12 @@ class AnalysisController : public QObject {
   [[nodiscard]] StaticView* staticView() const { return m_static; }
   //! The dock holding the static view.
   [[nodiscard]] QDockWidget* staticDock() const { return m_dock; }
+  //! Extrema along the pile of the shown solution (issue #18) and its dock.
+  [[nodiscard]] ExtremaView* extremaView() const { return m_extrema; }
+  [[nodiscard]] QDockWidget* extremaDock() const { return m_extremaDock; }
+  //! The standard results table of the shown solution (issue #18) and its dock.
+  [[nodiscard]] ResultsTableView* resultsTableView() const { return m_resultsTable; }
+  [[nodiscard]] QDockWidget* resultsTableDock() const { return m_resultsTableDock; }
   //! The match runner (for scripted runs and tests).
   [[nodiscard]] MatchRunner* runner() const { return m_runner; }
   //! The live plots of the running match (snapshots, progress, Cancel), brought to the front at each start.
@@ -120,6 +128,10 @@ class AnalysisController : public QObject {
   MatchRunner* m_runner = nullptr;
   StaticView* m_static = nullptr;
   QDockWidget* m_dock = nullptr;
+  ExtremaView* m_extrema = nullptr;
+  QDockWidget* m_extremaDock = nullptr;
+  ResultsTableView* m_resultsTable = nullptr;
+  QDockWidget* m_resultsTableDock = nullptr;
   RunMonitorView* m_monitor = nullptr;
   QTabWidget* m_tabs = nullptr;
   DoctorView* m_doctor = nullptr;

@@ -27,7 +27,8 @@ TEST_F(CliReport, BundledRecordGivesEveryFigureAndTheReport) {
   ASSERT_EQ(r.exitCode, 0) << r.err;
   // The single-blow figures of StandardFigures.h, each as png, svg and pdf; regression needs three blows.
   const std::set<std::string> keys{"record", "waves",       "force_match",   "delta_curves", "error_delta",
-                                   "static", "pile_forces", "displacements", "resistance",   "capacity_by_blow"};
+                                   "static", "pile_forces", "displacements", "resistance",   "capacity_by_blow",
+                                   "extrema"};
   std::set<std::string> listed;
   std::istringstream lines(r.out);
   for (std::string line; std::getline(lines, line);)

@@ -56,9 +56,10 @@ void expectOutputs(const nlohmann::json& j, double ratio, const std::string& met
     EXPECT_NEAR(r["sum_Ru_N"].get<double>(), sum, 1e-9 * total);
     const bool toe = e + 1 == detail.size();
     EXPECT_NEAR(r["pile_force_N"].get<double>(), toe ? detail[e]["S0_N"].get<double>() : total - sum, 1e-9 * total);
-    if (detail[e]["S0_N"].get<double>() > 0.0)
+    if (detail[e]["S0_N"].get<double>() > 0.0) {
       EXPECT_NEAR(r["smith_damping_spm"].get<double>(),
                   detail[e]["damping_Nspm"].get<double>() / detail[e]["S0_N"].get<double>(), 1e-12);
+    }
   }
   const nlohmann::json& t = table["totals"];
   EXPECT_NEAR(t["Rs_N"].get<double>(), j["shaft_N"].get<double>(), 1e-9 * total) << method;

@@ -74,8 +74,11 @@ TEST(ResultsTable, ForceInPileAtRuIsTheLastStageOfTheStaticAnalysis) {
     EXPECT_DOUBLE_EQ(r.ultimate_N, c.soil.ultimate_N(e));
     EXPECT_DOUBLE_EQ(r.quake_m, c.soil.quake_m(e));
     EXPECT_EQ(r.toe, e == 5);
-    if (e == 0) EXPECT_TRUE(std::isnan(r.smithDamping_spm)) << "no R_u, no Smith factor";
-    if (e > 0) EXPECT_NEAR(r.smithDamping_spm, c.soil.damping_Nspm(e) / c.soil.ultimate_N(e), 1e-15);
+    if (e == 0) {
+      EXPECT_TRUE(std::isnan(r.smithDamping_spm)) << "no R_u, no Smith factor";
+    } else {
+      EXPECT_NEAR(r.smithDamping_spm, c.soil.damping_Nspm(e) / c.soil.ultimate_N(e), 1e-15);
+    }
     if (e < 5) {
       const double perLength = c.soil.ultimate_N(e) / (c.bottom(e) - c.top(e));
       EXPECT_NEAR(r.perLength_Npm, perLength, 1e-9 * perLength + 1e-12);

@@ -99,7 +99,7 @@ TEST(StandardFigures, EveryFigureRendersToPngSvgAndPdf) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
   const auto blows = projectPointers();
-  ASSERT_EQ(dm::standardFigures().size(), 11U);
+  ASSERT_EQ(dm::standardFigures().size(), 12U);
   for (const auto& info : dm::standardFigures()) {
     SCOPED_TRACE(info.key);
     QString why;
