@@ -19,8 +19,9 @@ const QString StaticView::kUplift = QStringLiteral("uplift");
 const QString StaticView::kUpliftToe = QStringLiteral("uplift toe");
 
 namespace {
-//! (load, displacement of mesh point \p point) of every curve point, then the plateau at R_u to \p end.
-void curveOf(const StaticCurve& c, Eigen::Index point, double end, Eigen::VectorXd& load, Eigen::VectorXd& disp) {
+//! (load, displacement of mesh point \p point) of every curve point, then the plateau at R_u where the
+//! whole pile moves on by \p plastic.
+void curveOf(const StaticCurve& c, Eigen::Index point, double plastic, Eigen::VectorXd& load, Eigen::VectorXd& disp) {
   const auto m = static_cast<Eigen::Index>(c.points.size());
   load.resize(m + 1);
   disp.resize(m + 1);
@@ -30,7 +31,7 @@ void curveOf(const StaticCurve& c, Eigen::Index point, double end, Eigen::Vector
     disp(k) = p.displacement_m.size() > point ? p.displacement_m(point) : p.topDisplacement_m;
   }
   load(m) = c.ultimate_N;
-  disp(m) = std::max(end, disp(m - 1));
+  disp(m) = disp(m - 1) + std::max(plastic, 0.0);
 }
 }  // namespace
 const QString StaticView::kMaxDisplacement = QStringLiteral("max d_A");
@@ -121,7 +122,7 @@ void StaticView::redraw() {
         palette::kRed, false, Qt::AlignBottom | Qt::AlignLeft);
     Eigen::VectorXd toeLoad, toeDisp;
     const Eigen::Index toe = m_predicted->resistance_N.size() - 1;
-    curveOf(*m_predicted, toe, end, toeLoad, toeDisp);
+    curveOf(*m_predicted, toe, end - last, toeLoad, toeDisp);
     setCurve(kPredictedToe, QStringLiteral("predicted, toe displacement"),
              new EigenSeriesData(std::move(toeLoad), std::move(toeDisp), toForce, toLength),
              QPen(palette::kRed, 1.2, Qt::DashLine));
@@ -129,8 +130,8 @@ void StaticView::redraw() {
   if (m_uplift) {
     const double last = m_uplift->ultimatePoint().topDisplacement_m;
     Eigen::VectorXd load, disp, toeLoad, toeDisp;
-    curveOf(*m_uplift, 0, 1.5 * last, load, disp);
-    curveOf(*m_uplift, m_uplift->resistance_N.size() - 1, 1.5 * last, toeLoad, toeDisp);
+    curveOf(*m_uplift, 0, 0.5 * last, load, disp);
+    curveOf(*m_uplift, m_uplift->resistance_N.size() - 1, 0.5 * last, toeLoad, toeDisp);
     setCurve(kUplift, QStringLiteral("uplift test, top (upward)"),
              new EigenSeriesData(std::move(load), std::move(disp), toForce, toLength), QPen(palette::kPurple, 2.0));
     setCurve(kUpliftToe, QStringLiteral("uplift test, toe (upward)"),
