@@ -35,11 +35,11 @@ TEST(StaticView, DrawsTheToeAndUpliftCurvesBesideTheTopOne) {
   const QwtPlotCurve* uplift = view.curve(dm::StaticView::kUplift);
   ASSERT_TRUE(toe && uplift && view.curve(dm::StaticView::kUpliftToe));
   // The last yield point: the toe displacement of the analysis, in mm, at R_u in kN.
-  const auto last = static_cast<std::size_t>(toe->dataSize()) - 2;
+  const int last = static_cast<int>(toe->dataSize()) - 2;
   EXPECT_NEAR(toe->sample(last).x(), down.ultimate_N / 1e3, 1e-9);
   EXPECT_NEAR(toe->sample(last).y(), down.ultimatePoint().displacement_m(10) * 1e3, 1e-9);
   // Uplift: half the skin (the toe's 300 kN carries no tension), 0.5 x 10 x 50 kN minus element 0 (A2.3).
-  EXPECT_NEAR(uplift->sample(static_cast<std::size_t>(uplift->dataSize()) - 1).x(), 0.5 * 9 * 50.0, 1e-9);
+  EXPECT_NEAR(uplift->sample(static_cast<int>(uplift->dataSize()) - 1).x(), 0.5 * 9 * 50.0, 1e-9);
   view.clear();
   EXPECT_FALSE(view.curve(dm::StaticView::kUplift));
 }
