@@ -197,9 +197,13 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   tabifyDockWidget(m_solutions->resultsDock(), m_analysis->staticDock());
   tabifyDockWidget(m_solutions->resultsDock(), m_traces->dock());
   tabifyDockWidget(m_solutions->resultsDock(), m_quality->dock());
-  // Issue #18: behind the results, so that the window opens as before.
+  // Issue #18: behind the results and shown on demand (View), so that the window opens as before.
   tabifyDockWidget(m_solutions->resultsDock(), m_analysis->resultsTableDock());
   tabifyDockWidget(m_solutions->resultsDock(), m_analysis->extremaDock());
+  m_analysis->resultsTableDock()->hide();
+  m_analysis->extremaDock()->hide();
+  view->addAction(m_analysis->resultsTableDock()->toggleViewAction());
+  view->addAction(m_analysis->extremaDock()->toggleViewAction());
   m_solutions->resultsDock()->raise();
   resizeDocks({m_solutions->solutionsDock()}, {430}, Qt::Horizontal);
 
