@@ -56,12 +56,14 @@ AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* w
   m_extremaDock = new QDockWidget(QStringLiteral("Extrema along the pile"), window);
   m_extremaDock->setObjectName(QStringLiteral("extremaDock"));
   m_extremaDock->setWidget(m_extrema);
-  window->addDockWidget(Qt::RightDockWidgetArea, m_extremaDock);
+  m_extremaDock->setFloating(true);
+  m_extremaDock->hide();
   m_resultsTable = new ResultsTableView;
   m_resultsTableDock = new QDockWidget(QStringLiteral("Results table"), window);
   m_resultsTableDock->setObjectName(QStringLiteral("resultsTableDock"));
   m_resultsTableDock->setWidget(m_resultsTable);
-  window->addDockWidget(Qt::RightDockWidgetArea, m_resultsTableDock);
+  m_resultsTableDock->setFloating(true);
+  m_resultsTableDock->hide();
   m_monitor = new RunMonitorView;
   m_monitor->attach(m_runner);
   tabs->addTab(m_monitor, QStringLiteral("Run monitor"));

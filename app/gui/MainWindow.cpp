@@ -197,11 +197,8 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   tabifyDockWidget(m_solutions->resultsDock(), m_analysis->staticDock());
   tabifyDockWidget(m_solutions->resultsDock(), m_traces->dock());
   tabifyDockWidget(m_solutions->resultsDock(), m_quality->dock());
-  // Issue #18: behind the results and shown on demand (View), so that the window opens as before.
-  tabifyDockWidget(m_solutions->resultsDock(), m_analysis->resultsTableDock());
-  tabifyDockWidget(m_solutions->resultsDock(), m_analysis->extremaDock());
-  m_analysis->resultsTableDock()->hide();
-  m_analysis->extremaDock()->hide();
+  // Issue #18: the Results table and Extrema docks are shown on demand (View); docked into the right area they
+  // changed the window's layout even hidden (the main-window golden), so they open floating.
   view->addAction(m_analysis->resultsTableDock()->toggleViewAction());
   view->addAction(m_analysis->extremaDock()->toggleViewAction());
   m_solutions->resultsDock()->raise();
