@@ -3,7 +3,8 @@
 // [--strain-zero-after-blow] [--force-calibration F1,F2] [--motion-calibration A1,A2]
 // [--lumped-masses M] [--embedment-m E | --embedment-ft E]
 //                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects] [--rsa]
-//                          [--match-csv FILE] [--resistance-csv FILE] [--csv-units si|us]
+//                          [--match-csv FILE] [--resistance-csv FILE] [--results-csv FILE] [--units si|us]
+//                          [--tension-ratio R] [--perimeter-m P | --perimeter-ft P]
 
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include "match/BlowMatcher.h"
 #include "match/LoadTestCorrelation.h"
 #include "match/MatchReportJson.h"
+#include "match/SolutionReport.h"
 #include "match/SolutionSignals.h"
 #include "quality/MatchDataQuality.h"
 #include "record/Conditioning.h"
@@ -29,6 +31,7 @@
 #include "report/MatchDataCsv.h"
 #include "report/ResistanceTableCsv.h"
 #include "statics/FieldLoadTestReader.h"
+#include "statics/ResultsTableCsv.h"
 #include "units/Units.h"
 
 namespace dm::cli {
@@ -113,7 +116,11 @@ void registerMatch(CLI::App& app) {
   auto pileOptions = std::make_shared<PileModelOptions>();
   auto matchCsv = std::make_shared<std::string>();
   auto resistanceCsv = std::make_shared<std::string>();
-  auto csvUnits = std::make_shared<std::string>("si");
+  auto tensionRatio = std::make_shared<double>(1.0);
+  auto resultsCsv = std::make_shared<std::string>();
+  auto unitsText = std::make_shared<std::string>("si");
+  auto perimeterM = std::make_shared<double>(0.0);
+  auto perimeterFt = std::make_shared<double>(0.0);
   cmd->add_option("RECORD", *record, "deltamatch-record CSV")->required();
   cmd->add_option("--method", *method, "auto (default) or thesis")->check(CLI::IsMember({"auto", "thesis"}));
   cmd->add_option("--elements", *elements, "number of soil elements N (default 10)")->check(CLI::Range(3, 200));
@@ -133,8 +140,16 @@ void registerMatch(CLI::App& app) {
                   "write the match data as CSV: t, F measured and computed, Zv and WU measured and computed");
   cmd->add_option("--resistance-csv", *resistanceCsv,
                   "write the resistance table as CSV: element, depth, S0, quake, damping d, Smith J, max S, max D");
-  cmd->add_option("--csv-units", *csvUnits, "units of the CSV files: si (default: ms, kN, m, mm, kN s/m) or us")
+  cmd->add_option("--tension-ratio", *tensionRatio,
+                  "simulated uplift test: tension / compression skin resistance (default 1)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--results-csv", *resultsCsv, "write the standard results table as CSV (header row with units)");
+  cmd->add_option("--units,--csv-units", *unitsText,
+                  "units of the CSV files: si (default: ms, kN, m, mm, kN s/m) or us (ms, kip, ft, in, kip s/ft)")
       ->check(CLI::IsMember({"si", "us"}));
+  auto* pm = cmd->add_option("--perimeter-m", *perimeterM, "shaft perimeter in m, for the unit resistance per area")
+                 ->check(CLI::PositiveNumber);
+  cmd->add_option("--perimeter-ft", *perimeterFt, "shaft perimeter in ft")->check(CLI::PositiveNumber)->excludes(pm);
   conditioning->addTo(cmd);
   cmd->callback([=] {
     const Record rec = RecordReader().readFile(*record);
@@ -169,6 +184,9 @@ void registerMatch(CLI::App& app) {
     } catch (const std::invalid_argument& ex) {
       throw InputError(std::string("--effect: ") + ex.what());
     }
+    req.tensionRatio = *tensionRatio;
+    ResultsTableParams tableParams;
+    tableParams.perimeter_m = *perimeterFt > 0.0 ? *perimeterFt * units::ft : *perimeterM;
     MatchReport rep = matchBlow(blow, req);
     if (!rep.effects.empty()) rep.statusMessage = std::string("auto with ") + rep.effects.describe();
     const MatchDataQuality dq = MatchDataQuality::assess(rec, blow, rep.solution, req.elements, {}, screenOptions);
@@ -197,7 +215,7 @@ void registerMatch(CLI::App& app) {
           corr->lowerDisplacement_m * 1e3, corr->upperDisplacement_m * 1e3);
     }
     if (!json->empty()) {
-      nlohmann::json j = matchReportToJson(rep, blow);
+      nlohmann::json j = matchReportToJson(rep, blow, tableParams);
       j["data_quality"] = dq.toJson();
       j["conditioning"] = conditioningToJson(screenOptions.conditioning, blow);
       j["warnings"] = dq.warnings;
@@ -223,7 +241,7 @@ void registerMatch(CLI::App& app) {
       ForwardModelParams fp = forwardParamsOf(rep.solution);
       fp.elements = req.elements;
       const SolutionSignals sig = simulateSolution(blow, rep.solution, fp);
-      const units::System system = units::parseSystem(*csvUnits);
+      const units::System system = units::parseSystem(*unitsText);
       if (!matchCsv->empty()) {
         std::ostringstream text;
         MatchDataCsv::write(text, sig, system);
@@ -236,6 +254,10 @@ void registerMatch(CLI::App& app) {
         writeFileAtomically(*resistanceCsv, text.str());
         std::cout << "wrote " << *resistanceCsv << "\n";
       }
+    }
+    if (!resultsCsv->empty()) {
+      writeResultsTableCsvFile(*resultsCsv, resultsTableOf(rep, blow, tableParams), units::parseSystem(*unitsText));
+      std::cout << "wrote " << *resultsCsv << "\n";
     }
   });
 }

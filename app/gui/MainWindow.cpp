@@ -197,6 +197,10 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   tabifyDockWidget(m_solutions->resultsDock(), m_analysis->staticDock());
   tabifyDockWidget(m_solutions->resultsDock(), m_traces->dock());
   tabifyDockWidget(m_solutions->resultsDock(), m_quality->dock());
+  // Issue #18: the Results table and Extrema docks are shown on demand (View); docked into the right area they
+  // changed the window's layout even hidden (the main-window golden), so they open floating.
+  view->addAction(m_analysis->resultsTableDock()->toggleViewAction());
+  view->addAction(m_analysis->extremaDock()->toggleViewAction());
   m_solutions->resultsDock()->raise();
   resizeDocks({m_solutions->solutionsDock()}, {430}, Qt::Horizontal);
 
