@@ -20,7 +20,8 @@ BlowNavigator::BlowNavigator(QWidget* parent) : QWidget(parent) {
   m_table = new QTableView;
   m_table->setModel(m_model);
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
-  m_table->setSelectionMode(QAbstractItemView::SingleSelection);
+  // Several rows for a project report of the selected blows (issue #20); the current row is the blow shown.
+  m_table->setSelectionMode(QAbstractItemView::ExtendedSelection);
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_table->verticalHeader()->setVisible(false);
   m_table->horizontalHeader()->setStretchLastSection(true);
@@ -88,6 +89,21 @@ void BlowNavigator::setCurrent(int index) {
   }
   m_table->viewport()->update();
   updateButtons();
+}
+
+std::vector<int> BlowNavigator::selectedBlows() const {
+  std::vector<int> rows;
+  for (const QModelIndex& i : m_table->selectionModel()->selectedRows()) rows.push_back(i.row());
+  std::sort(rows.begin(), rows.end());
+  return rows;
+}
+
+void BlowNavigator::selectBlows(const std::vector<int>& rows) {
+  const QSignalBlocker block(m_table->selectionModel());
+  QItemSelection selection;
+  for (int r : rows)
+    if (r >= 0 && r < m_model->rowCount()) selection.select(m_model->index(r, 0), m_model->index(r, 0));
+  m_table->selectionModel()->select(selection, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
 }
 
 void BlowNavigator::select(int index) {

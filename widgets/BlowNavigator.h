@@ -35,6 +35,10 @@ class BlowNavigator : public QWidget {
   void setCurrent(int index);
   //! The shown blow (-1: none).
   [[nodiscard]] int current() const { return m_current; }
+  //! The selected rows (0-based, ascending; Ctrl/Shift+click select several): the blows of a project report.
+  [[nodiscard]] std::vector<int> selectedBlows() const;
+  //! Selects rows \p rows (the shown blow stays current; no blowSelected()).
+  void selectBlows(const std::vector<int>& rows);
   //! Selects the next / previous blow (emits blowSelected()); false at the end / start.
   bool next();
   bool previous();

@@ -34,6 +34,11 @@ struct Fmt {
                                   .arg(us ? QStringLiteral("kip") : QStringLiteral("kN"))
                             : QStringLiteral("\u2014");
   }
+  [[nodiscard]] QString forceUnit() const { return us ? QStringLiteral("kip") : QStringLiteral("kN"); }
+  [[nodiscard]] QString forceNumber(double n, int digits = 1) const {
+    return std::isfinite(n) ? QString::number(n / (us ? units::kip : units::kN), 'f', digits)
+                            : QStringLiteral("\u2014");
+  }
   [[nodiscard]] QString length(double m, int digits = 2) const {
     return QStringLiteral("%1 %2")
         .arg(m / (us ? units::ft : 1.0), 0, 'f', digits)
@@ -155,16 +160,46 @@ QString pdaHtml(const PdaQuantities& q, const Fmt& f) {
          rows + QStringLiteral("</table>");
 }
 
-QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
+//! Site, pile, test date, operator, hammer and instrument as the title block's table; empty when none is given.
+QString siteHtml(const SiteInfo& site) {
+  QString rows;
+  const auto add = [&](const char* label, const std::string& value) {
+    if (!value.empty())
+      rows +=
+          QStringLiteral("<tr><td width=\"30%\">%1</td><td><b>%2</b></td></tr>").arg(QLatin1String(label), esc(value));
+  };
+  add("site", site.site);
+  add("pile", site.pile);
+  add("test date", site.testDate);
+  add("operator", site.operatorName);
+  add("hammer", site.hammer);
+  add("gauges and instrument", site.instrument);
+  return rows.isEmpty() ? QString() : table(rows);
+}
+
+//! Free text as paragraphs (line breaks kept), escaped.
+QString notesHtml(const std::string& notes) {
+  return QStringLiteral("<p>%1</p>").arg(esc(notes).replace(QLatin1Char('\n'), QStringLiteral("<br/>")));
+}
+
+//! \p inProject: a blow's part of the project report, under its own heading; the project's one title block
+//! (with the site data) comes before it.
+QString blowHtml(const BlowReportData& d, const Fmt& f, bool first, bool inProject = false) {
   const Solution& s = d.match.solution;
   const BlowSignals& b = d.blow;
   QString h;
   h += first ? QString() : QStringLiteral("<p style=\"page-break-before: always\"></p>");
-  h += QStringLiteral(
-           "<h1>DeltaMatch report</h1><p><b>%1</b> &mdash; blow %2<br/>record %3<br/>analysed %4 with "
-           "DeltaMatch 0.1.0 (Rausche 1970)</p>")
-           .arg(esc(d.record.name.empty() ? d.recordPath : d.record.name), esc(d.record.blow), esc(d.recordPath),
-                esc(d.date));
+  if (inProject)
+    h += QStringLiteral("<h1>Blow %1 &mdash; %2</h1><p>record %3</p>")
+             .arg(esc(d.record.blow), esc(d.record.name.empty() ? d.recordPath : d.record.name), esc(d.recordPath));
+  else
+    h += QStringLiteral(
+             "<h1>DeltaMatch report</h1><p><b>%1</b> &mdash; blow %2<br/>record %3<br/>analysed %4 with "
+             "DeltaMatch 0.1.0 (Rausche 1970)</p>")
+             .arg(esc(d.record.name.empty() ? d.recordPath : d.record.name), esc(d.record.blow), esc(d.recordPath),
+                  esc(d.date)) +
+         siteHtml(d.site);
+  if (!d.notes.empty()) h += QStringLiteral("<h2>Blow notes</h2>") + notesHtml(d.notes);
 
   // Issue #15: is the record fit to match, and the field quantities, first on the blow's page.
   h += qualityHtml(d.quality);
@@ -296,6 +331,120 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first) {
   return h;
 }
 
+//! The project report's title block, notes and summary table (one row per blow, in the report's units).
+QString projectHtml(const ProjectReportData& p, const Fmt& f) {
+  QString h = QStringLiteral(
+                  "<h1>DeltaMatch project report</h1><p><b>%1</b><br/>%2 blow(s) reported, analysed %3 with "
+                  "DeltaMatch 0.1.0 (Rausche 1970)</p>")
+                  .arg(p.name.empty() ? QStringLiteral("(unnamed project)") : esc(p.name))
+                  .arg(p.blows.size())
+                  .arg(esc(p.date));
+  h += siteHtml(p.site);
+  if (!p.notes.empty()) h += QStringLiteral("<h2>Project notes</h2>") + notesHtml(p.notes);
+  h += QStringLiteral("<h2>Summary</h2>");
+  // <thead>: the header row is repeated on every page the table runs onto.
+  const QString u = f.forceUnit();
+  QString rows = QStringLiteral(
+                     "<thead><tr><th>blow</th><th>solution</th><th>method</th><th>capacity R_o (%1)</th>"
+                     "<th>shaft (%1)</th><th>toe (%1)</th><th>MQ</th></tr></thead>")
+                     .arg(u);
+  for (std::size_t k = 0; k < p.blows.size(); ++k) {
+    const BlowReportData& d = p.blows[k];
+    const Solution& s = d.match.solution;
+    const int index = k < p.blowIndex.size() ? p.blowIndex[k] + 1 : static_cast<int>(k) + 1;
+    rows += QStringLiteral(
+                "<tr><td>%1 (%2)</td><td>%3</td><td>%4</td><td align=\"right\">%5</td><td align=\"right\">%6</td>"
+                "<td align=\"right\">%7</td><td align=\"right\">%8</td></tr>")
+                .arg(index)
+                .arg(esc(d.record.blow), esc(s.name),
+                     s.method.empty() ? QString::fromLatin1(toString(d.match.method)) : esc(s.method),
+                     f.forceNumber(s.capacity()), f.forceNumber(s.shaftCapacity()), f.forceNumber(s.toeCapacity()),
+                     QString::number(s.quality.quality, 'f', 4));
+  }
+  h += QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\" width=\"100%\">") + rows +
+       QStringLiteral("</table>");
+  h += QStringLiteral(
+      "<p><small>Capacity R_o = S_o + S_p of each blow's chosen solution (the preferred one, else the last "
+      "added), analysed again on the blow; shaft and toe with their shares of S_p; MQ the match quality "
+      "(A3.74).</small></p>");
+  if (!p.unmatched.empty()) {
+    QStringList list;
+    for (int i : p.unmatched) list << QString::number(i + 1);
+    h += QStringLiteral("<p>Not reported (no solution): blow(s) %1.</p>").arg(list.join(QStringLiteral(", ")));
+  }
+  return h;
+}
+
+//! A PDF being written: the painter on it, the page rectangle and the pages so far.
+struct PdfPages {
+  QPdfWriter& pdf;
+  QPainter& painter;
+  QRectF page;
+  int count = 0;
+  void next() {
+    if (count > 0) pdf.newPage();
+    ++count;
+  }
+};
+
+//! Lays \p html out for the PDF's resolution and draws it, cut into pages, from a new page.
+void drawHtml(PdfPages& out, const QString& html) {
+  QTextDocument doc;
+  doc.documentLayout()->setPaintDevice(&out.pdf);
+  QFont font(QStringLiteral("DejaVu Sans"));
+  font.setPointSizeF(9.0);
+  doc.setDefaultFont(font);
+  doc.setDefaultStyleSheet(
+      QStringLiteral("h1 { font-size: 16pt; } h2 { font-size: 11pt; margin-top: 10px; } "
+                     "th { background-color: #e8e8e8; }"));
+  doc.setHtml(html);
+  doc.setPageSize(out.page.size());
+  const int textPages = doc.pageCount();
+  for (int i = 0; i < textPages; ++i) {
+    out.next();
+    out.painter.save();
+    out.painter.translate(0, -i * out.page.height());
+    doc.drawContents(&out.painter, QRectF(0, i * out.page.height(), out.page.width(), out.page.height()));
+    out.painter.restore();
+  }
+}
+
+//! Draws \p figures two per page, as vectors (QwtPlotRenderer on the PDF painter), from a new page.
+void drawFigures(PdfPages& out, const std::vector<std::unique_ptr<PlotView>>& figures) {
+  QwtPlotRenderer renderer;
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
+  renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasBackground, true);
+  renderer.setLayoutFlag(QwtPlotRenderer::FrameWithScales, true);
+  const double gap = 0.04 * out.page.height();
+  const double h = 0.5 * (out.page.height() - gap);
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    if (i % 2 == 0) out.next();
+    const QRectF rect(0, (i % 2 == 0) ? 0.0 : h + gap, out.page.width(), h);
+    renderer.render(figures[i].get(), &out.painter, rect);
+  }
+}
+
+//! The figures of one blow (those of several blows left out) or of the project (capacity by blow, regression).
+std::vector<std::unique_ptr<PlotView>> figuresOf(const std::vector<const BlowReportData*>& blows, units::System system,
+                                                 bool project) {
+  std::vector<std::unique_ptr<PlotView>> figures;
+  for (const StandardFigureInfo& info : standardFigures()) {
+    const bool projectFigure = info.id == StandardFigure::CapacityByBlow || info.id == StandardFigure::Regression;
+    if (projectFigure != project) continue;
+    if (auto fig = makeStandardFigure(info.id, blows, system)) figures.push_back(std::move(fig));
+  }
+  return figures;
+}
+
+//! A4 portrait, 18 mm margins, at the report's resolution.
+void setUpPdf(QPdfWriter& pdf, const QString& title) {
+  pdf.setResolution(kDpi);
+  pdf.setPageLayout(
+      QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(18, 18, 18, 18), QPageLayout::Millimeter));
+  pdf.setTitle(title);
+  pdf.setCreator(QStringLiteral("DeltaMatch 0.1.0"));
+}
+
 }  // namespace
 
 ReportDocument::ReportDocument(std::vector<const BlowReportData*> blows, units::System system)
@@ -304,16 +453,18 @@ ReportDocument::ReportDocument(std::vector<const BlowReportData*> blows, units::
 QString ReportDocument::html() const {
   const Fmt f(m_system);
   QString h = QStringLiteral("<html><body>");
-  bool first = true;
+  if (m_project) h += projectHtml(*m_project, f);
+  bool first = m_project == nullptr;
   for (const BlowReportData* d : m_blows) {
     if (!d) continue;
-    h += blowHtml(*d, f, first);
+    h += blowHtml(*d, f, first, m_project != nullptr);
     first = false;
   }
   return h + QStringLiteral("</body></html>");
 }
 
 ReportDocument::Status ReportDocument::renderPdf(const QString& path) {
+  if (m_project) return renderProjectPdf(path);
   m_pages = 0;
   if (m_blows.empty() || !m_blows.front()) return Status::NoBlows;
   QSaveFile file(path);
@@ -321,57 +472,62 @@ ReportDocument::Status ReportDocument::renderPdf(const QString& path) {
   int pages = 0;
   {
     QPdfWriter pdf(&file);
-    pdf.setResolution(kDpi);
-    pdf.setPageLayout(QPageLayout(QPageSize(QPageSize::A4), QPageLayout::Portrait, QMarginsF(18, 18, 18, 18),
-                                  QPageLayout::Millimeter));
-    pdf.setTitle(QStringLiteral("DeltaMatch report"));
-    pdf.setCreator(QStringLiteral("DeltaMatch 0.1.0"));
+    setUpPdf(pdf, QStringLiteral("DeltaMatch report"));
     QPainter painter(&pdf);
-    const QRectF page(0, 0, pdf.width(), pdf.height());
-
-    // Text: laid out for the PDF's resolution and cut into pages.
-    QTextDocument doc;
-    doc.documentLayout()->setPaintDevice(&pdf);
-    QFont font(QStringLiteral("DejaVu Sans"));
-    font.setPointSizeF(9.0);
-    doc.setDefaultFont(font);
-    doc.setDefaultStyleSheet(
-        QStringLiteral("h1 { font-size: 16pt; } h2 { font-size: 11pt; margin-top: 10px; } "
-                       "th { background-color: #e8e8e8; }"));
-    doc.setHtml(html());
-    doc.setPageSize(page.size());
-    const int textPages = doc.pageCount();
-    for (int i = 0; i < textPages; ++i) {
-      if (pages > 0) pdf.newPage();
-      painter.save();
-      painter.translate(0, -i * page.height());
-      doc.drawContents(&painter, QRectF(0, i * page.height(), page.width(), page.height()));
-      painter.restore();
-      ++pages;
-    }
-
-    // Figures: two per page, vector (QwtPlotRenderer on the PDF painter).
-    QwtPlotRenderer renderer;
-    renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, true);
-    renderer.setDiscardFlag(QwtPlotRenderer::DiscardCanvasBackground, true);
-    renderer.setLayoutFlag(QwtPlotRenderer::FrameWithScales, true);
+    PdfPages out{pdf, painter, QRectF(0, 0, pdf.width(), pdf.height())};
+    drawHtml(out, html());
     std::vector<std::unique_ptr<PlotView>> figures;
     for (const StandardFigureInfo& info : standardFigures()) {
       if (info.id == StandardFigure::CapacityByBlow && m_blows.size() < 2) continue;  // one point says nothing
       auto fig = makeStandardFigure(info.id, m_blows, m_system);
       if (fig) figures.push_back(std::move(fig));
     }
-    const double gap = 0.04 * page.height();
-    const double h = 0.5 * (page.height() - gap);
-    for (std::size_t i = 0; i < figures.size(); ++i) {
-      if (i % 2 == 0) {
-        pdf.newPage();
-        ++pages;
-      }
-      const QRectF rect(0, (i % 2 == 0) ? 0.0 : h + gap, page.width(), h);
-      renderer.render(figures[i].get(), &painter, rect);
+    drawFigures(out, figures);
+    painter.end();
+    pages = out.count;
+  }
+  if (!file.commit()) return Status::WriteFailed;
+  m_pages = pages;
+  return Status::Ok;
+}
+
+ReportDocument::ReportDocument(const ProjectReportData& project, units::System system)
+    : m_system(system), m_project(&project) {
+  for (const BlowReportData& d : project.blows) m_blows.push_back(&d);
+}
+
+QString ReportDocument::projectPartHtml() const {
+  return m_project ? QStringLiteral("<html><body>") + projectHtml(*m_project, Fmt(m_system)) +
+                         QStringLiteral("</body></html>")
+                   : QString();
+}
+
+QString ReportDocument::blowPartHtml(std::size_t k) const {
+  if (k >= m_blows.size() || !m_blows[k]) return {};
+  return QStringLiteral("<html><body>") + blowHtml(*m_blows[k], Fmt(m_system), true, m_project != nullptr) +
+         QStringLiteral("</body></html>");
+}
+
+ReportDocument::Status ReportDocument::renderProjectPdf(const QString& path) {
+  m_pages = 0;
+  if (!m_project || m_blows.empty()) return Status::NoBlows;
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) return Status::WriteFailed;
+  int pages = 0;
+  {
+    QPdfWriter pdf(&file);
+    setUpPdf(pdf, QStringLiteral("DeltaMatch project report"));
+    QPainter painter(&pdf);
+    PdfPages out{pdf, painter, QRectF(0, 0, pdf.width(), pdf.height())};
+    drawHtml(out, projectPartHtml());
+    drawFigures(out, figuresOf(m_blows, m_system, true));
+    // Each blow as the single-blow report has it: its text from a new page, then its figures.
+    for (std::size_t k = 0; k < m_blows.size(); ++k) {
+      drawHtml(out, blowPartHtml(k));
+      drawFigures(out, figuresOf({m_blows[k]}, m_system, false));
     }
     painter.end();
+    pages = out.count;
   }
   if (!file.commit()) return Status::WriteFailed;
   m_pages = pages;

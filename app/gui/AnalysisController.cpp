@@ -408,7 +408,10 @@ const BlowReportData* AnalysisController::reportData(QString* error) {
 bool AnalysisController::exportReport(const QString& path, QString* error) {
   const BlowReportData* d = reportData(error);
   if (!d) return false;
-  ReportDocument doc({d}, m_units);  // the report in the units the window shows (View \u2192 Units)
+  BlowReportData titled = *d;  // the title block's site data and the blow's notes as they are now
+  titled.site = m_document->project().site;
+  titled.notes = m_document->current().notes;
+  ReportDocument doc({&titled}, m_units);  // the report in the units the window shows (View \u2192 Units)
   const auto status = doc.renderPdf(path);
   if (status != ReportDocument::Status::Ok) {
     if (error) *error = path + QStringLiteral(": ") + ReportDocument::statusText(status);

@@ -25,13 +25,16 @@
 #include "BlowController.h"
 #include "InspectionController.h"
 #include "MainToolBar.h"
+#include "NotesController.h"
 #include "ProjectController.h"
 #include "ProjectDocument.h"
+#include "ProjectReportController.h"
 #include "QualityController.h"
 #include "SolutionsController.h"
 #include "TraceController.h"
 #include "delta/DeltaCurves.h"
 #include "units/Units.h"
+#include "widgets/BlowNavigator.h"
 #include "widgets/DeltaView.h"
 #include "widgets/FigureExporter.h"
 #include "widgets/MatchRunner.h"
@@ -197,6 +200,8 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   tabifyDockWidget(m_solutions->resultsDock(), m_analysis->staticDock());
   tabifyDockWidget(m_solutions->resultsDock(), m_traces->dock());
   tabifyDockWidget(m_solutions->resultsDock(), m_quality->dock());
+  tabifyDockWidget(m_solutions->resultsDock(), (new NotesController(m_document, this, view))->dock());  // #20
+  new ProjectReportController(m_document, this, file, before, [this] { return m_blows->navigator()->selectedBlows(); });
   m_solutions->resultsDock()->raise();
   resizeDocks({m_solutions->solutionsDock()}, {430}, Qt::Horizontal);
 

@@ -9,7 +9,9 @@
 #include "AppendBlowsCommand.h"
 #include "BlowEditCommand.h"
 #include "ErrorText.h"
+#include "NotesEditCommand.h"
 #include "SettingsEditCommand.h"
+#include "SiteEditCommand.h"
 #include "match/InspectionModel.h"
 #include "match/SolutionSignals.h"
 #include "record/Conditioning.h"
@@ -328,6 +330,37 @@ void ProjectDocument::setEmbedment(std::optional<double> embedment_m) {
   BlowState after = blowState(m_current);
   after.blow.embedment_m = embedment_m;
   pushBlowEdit(m_current, std::move(after), kEmbedment, QStringLiteral("Set embedment"));
+}
+
+std::string ProjectDocument::notes(int index) const {
+  if (index < 0) return m_project.notes;
+  return index < static_cast<int>(m_project.blows.size()) ? m_project.blows[static_cast<std::size_t>(index)].notes
+                                                          : std::string();
+}
+
+void ProjectDocument::setNotes(int index, const std::string& text) {
+  if (index >= static_cast<int>(m_project.blows.size())) return;
+  if (const std::string before = notes(index); before != text)
+    m_undo->push(new NotesEditCommand(this, index, before, text));
+}
+
+void ProjectDocument::applyNotes(int index, const std::string& text) {
+  if (index < 0)
+    m_project.notes = text;
+  else if (index < static_cast<int>(m_project.blows.size()))
+    m_project.blows[static_cast<std::size_t>(index)].notes = text;
+  else
+    return;
+  Q_EMIT notesChanged(index);
+}
+
+void ProjectDocument::setSite(const SiteInfo& site) {
+  if (site != m_project.site) m_undo->push(new SiteEditCommand(this, m_project.site, site));
+}
+
+void ProjectDocument::applySite(const SiteInfo& site) {
+  m_project.site = site;
+  Q_EMIT siteChanged();
 }
 
 void ProjectDocument::appendBlows(std::vector<ProjectBlow> blows) {

@@ -101,6 +101,12 @@ class ProjectDocument : public QObject {
   //! Adds \p solution (its name made unique) with its model \p effects to blow \p index, shown at once; one
   //! undo step \p text. Returns its row (-1: no such blow).
   int addSolution(int index, ProjectSolution solution, const ModelEffects& effects, const QString& text);
+  //! The notes of the project (\p index -1) or of blow \p index (empty for no such blow).
+  [[nodiscard]] std::string notes(int index) const;
+  //! Sets those notes: one undo step, a typing burst is one (NotesEditCommand).
+  void setNotes(int index, const std::string& text);
+  //! Sets the site data (site, pile, test date, operator, ...): one undo step per typing burst in a field.
+  void setSite(const SiteInfo& site);
   //! Sets the embedment of the blow shown (undoable).
   void setEmbedment(std::optional<double> embedment_m);
   //! Appends \p blows (imported, each conditioned before) and shows the first of them; one undo step.
@@ -117,6 +123,9 @@ class ProjectDocument : public QObject {
   void applyBlowState(int index, const BlowState& state, unsigned changes);
   //! The editable state of blow \p index now.
   [[nodiscard]] BlowState blowState(int index) const;
+  //! Applies notes and site data (NotesEditCommand's and SiteEditCommand's undo and redo).
+  void applyNotes(int index, const std::string& text);
+  void applySite(const SiteInfo& site);
   //! Applies settings (SettingsEditCommand's undo and redo).
   void applySettings(const ProjectSettings& settings);
   //! Appends or removes trailing blows (AppendBlowsCommand's redo and undo).
@@ -140,6 +149,10 @@ class ProjectDocument : public QObject {
   void matchAdded(int index, int row);
   //! Blows were added or removed.
   void blowsChanged();
+  //! The notes of the project (\p index -1) or of blow \p index changed.
+  void notesChanged(int index);
+  //! The site data changed.
+  void siteChanged();
   //! Units, pile model or load test changed.
   void unitSystemChanged(dm::units::System system);
   void pileModelChanged(dm::PileModelKind kind);

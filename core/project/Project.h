@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "match/Solution.h"
+#include "project/SiteInfo.h"
 #include "record/Conditioning.h"
 #include "record/Record.h"
 #include "soil/SoilModel.h"
@@ -59,13 +60,14 @@ struct Project {
   //! model, of the project (new analyses) and of each solution (v3 solutions were lumped). 5: the blow's
   //! embedment_m (written only when given) and its drift and calibration options ("conditioning", written
   //! when there are any); a v4 blow has neither, so its migration adds nothing. 6: each solution's
-  //! soil_top_m (Solution::soilTop_m, written only when given). Older files are migrated on reading
-  //! (ProjectFile).
-  static constexpr int kVersion = 6;
+  //! soil_top_m (Solution::soilTop_m, written only when given). 7: the project's "site" object (SiteInfo,
+  //! written when a field is given). Older files are migrated on reading (ProjectFile).
+  static constexpr int kVersion = 7;
   std::string name;
   units::System units = units::System::SI;
   PileModelKind pileModel = PileModelKind::Characteristics;  //!< the pile model of new analyses
   std::string notes;
+  SiteInfo site;                            //!< site, pile, test date, operator (the report's title block), since v7
   std::optional<std::string> loadTestPath;  //!< as resolved
   std::vector<ProjectBlow> blows;
 };

@@ -78,7 +78,7 @@ class Parser {
     migrate(j, version);
 
     Project p;
-    allowOnly(j, "", {"format", "version", "name", "units", "notes", "load_test", "blows", "pile_model"});
+    allowOnly(j, "", {"format", "version", "name", "units", "notes", "site", "load_test", "blows", "pile_model"});
     try {
       p.pileModel = parsePileModelKind(optString(j, "pile_model", "characteristics"));
     } catch (const std::invalid_argument& e) {
@@ -86,6 +86,7 @@ class Parser {
     }
     p.name = optString(j, "name", "");
     p.notes = optString(j, "notes", "");
+    if (j.contains("site") && !j["site"].is_null()) p.site = site(j["site"]);
     const std::string units = optString(j, "units", "si");
     if (units != "si" && units != "us") fail(0, "\"units\": expected \"si\" or \"us\", got \"" + units + "\"");
     p.units = units == "us" ? units::System::US : units::System::SI;
@@ -128,6 +129,7 @@ class Parser {
     // v4 -> v5: the optional blow key embedment_m; a v4 blow has none (not given), nothing to add.
     // v5 -> v6: the optional solution key soil_top_m (its soil top from an embedment); a v5 solution has
     // none: matched without an embedment, as the GUI did then.
+    // v6 -> v7: the optional project key site; a v6 project has none (no site data given).
     j["version"] = Project::kVersion;
   }
 
@@ -231,6 +233,20 @@ class Parser {
     sol.iterations = r["iterations"].get<int>();
     sol.runtime_s = number(r, "runtime_s", w);
     sol.hasResults = true;
+  }
+
+  //! The project's "site" object (schema 7): strings only, each optional.
+  SiteInfo site(const json& o) const {
+    if (!o.is_object()) fail(0, "site: expected an object or null");
+    allowOnly(o, "site", {"site", "pile", "test_date", "operator", "hammer", "instrument"});
+    SiteInfo s;
+    s.site = optString(o, "site", "", "site");
+    s.pile = optString(o, "pile", "", "site");
+    s.testDate = optString(o, "test_date", "", "site");
+    s.operatorName = optString(o, "operator", "", "site");
+    s.hammer = optString(o, "hammer", "", "site");
+    s.instrument = optString(o, "instrument", "", "site");
+    return s;
   }
 
   ProjectBlow blow(const json& b, const std::string& where) const {
@@ -406,6 +422,10 @@ void ProjectFile::write(const Project& project, const std::string& path, bool em
   j["units"] = project.units == units::System::US ? "us" : "si";
   j["pile_model"] = toString(project.pileModel);
   j["notes"] = project.notes;
+  if (const SiteInfo& s = project.site; !s.empty())  // only when given, like the other optional keys
+    j["site"] = {{"site", s.site},          {"pile", s.pile},
+                 {"test_date", s.testDate}, {"operator", s.operatorName},
+                 {"hammer", s.hammer},      {"instrument", s.instrument}};
   j["load_test"] = project.loadTestPath ? json(storedPath(*project.loadTestPath, folder)) : json(nullptr);
   json blows = json::array();
   for (const ProjectBlow& b : project.blows) {

@@ -12,6 +12,7 @@
 #include "match/BlowMatcher.h"
 #include "match/SolutionSignals.h"
 #include "match/ThesisRoutine.h"
+#include "project/SiteInfo.h"
 #include "quality/PdaQuantities.h"
 #include "quality/QualityReport.h"
 #include "record/BlowSignals.h"
@@ -40,6 +41,10 @@ struct BlowReportData {
   std::optional<LoadTestCurve> loadTest;
   std::optional<CorrelationResult> correlation;  //!< with loadTest
   std::string date;                              //!< ISO date of the analysis, for captions
+  //! Site, pile, test date and operator for the title block (the project's; empty: not given). Set by the
+  //! caller: the engine does not know the project.
+  SiteInfo site;
+  std::string notes;  //!< the blow's notes (ProjectBlow::notes), shown under its title when given
 };
 
 //! The report data of a blow that is already conditioned and matched (the GUI's current result): re-runs

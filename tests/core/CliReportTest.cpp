@@ -1,6 +1,7 @@
 // deltamatch-cli report: every standard figure in every format plus report.pdf on a bundled record,
 // exit 0 and the files listed on stdout; a broken record exits 2 and writes nothing.
 
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -94,6 +95,67 @@ TEST_F(CliReport, BrokenRecordExitsTwoAndWritesNothing) {
                        "\" --format png,gif");
   EXPECT_EQ(bad.exitCode, 2);
   EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+
+namespace {
+
+// --project-report: one PDF of a project's blows with their chosen solutions (not matched again), with the
+// site data in its one title block; a project without solutions is refused (exit 2).
+TEST_F(CliReport, ProjectReportCoversEveryBlowWithItsChosenSolution) {
+  dm::Project p;
+  p.name = "two blows";
+  p.units = dm::units::System::US;
+  p.site.site = "Maumee river bridge";
+  p.site.pile = "P-17";
+  p.site.testDate = "2026-03-14";
+  p.site.operatorName = "R. Tester";
+  for (const char* rec : {"data/steel10_toe.csv", "data/f60_mixed.csv"}) {
+    dm::ProjectBlow b;
+    b.recordPath = dm::test::sourcePath(rec);
+    b.record = dm::RecordReader().readFile(b.recordPath);
+    p.blows.push_back(b);
+  }
+  const fs::path bare = m_dir / "bare.dmproj";
+  dm::ProjectFile::write(p, bare.string(), false);
+  for (auto& b : p.blows) {
+    dm::ProjectSolution s;
+    s.name = "by inspection 1";
+    s.method = "inspection";
+    s.soil = dm::SoilParameters::zeros(10);
+    for (int e = 1; e < 10; ++e) s.soil.ultimate_N(e) = 40e3;
+    s.soil.quake_m.setConstant(2.5e-3);
+    s.soil.damping_Nspm.setConstant(20e3);
+    s.preferred = true;
+    s.hasResults = false;
+    b.solutions.push_back(s);
+  }
+  const fs::path proj = m_dir / "two.dmproj";
+  dm::ProjectFile::write(p, proj.string(), false);
+  const fs::path out = m_dir / "project-report";
+  const auto r =
+      cli("report \"" + proj.string() + "\" --out \"" + out.string() + "\" --project-report --date 2026-01-01");
+#ifdef DM_CLI_HAS_FIGURES
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  const fs::path pdf = out / "project-report.pdf";
+  EXPECT_TRUE(fs::exists(pdf));
+  EXPECT_NE(r.out.find("project report: 2 blows, 0 without a solution"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out / "report.pdf")) << "the project report only";
+  if (std::system("pdftotext -v > /dev/null 2>&1") == 0) {
+    const fs::path txt = m_dir / "project-report.txt";
+    ASSERT_EQ(std::system(("pdftotext -layout \"" + pdf.string() + "\" \"" + txt.string() + "\"").c_str()), 0);
+    const std::string text = dm::test::slurp(txt);
+    for (const char* s : {"DeltaMatch project report", "Maumee river bridge", "P-17", "2026-03-14", "R. Tester",
+                          "capacity R_o (kip)", "Blow S-1", "Blow S-26"})
+      EXPECT_NE(text.find(s), std::string::npos) << s;
+  }
+  const auto none = cli("report \"" + bare.string() + "\" --out \"" + out.string() + "\" --project-report");
+  EXPECT_EQ(none.exitCode, 2);
+  EXPECT_NE(none.err.find("no blow of the project has a solution"), std::string::npos) << none.err;
+#else
+  EXPECT_EQ(r.exitCode, 2);
+#endif
 }
 
 }  // namespace

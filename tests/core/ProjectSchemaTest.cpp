@@ -234,3 +234,38 @@ TEST_F(ProjectSchema, VersionSixSolutionSoilTopRoundTripsAndReachesReanalyses) {
   bad.replace(at, key.size(), "\"soil_top_m\": -2.0");
   EXPECT_NE(errorOf(bad).find("soil_top_m"), std::string::npos);
 }
+
+// Schema 7: the project's site object (the report's title block) and the project and blow notes round trip;
+// a project without site data writes no "site" key, and a v6 file (without one) opens with empty site data.
+TEST_F(ProjectSchema, VersionSevenSiteAndNotesRoundTripAndOldFilesOpen) {
+  dm::Project p = sample();
+  const fs::path none = m_dir / "no-site.dmproj";
+  dm::ProjectFile::write(p, none.string());
+  EXPECT_EQ(slurp(none).find("\"site\""), std::string::npos) << "no site data: no key";
+  p.notes = "Restrike after 7 days.\nCloudy, 12 \u00b0C.";
+  p.blows[0].notes = "blow 3: hammer misfired once";
+  p.site.site = "Toledo bridge, pier 4";
+  p.site.pile = "P-17";
+  p.site.testDate = "2026-03-14";
+  p.site.operatorName = "A. Engineer";
+  p.site.hammer = "Delmag D30";
+  p.site.instrument = "2 strain + 2 accel";
+  const fs::path f = m_dir / "site.dmproj";
+  dm::ProjectFile::write(p, f.string());
+  const dm::Project q = dm::ProjectFile::read(f.string());
+  EXPECT_EQ(q.site, p.site);
+  EXPECT_EQ(q.notes, p.notes);
+  EXPECT_EQ(q.blows[0].notes, p.blows[0].notes);
+  const dm::Project old = dm::ProjectFile::read(dm::test::sourcePath("tests/data/projects/v2_restrike3.dmproj"));
+  EXPECT_TRUE(old.site.empty());
+  std::string text = slurp(f);
+  const std::string key = "\"pile\": \"P-17\"";
+  const auto at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  std::string mistyped = text;
+  mistyped.replace(at, key.size(), "\"pile\": 17");
+  EXPECT_NE(errorOf(mistyped).find("site.pile"), std::string::npos);
+  std::string unknown = text;
+  unknown.replace(at, key.size(), "\"pier\": \"4\"");
+  EXPECT_NE(errorOf(unknown).find("pier"), std::string::npos);
+}

@@ -1,6 +1,9 @@
 // deltamatch-cli report RECORD...|PROJECT.dmproj --out DIR [--format png,svg,pdf] [--method auto|thesis] [--elements N]
 //                    [--size WxH] [--dpi N] [--units si|us] [--load-test FILE] [--date YYYY-MM-DD]
-// Every standard figure in every format plus report.pdf, rendered off-screen by the GUI's views.
+//                    [--project-report]
+// Every standard figure in every format plus report.pdf, rendered off-screen by the GUI's views. With
+// --project-report (a project only): project-report.pdf alone, the GUI's File -> Export project report (each
+// blow's chosen solution, not matched again).
 // All input is read, conditioned and matched before anything is written; a failed write removes what
 // this run wrote, so an error never leaves a partial report.
 
@@ -22,6 +25,7 @@
 #include "project/ProjectFile.h"
 #include "record/RecordReader.h"
 #include "report/BlowReportData.h"
+#include "report/ProjectReportData.h"
 #include "statics/FieldLoadTestReader.h"
 #include "widgets/FigureExporter.h"
 #include "widgets/ReportDocument.h"
@@ -42,6 +46,7 @@ struct ReportOptions {
   std::string units;
   std::string loadTest;
   std::string date;
+  bool projectReport = false;
 };
 
 std::vector<std::string> splitFormats(const std::string& list) {
@@ -67,6 +72,23 @@ std::string today() {
   return buf;
 }
 
+//! The project report of every blow's chosen solution (the GUI's File -> Export project report).
+void writeProjectReport(const Project& project, const std::optional<LoadTestCurve>& test, const std::string& date,
+                        units::System system, const std::string& out) {
+  const ProjectReportData data = prepareProjectReport(project, {}, test, date);
+  if (data.blows.empty()) throw InputError("--project-report: no blow of the project has a solution");
+  ensureFigureApplication();
+  std::filesystem::create_directories(out);
+  const std::string pdf = (std::filesystem::path(out) / "project-report.pdf").string();
+  ReportDocument doc(data, system);
+  const auto status = doc.renderProjectPdf(QString::fromStdString(pdf));
+  if (status != ReportDocument::Status::Ok)
+    throw InputError("cannot write " + pdf + ": " + ReportDocument::statusText(status).toStdString());
+  std::cout << pdf << "\n";
+  std::cout << "project report: " << data.blows.size() << " blows, " << data.unmatched.size() << " without a solution, "
+            << doc.pageCount() << " pages\n";
+}
+
 }  // namespace
 
 void registerReport(CLI::App& app) {
@@ -83,6 +105,9 @@ void registerReport(CLI::App& app) {
   cmd->add_option("--units", o->units, "si (default; a project: its units) or us")->check(CLI::IsMember({"si", "us"}));
   cmd->add_option("--load-test", o->loadTest, "field static load test for R_d (deltamatch-loadtest CSV)");
   cmd->add_option("--date", o->date, "date in the captions (default: today, UTC)");
+  cmd->add_flag("--project-report", o->projectReport,
+                "a project only: write project-report.pdf (title block, summary, every blow with its chosen "
+                "solution) and nothing else");
   cmd->callback([o] {
     const std::vector<std::string> formats = splitFormats(o->formats);
     const FigureSize size = parseFigureSize(o->size, o->dpi);
@@ -97,10 +122,15 @@ void registerReport(CLI::App& app) {
       test = FieldLoadTestReader().readFile(o->loadTest);
     else if (project && project->loadTestPath)
       test = FieldLoadTestReader().readFile(*project->loadTestPath);
+    const std::string date = o->date.empty() ? today() : o->date;
+    if (o->projectReport) {
+      if (!project) throw InputError("--project-report: expects one project file (.dmproj)");
+      writeProjectReport(*project, test, date, system, o->out);
+      return;
+    }
     MatchRequest request;
     request.method = parseMatchMethod(o->method);
     request.elements = o->elements;
-    const std::string date = o->date.empty() ? today() : o->date;
     std::vector<BlowReportData> data;
     if (project) {
       data.reserve(project->blows.size());
@@ -109,6 +139,8 @@ void registerReport(CLI::App& app) {
         const BlowSignals blow = condition(b.record, cp);
         data.push_back(
             completeBlowReport(b.record, b.recordPath, cp, blow, request, matchBlow(blow, request), test, date));
+        data.back().site = project->site;  // the title block
+        data.back().notes = b.notes;
       }
       if (data.empty()) throw InputError(o->records[0] + ": the project has no blows");
     } else {
