@@ -3,6 +3,7 @@
 // project report: one PDF with one title block, a summary row per blow and each blow's pages, in the units
 // of View -> Units.
 
+#include <QAction>
 #include <QDockWidget>
 #include <QLineEdit>
 #include <QPlainTextEdit>
