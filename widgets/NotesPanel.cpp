@@ -1,6 +1,10 @@
 #include "widgets/NotesPanel.h"
 
+#include <initializer_list>
+
 #include <QGroupBox>
+#include <QKeyEvent>
+#include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QVBoxLayout>
 
@@ -50,6 +54,20 @@ NotesPanel::NotesPanel(QWidget* parent) : QWidget(parent) {
     if (!m_setting) Q_EMIT blowNotesEdited(m_blow->toPlainText());
   });
   setBlowNotes(QString(), QString(), false);
+  for (QWidget* w : std::initializer_list<QWidget*>{m_project, m_blow}) w->installEventFilter(this);
+  for (QLineEdit* w : m_site->findChildren<QLineEdit*>()) w->installEventFilter(this);
+}
+
+bool NotesPanel::eventFilter(QObject* watched, QEvent* event) {
+  // A text field takes Ctrl+Z for its own history; these fields' history is the document's undo stack.
+  if (event->type() == QEvent::ShortcutOverride) {
+    const auto* key = static_cast<QKeyEvent*>(event);
+    if (key->matches(QKeySequence::Undo) || key->matches(QKeySequence::Redo)) {
+      event->ignore();
+      return true;
+    }
+  }
+  return QWidget::eventFilter(watched, event);
 }
 
 void NotesPanel::setProjectNotes(const QString& text) {

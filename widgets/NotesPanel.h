@@ -28,6 +28,10 @@ class NotesPanel : public QWidget {
   //! Shows the notes of the blow titled \p blowTitle; \p enabled false: no blow (the field is disabled).
   void setBlowNotes(const QString& text, const QString& blowTitle, bool enabled = true);
 
+ protected:
+  //! Leaves Undo and Redo (Ctrl+Z, Ctrl+Shift+Z) to the window's Edit menu while a field has the focus.
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  Q_SIGNALS:
   void projectNotesEdited(const QString& text);
   void blowNotesEdited(const QString& text);

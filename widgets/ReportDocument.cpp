@@ -111,7 +111,8 @@ QString qualityHtml(const QualityReport& r) {
                   "passes when it lies within its limit.</p>")
                   .arg(statusHtml(overall), flagged.empty() ? QString() : QStringLiteral(" (%1)").arg(esc(flagged)));
   QString rows = QStringLiteral(
-      "<tr><th>check</th><th>status</th><th>value</th><th>limit</th><th align=\"left\">what it means</th></tr>");
+      "<thead><tr><th>check</th><th>status</th><th>value</th><th>limit</th><th align=\"left\">what it means</th></tr>"
+      "</thead>");
   for (const QualityCheck& c : r.checks()) {
     QString name = esc(c.name);
     for (std::size_t i = 0; i < c.channels.size(); ++i)
@@ -283,8 +284,8 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first, bool inProje
 
   h += QStringLiteral("<h2>Resistance per element</h2>");
   QString el = QStringLiteral(
-      "<tr><th>element</th><th>depth</th><th>S0</th><th>quake</th><th>damping d</th>"
-      "<th>max S</th><th>max D</th><th>max compression</th><th>max tension</th></tr>");
+      "<thead><tr><th>element</th><th>depth</th><th>S0</th><th>quake</th><th>damping d</th>"
+      "<th>max S</th><th>max D</th><th>max compression</th><th>max tension</th></tr></thead>");  // repeated per page
   const SolutionSignals& sg = d.signals;
   for (int e = 0; e < s.soil.size(); ++e)
     el += QStringLiteral(

@@ -41,7 +41,11 @@ ProjectReportData prepareProjectReport(const Project& project, std::vector<int> 
     const ConditioningParams cp = b.conditioning();
     const BlowSignals signals = condition(b.record, cp);
     const MatchMethod method = s->method == "thesis" ? MatchMethod::Thesis : MatchMethod::Auto;
-    MatchReport match = solutionReport(signals, *s, method);
+    // A solution migrated without results (schema < 3) is evaluated on the blow first, as the Solutions
+    // dock does (SolutionsController::evaluateMissing): the blow's S_p, then MQ and max D of its analysis.
+    ProjectSolution chosen = *s;
+    if (!chosen.hasResults) chosen.precompression_N = signals.precompression_N;
+    MatchReport match = solutionReport(signals, chosen, method);
     match.solution.name = s->name;
     match.solution.method = s->method;
     MatchRequest request;
@@ -49,6 +53,10 @@ ProjectReportData prepareProjectReport(const Project& project, std::vector<int> 
     request.elements = s->soil.size();
     request.pileModel = s->pileModel;
     BlowReportData d = completeBlowReport(b.record, b.recordPath, cp, signals, request, match, loadTest, date);
+    if (!chosen.hasResults) {
+      d.match.solution.quality = d.signals.quality;
+      d.match.solution.maxDamping_N = d.signals.maxDamping_N.sum();
+    }
     d.site = project.site;
     d.notes = b.notes;
     out.blows.push_back(std::move(d));

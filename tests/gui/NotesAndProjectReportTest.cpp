@@ -5,6 +5,7 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QKeyEvent>
 #include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QProcess>
@@ -102,6 +103,12 @@ TEST_F(NotesAndProjectReport, NotesAndSiteFormAreUndoableAndSavedWithTheProject)
   EXPECT_EQ(doc->project().site.pile, "P-17");
   EXPECT_TRUE(doc->modified());
 
+  // Ctrl+Z in a field is the window's Edit -> Undo, not the field's own history.
+  for (QWidget* field : std::initializer_list<QWidget*>{form()->field(3), notes()->panel()->projectNotes()}) {
+    QKeyEvent override(QEvent::ShortcutOverride, Qt::Key_Z, Qt::ControlModifier);
+    QCoreApplication::sendEvent(field, &override);
+    EXPECT_FALSE(override.isAccepted()) << "the field leaves Ctrl+Z to the window";
+  }
   undo->undo();  // the operator
   EXPECT_TRUE(doc->project().site.operatorName.empty());
   EXPECT_TRUE(form()->field(3)->text().isEmpty()) << "the form shows the undone state";
