@@ -8,6 +8,8 @@ namespace dm {
 SiteForm::SiteForm(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout(this);
   form->setContentsMargins(0, 0, 0, 0);
+  form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+  form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrow dock puts the field below its label
   const std::array<std::pair<const char*, const char*>, kFields> labels{{
       {"siteField", "Site / project:"},
       {"pileField", "Pile:"},
@@ -18,6 +20,7 @@ SiteForm::SiteForm(QWidget* parent) : QWidget(parent) {
   }};
   for (int i = 0; i < kFields; ++i) {
     auto* edit = new QLineEdit;
+    edit->setMinimumWidth(140);  // room for a site name or a date
     edit->setObjectName(QLatin1String(labels[static_cast<std::size_t>(i)].first));
     if (i == 2) edit->setPlaceholderText(QStringLiteral("e.g. 2026-03-14"));
     form->addRow(QString::fromUtf8(labels[static_cast<std::size_t>(i)].second), edit);
