@@ -129,7 +129,9 @@ TEST_F(ProjectFileTest, BadProjectsGiveClearErrors) {
   EXPECT_TRUE(has(syntax, "bad.dmproj"));
   EXPECT_TRUE(has(errorOf(R"({"format": "something else", "version": 1})"), "not a DeltaMatch project"));
   EXPECT_TRUE(has(errorOf("[1, 2]"), "not a DeltaMatch project"));
-  EXPECT_TRUE(has(errorOf(R"({"format": "deltamatch-project", "version": 7, "blows": []})"), "newer DeltaMatch"));
+  EXPECT_TRUE(has(errorOf(R"({"format": "deltamatch-project", "version": )" +
+                          std::to_string(dm::Project::kVersion + 1) + R"(, "blows": []})"),
+                  "newer DeltaMatch"));
   EXPECT_TRUE(has(errorOf(head + R"("blows": [], "colour": 1})"), "unknown key \"colour\""));
   EXPECT_TRUE(has(errorOf(head + R"("units": "metric", "blows": []})"), "\"units\""));
   EXPECT_TRUE(has(errorOf(head + R"("blows": [{"record": "nowhere.csv"}]})"), "blows[0].record"));
