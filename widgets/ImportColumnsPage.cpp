@@ -11,6 +11,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "widgets/ImportPlotPreview.h"
+
 namespace dm {
 
 namespace {
@@ -41,11 +43,15 @@ ColumnRole columnRole(const QString& code) {
 }  // namespace
 
 ImportColumnsPage::ImportColumnsPage(QWidget* parent)
-    : ImportPage(parent), m_table(new QTableWidget(0, kColumns, this)), m_samplingRate(new QLineEdit(this)) {
+    : ImportPage(parent),
+      m_table(new QTableWidget(0, kColumns, this)),
+      m_samplingRate(new QLineEdit(this)),
+      m_plot(new ImportPlotPreview(this)) {
   setTitle(tr("Columns"));
   setSubTitle(
-      tr("Give each column a role, its unit and a scale factor (calibration; multiplies the value "
-         "before the unit conversion). Channels of a kind are averaged later."));
+      tr("Roles and units are guessed from the column names; check them, and give a scale factor for a "
+         "calibration (it multiplies the value before the unit conversion). Channels of a kind are averaged "
+         "later. The plots show the mapped columns in SI."));
   m_table->setObjectName(QStringLiteral("columns"));
   m_table->setHorizontalHeaderLabels({tr("Column"), tr("First value"), tr("Role"), tr("Unit"), tr("Scale")});
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -56,9 +62,11 @@ ImportColumnsPage::ImportColumnsPage(QWidget* parent)
   form->addRow(tr("Sampling rate (Hz):"), m_samplingRate);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(m_table, 1);
+  layout->addWidget(m_plot, 1);
   layout->addLayout(form);
   addStatusLine(layout);
   updateSamplingRateEnabled();
+  connect(m_samplingRate, &QLineEdit::textChanged, this, [this] { refreshPlot(); });
 }
 
 QStringList ImportColumnsPage::roleCodes() {
@@ -82,6 +90,7 @@ int ImportColumnsPage::columnCount() const { return m_table->rowCount(); }
 
 void ImportColumnsPage::rebuild(const QStringList& names, const QStringList& firstValues,
                                 const std::vector<Row>& rows) {
+  m_rebuilding = true;
   m_table->setRowCount(0);
   m_table->setRowCount(static_cast<int>(names.size()));
   for (int r = 0; r < names.size(); ++r) {
@@ -104,8 +113,13 @@ void ImportColumnsPage::rebuild(const QStringList& names, const QStringList& fir
       for (int i = 0; i < m_table->rowCount(); ++i)
         if (m_table->cellWidget(i, kRole) == role) setRowRole(i, code, QString());
     });
+    connect(static_cast<QComboBox*>(m_table->cellWidget(r, kUnit)), qOverload<int>(&QComboBox::currentIndexChanged),
+            this, [this] { refreshPlot(); });
+    connect(scale, &QLineEdit::textChanged, this, [this] { refreshPlot(); });
   }
+  m_rebuilding = false;
   updateSamplingRateEnabled();
+  refreshPlot();
 }
 
 void ImportColumnsPage::setRowRole(int row, const QString& role, const QString& unit) {
@@ -124,6 +138,7 @@ void ImportColumnsPage::setRowRole(int row, const QString& role, const QString& 
   unitBox->setEnabled(role != QStringLiteral("ignore"));
   m_table->cellWidget(row, kScale)->setEnabled(role != QStringLiteral("ignore"));
   updateSamplingRateEnabled();
+  refreshPlot();
 }
 
 ImportColumnsPage::Row ImportColumnsPage::rowState(int row) const {
@@ -201,6 +216,28 @@ bool ImportColumnsPage::applyTo(CsvImportSpec& spec, QString* error) const {
   spec.columns = std::move(columns);
   spec.samplingRate_Hz = rate;
   return true;
+}
+
+void ImportColumnsPage::setPreviewSource(const QString& file, const CsvImportSpec& layout) {
+  m_previewFile = file;
+  m_previewLayout = layout;
+  refreshPlot();
+}
+
+void ImportColumnsPage::refreshPlot() {
+  if (m_rebuilding) return;
+  // Every mapped row with a number as scale, even while the mapping is incomplete (the plot helps finish it).
+  std::vector<ImportPlotPreview::Channel> channels;
+  for (int r = 0; r < m_table->rowCount(); ++r) {
+    const Row s = rowState(r);
+    bool ok = false;
+    const double scale = s.scale.trimmed().toDouble(&ok);
+    if (s.role == QStringLiteral("ignore") || !ok || !std::isfinite(scale) || scale == 0.0) continue;
+    channels.push_back({s.role, {r, columnRole(s.role), s.unit.toStdString(), scale}});
+  }
+  bool ok = false;
+  const double hz = m_samplingRate->text().trimmed().toDouble(&ok);
+  m_plot->showChannels(m_previewFile, m_previewLayout, channels, ok && std::isfinite(hz) && hz > 0.0 ? hz : 0.0);
 }
 
 void ImportColumnsPage::load(const CsvImportSpec& spec) {

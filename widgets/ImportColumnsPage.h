@@ -1,6 +1,6 @@
 #pragma once
 //! \file ImportColumnsPage.h
-//! Import wizard page 2: a role, a unit and a scale factor per column, or a sampling rate.
+//! Import wizard page 2: a role, a unit and a scale factor per column, or a sampling rate, and a plot preview.
 
 #include <vector>
 
@@ -15,13 +15,16 @@ class QTableWidget;
 
 namespace dm {
 
+class ImportPlotPreview;
+
 //! One row per column of the previewed file: name, first value, role, unit and scale factor.
 //! Roles are those CsvImport supports: ignore, time, F1..F4 (force), A1..A4 (acceleration) or V1..V4
 //! (velocity; not mixed with A). CsvImport numbers the channels of a kind in mapping order, so the spec is
 //! written time first, then F1..F4, A1..A4, V1..V4, and channels must be numbered from 1 without gaps.
 //! Units: time s, ms; force kN, N, kip, lbf; acceleration m/s², g, ft/s²; velocity m/s, ft/s. The scale
 //! multiplies the file's value before the unit conversion (a calibration factor). Without a time column the
-//! sampling rate gives the time axis.
+//! sampling rate gives the time axis. Below the table a plot preview (ImportPlotPreview) shows the mapped force
+//! and motion columns of the previewed file in SI, redrawn whenever a role, unit, scale or the rate changes.
 class ImportColumnsPage : public ImportPage {
   Q_OBJECT
 
@@ -53,6 +56,11 @@ class ImportColumnsPage : public ImportPage {
   //! Shows the column mappings and sampling rate of \p spec (adds rows for columns beyond the preview).
   void load(const CsvImportSpec& spec);
 
+  //! The file and text layout the plot preview reads (empty file: no preview).
+  void setPreviewSource(const QString& file, const CsvImportSpec& layout);
+  //! The plot preview.
+  [[nodiscard]] ImportPlotPreview* plotPreview() const { return m_plot; }
+
  private:
   struct Row {
     QString role = QStringLiteral("ignore");
@@ -63,9 +71,14 @@ class ImportColumnsPage : public ImportPage {
   void rebuild(const QStringList& names, const QStringList& firstValues, const std::vector<Row>& rows);
   void setRowRole(int row, const QString& role, const QString& unit);
   void updateSamplingRateEnabled();
+  void refreshPlot();
 
   QTableWidget* m_table;
   QLineEdit* m_samplingRate;
+  ImportPlotPreview* m_plot;
+  QString m_previewFile;
+  CsvImportSpec m_previewLayout;
+  bool m_rebuilding = false;  //!< no plot refresh per row while the table is rebuilt
 };
 
 }  // namespace dm

@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include "record/RecordError.h"
+#include "record/TextFileCheck.h"
 #include "widgets/ImportPreviewModel.h"
 
 namespace dm {
@@ -90,6 +91,7 @@ ImportPreviewPage::ImportPreviewPage(QWidget* parent)
   connect(m_files, &QListWidget::currentRowChanged, this, [this] { refreshPreview(); });
   connect(m_delimiter, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { refreshPreview(); });
   connect(m_skip, qOverload<int>(&QSpinBox::valueChanged), this, [this] { refreshPreview(); });
+  connect(m_decimal, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] { Q_EMIT previewChanged(); });
   connect(m_header, &QCheckBox::toggled, this, [this] { refreshPreview(); });
 }
 
@@ -145,21 +147,42 @@ QStringList ImportPreviewPage::columnNames() const { return m_model->columnNames
 
 QStringList ImportPreviewPage::firstDataRow() const { return m_model->firstDataRow(); }
 
-bool ImportPreviewPage::isComplete() const { return m_files->count() > 0; }
+QString ImportPreviewPage::currentFile() const {
+  const auto* item = m_files->currentItem();
+  return item != nullptr ? item->text() : QString();
+}
+
+bool ImportPreviewPage::isComplete() const { return m_files->count() > 0 && !m_previewError; }
+
+bool ImportPreviewPage::validatePage() {
+  for (const QString& f : files()) {
+    try {
+      checkTextFile(f.toStdString());
+    } catch (const RecordError& e) {
+      setStatus(QString::fromStdString(e.what()), true);
+      return false;
+    }
+  }
+  return true;
+}
 
 void ImportPreviewPage::refreshPreview() {
   const auto* item = m_files->currentItem();
   std::vector<std::vector<std::string>> lines;
+  const bool hadError = m_previewError;
+  m_previewError = false;
   if (item != nullptr) {
     try {
       lines =
           previewCsv(item->text().toStdString(), static_cast<char>(m_delimiter->currentData().toInt()), kPreviewLines);
       setStatus(QString(), false);
     } catch (const RecordError& e) {
+      m_previewError = true;
       setStatus(QString::fromStdString(e.what()), true);
     }
   }
   m_model->setLines(std::move(lines), m_skip->value(), m_header->isChecked());
+  if (hadError != m_previewError) Q_EMIT completeChanged();
   Q_EMIT previewChanged();
 }
 

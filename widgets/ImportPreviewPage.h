@@ -20,7 +20,8 @@ class ImportPreviewModel;
 //! Files to import and the layout settings CsvImportSpec supports: delimiter (, ; tab blanks), decimal
 //! separator, lines to skip before the header/data and whether a header row follows. (CsvImport has no
 //! comment-line setting; lines before the data are skipped by count.) The preview shows the first
-//! kPreviewLines lines of the selected file.
+//! kPreviewLines lines of the selected file. A selected file that cannot be previewed (not text, unreadable) is
+//! named in the status line and the page is not complete; Next also checks that every listed file is text.
 class ImportPreviewPage : public ImportPage {
   Q_OBJECT
 
@@ -37,6 +38,10 @@ class ImportPreviewPage : public ImportPage {
   [[nodiscard]] QStringList files() const;
   //! Previews file \p row of the list.
   void selectFile(int row);
+  //! The previewed (selected) file, empty when none.
+  [[nodiscard]] QString currentFile() const;
+  //! True when the selected file could not be previewed (the status line says why).
+  [[nodiscard]] bool hasPreviewError() const { return m_previewError; }
 
   //! Writes delimiter, decimal separator, skipped lines and header flag into \p spec.
   void applyTo(CsvImportSpec& spec) const;
@@ -51,9 +56,11 @@ class ImportPreviewPage : public ImportPage {
   [[nodiscard]] QStringList firstDataRow() const;
 
   bool isComplete() const override;
+  //! Refuses Next, naming the file, when a listed file is not a text file.
+  bool validatePage() override;
 
  Q_SIGNALS:
-  //! The previewed columns may have changed (file, delimiter, skip or header changed).
+  //! The previewed columns or the layout may have changed (file, delimiter, decimal, skip or header changed).
   void previewChanged();
   //! The "Add files…" button was pressed; the wizard asks its file chooser.
   void addFilesRequested();
@@ -68,6 +75,7 @@ class ImportPreviewPage : public ImportPage {
   QCheckBox* m_header;
   QTableView* m_table;
   ImportPreviewModel* m_model;
+  bool m_previewError = false;
 };
 
 }  // namespace dm

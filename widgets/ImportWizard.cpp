@@ -5,6 +5,7 @@
 #include <QAbstractButton>
 
 #include "common/AtomicFile.h"
+#include "record/CsvAutodetection.h"
 #include "record/CsvImportSpecJson.h"
 #include "record/RecordError.h"
 #include "widgets/ImportColumnsPage.h"
@@ -40,10 +41,17 @@ ImportWizard::ImportWizard(QWidget* parent)
   setButtonText(QWizard::FinishButton, tr("Import"));
   resize(820, 640);
 
-  connect(m_preview, &ImportPreviewPage::previewChanged, this,
-          [this] { m_columns->setColumns(m_preview->columnNames(), m_preview->firstDataRow()); });
+  connect(m_preview, &ImportPreviewPage::previewChanged, this, [this] {
+    m_columns->setColumns(m_preview->columnNames(), m_preview->firstDataRow());
+    CsvImportSpec layout;
+    m_preview->applyTo(layout);
+    m_columns->setPreviewSource(m_preview->hasPreviewError() ? QString() : m_preview->currentFile(), layout);
+  });
   connect(m_preview, &ImportPreviewPage::addFilesRequested, this, [this] {
-    if (m_fileChooser) m_preview->addFiles(m_fileChooser(this));
+    if (!m_fileChooser) return;
+    const bool wasEmpty = m_preview->files().isEmpty();
+    m_preview->addFiles(m_fileChooser(this));
+    if (wasEmpty && !m_preview->files().isEmpty()) autodetect();
   });
   connect(this, &QWizard::customButtonClicked, this, &ImportWizard::onCustomButton);
 }
@@ -58,7 +66,28 @@ void ImportWizard::setMappingChooser(MappingChooser chooser) {
   button(kLoadButton)->setEnabled(static_cast<bool>(m_mappingChooser));
 }
 
-void ImportWizard::setFiles(const QStringList& files) { m_preview->setFiles(files); }
+void ImportWizard::setFiles(const QStringList& files) {
+  m_preview->setFiles(files);
+  if (!files.isEmpty()) autodetect();
+}
+
+bool ImportWizard::autodetect() {
+  const QString file = m_preview->currentFile();
+  if (file.isEmpty() || m_preview->hasPreviewError()) return false;  // the status line names the problem
+  CsvAutodetection found;
+  try {
+    found = autodetectCsv(file.toStdString());
+  } catch (const RecordError& e) {
+    m_preview->setStatus(tr("Layout not detected: %1. Set it by hand.").arg(QString::fromStdString(e.what())), false);
+    return false;
+  }
+  m_preview->load(found.spec);  // refreshes the preview, hence the column rows, before the roles are set
+  m_columns->load(found.spec);
+  QStringList notes;
+  for (const std::string& n : found.notes) notes << QString::fromStdString(n);
+  m_preview->setStatus(tr("Detected: %1.").arg(notes.join(QStringLiteral("; "))), false);
+  return true;
+}
 
 QStringList ImportWizard::files() const { return m_preview->files(); }
 

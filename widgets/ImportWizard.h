@@ -18,7 +18,9 @@ class ImportColumnsPage;
 class ImportPilePage;
 class ImportPreviewPage;
 
-//! Three pages (ImportPreviewPage, ImportColumnsPage, ImportPilePage) build a dm::CsvImportSpec; Finish
+//! Three pages (ImportPreviewPage, ImportColumnsPage, ImportPilePage) build a dm::CsvImportSpec. When files are
+//! set or added to an empty list, the layout and the column roles and units of the first one are guessed
+//! (dm::autodetectCsv) and shown on the pages, where the user can change them; the pile is not guessed. Finish
 //! imports every listed file with it, all or nothing (importAll()); on an error the wizard stays open and the
 //! pile page shows "FILE:LINE: REASON". "Save mapping…" / "Load mapping…" write and read the mapping JSON
 //! (CsvImportSpecJson, atomic write). The wizard never opens a file dialog itself: paths come from the
@@ -41,8 +43,11 @@ class ImportWizard : public QWizard {
   //! Sets the chooser behind "Save mapping…" and "Load mapping…" (none: the buttons are disabled).
   void setMappingChooser(MappingChooser chooser);
 
-  //! Replaces the list of files to import.
+  //! Replaces the list of files to import and guesses the mapping of the first one (autodetect()).
   void setFiles(const QStringList& files);
+  //! Guesses layout, roles and units of the previewed file and shows them (the pile page is unchanged); the
+  //! preview page's status line says what was detected or why nothing was. False when nothing was detected.
+  bool autodetect();
   //! The files to import.
   [[nodiscard]] QStringList files() const;
 

@@ -10,6 +10,7 @@
 #include "record/LineReader.h"
 #include "record/RecordError.h"
 #include "record/RecordReader.h"
+#include "record/TextFileCheck.h"
 
 namespace dm {
 
@@ -50,15 +51,40 @@ double unitFactor(ColumnRole role, const std::string& unit) {
 
 bool isUsUnit(const std::string& unit) { return unit == "kip" || unit == "lbf" || unit == "ftps" || unit == "ftps2"; }
 
+//! The text layout of \p spec (delimiter, decimal separator, skipped lines); throws std::invalid_argument.
+void checkLayout(const CsvImportSpec& spec) {
+  const char d = spec.delimiter;
+  if (d != ',' && d != ';' && d != '\t' && d != ' ')
+    throw std::invalid_argument("delimiter must be ',', ';', tab or ' ' (any run of blanks)");
+  if (spec.decimalSeparator != '.' && spec.decimalSeparator != ',')
+    throw std::invalid_argument("decimal separator must be '.' or ','");
+  if (spec.decimalSeparator == d) throw std::invalid_argument("decimal separator and delimiter must differ");
+  if (spec.skipLines < 0) throw std::invalid_argument("skip lines must be >= 0");
+}
+
+struct Target {
+  const ColumnMapping* map;
+  double factor;
+};
+
+//! The mapped columns of a file in SI, as importCsv and readMappedColumns read them.
+struct ColumnData {
+  std::vector<Target> targets;              //!< the non-ignored mappings, in spec order
+  std::vector<std::vector<double>> values;  //!< per target
+  long rows = 0;
+  int timeTarget = -1;
+  bool us = false;
+};
+
+//! Reads the mapped columns (the layout and units must be valid): all rows up to RecordLimits::maxSamples (more
+//! is an error), or only the first \p previewRows.
+ColumnData readColumns(std::istream& in, const std::string& sourceName, const CsvImportSpec& spec,
+                       std::optional<long> previewRows);
+
 }  // namespace
 
 void CsvImportSpec::validate() const {
-  if (delimiter != ',' && delimiter != ';' && delimiter != '\t' && delimiter != ' ')
-    throw std::invalid_argument("delimiter must be ',', ';', tab or ' ' (any run of blanks)");
-  if (decimalSeparator != '.' && decimalSeparator != ',')
-    throw std::invalid_argument("decimal separator must be '.' or ','");
-  if (decimalSeparator == delimiter) throw std::invalid_argument("decimal separator and delimiter must differ");
-  if (skipLines < 0) throw std::invalid_argument("skip lines must be >= 0");
+  checkLayout(*this);
   std::set<int> used;
   int nTime = 0, nForce = 0, nAccel = 0, nVel = 0;
   for (const ColumnMapping& c : columns) {
@@ -86,6 +112,7 @@ void CsvImportSpec::validate() const {
 }
 
 Record importCsv(const std::string& path, const CsvImportSpec& spec) {
+  checkTextFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RecordError(path, 0, "cannot open file");
   return importCsv(in, path, spec);
@@ -93,22 +120,65 @@ Record importCsv(const std::string& path, const CsvImportSpec& spec) {
 
 Record importCsv(std::istream& in, const std::string& sourceName, const CsvImportSpec& spec) {
   spec.validate();
+  const ColumnData data = readColumns(in, sourceName, spec, std::nullopt);
+  const long rows = data.rows;
+  if (rows < 3) throw RecordError(sourceName, 0, "fewer than 3 samples (got " + std::to_string(rows) + ")");
+
+  Record rec;
+  rec.name = spec.name;
+  rec.blow = spec.blow;
+  rec.pile = spec.pile;
+  rec.sourceUnits = data.us ? units::System::US : units::System::SI;
+  const auto toVector = [](const std::vector<double>& v) {
+    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+  };
+  if (data.timeTarget >= 0) {
+    rec.time_s = toVector(data.values[static_cast<size_t>(data.timeTarget)]);
+  } else {
+    rec.time_s = Eigen::VectorXd::LinSpaced(rows, 0.0, static_cast<double>(rows - 1) / *spec.samplingRate_Hz);
+  }
+  for (size_t k = 0; k < data.targets.size(); ++k) {
+    const ColumnRole role = data.targets[k].map->role;
+    if (role == ColumnRole::Force) rec.force_N.push_back(toVector(data.values[k]));
+    if (role == ColumnRole::Acceleration || role == ColumnRole::Velocity) {
+      rec.motion.push_back(toVector(data.values[k]));
+      rec.motionKind = role == ColumnRole::Velocity ? MotionKind::Velocity : MotionKind::Acceleration;
+    }
+  }
+  return rec;
+}
+
+std::vector<Eigen::VectorXd> readMappedColumns(const std::string& path, const CsvImportSpec& spec, long maxRows) {
+  checkTextFile(path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RecordError(path, 0, "cannot open file");
+  checkLayout(spec);
+  const ColumnData data = readColumns(in, path, spec, maxRows);
+  std::vector<Eigen::VectorXd> columns(spec.columns.size());
+  for (size_t k = 0, t = 0; k < spec.columns.size(); ++k) {
+    if (spec.columns[k].role == ColumnRole::Ignore) continue;
+    const std::vector<double>& v = data.values[t++];
+    columns[k] = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+  }
+  return columns;
+}
+
+namespace {
+
+ColumnData readColumns(std::istream& in, const std::string& sourceName, const CsvImportSpec& spec,
+                       std::optional<long> previewRows) {
   const RecordLimits limits;
   LineReader reader(in, sourceName, limits.maxLineLength);
   CsvTokenizer tokenizer(spec.delimiter);
 
-  struct Target {
-    const ColumnMapping* map;
-    double factor;
-  };
-  std::vector<Target> targets;
+  ColumnData data;
+  auto& targets = data.targets;
   int maxColumn = 0;
-  bool us = false;
   for (const ColumnMapping& c : spec.columns) {
     if (c.role == ColumnRole::Ignore) continue;
     targets.push_back({&c, c.scale * unitFactor(c.role, c.unit)});
     maxColumn = std::max(maxColumn, c.column);
-    us = us || isUsUnit(c.unit);
+    data.us = data.us || isUsUnit(c.unit);
   }
 
   std::string raw;
@@ -127,15 +197,17 @@ Record importCsv(std::istream& in, const std::string& sourceName, const CsvImpor
     return i < header.size() && !header[i].empty() ? "'" + header[i] + "'" : std::to_string(col + 1);
   };
 
-  std::vector<std::vector<double>> values(targets.size());
-  long rows = 0;
-  int timeTarget = -1;
+  auto& values = data.values;
+  values.resize(targets.size());
+  long& rows = data.rows;
+  int& timeTarget = data.timeTarget;
   for (size_t k = 0; k < targets.size(); ++k)
     if (targets[k].map->role == ColumnRole::Time) timeTarget = static_cast<int>(k);
   int previousLine = 0;
   while (reader.next(raw)) {
     const int line = reader.lineNumber();
     if (CsvTokenizer::trim(raw).empty()) continue;
+    if (previewRows && rows >= *previewRows) break;
     if (rows >= limits.maxSamples)
       throw RecordError(sourceName, line, "more than " + std::to_string(limits.maxSamples) + " samples");
     if (!tokenizer.split(raw, cells)) throw RecordError(sourceName, line, "malformed row (unbalanced quotes)");
@@ -165,33 +237,13 @@ Record importCsv(std::istream& in, const std::string& sourceName, const CsvImpor
     previousLine = line;
     ++rows;
   }
-  if (rows < 3) throw RecordError(sourceName, 0, "fewer than 3 samples (got " + std::to_string(rows) + ")");
-
-  Record rec;
-  rec.name = spec.name;
-  rec.blow = spec.blow;
-  rec.pile = spec.pile;
-  rec.sourceUnits = us ? units::System::US : units::System::SI;
-  const auto toVector = [](const std::vector<double>& v) {
-    return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
-  };
-  if (timeTarget >= 0) {
-    rec.time_s = toVector(values[static_cast<size_t>(timeTarget)]);
-  } else {
-    rec.time_s = Eigen::VectorXd::LinSpaced(rows, 0.0, static_cast<double>(rows - 1) / *spec.samplingRate_Hz);
-  }
-  for (size_t k = 0; k < targets.size(); ++k) {
-    const ColumnRole role = targets[k].map->role;
-    if (role == ColumnRole::Force) rec.force_N.push_back(toVector(values[k]));
-    if (role == ColumnRole::Acceleration || role == ColumnRole::Velocity) {
-      rec.motion.push_back(toVector(values[k]));
-      rec.motionKind = role == ColumnRole::Velocity ? MotionKind::Velocity : MotionKind::Acceleration;
-    }
-  }
-  return rec;
+  return data;
 }
 
+}  // namespace
+
 std::vector<std::vector<std::string>> previewCsv(const std::string& path, char delimiter, int maxLines) {
+  checkTextFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RecordError(path, 0, "cannot open file");
   LineReader reader(in, path, RecordLimits{}.maxLineLength);

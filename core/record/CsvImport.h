@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "record/Record.h"
 
 namespace dm {
@@ -39,6 +41,11 @@ struct CsvImportSpec {
 //! Imports a generic delimited text file. Throws dm::RecordError (file, line, reason).
 Record importCsv(const std::string& path, const CsvImportSpec& spec);
 Record importCsv(std::istream& in, const std::string& sourceName, const CsvImportSpec& spec);
+
+//! The mapped columns of \p path in SI (scale and unit applied), one per entry of spec.columns (empty for Ignore),
+//! from the first \p maxRows data rows: the import wizard's plot preview. Unlike importCsv it needs neither a
+//! pile nor a complete mapping. Throws dm::RecordError for the file, std::invalid_argument for the layout or a unit.
+std::vector<Eigen::VectorXd> readMappedColumns(const std::string& path, const CsvImportSpec& spec, long maxRows);
 
 //! First \p maxLines lines split into cells, for a preview table. Throws dm::RecordError if unreadable.
 std::vector<std::vector<std::string>> previewCsv(const std::string& path, char delimiter, int maxLines = 50);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "record/CsvAutodetection.h"
 #include "record/RecordError.h"
 #include "units/Units.h"
 
@@ -157,14 +158,35 @@ CsvImportSpec importSpecFromJson(const json& j, const std::string& sourceName) {
   return s;
 }
 
-CsvImportSpec readImportSpec(const std::string& path) {
+namespace {
+
+json readJson(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw RecordError(path, 0, "cannot open the import mapping");
-  json j;
   try {
-    j = json::parse(in);
+    return json::parse(in);
   } catch (const json::exception& e) {
     throw RecordError(path, 0, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+}  // namespace
+
+CsvImportSpec readImportSpec(const std::string& path) { return importSpecFromJson(readJson(path), path); }
+
+CsvImportSpec readImportSpec(const std::string& path, const std::string& dataFile, std::vector<std::string>* notes) {
+  json j = readJson(path);
+  if (j.is_object() && !j.contains("columns")) {
+    const CsvAutodetection found = autodetectCsv(dataFile);
+    if (found.spec.columns.empty()) {
+      std::string why;
+      for (const std::string& n : found.notes) why += (why.empty() ? "" : "; ") + n;
+      throw RecordError(dataFile, 0, "no column roles detected (" + why + "): give \"columns\" in " + path);
+    }
+    const json detected = importSpecToJson(found.spec);
+    for (const char* key : {"delimiter", "decimal", "skip_lines", "header", "columns"})
+      if (!j.contains(key)) j[key] = detected[key];
+    if (notes != nullptr) *notes = found.notes;
   }
   return importSpecFromJson(j, path);
 }

@@ -4,6 +4,7 @@
 //! GUI import wizard). Schema in README.md ("Import mappings").
 
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +18,10 @@ namespace dm {
 CsvImportSpec importSpecFromJson(const nlohmann::json& j, const std::string& sourceName);
 //! Reads and parses a mapping file; errors name the file.
 CsvImportSpec readImportSpec(const std::string& path);
+//! As readImportSpec(path), but a mapping without "columns" is completed from \p dataFile by dm::autodetectCsv:
+//! its columns, and its delimiter, decimal, skip_lines and header where the mapping does not give them (so a
+//! mapping may hold only the pile). \p notes (if given) receives the detection's notes. Errors name the file.
+CsvImportSpec readImportSpec(const std::string& path, const std::string& dataFile, std::vector<std::string>* notes);
 //! The mapping as JSON (SI pile quantities; a pile of several segments as "pile": {"segments": [...]},
 //! top first); importSpecFromJson(importSpecToJson(s)) gives s.
 nlohmann::json importSpecToJson(const CsvImportSpec& spec);

@@ -187,7 +187,10 @@ Record RecordReader::read(std::istream& in, const std::string& src) const {
       if (version != "1")
         throw RecordError(src, 1, "unsupported deltamatch-record version '" + version + "' (expected 1)");
     } else {
-      throw RecordError(src, 1, "missing header line '# deltamatch-record 1'");
+      // Most files without the line are instrument or spreadsheet CSVs: say where those are read.
+      throw RecordError(src, 1,
+                        "missing header line '# deltamatch-record 1': a generic CSV/ASCII file is read with "
+                        "File \u2192 Import CSV/ASCII\u2026 (deltamatch-cli import)");
     }
   }
 

@@ -1,6 +1,7 @@
 // Saved import mappings and deltamatch-cli import: the mapping JSON round-trips and refuses bad keys;
 // `import` converts a generic CSV into a record that reads back with the mapped channels, exits 2 on
-// every malformed generic CSV of tests/data/bad/csvimport (nothing written) and 0 on the *_ok files.
+// every malformed generic CSV of tests/data/bad/csvimport (nothing written) and 0 on the *_ok files; a
+// mapping with only the pile lets `import` detect layout, roles and units from the file's header.
 
 #include <filesystem>
 #include <fstream>
@@ -67,6 +68,37 @@ TEST_F(CliImport, ConvertsAGenericFileIntoARecord) {
   EXPECT_NEAR(rec.force_N[1](1), 10.5e3, 1e-6);             // 10.5 kN in the second force column
   EXPECT_NEAR(rec.motion[0](1), 0.3 * dm::units::g, 1e-9);  // 0.3 g
   EXPECT_NEAR(rec.time_s(2), 0.1e-3, 1e-12);
+}
+
+TEST_F(CliImport, AMappingWithOnlyThePileDetectsTheColumns) {
+  const fs::path mapping = m_dir / "pile_only.json";
+  std::ofstream(mapping) << R"({"pile": {"length_ft": 59.06, "area_in2": 9.765, "modulus_ksi": 30000,
+                                "wave_speed_ftps": 17000}, "name": "detected", "blow": "1"})";
+  const std::string file = dm::test::sourcePath("tests/data/import/semicolon_kN_g.csv");
+  const fs::path out = m_dir / "detected.csv";
+  const auto r = cli("import \"" + file + "\" --spec \"" + mapping.string() + "\" --out \"" + out.string() + "\"");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_NE(r.out.find("detected semicolon delimiter, decimal comma, 5 columns; header on line 3"), std::string::npos)
+      << r.out;
+  const dm::Record rec = dm::RecordReader().readFile(out.string());
+  ASSERT_EQ(rec.force_N.size(), 2U);
+  ASSERT_EQ(rec.motion.size(), 2U);
+  EXPECT_EQ(rec.sampleCount(), 40);
+  EXPECT_NEAR(rec.force_N[0](5), 125.1476e3, 1e-6);            // "125,1476" kN on line 9
+  EXPECT_NEAR(rec.motion[1](5), 1.2765 * dm::units::g, 1e-9);  // A2 "1,2765" g
+  EXPECT_NEAR(rec.time_s(5), 0.25e-3, 1e-12);
+  EXPECT_EQ(rec.name, "detected");
+
+  // A file whose header names no column gives a clear error, and --help says what is detected.
+  const fs::path noHeader = m_dir / "no_header.csv";
+  std::ofstream(noHeader) << "0;1;2\n1;2;3\n2;3;4\n";
+  const auto bad = cli("import \"" + noHeader.string() + "\" --spec \"" + mapping.string() + "\" --out \"" +
+                       (m_dir / "x.csv").string() + "\"");
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_NE(bad.err.find("no_header.csv: no column roles detected"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(m_dir / "x.csv"));
+  const auto help = cli("import --help");
+  EXPECT_NE(help.out.find("Without \"columns\""), std::string::npos) << help.out;
 }
 
 TEST_F(CliImport, MalformedGenericFilesExitTwoAndWriteNothing) {

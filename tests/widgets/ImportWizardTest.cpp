@@ -2,29 +2,43 @@
 // the first lines, the pages build the committed mapping tests/data/import/time_2f_2a.json, mappings
 // round-trip through Save/Load (also with a segmented pile), two files import into two records equal to
 // dm::importCsv of the same files, and a malformed file among them gives its file and line and no records.
+// The autodetection fills the pages: a semicolon file with decimal commas goes through the wizard's buttons with
+// only the pile entered and gives SI channels; the plot preview shows the mapped columns in SI; a PNG is refused
+// by name and Next stays disabled. Golden images of the columns page at 1366x768 and 1920x1080.
 // The pages are grabbed to /tmp/dm_import_wizard_page*.png for a look.
 
+#include <cstdio>
+#include <fstream>
 #include <ostream>
+#include <sstream>
 
 #include <gtest/gtest.h>
+#include <qwt_plot_curve.h>
 #include <QAbstractButton>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QImage>
+#include <QLineEdit>
 #include <QPixmap>
 #include <QTableView>
+#include <QTableWidget>
 #include <QTemporaryDir>
 
+#include "ImageCompare.h"
 #include "TestHelpers.h"
 #include "record/CsvImport.h"
 #include "record/CsvImportSpecJson.h"
 #include "units/Units.h"
+#include "widgets/EigenSeriesData.h"
 #include "widgets/ImportColumnsPage.h"
 #include "widgets/ImportPilePage.h"
+#include "widgets/ImportPlotPreview.h"
 #include "widgets/ImportPreviewModel.h"
 #include "widgets/ImportPreviewPage.h"
 #include "widgets/ImportWizard.h"
+#include "widgets/PlotView.h"
 
 static void PrintTo(const QString& s, std::ostream* os) { *os << '"' << s.toStdString() << '"'; }
 
@@ -33,6 +47,23 @@ namespace {
 QString dataPath(const char* rel) { return QString::fromStdString(dm::test::sourcePath(rel)); }
 
 const char* const kSpec = "tests/data/import/time_2f_2a.json";
+const char* const kSemicolon = "tests/data/import/semicolon_kN_g.csv";
+
+//! The data rows of semicolon_kN_g.csv read independently of the engine: t (ms), F1, F2 (kN), A1, A2 (g).
+std::vector<std::vector<double>> semicolonRows() {
+  std::ifstream in(dm::test::sourcePath(kSemicolon));
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (n <= 3) continue;  // two metadata lines and the header
+    for (char& c : line) c = c == ',' ? '.' : (c == ';' ? ' ' : c);
+    std::istringstream cells(line);
+    std::vector<double> row;
+    for (double v = 0.0; cells >> v;) row.push_back(v);
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 class ImportWizardTest : public ::testing::Test {
  protected:
@@ -292,6 +323,158 @@ TEST_F(ImportWizardTest, PagesRenderOffscreen) {
     image.save(QDir::temp().filePath(QStringLiteral("dm_import_wizard_page%1.png").arg(page)));
     w.next();
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(ImportWizardTest, SemicolonFileIsDetectedAndImportsWithOnlyThePileEntered) {
+  const QString file = dataPath(kSemicolon);
+  dm::ImportWizard w;
+  w.show();
+  w.setFiles({file});
+  dm::CsvImportSpec layout;
+  w.previewPage()->applyTo(layout);
+  EXPECT_EQ(layout.delimiter, ';');
+  EXPECT_EQ(layout.decimalSeparator, ',');
+  EXPECT_EQ(layout.skipLines, 2);
+  EXPECT_TRUE(layout.hasHeaderRow);
+  EXPECT_TRUE(w.previewPage()->status().contains("semicolon delimiter")) << w.previewPage()->status().toStdString();
+  auto* cols = w.columnsPage();
+  ASSERT_EQ(cols->columnCount(), 5);
+  const QStringList roles{"time", "F1", "F2", "A1", "A2"}, units{"ms", "kN", "kN", "g", "g"};
+  for (int c = 0; c < 5; ++c) {
+    EXPECT_EQ(cols->role(c), roles[c]) << c;
+    EXPECT_EQ(cols->unit(c), units[c]) << c;
+  }
+
+  // Next, Next, the pile, Import: the wizard's own buttons, nothing else entered.
+  ASSERT_TRUE(w.button(QWizard::NextButton)->isEnabled());
+  w.button(QWizard::NextButton)->click();
+  ASSERT_EQ(w.currentPage(), w.columnsPage());
+  w.button(QWizard::NextButton)->click();
+  ASSERT_EQ(w.currentPage(), w.pilePage());
+  w.pilePage()->setSegment(0, 18.0, 0.0063, 207.0, 7850.0);  // m, m², GPa, kg/m³
+  w.button(QWizard::FinishButton)->click();
+  EXPECT_EQ(w.result(), QDialog::Accepted) << w.pilePage()->status().toStdString();
+  ASSERT_EQ(w.importedBlows().size(), 1U);
+  const dm::Record& r = w.importedBlows()[0].record;
+  const auto rows = semicolonRows();
+  ASSERT_EQ(rows.size(), 40U);
+  ASSERT_EQ(r.sampleCount(), 40);
+  ASSERT_EQ(r.force_N.size(), 2U);
+  ASSERT_EQ(r.motion.size(), 2U);
+  EXPECT_EQ(r.motionKind, dm::MotionKind::Acceleration);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto k = static_cast<Eigen::Index>(i);
+    ASSERT_EQ(rows[i].size(), 5U);
+    EXPECT_NEAR(r.time_s(k), rows[i][0] / 1000.0, 1e-15) << i;
+    EXPECT_NEAR(r.force_N[0](k), 1000.0 * rows[i][1], 1e-9) << i;
+    EXPECT_NEAR(r.force_N[1](k), 1000.0 * rows[i][2], 1e-9) << i;
+    EXPECT_NEAR(r.motion[0](k), 9.80665 * rows[i][3], 1e-12) << i;
+    EXPECT_NEAR(r.motion[1](k), 9.80665 * rows[i][4], 1e-12) << i;
+  }
+  EXPECT_GT(r.force_N[0].maxCoeff(), 700e3);  // the 800 kN pulse, so the rows above are not all zero
+  EXPECT_NEAR(r.pile.length(), 18.0, 1e-12);
+}
+
+TEST_F(ImportWizardTest, DetectedRolesCanStillBeChanged) {
+  dm::ImportWizard w;
+  w.setFiles({dataPath(kSemicolon)});
+  auto* cols = w.columnsPage();
+  ASSERT_TRUE(cols->setColumn(2, "ignore"));
+  ASSERT_TRUE(cols->setColumn(4, "A2", "mps2"));
+  w.pilePage()->setSegment(0, 18.0, 0.0063, 207.0, 7850.0);
+  dm::CsvImportSpec spec;
+  QString error;
+  ASSERT_TRUE(w.buildSpec(spec, &error)) << error.toStdString();
+  ASSERT_EQ(spec.columns.size(), 4U);  // time, F1, A1, A2
+  EXPECT_EQ(spec.columns[1].column, 1);
+  EXPECT_EQ(spec.columns[3].unit, "mps2");
+}
+
+TEST_F(ImportWizardTest, PlotPreviewShowsTheMappedColumnsInSi) {
+  dm::ImportWizard w;
+  w.setFiles({dataPath(kSemicolon)});
+  const dm::ImportPlotPreview* preview = w.columnsPage()->plotPreview();
+  const auto rows = semicolonRows();
+  const auto expectCurve = [&](const dm::PlotView* plot, const char* id, int column, double factor) {
+    const QwtPlotCurve* c = plot->curve(QString::fromLatin1(id));
+    ASSERT_NE(c, nullptr) << id;
+    ASSERT_EQ(c->dataSize(), rows.size()) << id;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      EXPECT_NEAR(c->sample(static_cast<int>(i)).x(), rows[i][0], 1e-12) << id << " " << i;  // ms
+      EXPECT_NEAR(c->sample(static_cast<int>(i)).y(), factor * rows[i][static_cast<std::size_t>(column)], 1e-9)
+          << id << " " << i;
+    }
+  };
+  expectCurve(preview->forcePlot(), "F1", 1, 1.0);  // kN on the plot: the engine's N / 1000
+  expectCurve(preview->forcePlot(), "F2", 2, 1.0);
+  expectCurve(preview->motionPlot(), "A1", 3, 9.80665);  // g -> m/s²
+  expectCurve(preview->motionPlot(), "A2", 4, 9.80665);
+  EXPECT_TRUE(preview->message().isEmpty()) << preview->message().toStdString();
+
+  // A scale factor and a role change show at once.
+  ASSERT_TRUE(w.columnsPage()->setColumn(1, "F1", "kN", 2.0));
+  expectCurve(preview->forcePlot(), "F1", 1, 2.0);
+  ASSERT_TRUE(w.columnsPage()->setColumn(2, "ignore"));
+  EXPECT_EQ(preview->forcePlot()->curve("F2"), nullptr);
+  ASSERT_TRUE(w.columnsPage()->setColumn(4, "A2", "ftps2"));
+  expectCurve(preview->motionPlot(), "A2", 4, dm::units::ft);  // ft/s² -> m/s²
+}
+
+TEST_F(ImportWizardTest, BinaryFileIsRefusedByNameAndNextStaysDisabled) {
+  const QString png = dataPath("tests/data/golden/record.png");
+  dm::ImportWizard w;
+  w.show();
+  w.setFiles({png});
+  const QString status = w.previewPage()->status();
+  EXPECT_TRUE(status.startsWith(png + ": not a text file")) << status.toStdString();
+  EXPECT_FALSE(status.contains("unbalanced")) << status.toStdString();
+  EXPECT_EQ(w.previewPage()->previewModel().rowCount(), 0);
+  EXPECT_FALSE(w.previewPage()->isComplete());
+  EXPECT_FALSE(w.button(QWizard::NextButton)->isEnabled());
+  EXPECT_FALSE(w.validateCurrentPage());
+  EXPECT_EQ(w.currentPage(), w.previewPage());
+
+  // A text file previewed first: Next is enabled, but the PNG further down the list still stops it.
+  w.setFiles({m_a, png});
+  EXPECT_TRUE(w.button(QWizard::NextButton)->isEnabled());
+  w.button(QWizard::NextButton)->click();
+  EXPECT_EQ(w.currentPage(), w.previewPage());
+  EXPECT_TRUE(w.previewPage()->status().startsWith(png + ": not a text file"))
+      << w.previewPage()->status().toStdString();
+}
+
+//! The columns page with the plot preview of semicolon_kN_g.csv, the wizard at a whole screen's size.
+void expectColumnsPageGolden(const QSize& size, const QString& name) {
+  const QString golden = dm::test::goldenPath(name);
+  if (QT_VERSION_MAJOR >= 6 && !QFile::exists(golden) && !qEnvironmentVariableIsSet("DM_UPDATE_GOLDEN"))
+    GTEST_SKIP() << "no Qt 6 golden image " << golden.toStdString() << " yet (DM_UPDATE_GOLDEN=1 writes it)";
+  dm::ImportWizard w;
+  w.resize(size);
+  w.show();
+  w.setFiles({dataPath(kSemicolon)});
+  w.next();
+  ASSERT_EQ(w.currentPage(), w.columnsPage());
+  QApplication::processEvents();
+  ASSERT_EQ(w.size(), size);
+  QTemporaryDir dir;
+  dir.setAutoRemove(false);  // keeps actual/diff images of a failure
+  const QImage image = w.grab().toImage();
+  image.save(QDir::temp().filePath(name));
+  const auto r = dm::test::compareToGolden(image, golden, dir.path());
+  std::printf("golden %s: %s\n", qPrintable(name), qPrintable(r.message));
+  EXPECT_TRUE(r.ok) << r.message.toStdString();
+}
+
+TEST_F(ImportWizardTest, GoldenColumnsPage1366x768) {
+  expectColumnsPageGolden(QSize(1366, 768), QStringLiteral("import_wizard_columns_1366x768.png"));
+}
+
+TEST_F(ImportWizardTest, GoldenColumnsPage1920x1080) {
+  expectColumnsPageGolden(QSize(1920, 1080), QStringLiteral("import_wizard_columns_1920x1080.png"));
 }
 
 }  // namespace
