@@ -437,6 +437,8 @@ TEST_F(ImportWizardTest, BinaryFileIsRefusedByNameAndNextStaysDisabled) {
   EXPECT_FALSE(w.button(QWizard::NextButton)->isEnabled());
   EXPECT_FALSE(w.validateCurrentPage());
   EXPECT_EQ(w.currentPage(), w.previewPage());
+  QApplication::processEvents();
+  w.grab().save(QDir::temp().filePath(QStringLiteral("dm_import_wizard_binary.png")));  // for a look
 
   // A text file previewed first: Next is enabled, but the PNG further down the list still stops it.
   w.setFiles({m_a, png});
