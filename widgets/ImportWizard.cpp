@@ -51,7 +51,7 @@ ImportWizard::ImportWizard(QWidget* parent)
     if (!m_fileChooser) return;
     const bool wasEmpty = m_preview->files().isEmpty();
     m_preview->addFiles(m_fileChooser(this));
-    if (wasEmpty && !m_preview->files().isEmpty()) autodetect();
+    if (wasEmpty && !m_preview->files().isEmpty() && !m_specLoaded) autodetect();
   });
   connect(this, &QWizard::customButtonClicked, this, &ImportWizard::onCustomButton);
 }
@@ -68,7 +68,7 @@ void ImportWizard::setMappingChooser(MappingChooser chooser) {
 
 void ImportWizard::setFiles(const QStringList& files) {
   m_preview->setFiles(files);
-  if (!files.isEmpty()) autodetect();
+  if (!files.isEmpty() && !m_specLoaded) autodetect();
 }
 
 bool ImportWizard::autodetect() {
@@ -106,6 +106,7 @@ bool ImportWizard::buildSpec(CsvImportSpec& spec, QString* error) const {
 }
 
 void ImportWizard::setSpec(const CsvImportSpec& spec) {
+  m_specLoaded = true;
   m_preview->load(spec);  // refreshes the preview, hence the column rows, before the roles are set
   m_columns->load(spec);
   m_pile->load(spec);

@@ -20,7 +20,8 @@ class ImportPreviewPage;
 
 //! Three pages (ImportPreviewPage, ImportColumnsPage, ImportPilePage) build a dm::CsvImportSpec. When files are
 //! set or added to an empty list, the layout and the column roles and units of the first one are guessed
-//! (dm::autodetectCsv) and shown on the pages, where the user can change them; the pile is not guessed. Finish
+//! (dm::autodetectCsv) and shown on the pages, where the user can change them (not after a mapping was loaded or
+//! set: that mapping is kept); the pile is not guessed. Finish
 //! imports every listed file with it, all or nothing (importAll()); on an error the wizard stays open and the
 //! pile page shows "FILE:LINE: REASON". "Save mapping…" / "Load mapping…" write and read the mapping JSON
 //! (CsvImportSpecJson, atomic write). The wizard never opens a file dialog itself: paths come from the
@@ -43,7 +44,8 @@ class ImportWizard : public QWizard {
   //! Sets the chooser behind "Save mapping…" and "Load mapping…" (none: the buttons are disabled).
   void setMappingChooser(MappingChooser chooser);
 
-  //! Replaces the list of files to import and guesses the mapping of the first one (autodetect()).
+  //! Replaces the list of files to import and guesses the mapping of the first one (autodetect()) unless a
+  //! mapping was loaded or set.
   void setFiles(const QStringList& files);
   //! Guesses layout, roles and units of the previewed file and shows them (the pile page is unchanged); the
   //! preview page's status line says what was detected or why nothing was. False when nothing was detected.
@@ -86,6 +88,7 @@ class ImportWizard : public QWizard {
   FileChooser m_fileChooser;
   MappingChooser m_mappingChooser;
   std::vector<ImportedBlow> m_blows;
+  bool m_specLoaded = false;  //!< a mapping was loaded or set: files added later keep it
 };
 
 //! Sets QFileDialog choosers on \p wizard (the app's only file dialogs of the import).

@@ -394,6 +394,21 @@ TEST_F(ImportWizardTest, DetectedRolesCanStillBeChanged) {
   EXPECT_EQ(spec.columns[3].unit, "mps2");
 }
 
+TEST_F(ImportWizardTest, ALoadedMappingIsKeptWhenFilesAreAddedLater) {
+  dm::ImportWizard w;
+  QString error;
+  ASSERT_TRUE(w.loadMapping(dataPath(kSpec), &error)) << error.toStdString();  // comma, time_ms first
+  w.setFiles({dataPath(kSemicolon)});
+  dm::CsvImportSpec layout;
+  w.previewPage()->applyTo(layout);
+  EXPECT_EQ(layout.delimiter, ',');  // the mapping's, not the detected ';'
+  EXPECT_EQ(layout.skipLines, 0);
+  ASSERT_TRUE(w.autodetect());  // asked for explicitly, the detection replaces it
+  w.previewPage()->applyTo(layout);
+  EXPECT_EQ(layout.delimiter, ';');
+  EXPECT_EQ(w.columnsPage()->role(3), QString("A1"));
+}
+
 TEST_F(ImportWizardTest, PlotPreviewShowsTheMappedColumnsInSi) {
   dm::ImportWizard w;
   w.setFiles({dataPath(kSemicolon)});
