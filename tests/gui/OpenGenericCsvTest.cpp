@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "GuiFixture.h"
+#include "ProjectController.h"
 
 namespace {
 
