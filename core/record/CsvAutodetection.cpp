@@ -178,7 +178,7 @@ ColumnGuess guessColumn(std::string_view headerCell) {
 
 namespace {
 
-struct Line {
+struct SampleLine {  // not "Line": unity builds join this file with others
   std::string text;
   bool blank = true;
 };
@@ -208,7 +208,7 @@ int numericFields(CsvTokenizer& tokenizer, const std::string& text, char decimal
   return static_cast<int>(cells->size());
 }
 
-Layout layoutFor(const std::vector<Line>& lines, char delimiter, char decimal) {
+Layout layoutFor(const std::vector<SampleLine>& lines, char delimiter, char decimal) {
   CsvTokenizer tokenizer(delimiter);
   std::vector<int> fields(lines.size(), 0);
   for (std::size_t i = 0; i < lines.size(); ++i)
@@ -232,7 +232,7 @@ Layout layoutFor(const std::vector<Line>& lines, char delimiter, char decimal) {
 }
 
 //! The step of the time column in the sample (median of the positive differences), or 0.
-double timeStep(const std::vector<Line>& lines, const Layout& layout, int column) {
+double timeStep(const std::vector<SampleLine>& lines, const Layout& layout, int column) {
   CsvTokenizer tokenizer(layout.delimiter);
   std::vector<double> t;
   for (std::size_t i = static_cast<std::size_t>(layout.dataStart); i < lines.size(); ++i) {
@@ -275,7 +275,7 @@ CsvAutodetection autodetectCsv(const std::string& path) {
 
 CsvAutodetection autodetectCsv(std::istream& in, const std::string& sourceName) {
   LineReader reader(in, sourceName, RecordLimits{}.maxLineLength);
-  std::vector<Line> lines;
+  std::vector<SampleLine> lines;
   std::string raw;
   while (static_cast<int>(lines.size()) < kAutodetectLines && reader.next(raw)) {
     const bool blank = CsvTokenizer::trim(raw).empty();
