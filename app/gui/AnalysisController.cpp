@@ -332,7 +332,18 @@ bool AnalysisController::startMatch(const QString& method) {
     return false;
   }
   // The embedment shapes the optimizer's soil (BlowMatcher); the thesis routine keeps the thesis's soil.
-  if (request.method == MatchMethod::Auto) request.embedment_m = embedment();
+  if (request.method == MatchMethod::Auto) {
+    request.embedment_m = embedment();
+    // The effects of the shown solution (ticked by hand or adopted from the doctor) stay in the model and are
+    // fitted with the soil, as the CLI's --effect ... --fit-effects; Match auto used to drop them (issue #20).
+    // The optimizer takes effects only without an embedment (MatchRequest::effects).
+    const int blow = m_document->currentBlow();
+    ModelEffects effects = m_document->effects(blow, m_document->currentSolution(blow));
+    if (!effects.empty() && !request.embedment_m) {
+      request.effects = std::move(effects);
+      request.fitEffects = true;
+    }
+  }
   return startMatch(request);
 }
 

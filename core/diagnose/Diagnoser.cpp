@@ -243,7 +243,13 @@ std::string explainDiagnosis(const Diagnosis& d, const DiagnoseParams& p) {
       << ". Check in the field: " << info.fieldCheck << ". ";
   }
   s << "Match quality " << d.baselineQuality() << " -> " << d.finalQuality() << " (gap reduced by "
-    << percent(d.gapReduction()) << ").";
+    << percent(d.gapReduction()) << ")";
+  // Issue #20: the base MQ is not Match auto's for the same blow, and the user should know why.
+  if (p.pileModel == PileModelKind::Characteristics && p.characteristicsCells > 0.0 &&
+      p.characteristicsCells < kMinCellsPerTravelTime)
+    s << ", on the doctor's coarser pile mesh (" << p.characteristicsCells << " cells over L/c; Match auto uses "
+      << kMinCellsPerTravelTime << ", so its MQ for the same soil differs slightly)";
+  s << ".";
   return s.str();
 }
 

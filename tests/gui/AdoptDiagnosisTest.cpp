@@ -79,3 +79,34 @@ TEST_F(AdoptDiagnosis, TheDiagnoseDockDoesNotGrowTheWindow) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue #20, item 6: an effect ticked by hand on the shown solution stays in the model when Match auto runs
+// again, and is fitted with the soil (the CLI's --effect ... --fit-effects); it used to be dropped.
+TEST_F(AdoptDiagnosis, MatchAutoKeepsAndFitsTheEffectTickedOnTheShownSolution) {
+  QString error;
+  ASSERT_TRUE(m_window->openFile(source("data/doctor/lag_steel18.csv"), &error)) << error.toStdString();
+  ASSERT_EQ(match(QStringLiteral("auto")), 0);
+  auto* lag = m_window->inspection()->editor()->findChild<QCheckBox*>(QStringLiteral("effect_signal_lag"));
+  ASSERT_NE(lag, nullptr);
+  ASSERT_FALSE(lag->isChecked());
+  lag->click();  // ticked by hand at its neutral start value
+  QCoreApplication::processEvents();
+  dm::ProjectDocument* doc = m_window->document();
+  const std::string first = doc->currentSolution(0);
+  ASSERT_TRUE(doc->effects(0, first).has(dm::EffectKind::SignalLag)) << "the tick is an edit of the solution";
+  const double before = m_window->projects()->project().blows[0].solutions[0].quality.quality;
+
+  const int row = match(QStringLiteral("auto"));
+  ASSERT_EQ(row, 1);
+  const std::string second = doc->currentSolution(0);
+  ASSERT_NE(second, first);
+  const dm::ModelEffects fitted = doc->effects(0, second);
+  ASSERT_TRUE(fitted.has(dm::EffectKind::SignalLag)) << "Match auto dropped the ticked effect";
+  // Fitted, not held at the tick's start value: the record was generated with a lag, so the gap shrinks.
+  const double after = m_window->projects()->project().blows[0].solutions[1].quality.quality;
+  EXPECT_LT(after, before) << fitted.describe();
+}
+
+}  // namespace
