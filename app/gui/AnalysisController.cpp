@@ -188,10 +188,12 @@ std::optional<double> AnalysisController::embedment() const {
 }
 
 void AnalysisController::setUnitSystem(units::System system) {
+  const bool lineShown = m_report && !m_resultLine.isEmpty() && m_window->statusBar()->currentMessage() == m_resultLine;
   m_units = system;
   m_static->setUnitSystem(system);
   m_monitor->setUnitSystem(system);
   m_doctor->setUnitSystem(system);
+  if (lineShown) present();  // the result line on screen follows the units (it stayed in kN, issue #20)
 }
 
 void AnalysisController::blowChanged() {
@@ -350,7 +352,7 @@ void AnalysisController::present() {
   }
   const int digits = m_units == units::System::US ? 1 : 0;
   const bool range = Solution::knownRange(s.capacityRange_N);
-  m_window->statusBar()->showMessage(
+  m_resultLine =
       QStringLiteral("%1 (%2): R_o = %3%4, toe %5, max D %6, MQ %7%8")
           .arg(QString::fromStdString(s.name.empty() ? std::string(toString(report.method)) : s.name),
                QString::fromStdString(s.method.empty() ? std::string(toString(report.method)) : s.method))
@@ -361,7 +363,8 @@ void AnalysisController::present() {
           .arg(u.forceText(s.toeCapacity(), digits))
           .arg(u.forceText(s.maxDamping_N, digits))
           .arg(s.quality.quality, 0, 'f', 4)
-          .arg(rd));
+          .arg(rd);
+  m_window->statusBar()->showMessage(m_resultLine);
 }
 
 bool AnalysisController::loadLoadTest(const QString& path, QString* error) {

@@ -139,6 +139,7 @@ class AnalysisController : public QObject {
   std::shared_ptr<const MatchReport> m_report;     //!< of the solution shown (exported, correlated)
   std::shared_ptr<const MatchReport> m_runReport;  //!< of the run that finished last on this blow
   MatchRequest m_reportRequest;                    //!< the request m_report stands for
+  QString m_resultLine;  //!< the status line present() last showed (rewritten on a units change while shown)
 };
 
 }  // namespace dm
