@@ -89,7 +89,7 @@ struct Fmt {
 };
 
 QString row(const QString& a, const QString& b) {
-  return QStringLiteral("<tr><td>%1</td><td align=\"right\">%2</td></tr>").arg(a, b);
+  return QStringLiteral("<tr><td>%1</td><td align=\"right\" nowrap>%2</td></tr>").arg(a, b);
 }
 QString table(const QString& rows) {
   return QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"3\" width=\"100%\">") + rows +
@@ -124,7 +124,7 @@ QString qualityHtml(const QualityReport& r) {
     const bool judged = std::isfinite(c.value) || c.status != QualityStatus::Pass;
     rows +=
         QStringLiteral(
-            "<tr><td>%1</td><td>%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
+            "<tr><td>%1</td><td>%2</td><td align=\"right\" nowrap>%3</td><td align=\"right\" nowrap>%4</td>"
             "<td><small>%5</small></td></tr>")
             .arg(name, statusHtml(c.status, judged), esc(checkValueText(c)), esc(checkLimitText(c)), esc(c.message));
   }
@@ -138,7 +138,7 @@ QString pdaHtml(const PdaQuantities& q, const Fmt& f) {
   const auto optForce = [&](const std::optional<double>& v) { return v ? f.force(*v) : none; };
   QString rows = QStringLiteral("<tr><th>quantity</th><th>value</th><th align=\"left\">meaning</th></tr>");
   const auto add = [&](const char* name, const QString& value, const QString& meaning) {
-    rows += QStringLiteral("<tr><td><b>%1</b></td><td align=\"right\">%2</td><td>%3</td></tr>")
+    rows += QStringLiteral("<tr><td><b>%1</b></td><td align=\"right\" nowrap>%2</td><td>%3</td></tr>")
                 .arg(QLatin1String(name), value, meaning);
   };
   add("FMX", f.force(q.fmx_N), QStringLiteral("max force at the gauges after impact (F + S_p)"));
@@ -185,7 +185,7 @@ QString resultsTableHtml(const BlowReportData& d, const Fmt& f, units::System sy
   QString el = QStringLiteral(
       "<thead><tr><th>element</th><th>depth</th><th>R_u</th><th>force in pile at R_u</th><th>sum of R_u</th>"
       "<th>R_u per length</th><th>R_u per area</th><th>Smith J = d/R_u</th><th>quake</th></tr></thead>");
-  const QString cell = QStringLiteral("<td align=\"right\">%1</td>");
+  const QString cell = QStringLiteral("<td align=\"right\" nowrap>%1</td>");
   for (const ResultsTable::Row& r : t.rows()) {
     el += QStringLiteral("<tr><td>%1</td>").arg(r.toe ? QStringLiteral("toe") : QString::number(r.index));
     el += cell.arg(f.length(r.depth_m)) + cell.arg(f.force(r.ultimate_N)) + cell.arg(f.force(r.pileForce_N)) +
@@ -364,9 +364,9 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first, bool inProje
   const SolutionSignals& sg = d.signals;
   for (int e = 0; e < s.soil.size(); ++e)
     el += QStringLiteral(
-              "<tr><td>%1</td><td align=\"right\">%2</td><td align=\"right\">%3</td><td align=\"right\">%4</td>"
-              "<td align=\"right\">%5</td><td align=\"right\">%6</td><td align=\"right\">%7</td>"
-              "<td align=\"right\">%8</td><td align=\"right\">%9</td></tr>")
+              "<tr><td>%1</td><td align=\"right\" nowrap>%2</td><td align=\"right\" nowrap>%3</td><td align=\"right\" nowrap>%4</td>"
+              "<td align=\"right\" nowrap>%5</td><td align=\"right\" nowrap>%6</td><td align=\"right\" nowrap>%7</td>"
+              "<td align=\"right\" nowrap>%8</td><td align=\"right\" nowrap>%9</td></tr>")
               .arg(e + 1)
               .arg(f.length(sg.elementDepth_m(e)), f.force(s.soil.ultimate_N(e)), f.small(s.soil.quake_m(e)),
                    f.damping(s.soil.damping_Nspm(e)), f.force(sg.maxStatic_N(e)), f.force(sg.maxDamping_N(e)),
@@ -432,8 +432,8 @@ QString projectHtml(const ProjectReportData& p, const Fmt& f) {
     const Solution& s = d.match.solution;
     const int index = k < p.blowIndex.size() ? p.blowIndex[k] + 1 : static_cast<int>(k) + 1;
     rows += QStringLiteral(
-                "<tr><td>%1 (%2)</td><td>%3</td><td>%4</td><td align=\"right\">%5</td><td align=\"right\">%6</td>"
-                "<td align=\"right\">%7</td><td align=\"right\">%8</td></tr>")
+                "<tr><td>%1 (%2)</td><td>%3</td><td>%4</td><td align=\"right\" nowrap>%5</td><td align=\"right\" nowrap>%6</td>"
+                "<td align=\"right\" nowrap>%7</td><td align=\"right\" nowrap>%8</td></tr>")
                 .arg(index)
                 .arg(esc(d.record.blow), esc(s.name),
                      s.method.empty() ? QString::fromLatin1(toString(d.match.method)) : esc(s.method),

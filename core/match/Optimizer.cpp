@@ -240,18 +240,31 @@ std::array<double, 2> profile(Problem& prob, const SoilParameterization& par, co
   const double dq = std::sqrt(excess * sigma2);
   for (int side = 0; side < 2; ++side) {
     const double sign = side == 0 ? -1.0 : 1.0;
-    double trialDq = dq;
-    if (sign < 0.0) trialDq = std::min(trialDq, bestValue);  // Q cannot go below zero
+    const double limit = sign < 0.0 ? bestValue : std::numeric_limits<double>::infinity();  // Q >= 0
+    double trialDq = std::min(dq, limit);
     if (!(trialDq > 0.0)) continue;
-    Eigen::VectorXd th = best.theta;
-    for (int c = 0; c < f; ++c) th(freeIdx[c]) += sign * trialDq * hinvA(c) / sigma2;
-    const FitResult fr =
-        levenbergMarquardt(prob, th, Target{kind, bestValue + sign * trialDq}, iterations, nullptr, -1);
-    if (fr.stopped) return range;
+    // The rise of the squared misfit when Q is held at Q* + sign * w (a constrained refit from the linear step).
+    const auto rise = [&](double w, double& out) {
+      Eigen::VectorXd th = best.theta;
+      for (int c = 0; c < f; ++c) th(freeIdx[c]) += sign * w * hinvA(c) / sigma2;
+      const FitResult fr = levenbergMarquardt(prob, th, Target{kind, bestValue + sign * w}, iterations, nullptr, -1);
+      out = fr.misfit * fr.misfit - m0 * m0;
+      return !fr.stopped;
+    };
+    double r = 0.0;
+    if (!rise(trialDq, r)) return range;
+    // Where the linear step lands far outside the near-equivalent band (a nearly singular J'J, e.g. a toe
+    // whose S0 and quake trade off when it is not mobilized), one quadratic correction capped at 1/4 kept a
+    // width hundreds of times too wide (twins set 17: toe up to 3.5 MN for 0.44 MN). Step back towards the
+    // band first, at most kMaxSteps refits, so the final quadratic correction starts from inside its range.
+    constexpr int kMaxSteps = 4;
+    for (int step = 0; step < kMaxSteps && r > 16.0 * excess; ++step) {
+      trialDq *= std::max(std::sqrt(excess / r), 1.0 / 64.0);
+      if (!rise(trialDq, r)) return range;
+    }
     double width = trialDq;
-    const double rise = fr.misfit * fr.misfit - m0 * m0;
-    if (rise > 0.0) width = trialDq * std::clamp(std::sqrt(excess / rise), 0.25, 4.0);
-    if (sign < 0.0) width = std::min(width, bestValue);
+    if (r > 0.0) width = trialDq * std::clamp(std::sqrt(excess / r), 0.25, 4.0);
+    width = std::min(width, limit);
     range[side] = bestValue + sign * width;
   }
   return range;
