@@ -187,7 +187,7 @@ TEST(ReportDocument, PdfHasTheExpectedPagesAndTheCapacity) {
   EXPECT_EQ(pdfPages(path), projectDoc.pageCount());
   EXPECT_GT(projectDoc.pageCount(), doc.pageCount());
   // Errors: nothing to report, unwritable path.
-  dm::ReportDocument empty({});
+  dm::ReportDocument empty(std::vector<const dm::BlowReportData*>{});
   EXPECT_EQ(empty.renderPdf(path), dm::ReportDocument::Status::NoBlows);
   EXPECT_EQ(doc.renderPdf(QStringLiteral("/nonexistent-dir/x.pdf")), dm::ReportDocument::Status::WriteFailed);
 }
