@@ -63,6 +63,8 @@ DeltaView::DeltaView(QWidget* parent) : PlotView(parent) {
   setBoldTitle(*this, QStringLiteral("Delta curves"), TitleSize::Compact);
   setAxisQuantities(QStringLiteral("t"), QStringLiteral("ms"), QStringLiteral("\u0394, F"), QStringLiteral("kN"));
   setAxisScale(QwtPlot::xBottom, kEmptyStart_ms, kEmptyEnd_ms);
+  // Few force labels: below the traces in a 768 px window the canvas is short and eight labels overlapped.
+  setAxisMaxMajor(QwtPlot::yLeft, 4);
   for (int k = 0; k < 3; ++k) {
     auto* z = new QwtPlotZoneItem;  // owned by the plot
     z->setOrientation(Qt::Vertical);

@@ -55,9 +55,11 @@ RunMonitorView::RunMonitorView(QWidget* parent) : QWidget(parent) {
   m_forcePlot = new PlotView(this);
   m_errorPlot = new PlotView(this);
   m_criteriaPlot = new PlotView(this);
-  setBoldTitle(*m_forcePlot, QStringLiteral("Computed and measured top force"));
-  setBoldTitle(*m_errorPlot, QStringLiteral("Error Delta"));
-  setBoldTitle(*m_criteriaPlot, QStringLiteral("|E1|, |E2|, |E3| by analysis (A3.74)"));
+  // Compact titles, the run's detail on a second line: at 1366x768 the three plots share 790 px and the
+  // one-line titles were cut at both ends (issue #20).
+  setBoldTitle(*m_forcePlot, QStringLiteral("Top force"), TitleSize::Compact);
+  setBoldTitle(*m_errorPlot, QStringLiteral("Error Delta"), TitleSize::Compact);
+  setBoldTitle(*m_criteriaPlot, QStringLiteral("|E1|, |E2|, |E3|\nby analysis (A3.74)"), TitleSize::Compact);
   m_errorPlot->setHorizontalMarker(QStringLiteral("zero"), 0.0, QString(), kGrey);
   m_status = new QLabel(this);
   m_status->setAlignment(Qt::AlignLeft | Qt::AlignTop);
@@ -257,7 +259,8 @@ void RunMonitorView::applyUnits() {
                           new EigenSeriesData(s.t, s.computed, ms, u.forceMap()), QPen(kRed, 1.5, Qt::DashLine));
   m_errorPlot->setCurve(QStringLiteral("error"), QStringLiteral("measured \u2212 computed"),
                         new EigenSeriesData(s.t, s.error, ms, u.forceMap()), QPen(kRed, 1.5));
-  setBoldTitle(*m_errorPlot, s.title);
+  setBoldTitle(*m_errorPlot, QString(s.title).replace(QStringLiteral(" \u2014 "), QStringLiteral("\n")),
+               TitleSize::Compact);
   const MatchQuality& q = s.quality;
   QString text = s.status;
   const double e[3] = {q.e1, q.e2, q.e3};

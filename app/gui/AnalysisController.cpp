@@ -58,12 +58,18 @@ AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* w
   m_extremaDock = new QDockWidget(QStringLiteral("Extrema along the pile"), window);
   m_extremaDock->setObjectName(QStringLiteral("extremaDock"));
   m_extremaDock->setWidget(m_extrema);
+  // A floating dock is a window of its own: explicit limits, set before it floats, keep its layout from setting
+  // them (the off-screen platform warned "does not support propagateSizeHints()"; QWIDGETSIZE_MAX counts as unset).
+  m_extremaDock->setMinimumSize(520, 380);
+  m_extremaDock->setMaximumSize(16000, 16000);
   m_extremaDock->setFloating(true);
   m_extremaDock->hide();
   m_resultsTable = new ResultsTableView;
   m_resultsTableDock = new QDockWidget(QStringLiteral("Results table"), window);
   m_resultsTableDock->setObjectName(QStringLiteral("resultsTableDock"));
   m_resultsTableDock->setWidget(m_resultsTable);
+  m_resultsTableDock->setMinimumSize(640, 380);
+  m_resultsTableDock->setMaximumSize(16000, 16000);
   m_resultsTableDock->setFloating(true);
   m_resultsTableDock->hide();
   m_monitor = new RunMonitorView;

@@ -72,6 +72,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   splitter->addWidget(m_trace);
   splitter->addWidget(m_delta);
   splitter->setChildrenCollapsible(false);
+  splitter->setSizes({1, 1});  // equal halves: at 1366x768 the Delta plot (longer legend) was left 80 px (#20)
   m_tabs = new QTabWidget;
   m_tabs->setObjectName(QStringLiteral("viewTabs"));
   m_tabs->addTab(splitter, QStringLiteral("Traces && Delta"));
@@ -200,6 +201,7 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   tabifyDockWidget(m_solutions->resultsDock(), m_analysis->staticDock());
   tabifyDockWidget(m_solutions->resultsDock(), m_traces->dock());
   tabifyDockWidget(m_solutions->resultsDock(), m_quality->dock());
+  tabifyDockWidget(m_solutions->resultsDock(), m_analysis->doctorDock());  // the doctor gets the Results' height
   // Issue #18: the Results table and Extrema docks are shown on demand (View); docked into the right area they
   // changed the window's layout even hidden (the main-window golden), so they open floating.
   view->addAction(m_analysis->resultsTableDock()->toggleViewAction());

@@ -105,9 +105,10 @@ TEST_F(CliMatchCsv, ABadOutputPathIsAClearErrorAndWritesNothing) {
       cli("match " + dm::test::sourcePath("data/f60_mixed.csv") + " --method thesis --resistance-csv " + q(table));
   EXPECT_EQ(t.exitCode, 2) << t.out << t.err;
   EXPECT_NE(t.err.find("cannot write " + table.string()), std::string::npos) << t.err;
+  // --csv-units is another name of --units (one option for every CSV output), and the error names --units.
   const CliResult u = cli("match " + dm::test::sourcePath("data/f60_mixed.csv") + " --csv-units imperial");
   EXPECT_NE(u.exitCode, 0);
-  EXPECT_NE(u.err.find("--csv-units"), std::string::npos) << u.err;
+  EXPECT_NE(u.err.find("--units"), std::string::npos) << u.err;
 }
 
 }  // namespace

@@ -96,16 +96,22 @@ TEST_F(AdoptDiagnosis, MatchAutoKeepsAndFitsTheEffectTickedOnTheShownSolution) {
   dm::ProjectDocument* doc = m_window->document();
   const std::string first = doc->currentSolution(0);
   ASSERT_TRUE(doc->effects(0, first).has(dm::EffectKind::SignalLag)) << "the tick is an edit of the solution";
-  const double before = m_window->projects()->project().blows[0].solutions[0].quality.quality;
+  // The tick made a solution of its own ("by inspection"), analysed with the effect at its start value.
+  const auto& solutions = m_window->projects()->project().blows[0].solutions;
+  double before = -1.0;
+  for (const auto& s : solutions)
+    if (s.name == first) before = s.quality.quality;
+  ASSERT_GT(before, 0.0) << first;
 
   const int row = match(QStringLiteral("auto"));
-  ASSERT_EQ(row, 1);
+  ASSERT_EQ(row + 1, static_cast<int>(m_window->projects()->project().blows[0].solutions.size()));
   const std::string second = doc->currentSolution(0);
   ASSERT_NE(second, first);
   const dm::ModelEffects fitted = doc->effects(0, second);
   ASSERT_TRUE(fitted.has(dm::EffectKind::SignalLag)) << "Match auto dropped the ticked effect";
   // Fitted, not held at the tick's start value: the record was generated with a lag, so the gap shrinks.
-  const double after = m_window->projects()->project().blows[0].solutions[1].quality.quality;
+  const double after =
+      m_window->projects()->project().blows[0].solutions[static_cast<std::size_t>(row)].quality.quality;
   EXPECT_LT(after, before) << fitted.describe();
 }
 

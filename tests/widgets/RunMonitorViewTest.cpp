@@ -174,6 +174,14 @@ TEST(RunMonitorView, AutoRunShowsSnapshotsWhileRunning) {
   ASSERT_TRUE(view.shownSnapshot());
   ASSERT_NE(view.shownSnapshot()->optimizer(), nullptr);
   EXPECT_TRUE(view.errorPlot()->title().text().contains("optimizer"));
+  // Issue #20: at the monitor's width in a 1366x768 window (about 790 px) every title fits its plot.
+  view.resize(790, 620);
+  view.show();
+  QCoreApplication::processEvents();
+  for (const dm::PlotView* p : {view.forcePlot(), view.errorPlot(), view.criteriaPlot()}) {
+    const QwtText t = p->title();
+    EXPECT_LE(t.textSize(t.font()).width(), p->width()) << t.text().toStdString();
+  }
   // The optimizer's E1-E3 come from the monitor's own analysis of the drawn snapshots.
   EXPECT_GT(view.criteriaPlot()->curve("E1")->dataSize(), static_cast<size_t>(thesis));
 }
