@@ -364,7 +364,8 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first, bool inProje
   const SolutionSignals& sg = d.signals;
   for (int e = 0; e < s.soil.size(); ++e)
     el += QStringLiteral(
-              "<tr><td>%1</td><td align=\"right\" nowrap>%2</td><td align=\"right\" nowrap>%3</td><td align=\"right\" nowrap>%4</td>"
+              "<tr><td>%1</td><td align=\"right\" nowrap>%2</td><td align=\"right\" nowrap>%3</td><td align=\"right\" "
+              "nowrap>%4</td>"
               "<td align=\"right\" nowrap>%5</td><td align=\"right\" nowrap>%6</td><td align=\"right\" nowrap>%7</td>"
               "<td align=\"right\" nowrap>%8</td><td align=\"right\" nowrap>%9</td></tr>")
               .arg(e + 1)
@@ -432,7 +433,8 @@ QString projectHtml(const ProjectReportData& p, const Fmt& f) {
     const Solution& s = d.match.solution;
     const int index = k < p.blowIndex.size() ? p.blowIndex[k] + 1 : static_cast<int>(k) + 1;
     rows += QStringLiteral(
-                "<tr><td>%1 (%2)</td><td>%3</td><td>%4</td><td align=\"right\" nowrap>%5</td><td align=\"right\" nowrap>%6</td>"
+                "<tr><td>%1 (%2)</td><td>%3</td><td>%4</td><td align=\"right\" nowrap>%5</td><td align=\"right\" "
+                "nowrap>%6</td>"
                 "<td align=\"right\" nowrap>%7</td><td align=\"right\" nowrap>%8</td></tr>")
                 .arg(index)
                 .arg(esc(d.record.blow), esc(s.name),
