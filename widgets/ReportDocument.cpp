@@ -52,6 +52,14 @@ struct Fmt {
         .arg(m / (us ? units::inch : 1e-3), 0, 'f', us ? digits + 1 : digits)
         .arg(us ? QStringLiteral("in") : QStringLiteral("mm"));
   }
+  [[nodiscard]] QString dampingUnit() const {
+    return us ? QStringLiteral("kip\u00b7s/ft") : QStringLiteral("kN\u00b7s/m");
+  }
+  //! The number only, for a table whose header carries dampingUnit(): in a cell, "16.51 kN\u00b7s/m" broke
+  //! after the slash (Qt's rich text ignores "nowrap"), issue #20.
+  [[nodiscard]] QString dampingNumber(double nspm) const {
+    return QString::number(nspm / (us ? units::kipPerFtPerS : units::kN), 'f', 2);
+  }
   [[nodiscard]] QString damping(double nspm) const {
     return QStringLiteral("%1 %2")
         .arg(nspm / (us ? units::kipPerFtPerS : units::kN), 0, 'f', 2)
@@ -358,9 +366,11 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first, bool inProje
   h += table(re);
 
   h += QStringLiteral("<h2>Resistance per element</h2>");
-  QString el = QStringLiteral(
-      "<thead><tr><th>element</th><th>depth</th><th>S0</th><th>quake</th><th>damping d</th>"
-      "<th>max S</th><th>max D</th><th>max compression</th><th>max tension</th></tr></thead>");  // repeated per page
+  QString el =
+      QStringLiteral(
+          "<thead><tr><th>element</th><th>depth</th><th>S0</th><th>quake</th><th>damping d (%1)</th>"
+          "<th>max S</th><th>max D</th><th>max compression</th><th>max tension</th></tr></thead>")  // repeated per page
+          .arg(f.dampingUnit());
   const SolutionSignals& sg = d.signals;
   for (int e = 0; e < s.soil.size(); ++e)
     el += QStringLiteral(
@@ -370,7 +380,7 @@ QString blowHtml(const BlowReportData& d, const Fmt& f, bool first, bool inProje
               "<td align=\"right\" nowrap>%8</td><td align=\"right\" nowrap>%9</td></tr>")
               .arg(e + 1)
               .arg(f.length(sg.elementDepth_m(e)), f.force(s.soil.ultimate_N(e)), f.small(s.soil.quake_m(e)),
-                   f.damping(s.soil.damping_Nspm(e)), f.force(sg.maxStatic_N(e)), f.force(sg.maxDamping_N(e)),
+                   f.dampingNumber(s.soil.damping_Nspm(e)), f.force(sg.maxStatic_N(e)), f.force(sg.maxDamping_N(e)),
                    f.force(sg.maxCompression_N(e)), f.force(sg.maxTension_N(e)));
   h += QStringLiteral("<table border=\"1\" cellspacing=\"0\" cellpadding=\"2\" width=\"100%\">") + el +
        QStringLiteral("</table>");
