@@ -29,11 +29,12 @@ Shown shownAs(const EffectParameter& p) {
   return Shown::Plain;
 }
 
-int decimalsOf(const EffectParameter& p) {
+int decimalsOf(const EffectParameter& p, units::System system) {
   switch (shownAs(p)) {
     case Shown::Lag:
       return 3;  // 1 us: far below the sampling interval
     case Shown::Gap:
+      return system == units::System::US ? 3 : 2;  // 0.001 in or 0.01 mm
     case Shown::Depth:
     case Shown::Force:
       return 2;
@@ -103,7 +104,7 @@ EffectsPanel::EffectsPanel(InspectionSession* session, QWidget* parent) : QWidge
       auto* spin = new QDoubleSpinBox;
       spin->setObjectName(QStringLiteral("effect_%1_%2").arg(effectLabel(info), QString::fromStdString(p.name)));
       spin->setKeyboardTracking(false);  // typing commits on Enter or focus-out: one command per value
-      spin->setDecimals(decimalsOf(p));
+      spin->setDecimals(decimalsOf(p, m_system));
       spin->setToolTip(tr("%1\ntypical: %2").arg(description, QString::fromStdString(p.plausible)));
       spin->setMinimumWidth(110);
       const int column = 1 + 2 * static_cast<int>(k);
@@ -148,7 +149,7 @@ double EffectsPanel::displayFactor(const EffectParameter& p, units::System syste
     case Shown::Lag:
       return units::ms;
     case Shown::Gap:
-      return 1e-3;
+      return us ? units::inch : 1e-3;  // toe_gap in inches in US mode, as every other length (issue #20)
     case Shown::Depth:
       return us ? units::ft : 1.0;
     case Shown::Force:
@@ -165,7 +166,7 @@ QString EffectsPanel::displayUnit(const EffectParameter& p, units::System system
     case Shown::Lag:
       return QStringLiteral("ms");
     case Shown::Gap:
-      return QStringLiteral("mm");
+      return us ? QStringLiteral("in") : QStringLiteral("mm");
     case Shown::Depth:
       return us ? QStringLiteral("ft") : QStringLiteral("m");
     case Shown::Force:
@@ -246,6 +247,7 @@ void EffectsPanel::refreshSpins() {
       const EffectParameter& p = info.parameters[k];
       QDoubleSpinBox* spin = row.spins[k];
       const double f = displayFactor(p, m_system);
+      spin->setDecimals(decimalsOf(p, m_system));
       const double scale = std::pow(10.0, spin->decimals());
       // Rounded inwards, so that every value the box can show converts to one inside the bounds.
       const auto kk = static_cast<Eigen::Index>(k);

@@ -256,9 +256,13 @@ TEST(EffectsPanel, UsUnitsShowTheDepthInFeetAndConvertExactly) {
   EXPECT_EQ(x->suffix(), QStringLiteral(" ft"));
   EXPECT_NEAR(x->value(), start / dm::units::ft, 0.005);
   EXPECT_EQ(panel->value(EffectKind::ImpedanceChange, 0), start);  // switching units changes no value
-  // Lags and gaps keep their engineering units in both systems.
+  // Lags keep ms in both systems; a toe gap is in inches in US mode (issue #20: it stayed in mm).
   EXPECT_EQ(panel->spinBox(EffectKind::SignalLag, 0)->suffix(), QStringLiteral(" ms"));
-  EXPECT_EQ(panel->spinBox(EffectKind::ToeGap, 0)->suffix(), QStringLiteral(" mm"));
+  QDoubleSpinBox* g = panel->spinBox(EffectKind::ToeGap, 0);
+  EXPECT_EQ(g->suffix(), QStringLiteral(" in"));
+  EXPECT_EQ(g->decimals(), 3);
+  EXPECT_EQ(g->maximum(), std::floor(0.01 / dm::units::inch * 1000.0 + 1e-6) / 1000.0);  // 10 mm = 0.393 in
+  EXPECT_NEAR(g->value(), panel->value(EffectKind::ToeGap, 0) / dm::units::inch, 0.0005);
 
   panel->checkBox(EffectKind::ImpedanceChange)->click();
   x->setValue(40.0);
