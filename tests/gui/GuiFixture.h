@@ -13,11 +13,15 @@
 #include <gtest/gtest.h>
 #include <qwt_plot_curve.h>
 #include <qwt_series_data.h>
+#include <QAbstractButton>
+#include <QApplication>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QMessageBox>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTimer>
 
 #include "AnalysisController.h"
 #include "MainWindow.h"
@@ -51,6 +55,21 @@ inline bool waitFor(const std::function<bool()>& done, int timeoutMs) {
 
 class GuiFixture : public ::testing::Test {
  protected:
+  //! Answers the next message box with \p button once it is up; \p text gets its text ("" when none came).
+  void answer(QMessageBox::StandardButton button, QString* text) {
+    text->clear();
+    auto* timer = new QTimer(m_window.get());
+    timer->setInterval(20);
+    QObject::connect(timer, &QTimer::timeout, [timer, button, text] {
+      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+      if (!box) return;
+      *text = box->text();
+      timer->stop();
+      timer->deleteLater();
+      box->button(button)->click();
+    });
+    timer->start();
+  }
   void SetUp() override {
     ASSERT_TRUE(m_tmp.isValid());
     QStandardPaths::setTestModeEnabled(true);

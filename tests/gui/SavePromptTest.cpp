@@ -21,21 +21,6 @@ namespace {
 
 class SavePrompt : public dm::test::GuiFixture {
  protected:
-  //! Answers the next message box with \p button once it is up; \p text gets its text ("" when none came).
-  void answer(QMessageBox::StandardButton button, QString* text) {
-    text->clear();
-    auto* timer = new QTimer(m_window.get());
-    timer->setInterval(20);
-    QObject::connect(timer, &QTimer::timeout, [timer, button, text] {
-      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      if (!box) return;
-      *text = box->text();
-      timer->stop();
-      timer->deleteLater();
-      box->button(button)->click();
-    });
-    timer->start();
-  }
   void editSomething() {
     m_window->setUnitSystem(m_window->unitSystem() == dm::units::System::SI ? dm::units::System::US
                                                                             : dm::units::System::SI);

@@ -67,21 +67,6 @@ bool hasSiUnit(const QString& text) {
 
 class WalkThrough : public dm::test::GuiFixture {
  protected:
-  //! Answers the next message box with \p button once it is up; \p text gets its text ("" when none came).
-  void answer(QMessageBox::StandardButton button, QString* text) {
-    text->clear();
-    auto* timer = new QTimer(m_window.get());
-    timer->setInterval(20);
-    QObject::connect(timer, &QTimer::timeout, [timer, button, text] {
-      auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
-      if (!box) return;
-      *text = box->text();
-      timer->stop();
-      timer->deleteLater();
-      box->button(button)->click();
-    });
-    timer->start();
-  }
   QAction* menuAction(const QString& menu, const QString& objectName, const QString& text = {}) const {
     for (QAction* m : m_window->menuBar()->actions())
       if (m->text() == menu && m->menu())
