@@ -140,7 +140,7 @@ PlotView::PlotView(QWidget* parent) : QwtPlot(parent) {
   // Either scale's labels can change the margins both need (the top one need not change when the bottom does).
   for (const int axis : {QwtPlot::xBottom, QwtPlot::xTop})
     connect(axisWidget(axis), &QwtScaleWidget::scaleDivChanged, this,
-            [this] { alignTimeScales(*this, m_travelTime_x > 0.0); });
+            [this] { alignTimeScales(*this, m_travelTimeX > 0.0); });
   enableAxis(QwtPlot::xTop, false);
 }
 
@@ -318,8 +318,8 @@ void PlotView::rescale() {
 }
 
 void PlotView::setTravelTimeAxis(double travelTime_x) {
-  m_travelTime_x = std::isfinite(travelTime_x) && travelTime_x > 0.0 ? travelTime_x : 0.0;
-  const bool on = m_travelTime_x > 0.0;
+  m_travelTimeX = std::isfinite(travelTime_x) && travelTime_x > 0.0 ? travelTime_x : 0.0;
+  const bool on = m_travelTimeX > 0.0;
   enableAxis(QwtPlot::xTop, on);
   if (!on) {
     alignTimeScales(*this, false);
@@ -332,9 +332,9 @@ void PlotView::setTravelTimeAxis(double travelTime_x) {
 }
 
 void PlotView::syncTravelTimeAxis() {
-  if (!(m_travelTime_x > 0.0)) return;
+  if (!(m_travelTimeX > 0.0)) return;
   const QwtInterval x = axisInterval(QwtPlot::xBottom);
-  setAxisScale(QwtPlot::xTop, x.minValue() / m_travelTime_x, x.maxValue() / m_travelTime_x);
+  setAxisScale(QwtPlot::xTop, x.minValue() / m_travelTimeX, x.maxValue() / m_travelTimeX);
 }
 
 QString PlotView::readoutText(const QPointF& point) const {

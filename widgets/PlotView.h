@@ -92,7 +92,7 @@ class PlotView : public QwtPlot {
   //! negative or a non-finite value removes the axis. Every time plot calls this with its blow's L/c.
   void setTravelTimeAxis(double travelTime_x);
   //! L/c in display units of the top axis; 0 when it is not shown.
-  [[nodiscard]] double travelTimeAxis() const { return m_travelTime_x; }
+  [[nodiscard]] double travelTimeAxis() const { return m_travelTimeX; }
 
   //! The readout for a point in display units, e.g. "t = 12.35 ms, F = 1234.5 kN".
   [[nodiscard]] QString readoutText(const QPointF& point) const;
@@ -150,7 +150,7 @@ class PlotView : public QwtPlot {
   QString m_yUnit;
   bool m_legendToggles = false;  //!< setLegendToggles(true)
   bool m_syncingLegend = false;  //!< syncLegendEntry() is ticking an entry
-  double m_travelTime_x = 0.0;   //!< L/c in x display units; 0: no top axis
+  double m_travelTimeX = 0.0;    //!< L/c in x display units; 0: no top axis
 };
 
 }  // namespace dm

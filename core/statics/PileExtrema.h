@@ -3,6 +3,7 @@
 //! Extrema along the pile over a whole blow: forces, stresses, velocity, displacement and transferred
 //! energy per section, and where and when each global maximum occurs (the driving-stress check, Ch. III.4).
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -70,8 +71,9 @@ class PileExtrema {
   [[nodiscard]] Peak peak(Kind kind, bool perArea) const;
 
   Eigen::VectorXd m_depth, m_area;
-  Eigen::VectorXd m_value[KindCount];
-  Eigen::VectorXd m_time[KindCount];
+  // std::array, not a C array: clang-tidy 14 flags the implicit copy's loop variable of a C array member.
+  std::array<Eigen::VectorXd, KindCount> m_value;
+  std::array<Eigen::VectorXd, KindCount> m_time;
 };
 
 }  // namespace dm
