@@ -27,6 +27,11 @@ using palette::kOrange;
 CapacityByBlowView::CapacityByBlowView(QWidget* parent) : PlotView(parent) {
   setUnitSystem(units::System::SI);
   setMinimumHeight(180);
+  setAxisMaxMajor(QwtPlot::yLeft, 4);  // a short dock: eight force labels overlapped
+  // The legend says only "R_o" and "range" (one row in a narrow dock); the tooltip says what they are.
+  setToolTip(
+      QStringLiteral("R_o = S_o + S_p of each matched blow; range: the capacities of the near-equivalent "
+                     "matches"));
 }
 
 void CapacityByBlowView::setBlows(std::vector<BlowSummary> blows) {
@@ -67,10 +72,9 @@ void CapacityByBlowView::redraw() {
       hi(k) = b.rangeHigh_N.value_or(ro(k));
     }
     QwtPlotCurve* c =
-        setCurve(kCapacity, QStringLiteral("R_o = S_o + S_p"), new EigenSeriesData(x, ro, {}, force), QPen(kBlue, 1.5));
+        setCurve(kCapacity, QStringLiteral("R_o"), new EigenSeriesData(x, ro, {}, force), QPen(kBlue, 1.5));
     c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(kBlue), QPen(kBlue), QSize(8, 8)));
-    setCurve(kLow, QStringLiteral("range (near-equivalent matches)"), new EigenSeriesData(x, lo, {}, force),
-             QPen(kOrange, 1.2, Qt::DashLine));
+    setCurve(kLow, QStringLiteral("range"), new EigenSeriesData(x, lo, {}, force), QPen(kOrange, 1.2, Qt::DashLine));
     setCurve(kHigh, QString(), new EigenSeriesData(x, hi, {}, force), QPen(kOrange, 1.2, Qt::DashLine))
         ->setItemAttribute(QwtPlotItem::Legend, false);
   }

@@ -13,8 +13,10 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QSplitter>
 #include <QStringList>
+#include <QTabWidget>
 #include <QTableView>
 #include <QTextBrowser>
 #include <QVBoxLayout>
@@ -81,8 +83,15 @@ DoctorView::DoctorView(QWidget* parent) : QWidget(parent) {
   m_candidateView->setWordWrap(false);
   m_candidateView->verticalHeader()->setVisible(false);
   m_candidateView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-  m_candidateView->horizontalHeader()->setSectionResizeMode(CandidateTableModel::kParameters, QHeaderView::Stretch);
+  // Every column fitted, the parameters too: stretched, they were squeezed to nothing in a narrow dock (the
+  // table scrolls sideways instead).
+  m_candidateView->horizontalHeader()->setStretchLastSection(true);
   m_summary = new GapSummaryTable(this);
+  // Small minimum heights: docked at 1366 x 768 the result page has about 340 px; the tables scroll.
+  m_summary->setMinimumHeight(70);
+  m_candidateView->setMinimumHeight(70);
+  m_overlay->setMinimumHeight(140);  // the two plots share the narrow view's page (about 340 px at 1366 x 768)
+  m_residual->setMinimumHeight(140);
   m_explanation = new QTextBrowser(this);
   m_explanation->setOpenLinks(false);
   m_headline = new QLabel(this);
@@ -103,11 +112,16 @@ DoctorView::DoctorView(QWidget* parent) : QWidget(parent) {
   m_progress->setFormat(tr("not running"));
   m_progress->setTextVisible(true);
 
-  auto* controls = new QHBoxLayout;
-  controls->addWidget(m_diagnoseButton);
-  controls->addWidget(m_progress, 1);
-  controls->addWidget(m_cancelButton);
-  controls->addWidget(m_adoptButton);
+  // Buttons on one row and the progress under them: on one row they needed ~450 px, more than a docked view
+  // gets at 1366 x 768.
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(m_diagnoseButton);
+  buttons->addWidget(m_cancelButton);
+  buttons->addWidget(m_adoptButton);
+  buttons->addStretch(1);
+  auto* controls = new QVBoxLayout;
+  controls->addLayout(buttons);
+  controls->addWidget(m_progress);
 
   auto* plots = new QSplitter(Qt::Vertical, this);
   plots->addWidget(m_overlay);
@@ -117,8 +131,11 @@ DoctorView::DoctorView(QWidget* parent) : QWidget(parent) {
 
   auto* tables = new QSplitter(Qt::Vertical, this);
   tables->addWidget(group(tr("Gap before and after"), m_summary, tables));
-  tables->addWidget(group(tr("Candidate effects, ranked by score"), m_candidateView, tables));
-  tables->addWidget(group(tr("Explanation"), m_explanation, tables));
+  m_candidatesGroup = group(tr("Candidate effects, ranked by score"), m_candidateView, tables);
+  tables->addWidget(m_candidatesGroup);
+  m_explanationGroup = group(tr("Explanation"), m_explanation, tables);
+  tables->addWidget(m_explanationGroup);
+  m_tables = tables;
   tables->setStretchFactor(0, 3);
   tables->setStretchFactor(1, 4);
   tables->setStretchFactor(2, 2);
@@ -130,16 +147,19 @@ DoctorView::DoctorView(QWidget* parent) : QWidget(parent) {
   sideLayout->addWidget(m_headline);
   sideLayout->addWidget(tables, 1);
 
-  auto* main = new QSplitter(Qt::Horizontal, this);
-  main->addWidget(plots);
-  main->addWidget(side);
-  main->setStretchFactor(0, 1);
-  main->setStretchFactor(1, 1);
-  // The tables need about 800 px to show their columns unclipped; the plots take the rest.
-  main->setSizes({800, 800});
+  m_plots = plots;
+  m_side = side;
+  m_main = new QSplitter(Qt::Horizontal, this);
+  m_main->setStretchFactor(0, 1);
+  m_main->setStretchFactor(1, 1);
+  m_tabs = new QTabWidget(this);
+  m_tabs->setObjectName(QStringLiteral("doctorTabs"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(main);
+  layout->addWidget(m_main);
+  layout->addWidget(m_tabs);
+  m_sideBySide = false;  // so that arrange() below moves the panes into the splitter
+  arrange(true);
 
   connect(m_diagnoseButton, &QPushButton::clicked, this, [this] { startDiagnosis(); });
   connect(m_cancelButton, &QPushButton::clicked, this, &DoctorView::cancelDiagnosis);
@@ -267,6 +287,35 @@ std::vector<WindowZoneItem*> DoctorView::windowZones(const PlotView* plot) {
   for (QwtPlotItem* item : plot->itemList(QwtPlotItem::Rtti_PlotZone))
     if (auto* z = dynamic_cast<WindowZoneItem*>(item)) out.push_back(z);
   return out;
+}
+
+void DoctorView::resizeEvent(QResizeEvent* event) {
+  QWidget::resizeEvent(event);
+  arrange(event->size().width() >= kSideBySideWidth_px);
+}
+
+void DoctorView::arrange(bool sideBySide) {
+  if (sideBySide == m_sideBySide) return;
+  m_sideBySide = sideBySide;
+  if (sideBySide) {
+    m_tabs->clear();  // removes the pages without deleting them
+    m_tables->addWidget(m_candidatesGroup);
+    m_tables->addWidget(m_explanationGroup);
+    m_tables->setSizes({300, 400, 200});
+    m_main->addWidget(m_plots);
+    m_main->addWidget(m_side);
+    // The tables need about 800 px to show their columns unclipped; the plots take the rest.
+    m_main->setSizes({800, 800});
+  } else {
+    // The result first: it holds the Diagnose button, the headline and the tables.
+    m_tabs->addTab(m_side, tr("Result"));
+    m_tabs->addTab(m_candidatesGroup, tr("Candidates"));
+    m_tabs->addTab(m_explanationGroup, tr("Explanation"));
+    m_tabs->addTab(m_plots, tr("Force plots"));
+  }
+  m_main->setVisible(sideBySide);
+  m_tabs->setVisible(!sideBySide);
+  updateGeometry();  // the new minimum reaches the dock's scroll area, which sized the view for the old one
 }
 
 void DoctorView::rebuildPlots() {

@@ -16,6 +16,8 @@
 
 class QLabel;
 class QProgressBar;
+class QSplitter;
+class QTabWidget;
 class QPushButton;
 class QTableView;
 class QTextBrowser;
@@ -105,12 +107,36 @@ class DoctorView : public QWidget {
   //! Adopt as solution was pressed: \p diagnosis's final refit and chosen effects become a solution.
   void adoptRequested(const std::shared_ptr<const dm::Diagnosis>& diagnosis);
 
+ public:
+  //! Below this width the plots and the result are two tabs instead of side by side (issue #20: a 1366 px
+  //! screen gives the docked view about 450 px).
+  static constexpr int kSideBySideWidth_px = 1000;
+  //! True when the plots and the result are side by side (wide), false when they are tabs (narrow).
+  [[nodiscard]] bool isSideBySide() const { return m_sideBySide; }
+
+  //! No height-for-width: with it (the headline's word wrap) the dock's scroll area asked for the view's whole
+  //! preferred height and scrolled at 1366 x 768 (issue #20).
+  [[nodiscard]] bool hasHeightForWidth() const override { return false; }
+  [[nodiscard]] int heightForWidth(int /*width*/) const override { return -1; }  // QScrollArea asks the layout
+
+ protected:
+  void resizeEvent(QResizeEvent* event) override;
+
  private:
+  void arrange(bool sideBySide);
   void rebuildPlots();
   void updateHeadline();
   void updateButtons();
   void onFinished();
 
+  QSplitter* m_main = nullptr;   //!< wide: plots | result
+  QTabWidget* m_tabs = nullptr;  //!< narrow: a tab each
+  QWidget* m_plots = nullptr;
+  QWidget* m_side = nullptr;
+  QSplitter* m_tables = nullptr;          //!< gap, candidates and (wide) explanation
+  QWidget* m_candidatesGroup = nullptr;   //!< narrow: a tab of its own
+  QWidget* m_explanationGroup = nullptr;  //!< narrow: a tab of its own
+  bool m_sideBySide = true;
   PlotView* m_overlay = nullptr;
   PlotView* m_residual = nullptr;
   CandidateTableModel* m_candidates = nullptr;

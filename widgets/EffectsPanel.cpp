@@ -10,6 +10,7 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -63,14 +64,17 @@ EffectsPanel::EffectsPanel(InspectionSession* session, QWidget* parent) : QWidge
   m_toggle->setText(tr("Model effects"));
   m_toggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
   m_toggle->setCheckable(true);
-  m_toggle->setChecked(true);
-  m_toggle->setArrowType(Qt::DownArrow);
+  // Closed until an effect is on: the thesis's model has none, and nine open rows squeezed the element table
+  // to a single row at 1366 x 768 (issue #20, screen sizes).
+  m_toggle->setChecked(false);
+  m_toggle->setArrowType(Qt::RightArrow);
   m_toggle->setAutoRaise(true);
   m_toggle->setStyleSheet(QStringLiteral("QToolButton { font-weight: bold; border: none; }"));
   connect(m_toggle, &QToolButton::toggled, this, &EffectsPanel::setExpanded);
   // The active effects are listed in the editor's result panel ("Model effects"); the header only explains.
-  auto* hint = new QLabel(tr("tick to add an effect to the model; hover a name for its physics"));
+  auto* hint = new QLabel(tr("tick to add to the model; hover a name for its physics"));
   hint->setStyleSheet(QStringLiteral("color: #555"));
+  hint->setWordWrap(true);
 
   auto* header = new QHBoxLayout;
   header->setContentsMargins(0, 0, 0, 0);
@@ -98,33 +102,41 @@ EffectsPanel::EffectsPanel(InspectionSession* session, QWidget* parent) : QWidge
     connect(row.check, &QCheckBox::toggled, this, [this, index](bool on) { onToggled(index, on); });
     for (std::size_t k = 0; k < info.parameters.size(); ++k) {
       const EffectParameter& p = info.parameters[k];
-      auto* name = new QLabel(QString::fromStdString(p.name));
-      name->setToolTip(description);
-      name->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
       auto* spin = new QDoubleSpinBox;
+      // The parameter's name inside the box ("tau 0.100 ms"): a label column of its own made the rows too
+      // wide for the editor at 1366 x 768 (issue #20, screen sizes).
+      spin->setPrefix(QString::fromStdString(p.name) + QLatin1Char(' '));
       spin->setObjectName(QStringLiteral("effect_%1_%2").arg(effectLabel(info), QString::fromStdString(p.name)));
       spin->setKeyboardTracking(false);  // typing commits on Enter or focus-out: one command per value
       spin->setDecimals(decimalsOf(p, m_system));
       spin->setToolTip(tr("%1\ntypical: %2").arg(description, QString::fromStdString(p.plausible)));
-      spin->setMinimumWidth(110);
-      const int column = 1 + 2 * static_cast<int>(k);
-      grid->addWidget(name, r, column);
-      grid->addWidget(spin, r, column + 1);
+      // A row per parameter: two boxes side by side did not fit the editor's width at 1366 x 768.
+      grid->addWidget(spin, r + static_cast<int>(k), 1);
       connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
               [this, index, k](double shown) { onValueChanged(index, k, shown); });
       row.spins.push_back(spin);
       row.values.push_back(0.0);
     }
     m_rows.push_back(std::move(row));
-    ++r;
+    r += std::max(1, static_cast<int>(info.parameters.size()));
   }
-  grid->setColumnStretch(5, 1);
+  grid->setColumnStretch(2, 1);
 
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(2);
   layout->addLayout(header);
-  layout->addWidget(m_body);
+  // Scrolled up and down when the editor is short (1366 x 768): the rows must not squeeze the element table.
+  auto* scroll = new QScrollArea;
+  scroll->setObjectName(QStringLiteral("effectsScroll"));
+  scroll->setWidgetResizable(true);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(m_body);
+  scroll->setMinimumWidth(m_body->minimumSizeHint().width());
+  m_bodyScroll = scroll;
+  layout->addWidget(scroll);
+  m_bodyScroll->setVisible(false);
 
   connect(m_session, &InspectionSession::blowChanged, this, &EffectsPanel::onBlowChanged);
   connect(m_session, &InspectionSession::effectsChanged, this, &EffectsPanel::syncFromSession);
@@ -196,7 +208,7 @@ double EffectsPanel::value(EffectKind kind, int parameter) const {
 }
 
 void EffectsPanel::setExpanded(bool expanded) {
-  m_body->setVisible(expanded);
+  m_bodyScroll->setVisible(expanded);
   m_toggle->setArrowType(expanded ? Qt::DownArrow : Qt::RightArrow);
   if (m_toggle->isChecked() != expanded) m_toggle->setChecked(expanded);
 }
@@ -234,6 +246,7 @@ void EffectsPanel::syncFromSession() {
     const QSignalBlocker block(row.check);
     row.check->setChecked(on);
   }
+  if (!active.empty()) setExpanded(true);  // an effect in the model is shown with its values
   refreshSpins();
 }
 

@@ -77,6 +77,7 @@ class EffectsPanel : public QWidget {
   std::vector<Row> m_rows;
   QToolButton* m_toggle = nullptr;
   QWidget* m_body = nullptr;
+  QWidget* m_bodyScroll = nullptr;  //!< holds m_body; shown when expanded
   units::System m_system = units::System::SI;
 };
 

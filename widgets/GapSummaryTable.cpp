@@ -46,7 +46,7 @@ GapSummaryTable::GapSummaryTable(QWidget* parent) : QTableWidget(parent) {
   setSelectionMode(QAbstractItemView::NoSelection);
   setAlternatingRowColors(true);
   horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  horizontalHeader()->setMinimumSectionSize(90);
+  horizontalHeader()->setMinimumSectionSize(72);  // three values beside the names in a docked view (~470 px)
   verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   verticalHeader()->setDefaultAlignment(Qt::AlignLeft | Qt::AlignVCenter);
 }

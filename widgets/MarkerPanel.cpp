@@ -28,7 +28,7 @@ constexpr double kMsPerS = 1.0 / units::ms;
 
 QDoubleSpinBox* entryBox(int decimals) {
   auto* box = new QDoubleSpinBox;
-  box->setRange(-1e9, 1e9);
+  box->setRange(-1e5, 1e5);  // ms or kN (kip): wide enough; a wider range widened the box and the dock
   box->setDecimals(decimals);
   box->setKeyboardTracking(false);  // one value when the user is done typing
   return box;
@@ -57,9 +57,16 @@ MarkerPanel::MarkerPanel(QWidget* parent) : QWidget(parent) {
   m_precompression = entryBox(2);
   m_tMax = entryBox(4);
   m_tMax->setToolTip(QStringLiteral("Time of maximum velocity, measured from impact (t = 0 as on the plots)"));
-  m_resetImpact = new QPushButton(QStringLiteral("Reset to automatic"));
-  m_resetPrecompression = new QPushButton(QStringLiteral("Reset to automatic"));
-  m_resetTMax = new QPushButton(QStringLiteral("Reset to automatic"));
+  // "Auto", not "Reset to automatic": three long buttons made the dock area ~570 px wide and clipped them at
+  // 1366 x 768 (issue #20 item 17); the tooltip says what they do.
+  auto resetButton = [](const QString& what) {
+    auto* b = new QPushButton(QStringLiteral("Auto"));
+    b->setToolTip(QStringLiteral("Reset %1 to the automatically detected value").arg(what));
+    return b;
+  };
+  m_resetImpact = resetButton(QStringLiteral("impact"));
+  m_resetPrecompression = resetButton(QStringLiteral("S_p (precompression)"));
+  m_resetTMax = resetButton(QStringLiteral("t_m"));
   m_precompressionUnit = new QLabel(ViewUnits(m_system).forceName);
   form->addRow(kImpactLabel, entryRow(m_impact, new QLabel(QStringLiteral("ms")), m_resetImpact));
   form->addRow(QStringLiteral("S_p"), entryRow(m_precompression, m_precompressionUnit, m_resetPrecompression));

@@ -1,6 +1,6 @@
 #pragma once
 //! \file MarkerPanel.h
-//! Numeric entry of the blow markers (impact, S_p, t_m) with "Reset to automatic", the trace time axis
+//! Numeric entry of the blow markers (impact, S_p, t_m) with "Auto" (reset to automatic), the trace time axis
 //! and the per-channel show / average switches.
 
 #include <vector>
@@ -65,7 +65,7 @@ class MarkerPanel : public QWidget {
   void precompressionEntered(double precompression_N);
   //! t_m entered (s after impact).
   void tMaxEntered(double t_s);
-  //! "Reset to automatic" pressed.
+  //! "Auto" (reset to automatic) pressed.
   void resetImpact();
   void resetPrecompression();
   void resetTMax();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <tuple>
+#include <vector>
 
 #include <QAction>
 #include <QComboBox>
@@ -39,6 +40,7 @@ QLabel* valueLabel(const QString& name) {
   label->setObjectName(name);
   label->setTextFormat(Qt::RichText);
   label->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  label->setWordWrap(true);  // the column under the chart is narrow at 1366 x 768: wrap, never cut
   return label;
 }
 
@@ -58,8 +60,12 @@ ResistanceEditor::ResistanceEditor(QWidget* parent)
   // + and - are nudges, so typing does not start an edit; F2 or a double click do. A click on the cell that
   // is already current does not (issue #20): it opened an editor, and the next "+" typed a plus sign.
   m_table->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed);
-  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-  m_table->horizontalHeader()->setSectionResizeMode(ResistanceTableModel::LockColumn, QHeaderView::ResizeToContents);
+  // fitColumns(): each column at least its header ("Damping d" / "(kN\u00B7s/m)") and values, the rest shared;
+  // stretched alike, the damping header was cut at 1366 x 768 (issue #20 item 17).
+  m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Interactive);
+  m_table->viewport()->installEventFilter(this);
+  connect(m_model, &QAbstractItemModel::headerDataChanged, this, &ResistanceEditor::fitColumns);
+  connect(m_model, &QAbstractItemModel::modelReset, this, &ResistanceEditor::fitColumns);
   m_table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_table->installEventFilter(this);
   m_table->setToolTip(
@@ -78,16 +84,22 @@ ResistanceEditor::ResistanceEditor(QWidget* parent)
   auto* leftLayout = new QVBoxLayout(left);
   leftLayout->setContentsMargins(0, 0, 0, 0);
   leftLayout->addWidget(m_table, 1);
+  // Five element rows at least, whatever the panels below need (issue #20: one row at 1366 x 768).
+  m_table->setMinimumHeight(m_table->horizontalHeader()->sizeHint().height() +
+                            5 * m_table->verticalHeader()->defaultSectionSize() + 2 * m_table->frameWidth());
   leftLayout->addWidget(buildMovePanel());
   leftLayout->addWidget(buildQualityPanel());
+  // The effects start closed and scroll when open (EffectsPanel): open, their nine rows left the element
+  // table a single row at 1366 x 768 (issue #20, screen sizes).
   m_effects = new EffectsPanel(m_session);
   leftLayout->addWidget(m_effects);
 
   auto* splitter = new QSplitter(Qt::Horizontal);
   splitter->addWidget(left);
   splitter->addWidget(m_chart);
-  splitter->setStretchFactor(0, 1);
-  splitter->setStretchFactor(1, 1);
+  splitter->setStretchFactor(0, 3);  // the table and the panels need the width; the chart less
+  splitter->setStretchFactor(1, 2);
+  splitter->setSizes({3000, 2000});  // scaled to the width it gets when shown
   splitter->setChildrenCollapsible(false);
 
   auto* layout = new QVBoxLayout(this);
@@ -97,6 +109,7 @@ ResistanceEditor::ResistanceEditor(QWidget* parent)
   connect(m_session, &InspectionSession::solutionChanged, this, [this] {
     refreshChart();
     refreshResults();
+    fitColumns();  // a value may have grown a digit
     Q_EMIT solutionEdited();
   });
   connect(m_session, &InspectionSession::lockChanged, this, [this] { refreshChart(); });
@@ -108,6 +121,7 @@ ResistanceEditor::ResistanceEditor(QWidget* parent)
     m_moveTo->setValue(n - 1);
     refreshChart();
     refreshResults();
+    fitColumns();
   });
   setUnitSystem(units::System::SI);
   refreshResults();
@@ -184,7 +198,7 @@ QWidget* ResistanceEditor::buildToolbar() {
     (a == m_undo ? m_undoButton : m_redoButton) = button;
   }
   h->addStretch(1);
-  auto* hint = new QLabel(tr("Table: + / \u2212 nudge 5 %, Ctrl + / \u2212 1 %.  Chart: drag an S\u2080 bar."));
+  auto* hint = new QLabel(tr("+ / \u2212 nudge 5 % (Ctrl 1 %); drag an S\u2080 bar"));
   hint->setStyleSheet(QStringLiteral("color: #555"));
   h->addWidget(hint);
   return bar;
@@ -194,7 +208,7 @@ QWidget* ResistanceEditor::buildMovePanel() {
   auto* box = new QGroupBox(tr("Move resistance (total S\u2080 kept)"));
   auto* h = new QHBoxLayout(box);
   m_moveAmount = new QDoubleSpinBox;
-  m_moveAmount->setRange(0.0, 1.0e6);
+  m_moveAmount->setRange(0.0, 1.0e5);  // kN or kip; the range sets the box's width
   m_moveAmount->setDecimals(1);
   m_moveAmount->setValue(10.0);
   m_moveFrom = new QSpinBox;
@@ -204,9 +218,11 @@ QWidget* ResistanceEditor::buildMovePanel() {
   auto* move = new QPushButton(tr("Move"));
   connect(move, &QPushButton::clicked, this, &ResistanceEditor::onMoveClicked);
   h->addWidget(m_moveAmount);
-  h->addWidget(new QLabel(tr("from element")));
+  m_moveFrom->setToolTip(tr("element to take the resistance from (1 at the top)"));
+  m_moveTo->setToolTip(tr("element to put it on"));
+  h->addWidget(new QLabel(tr("from")));
   h->addWidget(m_moveFrom);
-  h->addWidget(new QLabel(tr("to element")));
+  h->addWidget(new QLabel(tr("to")));
   h->addWidget(m_moveTo);
   h->addWidget(move);
   m_moveStatus = new QLabel;
@@ -223,8 +239,8 @@ QWidget* ResistanceEditor::buildQualityPanel() {
   m_shear = valueLabel(QStringLiteral("shearValue"));
   grid->addWidget(new QLabel(tr("Match quality MQ")), 0, 0);
   grid->addWidget(m_quality, 0, 1);
-  const char* names[3] = {"E1 over [t\u2082, t\u2099\u208B\u2081]", "E2 over [t\u2099\u208B\u2081, t\u2099]",
-                          "E3 over [t\u2099, t_f]"};
+  const char* names[3] = {"E1 [t\u2082, t\u2099\u208B\u2081]", "E2 [t\u2099\u208B\u2081, t\u2099]",
+                          "E3 [t\u2099, t_f]"};
   for (int i = 0; i < 3; ++i) {
     m_e[i] = valueLabel(QStringLiteral("e%1Value").arg(i + 1));
     grid->addWidget(new QLabel(tr(names[i])), i + 1, 0);
@@ -254,6 +270,7 @@ void ResistanceEditor::setUnitSystem(units::System system) {
   const int index = system == units::System::US ? 1 : 0;
   if (m_unitsBox->currentIndex() != index) m_unitsBox->setCurrentIndex(index);  // re-enters once, harmless
   m_model->setUnitSystem(system);
+  fitColumns();
   m_chart->setUnitSystem(system);
   m_effects->setUnitSystem(system);
   refreshMoveUnits();
@@ -264,6 +281,7 @@ void ResistanceEditor::setDampingDisplay(DampingDisplay mode) {
   const int index = static_cast<int>(mode);
   if (m_dampingBox->currentIndex() != index) m_dampingBox->setCurrentIndex(index);
   m_model->setDampingDisplay(mode);
+  fitColumns();
 }
 
 const SoilParameters& ResistanceEditor::soil() const { return m_session->soil(); }
@@ -291,7 +309,26 @@ void ResistanceEditor::selectElement(int e) {
   m_chart->setSelectedElement(e);
 }
 
+void ResistanceEditor::fitColumns() {
+  QHeaderView* header = m_table->horizontalHeader();
+  const int n = header->count();
+  if (n == 0) return;
+  std::vector<int> need(static_cast<std::size_t>(n));
+  int total = 0;
+  for (int c = 0; c < n; ++c) {
+    need[static_cast<std::size_t>(c)] =
+        std::max(header->sectionSizeHint(c), static_cast<const QAbstractItemView*>(m_table)->sizeHintForColumn(c));
+    total += need[static_cast<std::size_t>(c)];
+  }
+  // The spare width goes to the value columns, not to the lock's check box.
+  const int spare = std::max(0, m_table->viewport()->width() - total);
+  const int shared = n > 1 ? spare / (n - 1) : 0;
+  for (int c = 0; c < n; ++c)
+    header->resizeSection(c, need[static_cast<std::size_t>(c)] + (c == ResistanceTableModel::LockColumn ? 0 : shared));
+}
+
 bool ResistanceEditor::eventFilter(QObject* object, QEvent* event) {
+  if (object == m_table->viewport() && event->type() == QEvent::Resize) fitColumns();
   if (object == m_table && event->type() == QEvent::KeyPress) {
     const auto* ke = static_cast<QKeyEvent*>(event);
     double sign = 0.0;
@@ -340,7 +377,7 @@ void ResistanceEditor::refreshResults() {
   const double cr[3] = {q.cr1, q.cr2, q.cr3};
   for (int i = 0; i < 3; ++i) {
     const bool ok = std::fabs(e[i]) <= cr[i];
-    m_e[i]->setText(QStringLiteral("<b>%1 %2</b> &nbsp; |E%3| %4 CR%3 = %5 %2 &nbsp; <span style='color:%6'>%7</span>")
+    m_e[i]->setText(QStringLiteral("<b>%1 %2</b> &nbsp; %4 CR%3 %5 &nbsp; <span style='color:%6'>%7</span>")
                         .arg(force(e[i], 1), unit)
                         .arg(i + 1)
                         .arg(ok ? QStringLiteral("\u2264") : QStringLiteral(">"), force(cr[i], 1),

@@ -101,6 +101,7 @@ class ResistanceEditor : public QWidget {
   bool eventFilter(QObject* object, QEvent* event) override;
 
  private:
+  void fitColumns();
   QWidget* buildToolbar();
   QWidget* buildMovePanel();
   QWidget* buildQualityPanel();

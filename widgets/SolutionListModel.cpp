@@ -188,7 +188,7 @@ QVariant SolutionListModel::headerData(int section, Qt::Orientation orientation,
   if (role != Qt::DisplayRole || orientation != Qt::Horizontal) return {};
   switch (section) {
     case Compare:
-      return QStringLiteral("Overlay");
+      return QStringLiteral("Show");  // overlaid on the plots; "Overlay" squeezed the names at 1366 x 768
     case Name:
       return QStringLiteral("Solution");
     case Method:

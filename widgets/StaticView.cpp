@@ -89,7 +89,8 @@ void StaticView::redraw() {
   const double length = us ? units::inch : 1e-3;
   const QString forceName = us ? QStringLiteral("kip") : QStringLiteral("kN");
   const QString lengthName = us ? QStringLiteral("in") : QStringLiteral("mm");
-  setAxisQuantities(QStringLiteral("load"), forceName, QStringLiteral("top displacement"), lengthName);
+  setAxisQuantities(QStringLiteral("load"), forceName, QStringLiteral("displacement"),
+                    lengthName);  // top: the curves say so
   const SeriesMap toForce{1.0 / force, 0.0};
   const SeriesMap toLength{1.0 / length, 0.0};
   removeCurve(kPredicted);

@@ -50,7 +50,7 @@ AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* w
     : QObject(window), m_document(document), m_window(window), m_tabs(tabs) {
   m_runner = new MatchRunner(this);
   m_static = new StaticView;
-  m_dock = new QDockWidget(QStringLiteral("Static load test"), window);
+  m_dock = new QDockWidget(QStringLiteral("Load test"), window);
   m_dock->setObjectName(QStringLiteral("staticDock"));
   m_dock->setWidget(m_static);
   window->addDockWidget(Qt::RightDockWidgetArea, m_dock);
@@ -78,14 +78,16 @@ AnalysisController::AnalysisController(ProjectDocument* document, QMainWindow* w
   m_doctor = new DoctorView;
   m_doctorDock = new QDockWidget(QStringLiteral("Diagnose"), window);
   m_doctorDock->setObjectName(QStringLiteral("doctorDock"));
-  // In a scroll area: the doctor's plots and tables want about 1600 x 1000 px, and a dock that asks for that
-  // grew the main window past a smaller screen, pushing the status bar off it (issue #20). Scrolled, the dock
-  // takes the room it is given; floated, it can be made as large as the screen.
+  // In a scroll area: a dock that asked for the doctor's full side-by-side size grew the main window past a
+  // smaller screen, pushing the status bar off it (issue #20). Narrow, the view turns its plots and result into
+  // tabs (DoctorView::arrange); the scroll area is only for a window smaller than that. Floated, it can be
+  // made as large as the screen.
   auto* doctorScroll = new QScrollArea;
   doctorScroll->setObjectName(QStringLiteral("doctorScroll"));
   doctorScroll->setWidgetResizable(true);
   doctorScroll->setFrameShape(QFrame::NoFrame);
-  m_doctor->setMinimumSize(900, 600);  // below that the tables' columns and the plots' axes overlap
+  // Below that even the tabbed arrangement (DoctorView::kSideBySideWidth_px) overlaps axes and columns.
+  m_doctor->setMinimumSize(340, 300);
   doctorScroll->setWidget(m_doctor);
   m_doctorDock->setWidget(doctorScroll);
   window->addDockWidget(Qt::RightDockWidgetArea, m_doctorDock);

@@ -17,6 +17,7 @@
 #include <QMessageBox>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTabWidget>
 #include <QUndoStack>
 
@@ -206,10 +207,16 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   // changed the window's layout even hidden (the main-window golden), so they open floating.
   view->addAction(m_analysis->resultsTableDock()->toggleViewAction());
   view->addAction(m_analysis->extremaDock()->toggleViewAction());
-  tabifyDockWidget(m_solutions->resultsDock(), (new NotesController(m_document, this, view))->dock());  // #20
+  // Notes behind the solutions: five tabs under the results already fill a 1366 px screen's dock area (#20).
+  tabifyDockWidget(m_blows->chartDock(), (new NotesController(m_document, this, view))->dock());
+  m_solutions->solutionsDock()->raise();
   new ProjectReportController(m_document, this, file, before, [this] { return m_blows->navigator()->selectedBlows(); });
   m_solutions->resultsDock()->raise();
-  resizeDocks({m_solutions->solutionsDock()}, {430}, Qt::Horizontal);
+  resizeDocks({m_solutions->solutionsDock()}, {490}, Qt::Horizontal);  // the solutions table in full (DataSet12)
+  for (QTabBar* bar : findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
+    bar->setElideMode(Qt::ElideNone);  // a tab's full name, and scroll arrows when they do not all fit
+    bar->setUsesScrollButtons(true);
+  }
 
   // Every view follows View \u2192 Units at once.
   connect(this, &MainWindow::unitsChanged, m_trace, &TraceView::setUnitSystem);

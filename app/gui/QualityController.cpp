@@ -19,7 +19,7 @@ namespace dm {
 QualityController::QualityController(ProjectDocument* document, QMainWindow* window, TraceView* trace, QMenu* viewMenu)
     : QObject(window), m_document(document), m_window(window), m_trace(trace) {
   m_panel = new DataQualityPanel;
-  m_dock = new QDockWidget(QStringLiteral("Data quality"), window);
+  m_dock = new QDockWidget(QStringLiteral("Quality"), window);
   m_dock->setObjectName(QStringLiteral("dataQualityDock"));
   m_dock->setWidget(m_panel);
   window->addDockWidget(Qt::RightDockWidgetArea, m_dock);

@@ -1,7 +1,7 @@
 #pragma once
 //! \file TraceController.h
 //! The trace view's channels and the Markers dock (issue §2): marker drags in the trace view, numeric
-//! marker entry, "Reset to automatic", the per-channel show / average switches and the time axis. Every
+//! marker entry, "Auto" (reset to automatic), the per-channel show / average switches and the time axis. Every
 //! change of a marker or a channel switch is an undo step of the document.
 
 #include <QObject>
