@@ -3,7 +3,7 @@
 # Used by both README commands and by CI. Needs root (or sudo) when something is missing.
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build pkg-config git
-      libeigen3-dev nlohmann-json3-dev libcsv-dev libcli11-dev
+      libeigen3-dev nlohmann-json3-dev libcsv-dev libcli11-dev libsqlite3-dev
       libgtest-dev libgmock-dev libbenchmark-dev
       qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev
       clang clang-format clang-tidy libclang-rt-14-dev

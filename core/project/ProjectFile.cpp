@@ -28,7 +28,8 @@ constexpr const char* kFormat = "deltamatch-project";
 //! Reads one project's JSON with the file name for messages; semantic errors name the JSON location.
 class Parser {
  public:
-  Parser(std::string source, std::string folder) : m_source(std::move(source)), m_folder(std::move(folder)) {}
+  Parser(std::string source, std::string folder, bool embeddedOnly = false)
+      : m_source(std::move(source)), m_folder(std::move(folder)), m_embeddedOnly(embeddedOnly) {}
 
   Project parse(const std::string& text) {
     try {
@@ -104,6 +105,16 @@ class Parser {
 
   [[noreturn]] void fail(int line, const std::string& reason) const { throw RecordError(m_source, line, reason); }
 
+ public:
+  ProjectBlow blowOf(const json& b, const std::string& where) const {
+    try {
+      return blow(b, where);
+    } catch (const json::exception& e) {
+      fail(0, where + ": invalid JSON value: " + e.what());
+    }
+  }
+
+ private:
   //! Brings an older schema up to Project::kVersion, one version step at a time.
   static void migrate(json& j, int version) {
     if (!j.contains("blows") || !j["blows"].is_array()) return;  // reported by the reader
@@ -257,7 +268,12 @@ class Parser {
     out.recordPath = resolve(b["record"].get<std::string>());
     const std::string embedded = optString(b, "embedded_record", "", where);
     std::error_code ec;
-    if (fs::is_regular_file(out.recordPath, ec)) {
+    if (m_embeddedOnly) {  // the copy is the record (the site database): the path is provenance only
+      if (embedded.empty()) fail(0, where + ".embedded_record: missing");
+      std::istringstream in(embedded);
+      out.record = RecordReader().read(in, m_source + " (" + where + ".embedded_record)");
+      out.fromEmbeddedCopy = true;
+    } else if (fs::is_regular_file(out.recordPath, ec)) {
       out.record = RecordReader().readFile(out.recordPath);  // a broken referenced file is an error, not a fallback
     } else if (!embedded.empty()) {
       std::istringstream in(embedded);
@@ -344,6 +360,7 @@ class Parser {
 
   std::string m_source;
   std::string m_folder;
+  bool m_embeddedOnly = false;
 };
 
 json solutionJson(const ProjectSolution& s) {
@@ -413,6 +430,38 @@ Project ProjectFile::read(const std::string& path) {
   return read(in, path, fs::absolute(path).parent_path().string());
 }
 
+json ProjectFile::blowToJson(const ProjectBlow& b, const std::string& folder, bool embedRecord) {
+  json solutions = json::array();
+  for (const auto& s : b.solutions) solutions.push_back(solutionJson(s));
+  json jb{{"record", b.recordPath.empty() ? std::string() : storedPath(b.recordPath, folder)},
+          {"markers",
+           {{"impact_time_s", b.impactTime_s ? json(*b.impactTime_s) : json(nullptr)},
+            {"precompression_N", b.precompression_N ? json(*b.precompression_N) : json(nullptr)},
+            {"time_shift_s", b.timeShift_s}}},
+          {"notes", b.notes},
+          {"solutions", solutions}};
+  // Channel switches only when a channel is excluded, so that older readers keep reading most files.
+  const auto allOn = [](const std::vector<bool>& v) {
+    return std::all_of(v.begin(), v.end(), [](bool on) { return on; });
+  };
+  if (!allOn(b.useForceChannel)) jb["markers"]["use_force_channels"] = b.useForceChannel;
+  if (!allOn(b.useMotionChannel)) jb["markers"]["use_motion_channels"] = b.useMotionChannel;
+  if (const ConditioningParams cp = b.conditioning(); hasDriftCorrections(cp) || cp.finalSet_m)
+    jb["conditioning"] = driftOptionsToJson(cp);
+  if (b.embedment_m) jb["embedment_m"] = *b.embedment_m;  // only when given
+  if (embedRecord) {
+    std::ostringstream embedded;
+    RecordWriter(b.record.sourceUnits).write(b.record, embedded);
+    jb["embedded_record"] = embedded.str();
+  }
+  return jb;
+}
+
+ProjectBlow ProjectFile::blowFromJson(const json& blow, const std::string& sourceName, const std::string& where,
+                                      const std::string& folder) {
+  return Parser(sourceName, folder, true).blowOf(blow, where);
+}
+
 void ProjectFile::write(const Project& project, const std::string& path, bool embedRecords) {
   const fs::path folder = fs::absolute(path).parent_path().lexically_normal();
   json j;
@@ -428,32 +477,7 @@ void ProjectFile::write(const Project& project, const std::string& path, bool em
                  {"hammer", s.hammer},      {"instrument", s.instrument}};
   j["load_test"] = project.loadTestPath ? json(storedPath(*project.loadTestPath, folder)) : json(nullptr);
   json blows = json::array();
-  for (const ProjectBlow& b : project.blows) {
-    json solutions = json::array();
-    for (const auto& s : b.solutions) solutions.push_back(solutionJson(s));
-    json jb{{"record", storedPath(b.recordPath, folder)},
-            {"markers",
-             {{"impact_time_s", b.impactTime_s ? json(*b.impactTime_s) : json(nullptr)},
-              {"precompression_N", b.precompression_N ? json(*b.precompression_N) : json(nullptr)},
-              {"time_shift_s", b.timeShift_s}}},
-            {"notes", b.notes},
-            {"solutions", solutions}};
-    // Channel switches only when a channel is excluded, so that older readers keep reading most files.
-    const auto allOn = [](const std::vector<bool>& v) {
-      return std::all_of(v.begin(), v.end(), [](bool on) { return on; });
-    };
-    if (!allOn(b.useForceChannel)) jb["markers"]["use_force_channels"] = b.useForceChannel;
-    if (!allOn(b.useMotionChannel)) jb["markers"]["use_motion_channels"] = b.useMotionChannel;
-    if (const ConditioningParams cp = b.conditioning(); hasDriftCorrections(cp) || cp.finalSet_m)
-      jb["conditioning"] = driftOptionsToJson(cp);
-    if (b.embedment_m) jb["embedment_m"] = *b.embedment_m;  // only when given
-    if (embedRecords) {
-      std::ostringstream embedded;
-      RecordWriter(b.record.sourceUnits).write(b.record, embedded);
-      jb["embedded_record"] = embedded.str();
-    }
-    blows.push_back(std::move(jb));
-  }
+  for (const ProjectBlow& b : project.blows) blows.push_back(blowToJson(b, folder.string(), embedRecords));
   j["blows"] = blows;
   const std::string text = j.dump(2) + "\n";
   writeFileAtomically(path, [&](std::ostream& out) { out << text; });

@@ -10,6 +10,8 @@
 #include <istream>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "project/Project.h"
 
 namespace dm {
@@ -30,6 +32,15 @@ class ProjectFile {
   //! test paths are written relative to the project's folder; with \p embedRecords each record is also
   //! embedded (used when the referenced file is missing). Throws std::runtime_error.
   static void write(const Project& project, const std::string& path, bool embedRecords = true);
+
+  //! One element of the file's "blows" array as write() stores it (record path relative to \p folder,
+  //! markers, conditioning, notes, embedment, solutions; with \p embedRecord the record's CSV text), for
+  //! stores that keep blows apart from a project file (the site database).
+  [[nodiscard]] static nlohmann::json blowToJson(const ProjectBlow& blow, const std::string& folder, bool embedRecord);
+  //! The inverse for a blow whose "embedded_record" is the record (the "record" path is kept as provenance
+  //! and never read). Throws dm::RecordError naming \p sourceName, \p where and the problem, as read().
+  [[nodiscard]] static ProjectBlow blowFromJson(const nlohmann::json& blow, const std::string& sourceName,
+                                                const std::string& where, const std::string& folder);
 };
 
 }  // namespace dm
