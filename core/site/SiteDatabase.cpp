@@ -461,7 +461,7 @@ std::int64_t SiteDatabase::insertBlow(const SiteBlow& blow) {
   const std::int64_t id = m_db.lastInsertId();
   for (const ProjectSolution& sol : blow.blow.solutions) {
     std::optional<SiteResult> result;
-    if (sol.hasResults && sol.soil.size() >= 2) {
+    if (sol.hasResults) {  // invalid soil throws here: the whole blow is rolled back
       result = SiteResult::of(sol, blow.blow.record.pile);
       result->dataQuality = blow.dataQuality;
       result->softwareVersion = m_softwareVersion;

@@ -18,6 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::string slurpText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 class SiteDatabaseTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -209,11 +216,6 @@ TEST_F(SiteDatabaseTest, AFailedWriteLeavesNothingBehind) {
   // The second solution is invalid (one element): found after the blow and the first solution were written.
   dm::SiteBlow bad = dm::test::siteBlow(eventId, 2, 2);
   bad.blow.solutions.push_back(dm::test::siteSolution(3, 1, false));
-  bad.blow.solutions.back().soil.ultimate_N.resize(0);
-  bad.blow.solutions.back().soil.quake_m.resize(0);
-  bad.blow.solutions.back().soil.damping_Nspm.resize(0);
-  bad.blow.solutions.back().hasResults = true;
-  bad.blow.solutions.push_back(dm::test::siteSolution(4, 1, false));
   EXPECT_THROW(db.addBlow(bad), std::invalid_argument);
   EXPECT_EQ(count(db, "blows"), 1);
   EXPECT_EQ(count(db, "solutions"), 1);
@@ -277,7 +279,8 @@ TEST_F(SiteDatabaseTest, AFileFromANewerVersionIsRefused) {
 
 TEST_F(SiteDatabaseTest, FilesThatAreNoSiteAreReportedByName) {
   const std::string text = (m_dir / "notes.dmsite").string();
-  std::ofstream(text) << "this is a text file, not a database\n" << std::string(200, 'x') << "\n";
+  const std::string textContent = "this is a text file, not a database\n" + std::string(200, 'x') + "\n";
+  std::ofstream(text) << textContent;
   const std::string other = (m_dir / "other.sqlite").string();
   { dm::SqliteConnection(other, dm::SqliteConnection::Mode::CreateIfMissing).exec("CREATE TABLE t (x)"); }
   const std::string missing = (m_dir / "missing.dmsite").string();
@@ -292,7 +295,7 @@ TEST_F(SiteDatabaseTest, FilesThatAreNoSiteAreReportedByName) {
       EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
     }
   }
-  EXPECT_EQ(fs::file_size(text), 238U) << "the text file was changed";
+  EXPECT_EQ(slurpText(text), textContent) << "the text file was changed";
   EXPECT_THROW((void)dm::SiteDatabase::create(text, {}), dm::SiteError);  // never overwritten
 }
 
