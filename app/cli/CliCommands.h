@@ -21,6 +21,7 @@ void registerCalc(CLI::App& app);
 void registerCheck(CLI::App& app);     // check RECORD... [--json OUT] [--limits FILE] [--units si|us] [--strict]
 void registerDiagnose(CLI::App& app);  // diagnose RECORD [--json OUT] [--elements N] [--units si|us]    // calc
                                        // <calculator> ... (field calculators, thesis Ch. IV and App. B)
+void registerSite(CLI::App& app);      // site create|import|export|list FILE.dmsite ... (the site database)
 
 //! Thrown by commands for bad user input that is not a RecordError (exit code 2).
 struct InputError : std::runtime_error {

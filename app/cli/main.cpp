@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   dm::cli::registerImport(app);
   dm::cli::registerDiagnose(app);
   dm::cli::registerCheck(app);
+  dm::cli::registerSite(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -334,8 +334,9 @@ std::int64_t SiteDatabase::insertEvent(const SiteEvent& event) {
   SqliteStatement dup = m_db.prepare("SELECT 1 FROM events WHERE pile_id = ?1 AND kind = ?2 AND date_time = ?3");
   dup.bind(1, event.pileId).bind(2, toString(event.kind)).bind(3, event.dateTime);
   if (dup.step())
-    throw SiteError(path(), "pile \"" + pileName.text(0) + "\" already has a " + describe(event.kind) + " event on " +
-                                event.dateTime);
+    throw SiteError(path(), "pile \"" + pileName.text(0) + "\" already has " +
+                                (event.kind == SiteEventKind::EndOfDrive ? std::string("an ") : std::string("a ")) +
+                                describe(event.kind) + " event on " + event.dateTime);
   m_db.prepare("INSERT INTO events (pile_id, kind, date_time, notes) VALUES (?1, ?2, ?3, ?4)")
       .bind(1, event.pileId)
       .bind(2, toString(event.kind))
@@ -355,7 +356,9 @@ std::int64_t SiteDatabase::addEvent(const SiteEvent& event) {
 std::vector<SiteEvent> SiteDatabase::events(std::int64_t pileId) const {
   SqliteStatement s = m_db.prepare(
       "SELECT e.id, e.pile_id, e.kind, e.date_time, e.notes,"
-      " (SELECT count(*) FROM blows b WHERE b.event_id = e.id)"
+      " (SELECT count(*) FROM blows b WHERE b.event_id = e.id),"
+      " (SELECT count(*) FROM blows b WHERE b.event_id = e.id AND EXISTS"
+      "   (SELECT 1 FROM solutions s JOIN results r ON r.solution_id = s.id WHERE s.blow_id = b.id))"
       " FROM events e WHERE e.pile_id = ?1 ORDER BY e.date_time, e.id");
   s.bind(1, pileId);
   std::vector<SiteEvent> out;
@@ -367,6 +370,7 @@ std::vector<SiteEvent> SiteDatabase::events(std::int64_t pileId) const {
     e.dateTime = s.text(3);
     e.notes = s.text(4);
     e.blowCount = s.int64(5);
+    e.matchedCount = s.int64(6);
     out.push_back(std::move(e));
   }
   return out;

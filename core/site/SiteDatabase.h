@@ -70,7 +70,7 @@ class SiteDatabase {
   //! Adds \p event to its pile; returns its id. Throws std::invalid_argument for a date that is not
   //! ISO-8601, dm::SiteError for a missing pile or a second event of the same kind and date.
   std::int64_t addEvent(const SiteEvent& event);
-  //! The events of a pile by date, with their blow counts.
+  //! The events of a pile by date, with their blow counts and how many blows have a result (indices only).
   [[nodiscard]] std::vector<SiteEvent> events(std::int64_t pileId) const;
 
   //! Adds \p blow to its event with its solutions (each solution with results also gets a results row),

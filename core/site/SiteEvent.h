@@ -15,7 +15,8 @@ struct SiteEvent {
   SiteEventKind kind = SiteEventKind::EndOfDrive;
   std::string dateTime;  //!< ISO-8601 local time: YYYY-MM-DD, YYYY-MM-DDTHH:MM or YYYY-MM-DDTHH:MM:SS
   std::string notes;
-  std::int64_t blowCount = 0;  //!< filled when listed; ignored when stored
+  std::int64_t blowCount = 0;     //!< filled when listed; ignored when stored
+  std::int64_t matchedCount = 0;  //!< blows with a results row, filled when listed
 
   //! \p text is one of the ISO-8601 forms of dateTime with a real calendar date and time.
   [[nodiscard]] static bool validDateTime(const std::string& text);

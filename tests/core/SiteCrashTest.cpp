@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -100,8 +101,9 @@ TEST(SiteCrash, AKilledWriterLosesNoCommittedBlowAndLeavesTheFileIntact) {
     std::set<int> stored;
     for (const auto& b : blows) stored.insert(b.number);
     for (int r : reported) EXPECT_TRUE(stored.count(r)) << "round " << round << ": committed blow " << r << " lost";
-    // At most the one transaction in flight went in without being reported.
-    EXPECT_LE(stored.size(), reported.size() + 1) << "round " << round;
+    // Of this round's blows, at most the one in flight at the kill went in without being reported.
+    EXPECT_LE(std::count_if(stored.begin(), stored.end(), [&](int b) { return b >= next && !reported.count(b); }), 1)
+        << "round " << round;
     for (const auto& b : blows) {
       if (b.number < next) continue;  // checked in an earlier round
       const dm::Record expected = dm::test::siteRecord(static_cast<std::uint32_t>(b.number), 2000);
