@@ -225,6 +225,9 @@ void SiteDatabase::configure() {
                                 "; this build reads up to " + std::to_string(kVersion) + ")");
   // WAL: a reader never blocks the writer and a killed writer leaves the last commit intact. On a file
   // system without shared memory SQLite keeps its rollback journal, which is just as atomic.
+  // synchronous FULL: a write is on disk when the call returns, also across a power cut (field data), at
+  // one fsync of the WAL per commit (about 4 ms in SiteBench); NORMAL would save that but may lose the
+  // last commits on a power cut.
   m_db.exec("PRAGMA foreign_keys = ON; PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;");
   if (m_db.queryInt("PRAGMA foreign_keys") != 1) throw SiteError(path(), "SQLite was built without foreign keys");
 }
@@ -382,7 +385,8 @@ std::int64_t SiteDatabase::insertSolution(std::int64_t blowId, const ProjectSolu
   ProjectBlow holder;
   holder.solutions.push_back(solution);
   const json solutionJson = ProjectFile::blowToJson(holder, "", false)["solutions"][0];
-  if (solution.preferred) m_db.prepare("UPDATE solutions SET preferred = 0 WHERE blow_id = ?1").bind(1, blowId).run();
+  if (solution.preferred)
+    m_db.prepare("UPDATE solutions SET preferred = 0 WHERE blow_id = ?1 AND preferred = 1").bind(1, blowId).run();
   m_db.prepare("INSERT INTO solutions (blow_id, name, method, preferred, solution_json) VALUES (?1, ?2, ?3, ?4, ?5)")
       .bind(1, blowId)
       .bind(2, solution.name)

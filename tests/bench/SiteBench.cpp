@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "site/SiteDatabase.h"
 
@@ -82,7 +83,7 @@ class BenchSite {
       opt.screenQuality = false;
       m_lastEvent = db.importProject(project, opt);  // one transaction per pile
     }
-    m_blow = db.blowSummaries(m_lastEvent).back().id;
+    for (const dm::SiteBlowSummary& b : db.blowSummaries(m_lastEvent)) m_blows.push_back(b.id);
   }
   ~BenchSite() {
     std::error_code ec;
@@ -94,12 +95,13 @@ class BenchSite {
   BenchSite& operator=(BenchSite&&) = delete;
 
   [[nodiscard]] const std::string& path() const { return m_path; }
-  [[nodiscard]] std::int64_t blow() const { return m_blow; }
+  //! The blows of the last pile's event.
+  [[nodiscard]] const std::vector<std::int64_t>& blows() const { return m_blows; }
 
  private:
   std::string m_path;
   std::int64_t m_lastEvent = 0;
-  std::int64_t m_blow = 0;
+  std::vector<std::int64_t> m_blows;
 };
 
 const BenchSite& benchSite() {
@@ -126,11 +128,12 @@ void BM_SiteAddMatchedBlowResult(benchmark::State& state) {
   dm::SiteDatabase db = dm::SiteDatabase::open(site.path(), "bench");
   std::mt19937 rng(5);
   const dm::PileModel pile = dm::PileModel::uniform(20.0, 0.0929, 3.5e10, 2450.0);
-  for (auto _ : state) {
+  std::size_t next = 0;
+  for (auto _ : state) {  // one blow after the other, as a match of all blows of a pile stores them
     const dm::ProjectSolution s = benchSolution(rng);
     dm::SiteResult r = dm::SiteResult::of(s, pile);
     r.dataQuality = dm::QualityStatus::Pass;
-    benchmark::DoNotOptimize(db.addSolution(site.blow(), s, r));
+    benchmark::DoNotOptimize(db.addSolution(site.blows()[next++ % site.blows().size()], s, r));
   }
 }
 
