@@ -4,7 +4,7 @@
 set -euo pipefail
 pkgs=(build-essential cmake ninja-build pkg-config git
       libeigen3-dev nlohmann-json3-dev libcsv-dev libcli11-dev
-      libgtest-dev libgmock-dev libbenchmark-dev
+      libgtest-dev libgmock-dev libbenchmark-dev parallel
       qtbase5-dev libqt5svg5-dev libqt5opengl5-dev libqwt-qt5-dev
       clang clang-format clang-tidy libclang-rt-14-dev
       xvfb xauth poppler-utils imagemagick

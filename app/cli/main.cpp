@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   dm::cli::registerSimulate(app);
   dm::cli::registerMatch(app);
   dm::cli::registerBatch(app);
+  dm::cli::registerMerge(app);
   dm::cli::registerStats(app);
   dm::cli::registerCalc(app);
   dm::cli::registerTwins(app);

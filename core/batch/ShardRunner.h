@@ -1,0 +1,40 @@
+#pragma once
+//! \file ShardRunner.h
+//! Runs one shard of a manifest batch: every blow of the shard matched on its own, from the thesis routine
+//! (no warm start from a neighbour, so that the result does not depend on the sharding), each written
+//! atomically to its RowResultFile in the output folder.
+
+#include <functional>
+#include <string>
+
+#include "batch/BatchManifest.h"
+#include "batch/ShardRunOptions.h"
+#include "batch/ShardRunSummary.h"
+
+namespace dm {
+
+class ShardRunner {
+ public:
+  //! Called after each row, from the thread that ran it, one call at a time: the row and "matched",
+  //! "skipped" or "failed: REASON".
+  using RowCallback = std::function<void(const ManifestRow& row, const std::string& status)>;
+
+  //! Checks \p options and every row's request (throws std::invalid_argument naming the manifest row)
+  //! before any work.
+  ShardRunner(const BatchManifest& manifest, ShardRunOptions options);
+
+  //! Rows of the shard, in manifest order.
+  [[nodiscard]] const std::vector<const ManifestRow*>& rows() const { return m_rows; }
+
+  //! Matches the shard's rows (\p onRow: progress). A row whose record cannot be read or matched gets a file
+  //! with its error and the others go on; the summary lists it. Throws std::runtime_error only when a result
+  //! file cannot be written.
+  ShardRunSummary run(const RowCallback& onRow = {}) const;
+
+ private:
+  const BatchManifest& m_manifest;
+  ShardRunOptions m_options;
+  std::vector<const ManifestRow*> m_rows;
+};
+
+}  // namespace dm
