@@ -47,12 +47,12 @@ BatchManifest BatchManifest::read(const std::string& path) {
     if (*slot >= 0) throw RecordError(path, reader.lineNumber(), "column '" + name + "' appears twice");
     *slot = static_cast<int>(c);
   }
+  if (recordCol < 0) throw RecordError(path, reader.lineNumber(), "no 'record' column in the header");
   if (!unknown.empty()) {
     std::string names;
     for (const std::string& u : unknown) names += (names.empty() ? "" : ", ") + u;
     throw RecordError(path, reader.lineNumber(), "unknown column(s) " + names + " (known: record, method, elements)");
   }
-  if (recordCol < 0) throw RecordError(path, reader.lineNumber(), "no 'record' column in the header");
 
   BatchManifest m;
   m.m_path = path;

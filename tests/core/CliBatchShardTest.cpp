@@ -150,7 +150,7 @@ TEST_F(CliBatchShard, BadManifestsAndShardsExitTwoNamingTheProblem) {
     std::string shard, expected;
   };
   const std::vector<Case> cases = {
-      {"norecord.csv", "path,method", {good + ",thesis"}, "0/1", "norecord.csv:1: no 'record' column"},
+      {"norecord.csv", "method,elements", {"thesis,3"}, "0/1", "norecord.csv:1: no 'record' column"},
       {"unknown.csv", "record,elements,seed,hammer", {good + ",3,1,x"}, "0/1", "unknown column(s) 'seed', 'hammer'"},
       {"site.csv",
        "record",
