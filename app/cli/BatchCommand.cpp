@@ -18,6 +18,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -151,9 +152,15 @@ void runManifest(const BatchArgs& a, const MatchRequest& base) {
   const ShardRunner runner(manifest, options);
   std::optional<ProgressBar> bar;
   if (!runner.rows().empty()) bar.emplace(static_cast<int>(runner.rows().size()));
-  const ShardRunSummary s = runner.run([&](const ManifestRow& row, const std::string& status) {
-    bar->step("row " + std::to_string(row.index) + " " + status);
-  });
+  ShardRunSummary s;
+  try {
+    s = runner.run([&](const ManifestRow& row, const std::string& status) {
+      bar->step("row " + std::to_string(row.index) + " " + status);
+    });
+  } catch (const std::runtime_error& e) {
+    // Rows that cannot be matched are in their files; what escapes is the folder or a file not writable.
+    throw InputError("cannot write the results in " + a.out + ": " + e.what());
+  }
   std::cout << "shard " << a.shard << ": " << s.rows << " of " << manifest.rows().size() << " rows; matched "
             << s.matched << ", skipped " << s.skipped << " (finished before), failed " << s.failedRows.size()
             << "; results in " << a.out << "\n";

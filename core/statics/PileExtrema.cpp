@@ -32,10 +32,8 @@ PileExtrema::PileExtrema(const SolverResult& r, const LumpedPile& mesh, const Pi
   for (Eigen::Index i = 0; i + 1 < n; ++i) m_depth(i + 1) = mesh.depth_m(i);
   m_depth(n) = mesh.depth_m(n - 1);
   for (Eigen::Index s = 0; s < sections; ++s) m_area(s) = pile.segmentAt(m_depth(s)).area_m2;
-  for (int k = 0; k < KindCount; ++k) {
-    m_value[k] = Eigen::VectorXd::Zero(sections);
-    m_time[k] = Eigen::VectorXd::Zero(sections);
-  }
+  for (Eigen::VectorXd& v : m_value) v = Eigen::VectorXd::Zero(sections);
+  for (Eigen::VectorXd& t : m_time) t = Eigen::VectorXd::Zero(sections);
 
   // Section s at step j: force, velocity and displacement (see the class comment for the sections).
   const auto state = [&](Eigen::Index s, Eigen::Index j, double& f, double& v, double& u) {

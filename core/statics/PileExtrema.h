@@ -3,6 +3,8 @@
 //! Extrema along the pile over a whole blow: forces, stresses, velocity, displacement and transferred
 //! energy per section, and where and when each global maximum occurs (the driving-stress check, Ch. III.4).
 
+#include <array>
+#include <cstddef>
 #include <vector>
 
 #include <Eigen/Core>
@@ -66,12 +68,13 @@ class PileExtrema {
   [[nodiscard]] Peak peakEnergy() const { return peak(Energy, false); }
 
  private:
-  enum Kind { Compression, Tension, Velocity, Displacement, Energy, KindCount };
+  enum Kind : std::size_t { Compression, Tension, Velocity, Displacement, Energy, KindCount };
   [[nodiscard]] Peak peak(Kind kind, bool perArea) const;
 
   Eigen::VectorXd m_depth, m_area;
-  Eigen::VectorXd m_value[KindCount];
-  Eigen::VectorXd m_time[KindCount];
+  // std::array: a C array member makes clang-tidy flag the implicit copy's '__i0' (bugprone-reserved-identifier).
+  std::array<Eigen::VectorXd, KindCount> m_value;
+  std::array<Eigen::VectorXd, KindCount> m_time;
 };
 
 }  // namespace dm

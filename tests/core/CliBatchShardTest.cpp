@@ -181,6 +181,14 @@ TEST_F(CliBatchShard, BadManifestsAndShardsExitTwoNamingTheProblem) {
   EXPECT_EQ(mixed.exitCode, 2) << mixed.err;
   const CliResult noManifest = cli("batch " + q(dm::test::sourcePath("data/steel10_toe.csv")) + " --shard 0/2");
   EXPECT_EQ(noManifest.exitCode, 2) << noManifest.err;
+  // An output folder that cannot be made (a file is in the way): exit 2 naming it, not an internal error.
+  const fs::path blocked = m_dir / "blocked";
+  std::ofstream(blocked) << "a file\n";
+  const CliResult unwritable =
+      cli("batch --manifest " + q(writeManifest("ok.csv", "record", {good})) + " --out " + q(blocked) + kQuickDefaults);
+  EXPECT_EQ(unwritable.exitCode, 2) << unwritable.err;
+  EXPECT_NE(unwritable.err.find("cannot write the results in " + blocked.string()), std::string::npos)
+      << unwritable.err;
   const CliResult noOut = cli("batch --manifest " + q(m_dir / "site.csv"));
   EXPECT_EQ(noOut.exitCode, 2);
   EXPECT_NE(noOut.err.find("--out"), std::string::npos) << noOut.err;
