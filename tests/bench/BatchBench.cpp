@@ -7,6 +7,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -46,7 +48,19 @@ fs::path writeBlows(const fs::path& dir, int count) {
   return manifest;
 }
 
-double runShard(const dm::BatchManifest& manifest, const fs::path& out, int jobs) {
+// CPU time of the whole process (every thread), s.
+double processCpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+struct RunTime {
+  double wall_s = 0.0;
+  double cpu_s = 0.0;
+};
+
+RunTime runShard(const dm::BatchManifest& manifest, const fs::path& out, int jobs) {
   fs::remove_all(out);
   dm::ShardRunOptions options;
   options.outDir = out.string();
@@ -55,29 +69,33 @@ double runShard(const dm::BatchManifest& manifest, const fs::path& out, int jobs
   options.base.elements = 10;
   const dm::ShardRunner runner(manifest, options);
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = processCpu_s();
   const dm::ShardRunSummary s = runner.run();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const RunTime t{std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), processCpu_s() - c0};
   if (!s.failedRows.empty()) throw std::runtime_error("a generated blow could not be matched");
-  return seconds;
+  return t;
 }
 
 void BM_ManifestBatch(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
   const fs::path dir = fs::temp_directory_path() / ("dm_batch_bench_" + std::to_string(count));
   const dm::BatchManifest manifest = dm::BatchManifest::read(writeBlows(dir, count).string());
-  double single = 0.0, two = 0.0;
+  RunTime single, two;
   for (auto _ : state) {
     single = runShard(manifest, dir / "one", 1);
     two = runShard(manifest, dir / "two", 2);
-    state.SetIterationTime(two);
+    state.SetIterationTime(two.wall_s);
   }
   // The single-blow time: the mean over the same blows on one job (blows differ; one of them would not do).
-  const double singleBlow = single / count;
+  const double singleBlow = single.wall_s / count;
   state.counters["single_blow_s"] = singleBlow;
-  state.counters["jobs1_s"] = single;
-  state.counters["jobs2_s"] = two;
+  state.counters["jobs1_s"] = single.wall_s;
+  state.counters["jobs2_s"] = two.wall_s;
   // The criterion: at most 0.55.
-  state.counters["ratio_to_blows_x_single"] = two / (count * singleBlow);
+  state.counters["ratio_to_blows_x_single"] = two.wall_s / (count * singleBlow);
+  // Cores the 2-job run actually got (CPU / wall, ideally 2): on a shared machine below 2 the ratio says more
+  // about the load than about the batch.
+  state.counters["jobs2_cores_used"] = two.cpu_s / two.wall_s;
   fs::remove_all(dir);
 }
 BENCHMARK(BM_ManifestBatch)->Arg(16)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseManualTime();
