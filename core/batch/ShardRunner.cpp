@@ -18,6 +18,10 @@ namespace {
 
 enum class RowOutcome : unsigned char { Matched, Skipped, Failed };
 
+// The optimizer's wall-clock limit (60 s by default) would make a slow blow's result depend on the machine and
+// its load, and so on the sharding; without it the iteration limits still end every fit.
+constexpr double kNoTimeLimit_s = 1e6;
+
 }  // namespace
 
 ShardRunner::ShardRunner(const BatchManifest& manifest, ShardRunOptions options)
@@ -51,6 +55,7 @@ ShardRunSummary ShardRunner::run(const RowCallback& onRow) const {
     RowOutcome outcome = RowOutcome::Matched;
     MatchRequest req = row.request(m_options.base);
     req.optimizer.threads = 1;  // one core per row: --jobs decides the parallelism
+    req.optimizer.timeLimit_s = kNoTimeLimit_s;
     const std::optional<nlohmann::json> before = m_options.resume ? RowResultFile::read(file) : std::nullopt;
     if (before && RowResultFile::isFinished(*before, row, req)) {
       outcome = RowOutcome::Skipped;

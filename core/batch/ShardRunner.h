@@ -1,8 +1,9 @@
 #pragma once
 //! \file ShardRunner.h
 //! Runs one shard of a manifest batch: every blow of the shard matched on its own, from the thesis routine
-//! (no warm start from a neighbour, so that the result does not depend on the sharding), each written
-//! atomically to its RowResultFile in the output folder.
+//! (no warm start from a neighbour, so that the result does not depend on the sharding) and without the
+//! optimizer's wall-clock limit (the iteration limits end the fit; a time limit would make the result depend on
+//! the load), each written atomically to its RowResultFile in the output folder.
 
 #include <functional>
 #include <string>
