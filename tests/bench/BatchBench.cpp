@@ -98,6 +98,6 @@ void BM_ManifestBatch(benchmark::State& state) {
   state.counters["jobs2_cores_used"] = two.cpu_s / two.wall_s;
   fs::remove_all(dir);
 }
-BENCHMARK(BM_ManifestBatch)->Arg(16)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseManualTime();
+BENCHMARK(BM_ManifestBatch)->Arg(16)->Arg(64)->Arg(1000)->Unit(benchmark::kSecond)->Iterations(1)->UseManualTime();
 
 }  // namespace
