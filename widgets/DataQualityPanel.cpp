@@ -44,6 +44,10 @@ DataQualityPanel::DataQualityPanel(QWidget* parent) : QWidget(parent) {
   m_table->verticalHeader()->setVisible(false);
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_table->horizontalHeader()->setStretchLastSection(true);
+  // The light is a 14 px icon: a narrow fixed column leaves the limits their width in a 1366 px screen's dock.
+  m_table->horizontalHeader()->setMinimumSectionSize(20);
+  m_table->horizontalHeader()->setSectionResizeMode(Light, QHeaderView::Fixed);
+  m_table->horizontalHeader()->resizeSection(Light, 24);
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->setSelectionMode(QAbstractItemView::SingleSelection);

@@ -130,7 +130,7 @@ void SolutionsPanel::fitColumns() {
   const QFontMetrics fm(m_table->font());
   const int pad = 3 * fm.averageCharWidth();
   const std::pair<int, QString> typical[] = {{SolutionListModel::Compare, QString()},
-                                             {SolutionListModel::Method, QStringLiteral("inspection")},
+                                             {SolutionListModel::Method, QString()},  // the rows' own methods
                                              {SolutionListModel::Capacity, QStringLiteral("99999")},
                                              {SolutionListModel::Quality, QStringLiteral("0.0000")}};
   for (const auto& [column, sample] : typical) {

@@ -51,12 +51,19 @@ QStringList clippedWidgets(QWidget* root) {
   for (QTableView* table : root->findChildren<QTableView*>()) {
     if (!table->isVisible()) continue;
     const QHeaderView* h = table->horizontalHeader();
-    for (int c = 0; c < h->count(); ++c)
-      if (!h->isSectionHidden(c) && h->sectionSize(c) + 1 < h->sectionSizeHint(c))
+    for (int c = 0; c < h->count(); ++c) {
+      if (h->isSectionHidden(c)) continue;
+      const QString title = table->model()->headerData(c, Qt::Horizontal).toString().simplified();
+      if (h->sectionSize(c) + 1 < h->sectionSizeHint(c))
         clipped << QStringLiteral("header cut: '%1' %2 px of %3")
-                       .arg(table->model()->headerData(c, Qt::Horizontal).toString().simplified())
+                       .arg(title)
                        .arg(h->sectionSize(c))
                        .arg(h->sectionSizeHint(c));
+      // The cells too (elided "\u2026" text): sizeHintForColumn is the widest shown row as the delegate paints it.
+      const int cells = static_cast<const QAbstractItemView*>(table)->sizeHintForColumn(c);
+      if (h->sectionSize(c) + 1 < cells)
+        clipped << QStringLiteral("cells cut: '%1' %2 px of %3").arg(title).arg(h->sectionSize(c)).arg(cells);
+    }
   }
   const auto all = root->findChildren<QWidget*>();
   for (QWidget* w : all) {
@@ -152,16 +159,6 @@ TEST_F(ScreenLayout, TheDiagnoseDockIsReadableDockedAtBothScreenSizes) {
     const QStringList clipped = clippedWidgets(dock);
     EXPECT_TRUE(clipped.isEmpty()) << clipped.join(QLatin1Char('\n')).toStdString();
     for (auto* scroll : dock->findChildren<QScrollArea*>()) {
-      std::printf("scroll viewport %dx%d, content min hint %dx%d\n", scroll->viewport()->width(),
-                  scroll->viewport()->height(), scroll->widget()->minimumSizeHint().width(),
-                  scroll->widget()->minimumSizeHint().height());
-      std::printf("  hfw %d -> %d, widget %dx%d\n", scroll->widget()->hasHeightForWidth(),
-                  scroll->widget()->heightForWidth(scroll->viewport()->width()), scroll->widget()->width(),
-                  scroll->widget()->height());
-      for (QWidget* c : scroll->widget()->findChildren<QWidget*>())
-        if (c->minimumSizeHint().height() > 150 && c->isVisible())
-          std::printf("  %s %s min %dx%d\n", c->metaObject()->className(), qPrintable(c->objectName()),
-                      c->minimumSizeHint().width(), c->minimumSizeHint().height());
       EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible()) << "the dock scrolls sideways";
       EXPECT_FALSE(scroll->verticalScrollBar()->isVisible()) << "the dock scrolls up and down";
     }
@@ -169,29 +166,33 @@ TEST_F(ScreenLayout, TheDiagnoseDockIsReadableDockedAtBothScreenSizes) {
   }
 }
 
-TEST_F(ScreenLayout, EveryDockOfTheMainWindowFitsAt1366x768) {
+TEST_F(ScreenLayout, EveryDockOfTheMainWindowFitsAtBothScreenSizes) {
   ASSERT_TRUE(openToledo());
   m_window->resize(1366, 768);
   m_window->show();
   ASSERT_GE(match(QStringLiteral("thesis")), 0);
   settle();
-  for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
-    if (dock->isFloating()) continue;
-    const bool wasVisible = dock->isVisible();
-    dock->show();
-    dock->raise();
+  for (const QSize size : {QSize(1366, 768), QSize(1920, 1080)}) {
+    const QString tag = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
+    SCOPED_TRACE(tag.toStdString());
+    m_window->resize(size);
     settle();
-    SCOPED_TRACE(dock->objectName().toStdString());
-    std::printf("dock %s: %dx%d (min hint %d)\n", qPrintable(dock->objectName()), dock->width(), dock->height(),
-                dock->minimumSizeHint().width());
-    EXPECT_EQ(m_window->size(), QSize(1366, 768)) << "the dock grew the window";
-    saveShot(m_window.get(), QStringLiteral("layout_dock_%1.png").arg(dock->objectName()));
-    const QStringList clipped = clippedWidgets(dock);
-    EXPECT_TRUE(clipped.isEmpty()) << clipped.join(QLatin1Char('\n')).toStdString();
-    if (!wasVisible) dock->hide();
+    for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
+      if (dock->isFloating()) continue;  // Results table and Extrema open floating (View menu)
+      const bool wasVisible = dock->isVisible();
+      dock->show();
+      dock->raise();
+      settle();
+      SCOPED_TRACE(dock->objectName().toStdString());
+      EXPECT_EQ(m_window->size(), size) << "the dock grew the window";
+      saveShot(m_window.get(), QStringLiteral("layout_dock_%1_%2.png").arg(dock->objectName(), tag));
+      const QStringList clipped = clippedWidgets(dock);
+      EXPECT_TRUE(clipped.isEmpty()) << clipped.join(QLatin1Char('\n')).toStdString();
+      if (!wasVisible) dock->hide();
+    }
+    // The central area keeps the larger share: the plots and the editor are the work, the docks the context.
+    EXPECT_GE(m_window->centralWidget()->width(), size.width() * 55 / 100);
   }
-  // The central area keeps the larger share: the plots and the editor are the work, the docks the context.
-  EXPECT_GE(m_window->centralWidget()->width(), 1366 * 55 / 100);
 }
 
 }  // namespace
