@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -65,8 +66,8 @@ void ExtendedSoilLaw::reset() {
   m_started = false;
 }
 
-ExtendedSoilLaw::Static ExtendedSoilLaw::staticAt(double w) const {
-  Static s{0.0, m_offset, m_yield, false, m_virgin};
+inline ExtendedSoilLaw::Static ExtendedSoilLaw::staticAt(double w) const {
+  Static s{0.0, m_offset, m_yield, false, m_virgin, 0.0};
   if (m_k <= 0.0) return s;
   // First unloading: the stiffer branch S0/(C q) starts from the committed force.
   const bool unloadingStarts = m_virgin && m_params.unloadingFactor < 1.0 && w < m_wLast && m_fLast > 0.0;
@@ -82,6 +83,7 @@ ExtendedSoilLaw::Static ExtendedSoilLaw::staticAt(double w) const {
     s.yield = s.force;
     s.offset = w - s.force / kb;
     s.yielding = true;
+    s.slope = m_params.hardening * m_k;
   } else if (!m_params.toe && elastic < -m_params.ultimate_N) {  // skin slips upwards (C.4)
     s.force = -m_params.ultimate_N;
     s.offset = w + m_params.ultimate_N / kb;
@@ -89,30 +91,76 @@ ExtendedSoilLaw::Static ExtendedSoilLaw::staticAt(double w) const {
     s.force = 0.0;  // the gap opens; the soil stays where it was (C.5)
   } else {
     s.force = elastic;
+    s.slope = kb;
   }
   return s;
 }
 
-bool ExtendedSoilLaw::inContact(double w) const {
+inline bool ExtendedSoilLaw::inContact(double w) const {
   if (!m_params.toe || m_params.gap_m <= 0.0) return true;
   return m_touched || w > 0.0;
 }
 
-double ExtendedSoilLaw::dampingFactor(double staticForce) const {
+inline double ExtendedSoilLaw::dampingFactor(double staticForce) const {
   double f = m_dropped ? m_params.dampingRatioAfterPeak : 1.0;
   if (m_params.smith) f *= m_params.ultimate_N > 0.0 ? std::fabs(staticForce) / m_params.ultimate_N : 0.0;
   return f;
 }
 
-SoilForce ExtendedSoilLaw::trial(double u, double v, double /*t*/) const {
-  const double w = springDisplacement(u);
+inline ExtendedSoilLaw::Point ExtendedSoilLaw::pointAt(double u) const {
+  Point p;
+  p.w = springDisplacement(u);
+  p.contact = inContact(p.w);
+  if (p.contact) p.spring = staticAt(p.w);
+  return p;
+}
+
+inline SoilForce ExtendedSoilLaw::forceAt(const Point& p, double v) const {
   SoilForce f;
-  if (!inContact(w)) return f;  // toe gap still open: neither shear nor damping
-  const Static s = staticAt(w);
-  f.staticForce = s.force - m_params.initialForce_N;
-  f.dampingForce = m_params.damping_Nspm * dampingFactor(s.force) * (v - m_vs);  // (A3.38)
+  if (!p.contact) return f;  // toe gap still open: neither shear nor damping
+  f.staticForce = p.spring.force - m_params.initialForce_N;
+  f.dampingForce = m_params.damping_Nspm * dampingFactor(p.spring.force) * (v - m_vs);  // (A3.38)
   if (m_params.toe && f.dampingForce < 0.0) f.dampingForce = 0.0;
   return f;
+}
+
+SoilForce ExtendedSoilLaw::trial(double u, double v, double /*t*/) const { return forceAt(pointAt(u), v); }
+
+double ExtendedSoilLaw::implicitVelocity(double impedance, double drive, double uBase, double h, double guess,
+                                         Point* root) const {
+  constexpr int kMaxSteps = 8;
+  double v = guess;
+  for (int step = 0; step < kMaxSteps; ++step) {
+    // g(v) = impedance v + R(uBase + h v, v) - drive and its slope, R as forceAt() computes it.
+    const Point p = pointAt(uBase + h * v);
+    double g = impedance * v - drive;
+    double slope = impedance;
+    if (p.contact) {
+      const Static& s = p.spring;
+      const double factor = dampingFactor(s.force);
+      const double relative = v - m_vs;
+      double damping = m_params.damping_Nspm * factor * relative;
+      double dampingSlope = m_params.damping_Nspm * factor;
+      if (m_params.smith && m_params.ultimate_N > 0.0) {  // factor = r |S| / S0: d factor / dv = r sign(S) S' h / S0
+        const double r = m_dropped ? m_params.dampingRatioAfterPeak : 1.0;
+        dampingSlope +=
+            m_params.damping_Nspm * r * std::copysign(1.0, s.force) * s.slope * h / m_params.ultimate_N * relative;
+      }
+      if (m_params.toe && damping < 0.0) {
+        damping = 0.0;
+        dampingSlope = 0.0;
+      }
+      g += s.force - m_params.initialForce_N + damping;
+      slope += h * s.slope + dampingSlope;
+    }
+    if (g == 0.0 || std::fabs(g) <= 1e-12 * impedance * (std::fabs(v) + 1e-6)) {
+      if (root) *root = p;
+      return v;
+    }
+    if (!(slope >= impedance) || !std::isfinite(g)) break;  // not the monotone g the steps assume
+    v -= g / slope;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 double ExtendedSoilLaw::dampingTangent(double u, double v) const {
@@ -121,8 +169,17 @@ double ExtendedSoilLaw::dampingTangent(double u, double v) const {
   return m_params.damping_Nspm * dampingFactor(staticAt(w).force);
 }
 
-void ExtendedSoilLaw::commit(double u, double v, double t) {
-  const double w = springDisplacement(u);
+void ExtendedSoilLaw::commit(double u, double v, double t) { commitAt(pointAt(u), v, t); }
+
+SoilForce ExtendedSoilLaw::accept(double u, double v, double t, const Point* known) {
+  // The point depends on the committed state only, which neither call below changes before using it.
+  const Point p = known && known->w == springDisplacement(u) ? *known : pointAt(u);
+  const SoilForce f = forceAt(p, v);
+  commitAt(p, v, t);
+  return f;
+}
+
+inline void ExtendedSoilLaw::commitAt(const Point& p, double v, double t) {
   const double dt = m_started ? t - m_tLast : 0.0;
   m_started = true;
   m_tLast = t;
@@ -132,17 +189,17 @@ void ExtendedSoilLaw::commit(double u, double v, double t) {
     else if (m_vPeak > kRestVelocity_mps && v < kPastPeak * m_vPeak)
       m_dropped = true;
   }
-  if (!inContact(w)) {
-    m_wLast = w;
+  if (!p.contact) {
+    m_wLast = p.w;
     return;
   }
   if (m_params.toe && m_params.gap_m > 0.0) m_touched = true;
-  const Static s = staticAt(w);
+  const Static& s = p.spring;
   m_offset = s.offset;
   m_yield = s.yield;
   m_virgin = s.virgin;
   m_fLast = s.force;
-  m_wLast = w;
+  m_wLast = p.w;
   if (m_params.soilMass_kg > 0.0 && dt > 0.0) {
     // Soil mass: m_s a_s = R - c_s v_s, the support damper taken implicitly.
     const double r = s.force + m_params.damping_Nspm * dampingFactor(s.force) * (v - m_vs);

@@ -56,18 +56,42 @@ class ExtendedSoilLaw final : public ResistanceLaw {
   }
   [[nodiscard]] std::string describe() const override;
   [[nodiscard]] const ExtendedSoilParams& params() const { return m_params; }
+  //! The static spring at one spring displacement w: the force, the state a commit there leaves, and dS/dw.
+  struct Static {
+    double force;   //!< absolute static force
+    double offset;  //!< w_0 after the step
+    double yield;   //!< Y+ after the step
+    bool yielding;  //!< on the plastic branch
+    bool virgin;    //!< still on first loading after the step
+    double slope;   //!< dS/dw on the branch the step is on
+  };
+  //! The law at one pile displacement u, given the committed history: the spring displacement, whether the
+  //! toe is in contact (toe gap) and, if so, the spring there.
+  struct Point {
+    double w = 0.0;
+    bool contact = false;
+    Static spring{};
+  };
+  //! The characteristics node equation impedance v + R(uBase + h v, v) = drive for v, by Newton steps on the
+  //! law's own slope from \p guess: R is piecewise linear in v (but for Smith damping), so a step from a
+  //! point on the root's piece lands on the root. Converged when |g| <= 1e-12 impedance (|v| + 1e-6), the
+  //! accuracy of solveNodeEquation's Residual stop (the slope of g is at least the impedance). NaN when 8
+  //! steps do not converge (Newton can cycle at a kink): the caller then brackets the root. \p root, if
+  //! given, receives the law's point at u = uBase + h v (for accept()).
+  [[nodiscard]] double implicitVelocity(double impedance, double drive, double uBase, double h, double guess,
+                                        Point* root = nullptr) const;
+  //! trial() and commit() at once, for the solver's end of step: the force at the accepted state. \p known
+  //! (optional): a point from implicitVelocity, used when it is at u's spring displacement, which saves
+  //! evaluating the spring again; else the law evaluates it. The result is trial()'s and the state commit()'s.
+  SoilForce accept(double u, double v, double t, const Point* known = nullptr);
   //! True once the damping has dropped to r d (damping_drop).
   [[nodiscard]] bool dampingDropped() const { return m_dropped; }
 
  private:
-  struct Static {
-    double force;   // absolute static force
-    double offset;  // w_0 after the step
-    double yield;   // Y+ after the step
-    bool yielding;  // on the plastic branch
-    bool virgin;    // still on first loading after the step
-  };
   [[nodiscard]] Static staticAt(double w) const;
+  [[nodiscard]] Point pointAt(double u) const;
+  [[nodiscard]] SoilForce forceAt(const Point& p, double v) const;
+  void commitAt(const Point& p, double v, double t);
   [[nodiscard]] double springDisplacement(double u) const { return u - m_params.gap_m - m_us; }
   [[nodiscard]] double dampingFactor(double staticForce) const;
   [[nodiscard]] bool inContact(double w) const;

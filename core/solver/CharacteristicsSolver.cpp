@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "soil/ElastoPlasticLaw.h"
+#include "soil/ExtendedSoilLaw.h"
 #include "solver/InputSampler.h"
 #include "solver/NodeEquation.h"
 
@@ -259,6 +261,10 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
   std::vector<std::unique_ptr<ResistanceLaw>> generic;  // and its other laws
   std::vector<ElastoPlasticLaw*> plain(static_cast<std::size_t>(n), nullptr);
   std::vector<ResistanceLaw*> laws(static_cast<std::size_t>(n), nullptr);
+  // The generic laws that are ExtendedSoilLaw (the doctor's effects): solved by their own Newton steps.
+  std::vector<ExtendedSoilLaw*> extended(static_cast<std::size_t>(n), nullptr);
+  // Where implicitVelocity found the step's root, the law's point there, for accept() (w NaN: none).
+  std::vector<ExtendedSoilLaw::Point> roots(static_cast<std::size_t>(n));
   std::vector<NodeRun> runs;  // the interior nodes 1..cells-1 in order
   standard.reserve(static_cast<std::size_t>(n));
   // Splices: two faces at one node, the soil on the upper one; the lower face's state and the joint's here.
@@ -308,6 +314,7 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       generic.push_back(law->clone());
       generic.back()->reset();
       laws[idx] = generic.back().get();
+      extended[idx] = dynamic_cast<ExtendedSoilLaw*>(laws[idx]);
     }
   }
 
@@ -370,6 +377,10 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       const SoilForce sf = law->accept(u(i), v(i), tj);
       rs(i) = sf.staticForce;
       rd(i) = sf.dampingForce;
+    } else if (ExtendedSoilLaw* ext = extended[idx]) {  // the same as the generic path, without virtual calls
+      const SoilForce sf = ext->accept(u(i), v(i), tj, &roots[idx]);
+      rs(i) = sf.staticForce;
+      rd(i) = sf.dampingForce;
     } else if (ResistanceLaw* gen = laws[idx]) {
       const SoilForce sf = gen->trial(u(i), v(i), tj);
       rs(i) = sf.staticForce;
@@ -395,8 +406,13 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
     const double uBase = u(i) + h * vOld(i);
     if (const ElastoPlasticLaw* law = plain[idx]) return law->implicitVelocity(coeff[idx], drive, uBase, h);
     if (const ResistanceLaw* gen = laws[idx]) {
+      if (const ExtendedSoilLaw* ext = extended[idx]) {
+        const double vv = ext->implicitVelocity(impedance, drive, uBase, h, vOld(i), &roots[idx]);
+        if (!std::isnan(vv)) return vv;
+        roots[idx].w = std::numeric_limits<double>::quiet_NaN();
+      }
       const auto g = [&](double vv) { return impedance * vv + gen->trial(uBase + h * vv, vv, tj).total() - drive; };
-      return solveNodeEquation(g, impedance, vOld(i));
+      return solveNodeEquation(g, impedance, vOld(i), NodeStop::Residual);
     }
     return drive / impedance;
   };
@@ -416,6 +432,11 @@ void CharacteristicsSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
       const SoilForce sf = law->accept(u(i), v(i), tj);
       rs(i) = sf.staticForce;
       rd(i) = sf.dampingForce;
+    } else if (extended[idx] != nullptr) {  // u as implicitVelocity took it, so that accept() reuses its point
+      const double uBase = u(i) + h * vOld(i);
+      v(i) = nodeVelocity(i, za + zb, drive, tj);
+      u(i) = uBase + h * v(i);
+      acceptSoil(i, tj);
     } else {
       v(i) = nodeVelocity(i, za + zb, drive, tj);
       u(i) += h * (vOld(i) + v(i));

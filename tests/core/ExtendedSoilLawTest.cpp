@@ -15,6 +15,7 @@
 #include "soil/ExtendedSoilLaw.h"
 #include "solver/FreePile.h"
 #include "solver/LumpedMassSolver.h"
+#include "solver/NodeEquation.h"
 
 namespace {
 
@@ -269,6 +270,57 @@ TEST(ExtendedSoilLaw, ToeDamperWithDampingDropFollowsD17WithRdAsNGrows) {
   const double fine = toeDamperDeviation(0.3, 240);
   EXPECT_LT(fine, 0.6 * coarse);
   EXPECT_LE(fine, 0.05);
+}
+
+// The characteristics solver's node solve for this law (issue #19): Newton steps on the law's slope find the
+// root the bracketing solve finds, to its accuracy, and accept() with the solve's point gives trial()'s force
+// and leaves commit()'s state. Each effect on a random walk of steps with the drive of a loaded node.
+TEST(ExtendedSoilLaw, NewtonNodeSolveFindsTheBracketedRootAndAcceptIsTrialThenCommit) {
+  std::vector<ExtendedSoilParams> cases;
+  for (int k = 0; k < 8; ++k) {
+    ExtendedSoilParams p = base(k == 2 || k == 7);
+    if (k == 1) p.unloadingFactor = 0.4;
+    if (k == 2) p.gap_m = 1e-3;
+    if (k == 3) p.hardening = 0.2;
+    if (k == 4) p.dampingRatioAfterPeak = 0.3;
+    if (k == 5) p.smith = true;
+    if (k == 6) {
+      p.soilMass_kg = 50.0;
+      p.supportDamping_Nspm = 2e5;
+    }
+    if (k == 7) p.initialForce_N = 0.3 * S0;
+    cases.push_back(p);
+  }
+  const double impedance = 2.0e6, h = 5e-6;
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> push(-2.0e6, 8.0e6);  // 2 (W_d - W_u), N
+  int solves = 0;
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    ExtendedSoilLaw law(cases[k]), twin(cases[k]);
+    double u = 0.0, v = 0.0, t = 0.0;
+    for (int step = 0; step < 400; ++step) {
+      t += 2.0 * h;
+      const double drive = push(rng);
+      const double uBase = u + h * v;
+      ExtendedSoilLaw::Point root;
+      const double newton = law.implicitVelocity(impedance, drive, uBase, h, v, &root);
+      const auto g = [&](double vv) { return impedance * vv + twin.trial(uBase + h * vv, vv, t).total() - drive; };
+      const double bracket = dm::solveNodeEquation(g, impedance, v);
+      if (std::isnan(newton)) continue;  // the solver brackets it then
+      ++solves;
+      ASSERT_NEAR(newton, bracket, 1e-10 * (std::fabs(bracket) + 1e-6)) << "case " << k << " step " << step;
+      v = newton;
+      u = uBase + h * v;
+      const dm::SoilForce expected = twin.trial(u, v, t);
+      twin.commit(u, v, t);
+      const dm::SoilForce got = law.accept(u, v, t, &root);
+      ASSERT_EQ(got.staticForce, expected.staticForce) << "case " << k << " step " << step;
+      ASSERT_EQ(got.dampingForce, expected.dampingForce) << "case " << k << " step " << step;
+    }
+    // The same state: the same force at a probe.
+    EXPECT_EQ(law.trial(u + 1e-4, 1.0, t).total(), twin.trial(u + 1e-4, 1.0, t).total()) << "case " << k;
+  }
+  EXPECT_GT(solves, 8 * 400 * 9 / 10);  // Newton converges on almost every step
 }
 
 }  // namespace
