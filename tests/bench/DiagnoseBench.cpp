@@ -1,4 +1,5 @@
-// Issue #6 target: diagnose one blow with N = 10 in <= 10 s on the 2-core machine.
+// Issue #6 target: diagnose one blow with N = 10 in <= 10 s on the 2-core machine. Issue #19: at least 3x faster
+// than at commit 34d4395, both binaries side by side on the same machine (each reads its own data/doctor/).
 // Run: dm_bench --benchmark_filter=Diagnose --benchmark_repetitions=3
 
 #include <benchmark/benchmark.h>
