@@ -202,6 +202,9 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
       // Each trial soil starts from its own residual state (RsaExtension: from the last state, with the blows
       // that state took plus one), so that the optimizer sees how the locked-in toe force grows with the toe.
       OptimizerParams op = request.optimizer;
+      // The soil's first element as in the match without RSA: with an embedment the top element may carry
+      // soil, and a parameterization without it would drop that soil from the start (A3.6 otherwise).
+      if (request.embedment_m) op.parameterization.firstSoilElement = model.firstSoilElement();
       op.restarts = 0;           // from the last solution
       op.computeRanges = false;  // the profiles are made for the model without locked-in forces
       const RsaExtension ext(model, stateModel, ModelEffects{}, state.meshForce_N,

@@ -61,6 +61,9 @@ Row study(const std::string& name, const nlohmann::json& model) {
   EXPECT_EQ(b5.truth.sequenceBlow, 5);
   MatchRequest req;  // the matcher's defaults: characteristics, N = 10
   req.rsa = true;
+  // The generated shaft starts at the gauges: without the embedment the top element carries no soil (A3.6)
+  // and the true soil, its top share moved down, fits the blow 3x worse than the truth itself.
+  req.embedment_m = b5.truth.pile.length();
   const MatchReport rep = matchBlow(condition(b5.record), req);
   EXPECT_TRUE(rep.rsa.has_value());
   Row r;
@@ -116,8 +119,9 @@ TEST(RsaStudy, Blow5OfASequenceWithAndWithoutRsa) {
   EXPECT_LT(std::fabs(err(friction.toeWith, friction.truthToe)),
             std::fabs(err(friction.toeWithout, friction.truthToe)));
   // The acceptance (toe and shaft within 10 %, residual toe force within 20 % with RSA) is NOT met on
-  // the friction pile yet (toe -51 %, residual toe -81 % at the time of writing): the matched soil locks in far
-  // less toe force than the generator's; it is printed above and not asserted here (README, RSA).
+  // the friction pile yet (toe -37 %, residual toe -70 % at the time of writing): the matcher's model fits this
+  // blow better with a soil other than the truth, which locks in less toe force; printed above, not asserted
+  // here (README, RSA).
 }
 
 }  // namespace
