@@ -24,6 +24,8 @@ void registerCheck(CLI::App& app);     // check RECORD... [--json OUT] [--limits
 void registerDiagnose(CLI::App& app);  // diagnose RECORD [--json OUT] [--elements N] [--units si|us]    // calc
                                        // <calculator> ... (field calculators, thesis Ch. IV and App. B)
 void registerSite(CLI::App& app);      // site create|import|export|list FILE.dmsite ... (the site database)
+//! site log|add-blows|match|chart|summary|export-csv|demo: driving logs, matching and charts (issue #19 §2).
+void registerSiteDrive(CLI::App& site);
 
 //! Thrown by commands for bad user input that is not a RecordError (exit code 2).
 struct InputError : std::runtime_error {

@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "site/SetupAnalysis.h"
+#include "site/SiteCapacityProfile.h"
 #include "units/Units.h"
 
 namespace dm::cli {
@@ -29,5 +31,14 @@ FigureSize parseFigureSize(const std::string& text, int dpi);
 void writeCorrelationFigure(const std::string& path, const Eigen::VectorXd& x_N, const Eigen::VectorXd& y_N,
                             const std::string& xName, const std::string& yName, units::System system, bool sigmaN,
                             const FigureSize& size);
+
+//! Capacity against depth of a pile's end-of-drive blows (SiteDepthView) written to \p path. Throws InputError
+//! when the figure cannot be written.
+void writeSiteDepthFigure(const std::string& path, const SiteCapacityProfile& profile, units::System system,
+                          const FigureSize& size);
+//! The set-up chart of pile \p pileName (SiteSetupView) written to \p path. Throws InputError when the figure
+//! cannot be written.
+void writeSiteSetupFigure(const std::string& path, const std::string& pileName, const SetupAnalysis& analysis,
+                          units::System system, const FigureSize& size);
 
 }  // namespace dm::cli

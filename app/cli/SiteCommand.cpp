@@ -164,6 +164,8 @@ void registerSite(CLI::App& app) {
   l->add_option("FILE", list->file, "the .dmsite file")->required();
   l->add_option("--json", list->json, "also write the listing as JSON to this file");
   l->callback([list]() { runSiteList(*list); });
+
+  registerSiteDrive(*site);
 }
 
 }  // namespace dm::cli

@@ -15,6 +15,7 @@
 #include "quality/QualityScreen.h"
 #include "record/RecordWriter.h"
 #include "site/SiteError.h"
+#include "site/SiteEventResult.h"
 #include "site/SqliteTransaction.h"
 
 namespace dm {
@@ -97,8 +98,21 @@ CREATE TABLE results (
 );
 )sql";
 
+// Version 2 (issue #19 section 2): the driving log of each pile, one row per depth increment.
+constexpr const char* kSiteSchemaV2 = R"sql(
+CREATE TABLE driving_log (
+  pile_id INTEGER NOT NULL REFERENCES piles (id) ON DELETE CASCADE,
+  row_index INTEGER NOT NULL CHECK (row_index >= 0),
+  from_depth_m REAL NOT NULL,
+  depth_m REAL NOT NULL CHECK (depth_m > from_depth_m),
+  blows_per_025m REAL NOT NULL CHECK (blows_per_025m >= 0),
+  stroke_m REAL CHECK (stroke_m > 0),
+  PRIMARY KEY (pile_id, row_index)
+);
+)sql";
+
 //! Version k + 1 is kSiteMigrations[k]; a new schema appends a step (never edits an old one).
-constexpr std::array<SiteMigration, 1> kSiteMigrations{{{1, kSiteSchemaV1}}};
+constexpr std::array<SiteMigration, 2> kSiteMigrations{{{1, kSiteSchemaV1}, {2, kSiteSchemaV2}}};
 static_assert(kSiteMigrations.back().toVersion == SiteDatabase::kVersion);
 
 json sitePileJson(const PileModel& pile) {
@@ -625,6 +639,75 @@ std::int64_t SiteDatabase::importProject(const Project& project, const SiteImpor
   }
   tx.commit();
   return eventId;
+}
+
+void SiteDatabase::setDrivingLog(std::int64_t pileId, const DrivingLog& log) {
+  SqliteTransaction tx(m_db);
+  SqliteStatement exists = m_db.prepare("SELECT 1 FROM piles WHERE id = ?1");
+  exists.bind(1, pileId);
+  if (!exists.step()) throw SiteError(path(), "no pile with id " + std::to_string(pileId));
+  m_db.prepare("DELETE FROM driving_log WHERE pile_id = ?1").bind(1, pileId).run();
+  for (std::size_t i = 0; i < log.rows().size(); ++i) {
+    const DrivingLogRow& r = log.rows()[i];
+    m_db.prepare(
+            "INSERT INTO driving_log (pile_id, row_index, from_depth_m, depth_m, blows_per_025m, stroke_m)"
+            " VALUES (?1, ?2, ?3, ?4, ?5, ?6)")
+        .bind(1, pileId)
+        .bind(2, static_cast<std::int64_t>(i))
+        .bind(3, r.fromDepth_m)
+        .bind(4, r.depth_m)
+        .bind(5, r.blowsPer025m)
+        .bind(6, r.stroke_m)
+        .run();
+  }
+  tx.commit();
+}
+
+DrivingLog SiteDatabase::drivingLog(std::int64_t pileId) const {
+  SqliteStatement s = m_db.prepare(
+      "SELECT from_depth_m, depth_m, blows_per_025m, stroke_m FROM driving_log WHERE pile_id = ?1 ORDER BY row_index");
+  s.bind(1, pileId);
+  std::vector<DrivingLogRow> rows;
+  while (s.step()) rows.push_back({s.real(0), s.real(1), s.real(2), s.optReal(3)});
+  try {
+    return DrivingLog(std::move(rows));
+  } catch (const std::invalid_argument& e) {
+    throw SiteError(path(), "pile id " + std::to_string(pileId) + ": " + e.what());
+  }
+}
+
+std::vector<SiteBlowResult> SiteDatabase::blowResults(std::int64_t eventId) const {
+  // The preferred solution of each blow, else its latest one with results: the one a report shows.
+  SqliteStatement s = m_db.prepare(
+      "SELECT b.id, b.blow_number, b.depth_m, s.id FROM blows b JOIN solutions s ON s.blow_id = b.id"
+      " JOIN results r ON r.solution_id = s.id WHERE b.event_id = ?1"
+      " ORDER BY b.blow_number, s.preferred DESC, s.id DESC");
+  s.bind(1, eventId);
+  std::vector<SiteBlowResult> out;
+  while (s.step()) {
+    if (!out.empty() && out.back().blowId == s.int64(0)) continue;
+    SiteBlowResult b;
+    b.blowId = s.int64(0);
+    b.number = static_cast<int>(s.int64(1));
+    b.depth_m = s.optReal(2);
+    b.solutionId = s.int64(3);
+    out.push_back(b);
+  }
+  for (SiteBlowResult& b : out) b.result = *result(b.solutionId);
+  return out;
+}
+
+std::vector<SiteEventResult> SiteDatabase::eventResults(std::int64_t pileId) const {
+  const SitePile p = pile(pileId);
+  std::vector<SiteEventResult> out;
+  for (const SiteEvent& e : events(pileId)) {
+    SiteEventResult r;
+    r.pileName = p.name;
+    r.event = e;
+    r.blow = representativeBlow(e.kind, blowResults(e.id));
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 std::int64_t SiteDatabase::findEvent(const std::string& pileName, SiteEventKind kind,

@@ -4,10 +4,10 @@
 //! the blows of each event with their raw records, and the solutions and results of each blow.
 //!
 //! Tables (schema version in PRAGMA user_version, SiteDatabase::kVersion): site (one row), piles, events
-//! (pile FK), blows (event FK), solutions (blow FK), results (solution FK). Deleting a pile deletes its
-//! events, blows, solutions and results (ON DELETE CASCADE; foreign keys are enforced). Every write runs in
-//! one transaction (all or nothing, also when the program is killed); the file is in WAL mode, so that a
-//! reader (the GUI) and a writer (the CLI) can share it.
+//! (pile FK), blows (event FK), solutions (blow FK), results (solution FK), driving_log (pile FK, since 2). Deleting a
+//! pile deletes its events, blows, solutions and results (ON DELETE CASCADE; foreign keys are enforced). Every write
+//! runs in one transaction (all or nothing, also when the program is killed); the file is in WAL mode, so that a reader
+//! (the GUI) and a writer (the CLI) can share it.
 //!
 //! Loaded on demand: listings read no record, no pile model and no solution JSON, and loadBlow() reads one
 //! blow's record when asked, so that memory does not grow with the site. Records are stored as the
@@ -20,10 +20,13 @@
 #include <string>
 #include <vector>
 
+#include "drive/DrivingLog.h"
 #include "project/Project.h"
 #include "site/SiteBlow.h"
+#include "site/SiteBlowResult.h"
 #include "site/SiteBlowSummary.h"
 #include "site/SiteEvent.h"
+#include "site/SiteEventResult.h"
 #include "site/SiteHeader.h"
 #include "site/SiteImportOptions.h"
 #include "site/SitePile.h"
@@ -35,8 +38,8 @@ namespace dm {
 
 class SiteDatabase {
  public:
-  //! Schema written by this build. 1: the first schema.
-  static constexpr int kVersion = 1;
+  //! Schema written by this build. 1: the first schema; 2: adds the driving_log table.
+  static constexpr int kVersion = 2;
   //! PRAGMA application_id of a site file ("DMST"): tells a site from any other SQLite database.
   static constexpr std::int32_t kApplicationId = 0x444D5354;
 
@@ -106,6 +109,17 @@ class SiteDatabase {
   //! dm::SiteError when there is none or several match.
   [[nodiscard]] std::int64_t findEvent(const std::string& pileName, SiteEventKind kind,
                                        const std::string& dateTime = "") const;
+
+  //! Replaces the driving log of pile \p pileId (an empty log removes it), in one transaction. Throws
+  //! dm::SiteError for a missing pile.
+  void setDrivingLog(std::int64_t pileId, const DrivingLog& log);
+  //! The driving log of a pile; empty when none was stored.
+  [[nodiscard]] DrivingLog drivingLog(std::int64_t pileId) const;
+  //! The blows of an event that have a result, by number, each with the result of its preferred solution
+  //! (else of its latest solution with results).
+  [[nodiscard]] std::vector<SiteBlowResult> blowResults(std::int64_t eventId) const;
+  //! The events of a pile by date, each with its representative blow (representativeBlow()).
+  [[nodiscard]] std::vector<SiteEventResult> eventResults(std::int64_t pileId) const;
 
   ~SiteDatabase() = default;
   SiteDatabase(SiteDatabase&&) noexcept = default;

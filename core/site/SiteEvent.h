@@ -20,6 +20,10 @@ struct SiteEvent {
 
   //! \p text is one of the ISO-8601 forms of dateTime with a real calendar date and time.
   [[nodiscard]] static bool validDateTime(const std::string& text);
+  //! Days from 1970-01-01T00:00 to \p text (one of the forms of dateTime), with the time as a fraction of
+  //! a day, so that the difference of two is the time between them in days. Throws std::invalid_argument
+  //! for a text that is not a valid dateTime.
+  [[nodiscard]] static double days(const std::string& text);
 };
 
 }  // namespace dm

@@ -273,7 +273,10 @@ TEST_F(SiteDatabaseTest, AFileFromANewerVersionIsRefused) {
     ADD_FAILURE() << "no error";
   } catch (const dm::SiteError& e) {
     EXPECT_EQ(e.file(), m_path);
-    EXPECT_NE(std::string(e.what()).find("newer DeltaMatch (site version 2"), std::string::npos) << e.what();
+    EXPECT_NE(
+        std::string(e.what()).find("newer DeltaMatch (site version " + std::to_string(dm::SiteDatabase::kVersion + 1)),
+        std::string::npos)
+        << e.what();
   }
 }
 

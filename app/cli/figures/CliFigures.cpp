@@ -12,6 +12,8 @@
 #include "widgets/CorrelationView.h"
 #include "widgets/FigureExporter.h"
 #include "widgets/RuntimeDirectory.h"
+#include "widgets/SiteDepthView.h"
+#include "widgets/SiteSetupView.h"
 
 namespace dm::cli {
 
@@ -57,6 +59,28 @@ void writeCorrelationFigure(const std::string& path, const Eigen::VectorXd& x_N,
                sigmaN ? LinearRegression::Denominator::N : LinearRegression::Denominator::NMinus2);
   view.setTitle(QStringLiteral("%1 against %2\n%3")
                     .arg(QString::fromStdString(yName), QString::fromStdString(xName), view.statisticsText()));
+  exportOrThrow(&view, path, size);
+}
+
+void writeSiteDepthFigure(const std::string& path, const SiteCapacityProfile& profile, units::System system,
+                          const FigureSize& size) {
+  if (!FigureExporter::formatFor(QString::fromStdString(path)))
+    throw InputError("cannot write " + path + ": the figure format follows the suffix: .png, .svg or .pdf");
+  ensureApplication();
+  SiteDepthView view;
+  view.setUnitSystem(system);
+  view.setProfile(profile);
+  exportOrThrow(&view, path, size);
+}
+
+void writeSiteSetupFigure(const std::string& path, const std::string& pileName, const SetupAnalysis& analysis,
+                          units::System system, const FigureSize& size) {
+  if (!FigureExporter::formatFor(QString::fromStdString(path)))
+    throw InputError("cannot write " + path + ": the figure format follows the suffix: .png, .svg or .pdf");
+  ensureApplication();
+  SiteSetupView view;
+  view.setUnitSystem(system);
+  view.setAnalysis(pileName, analysis);
   exportOrThrow(&view, path, size);
 }
 

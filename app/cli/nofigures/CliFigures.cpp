@@ -12,4 +12,13 @@ void writeCorrelationFigure(const std::string& path, const Eigen::VectorXd&, con
   throw InputError("cannot write " + path + ": this deltamatch-cli was built without figures (DM_BUILD_GUI=OFF)");
 }
 
+void writeSiteDepthFigure(const std::string& path, const SiteCapacityProfile&, units::System, const FigureSize&) {
+  throw InputError("cannot write " + path + ": this deltamatch-cli was built without figures (DM_BUILD_GUI=OFF)");
+}
+
+void writeSiteSetupFigure(const std::string& path, const std::string&, const SetupAnalysis&, units::System,
+                          const FigureSize&) {
+  throw InputError("cannot write " + path + ": this deltamatch-cli was built without figures (DM_BUILD_GUI=OFF)");
+}
+
 }  // namespace dm::cli
