@@ -220,13 +220,13 @@ void runSiteSummary(const SiteDriveOptions& opt) {
                 v.governing ? toString(v.governing->event.kind).c_str() : "-",
                 v.governing ? v.governing->event.dateTime.c_str() : "-", cap.data(), req.data(), ratio.data(),
                 verdict.c_str());
-    auto opt = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
+    auto orNull = [](const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(nullptr); };
     rows.push_back({{"pile", v.pileName},
                     {"event", v.governing ? nlohmann::json(toString(v.governing->event.kind)) : nlohmann::json()},
                     {"date", v.governing ? nlohmann::json(v.governing->event.dateTime) : nlohmann::json()},
-                    {"capacity_N", opt(c)},
-                    {"required_capacity_N", opt(v.requiredCapacity_N)},
-                    {"ratio", opt(r)},
+                    {"capacity_N", orNull(c)},
+                    {"required_capacity_N", orNull(v.requiredCapacity_N)},
+                    {"ratio", orNull(r)},
                     {"passes", v.passes() ? nlohmann::json(*v.passes()) : nlohmann::json()}});
   }
   std::printf("%d pass, %d fail, %zu piles\n", summary.passing(), summary.failing(), summary.verdicts().size());
