@@ -36,11 +36,12 @@ TEST_F(CliSiteDemo, BundledSiteIsWhatTheGeneratorMakes) {
   const dm::SiteDatabase made = dm::SiteDatabase::open((m_dir / "demo.dmsite").string());
   const dm::SiteDatabase kept = dm::SiteDatabase::open((bundled / "demo.dmsite").string());
   const auto piles = made.listPiles();
-  ASSERT_EQ(piles.size(), kept.listPiles().size());
+  const auto keptPiles = kept.listPiles();
+  ASSERT_EQ(piles.size(), keptPiles.size());
   int blows = 0;
   for (std::size_t i = 0; i < piles.size(); ++i) {
     const auto& a = piles[i];
-    const auto& b = kept.listPiles()[i];
+    const auto& b = keptPiles[i];
     ASSERT_EQ(a.name, b.name);
     EXPECT_EQ(a.blowCount, b.blowCount);
     const auto ea = made.events(a.id), eb = kept.events(b.id);
@@ -60,8 +61,9 @@ TEST_F(CliSiteDemo, BundledSiteIsWhatTheGeneratorMakes) {
   EXPECT_EQ(blows, 12 * 6);
 }
 
-// The matched site against its truth: every R_o within 25 % of the generated one, and the matched setup
-// factor of each pile within 0.3 of the true one (the matcher sees only the records).
+// The matched site against its truth: every R_o within 20 % of the generated one, and the matched setup
+// factor of each pile within 0.2 of the true one (the matcher sees only the records). Bounds set above what
+// the committed site shows (worst R_o error 14.5 %, worst setup factor error 0.16, pile P11).
 TEST_F(CliSiteDemo, MatchedCapacitiesFollowTheTruth) {
   const fs::path bundled = dm::test::sourcePath("data/site");
   const json truth = json::parse(dm::test::slurp(bundled / "truth.json"));
@@ -79,7 +81,7 @@ TEST_F(CliSiteDemo, MatchedCapacitiesFollowTheTruth) {
         const double t = blowsTruth[k].at("capacity_N").get<double>();
         const double err = (matched[k].result.capacity_N - t) / t;
         worst = std::max(worst, std::abs(err));
-        EXPECT_LT(std::abs(err), 0.25) << p.at("pile") << " " << (e == 0 ? "eod" : "restrike") << " blow "
+        EXPECT_LT(std::abs(err), 0.20) << p.at("pile") << " " << (e == 0 ? "eod" : "restrike") << " blow "
                                        << matched[k].number;
         EXPECT_NEAR(*matched[k].depth_m, blowsTruth[k].at("depth_m").get<double>(), 1e-9);
       }
@@ -89,7 +91,7 @@ TEST_F(CliSiteDemo, MatchedCapacitiesFollowTheTruth) {
     const double trueFactor =
         p.at("restrike").at("blows").front().at("capacity_N").get<double>() / eodLast.at("capacity_N").get<double>();
     ASSERT_TRUE(setup.setupFactor());
-    EXPECT_NEAR(*setup.setupFactor(), trueFactor, 0.3) << p.at("pile");
+    EXPECT_NEAR(*setup.setupFactor(), trueFactor, 0.2) << p.at("pile");
   }
   std::printf("demo site: worst R_o error %.1f %%\n", 100.0 * worst);
 }

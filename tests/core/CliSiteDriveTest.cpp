@@ -74,8 +74,8 @@ TEST_F(CliSiteDrive, SiteMatchStoresWhatMatchFinds) {
   const dm::CsvTable b = dm::CsvTable::readFile(us.string());
   EXPECT_EQ(a.columns(), dm::SiteResultsCsv::columns(dm::units::System::SI));
   EXPECT_EQ(b.columns(), dm::SiteResultsCsv::columns(dm::units::System::US));
-  for (const std::string& c : {"pile", "event", "date", "blow", "depth_m", "capacity_kN", "shaft_kN", "toe_kN",
-                               "J_s_s/m", "J_t_s/m", "Q_s_mm", "Q_t_mm", "MQ", "data_quality"})
+  for (const char* c : {"pile", "event", "date", "blow", "depth_m", "capacity_kN", "shaft_kN", "toe_kN", "J_s_s/m",
+                        "J_t_s/m", "Q_s_mm", "Q_t_mm", "MQ", "data_quality"})
     EXPECT_TRUE(a.columnIndex(c)) << c;
   ASSERT_EQ(a.rowCount(), 1);
   ASSERT_EQ(b.rowCount(), 1);
@@ -95,9 +95,10 @@ TEST_F(CliSiteDrive, SiteMatchStoresWhatMatchFinds) {
   for (int c = 3; c <= 12; ++c) {
     const std::optional<double> x = a.number(0, c), y = b.number(0, c);
     ASSERT_EQ(x.has_value(), y.has_value()) << a.columns()[static_cast<std::size_t>(c)];
-    if (x)
+    if (x) {
       EXPECT_NEAR(*y, *x * factors[static_cast<std::size_t>(c - 3)], 1e-10 * std::abs(*y) + 1e-12)
           << b.columns()[static_cast<std::size_t>(c)];
+    }
   }
   EXPECT_EQ(a.cell(0, 13), b.cell(0, 13));
 
