@@ -3,6 +3,7 @@
 // CSV, against hand numbers.
 
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -13,6 +14,7 @@
 #include "site/SetupAnalysis.h"
 #include "site/SiteCapacityProfile.h"
 #include "site/SiteDatabase.h"
+#include "site/SiteError.h"
 #include "site/SiteResultsCsv.h"
 #include "site/SiteSummary.h"
 
