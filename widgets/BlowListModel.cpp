@@ -1,5 +1,6 @@
 #include "widgets/BlowListModel.h"
 
+#include <algorithm>
 #include <exception>
 #include <utility>
 
@@ -52,19 +53,32 @@ BlowSummary BlowSummary::of(const ProjectBlow& blow, int index) {
   return s;
 }
 
+BlowSummary BlowSummary::of(const SiteBlowSummary& blow) {
+  BlowSummary s;
+  s.id = QString::number(blow.number);
+  s.capacity_N = blow.capacity_N;
+  s.quality = blow.matchQuality;
+  s.solutions = blow.hasResult ? 1 : 0;  // at least; the listing counts no solutions
+  s.dataQuality = blow.dataQuality;
+  if (blow.dataQuality) s.dataQualityText = QString::fromStdString(toString(*blow.dataQuality));
+  s.depth_m = blow.depth_m;
+  return s;
+}
+
 BlowListModel::BlowListModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void BlowListModel::setBlows(std::vector<BlowSummary> blows) {
   beginResetModel();
   m_blows = std::move(blows);
+  m_hasDepths = std::any_of(m_blows.begin(), m_blows.end(), [](const BlowSummary& b) { return b.depth_m.has_value(); });
   endResetModel();
 }
 
 void BlowListModel::setUnitSystem(units::System system) {
   if (system == m_system) return;
   m_system = system;
-  Q_EMIT headerDataChanged(Qt::Horizontal, Capacity, MaxDamping);
-  if (!m_blows.empty()) Q_EMIT dataChanged(index(0, Capacity), index(rowCount() - 1, MaxDamping));
+  Q_EMIT headerDataChanged(Qt::Horizontal, Capacity, Depth);
+  if (!m_blows.empty()) Q_EMIT dataChanged(index(0, Capacity), index(rowCount() - 1, Depth));
 }
 
 int BlowListModel::rowCount(const QModelIndex& parent) const {
@@ -101,6 +115,10 @@ QVariant BlowListModel::data(const QModelIndex& index, int role) const {
       v = b.quality;
       digits = 4;
       break;
+    case Depth:
+      if (b.depth_m) v = *b.depth_m / (m_system == units::System::US ? units::ft : 1.0);
+      digits = 2;
+      break;
     default:
       break;
   }
@@ -122,6 +140,8 @@ QVariant BlowListModel::headerData(int section, Qt::Orientation orientation, int
       return QStringLiteral("max D (%1)").arg(forceName(m_system));
     case Quality:
       return QStringLiteral("MQ");
+    case Depth:
+      return m_system == units::System::US ? QStringLiteral("depth (ft)") : QStringLiteral("depth (m)");
     default:
       return {};
   }

@@ -1,7 +1,7 @@
 #pragma once
 //! \file BlowListModel.h
 //! The blows of a project as a table: blow id, capacity R_o, max D and MQ of each blow's preferred
-//! solution, in SI or US customary units.
+//! solution, in SI or US customary units; the blows of a site's event also have their depth.
 
 #include <optional>
 #include <vector>
@@ -11,6 +11,7 @@
 
 #include "project/Project.h"
 #include "quality/QualityStatus.h"
+#include "site/SiteBlowSummary.h"
 #include "units/Units.h"
 
 namespace dm {
@@ -26,10 +27,14 @@ struct BlowSummary {
   int solutions = 0;                   //!< number of solutions of the blow
   //! Data-quality status of the blow (QualityScreen with its conditioning); none when it was not screened.
   std::optional<QualityStatus> dataQuality;
-  QString dataQualityText;  //!< "fail (clipping A1, A2)"
+  QString dataQualityText;        //!< "fail (clipping A1, A2)"
+  std::optional<double> depth_m;  //!< penetration depth of a site's blow (a project's blows have none)
 
   //! The summary of \p blow; \p index (0-based) names blows without an id.
   static BlowSummary of(const ProjectBlow& blow, int index);
+  //! The summary of a site's blow as listed (no record read: R_o and MQ of its stored result, its stored
+  //! data quality, no max D).
+  static BlowSummary of(const SiteBlowSummary& blow);
 };
 
 //! Read-only table model; Qt::DisplayRole gives formatted text, Qt::UserRole the value in display
@@ -40,7 +45,7 @@ class BlowListModel : public QAbstractTableModel {
 
  public:
   //! Columns.
-  enum Column { Id, Capacity, MaxDamping, Quality, ColumnCount };
+  enum Column { Id, Capacity, MaxDamping, Quality, Depth, ColumnCount };
 
   //! An empty model.
   explicit BlowListModel(QObject* parent = nullptr);
@@ -49,6 +54,8 @@ class BlowListModel : public QAbstractTableModel {
   void setBlows(std::vector<BlowSummary> blows);
   //! The rows.
   [[nodiscard]] const std::vector<BlowSummary>& blows() const { return m_blows; }
+  //! Some row has a depth (the navigator shows the Depth column).
+  [[nodiscard]] bool hasDepths() const { return m_hasDepths; }
   //! Unit system of the force columns.
   void setUnitSystem(units::System system);
   [[nodiscard]] units::System unitSystem() const { return m_system; }
@@ -64,6 +71,7 @@ class BlowListModel : public QAbstractTableModel {
 
  private:
   std::vector<BlowSummary> m_blows;
+  bool m_hasDepths = false;
   units::System m_system = units::System::SI;
 };
 

@@ -27,6 +27,7 @@ BlowNavigator::BlowNavigator(QWidget* parent) : QWidget(parent) {
   m_table->horizontalHeader()->setStretchLastSection(true);
   m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_table->setAlternatingRowColors(true);
+  m_table->setColumnHidden(BlowListModel::Depth, true);
   connect(m_table->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& now, const QModelIndex&) {
             if (!now.isValid() || now.row() == m_current) return;
@@ -71,6 +72,7 @@ BlowNavigator::BlowNavigator(QWidget* parent) : QWidget(parent) {
 void BlowNavigator::setBlows(std::vector<BlowSummary> blows) {
   const int keep = m_current;
   m_model->setBlows(std::move(blows));
+  m_table->setColumnHidden(BlowListModel::Depth, !m_model->hasDepths());  // a project's blows have no depth
   m_current = -1;
   setCurrent(keep < m_model->rowCount() ? keep : -1);
 }

@@ -13,6 +13,7 @@
 #include <QStatusBar>
 
 #include "ProjectDocument.h"
+#include "SiteSession.h"
 #include "match/WarmStart.h"
 #include "widgets/BlowListModel.h"
 #include "widgets/BlowNavigator.h"
@@ -57,21 +58,26 @@ BlowController::BlowController(ProjectDocument* document, QMainWindow* window, M
   menu->addAction(m_chartDock->toggleViewAction());
 
   connect(m_navigator, &BlowNavigator::blowSelected, this, [this](int index) {
-    if (!goTo(index)) m_navigator->setCurrent(m_document->currentBlow());
+    if (!goTo(index)) m_navigator->setCurrent(shownRow());
   });
   connect(m_navigator, &BlowNavigator::matchAllRequested, this, &BlowController::matchAll);
   connect(m_navigator, &BlowNavigator::cancelRequested, this, &BlowController::cancelMatchAll);
   connect(document, &ProjectDocument::projectReset, this, [this] {
     // "21 of 21 blows matched" belonged to the previous project.
     if (!m_running) m_navigator->setBatchProgress(false, 0, 0, 0.0);
-    refresh();
+    if (!m_document->site()) refresh();  // a site's blows are listed once per event (siteBlowsChanged)
   });
-  connect(document, &ProjectDocument::resultsFilledIn, this, &BlowController::refresh);
-  connect(document, &ProjectDocument::blowsChanged, this, &BlowController::refresh);
-  connect(document, &ProjectDocument::solutionsChanged, this, &BlowController::refresh);
-  connect(document, &ProjectDocument::currentBlowChanged, this, [this](int index) {
-    m_navigator->setCurrent(index);
-    m_chart->setCurrent(index);
+  // A site lists what its file stores: edits of the one blow loaded change its rows only once stored.
+  connect(document, &ProjectDocument::siteBlowsChanged, this, &BlowController::refresh);
+  const auto projectOnly = [this] {
+    if (!m_document->site()) refresh();
+  };
+  connect(document, &ProjectDocument::resultsFilledIn, this, projectOnly);
+  connect(document, &ProjectDocument::blowsChanged, this, projectOnly);
+  connect(document, &ProjectDocument::solutionsChanged, this, projectOnly);
+  connect(document, &ProjectDocument::currentBlowChanged, this, [this] {
+    m_navigator->setCurrent(shownRow());
+    m_chart->setCurrent(shownRow());
     updateNavigation();
   });
 
@@ -121,18 +127,44 @@ void BlowController::setUnitSystem(units::System system) {
 
 void BlowController::refresh() {
   std::vector<BlowSummary> blows;
-  const auto& all = m_document->project().blows;
-  for (std::size_t k = 0; k < all.size(); ++k) blows.push_back(BlowSummary::of(all[k], static_cast<int>(k)));
+  if (const SiteSession* site = m_document->site()) {
+    blows.reserve(site->blows().size());
+    for (const SiteBlowSummary& b : site->blows()) blows.push_back(BlowSummary::of(b));
+  } else {
+    const auto& all = m_document->project().blows;
+    for (std::size_t k = 0; k < all.size(); ++k) blows.push_back(BlowSummary::of(all[k], static_cast<int>(k)));
+  }
   m_navigator->setBlows(blows);
-  m_navigator->setCurrent(m_document->currentBlow());
+  m_navigator->setCurrent(shownRow());
   m_chart->setBlows(std::move(blows));
-  m_chart->setCurrent(m_document->currentBlow());
+  m_chart->setCurrent(shownRow());
   updateNavigation();
+}
+
+int BlowController::shownRow() const {
+  const SiteSession* site = m_document->site();
+  return site ? site->row() : m_document->currentBlow();
+}
+
+int BlowController::rowCount() const {
+  const SiteSession* site = m_document->site();
+  return static_cast<int>(site ? site->blows().size() : m_document->project().blows.size());
 }
 
 bool BlowController::goTo(int index) {
   if (m_running || m_runner->isRunning()) return false;
   QString error;
+  if (m_document->site()) {
+    if (index == shownRow()) return true;
+    if (index < 0 || index >= rowCount() || (m_mayLeave && !m_mayLeave())) return false;
+    if (!m_document->showSiteBlow(index, &error)) {
+      showMessage(QStringLiteral("Cannot show blow %1: %2")
+                      .arg(m_document->site()->blows()[static_cast<std::size_t>(index)].number)
+                      .arg(error));
+      return false;
+    }
+    return true;
+  }
   if (!m_document->setCurrentBlow(index, &error)) {
     showMessage(QStringLiteral("Cannot show blow %1: %2").arg(index + 1).arg(error));
     return false;
@@ -140,13 +172,17 @@ bool BlowController::goTo(int index) {
   return true;
 }
 
-bool BlowController::nextBlow() { return goTo(m_document->currentBlow() + 1); }
-bool BlowController::previousBlow() { return m_document->currentBlow() > 0 && goTo(m_document->currentBlow() - 1); }
+bool BlowController::nextBlow() { return goTo(shownRow() + 1); }
+bool BlowController::previousBlow() { return shownRow() > 0 && goTo(shownRow() - 1); }
 
 void BlowController::setSkipFailingBlows(bool skip) { m_skipFailing->setChecked(skip); }
 bool BlowController::skipFailingBlows() const { return m_skipFailing->isChecked(); }
 
 bool BlowController::matchAll() {
+  if (m_document->site()) {  // the batch walks the project's blows; a site's event is matched blow by blow
+    showMessage(QStringLiteral("Match all works on a project: export the event (deltamatch-cli site export)."));
+    return false;
+  }
   if (m_running || m_runner->isRunning() || m_document->project().blows.empty()) return false;
   m_running = true;
   m_requests.clear();
@@ -232,12 +268,12 @@ void BlowController::finishBatch(bool cancelled) {
 
 void BlowController::updateNavigation() {
   const bool busy = m_running || m_runner->isRunning();
-  const int n = static_cast<int>(m_document->project().blows.size());
-  const int cur = m_document->currentBlow();
+  const int n = rowCount();
+  const int cur = shownRow();
   m_navigator->setNavigationEnabled(!busy);
   m_previous->setEnabled(!busy && cur > 0);
   m_next->setEnabled(!busy && cur + 1 < n);
-  m_matchAll->setEnabled(!busy && n > 0);
+  m_matchAll->setEnabled(!busy && n > 0 && !m_document->site());
   m_cancelAll->setEnabled(m_running);
 }
 

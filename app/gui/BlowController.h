@@ -2,7 +2,8 @@
 //! \file BlowController.h
 //! Blow by blow (issue §9): the navigator and capacity-by-blow docks, previous/next blow (PgUp/PgDown,
 //! Alt+Left/Right), and "Match all": every blow in order on the worker, each warm-started from the
-//! previous blow's solution when the pile is the same, with progress and cancel.
+//! previous blow's solution when the pile is the same, with progress and cancel. With a site open the
+//! navigator lists the blows of the site's event (ProjectDocument::site()) and moving to one loads it.
 
 #include <functional>
 #include <vector>
@@ -31,6 +32,8 @@ class BlowController : public QObject {
  public:
   //! Starts a match of the blow shown with a request; false when it cannot start.
   using StartMatch = std::function<bool(const MatchRequest&)>;
+  //! Asked before another blow of a site replaces the one shown (its edits not in the site); false: stay.
+  using MayLeaveBlow = std::function<bool()>;
 
   //! Adds the docks and the Blows menu to \p window; matches run on \p runner, started by \p startMatch.
   BlowController(ProjectDocument* document, QMainWindow* window, MatchRunner* runner, StartMatch startMatch);
@@ -64,6 +67,8 @@ class BlowController : public QObject {
   void setUnitSystem(units::System system);
   //! Enables navigation and Match all for the state of the batch and the runner.
   void updateNavigation();
+  //! Set by the window (ProjectController::maybeSave).
+  void setMayLeaveBlow(MayLeaveBlow check) { m_mayLeave = std::move(check); }
 
  Q_SIGNALS:
   //! Batch progress: \p done blows of \p total, overall fraction in [0, 1].
@@ -73,6 +78,9 @@ class BlowController : public QObject {
 
  private:
   void refresh();
+  //! The blow shown: its row in the navigator (the site's event, or the project).
+  [[nodiscard]] int shownRow() const;
+  [[nodiscard]] int rowCount() const;
   void startBlow(int index);
   void finishBatch(bool cancelled);
   bool goTo(int index);
@@ -82,6 +90,7 @@ class BlowController : public QObject {
   QMainWindow* m_window;
   MatchRunner* m_runner;
   StartMatch m_startMatch;
+  MayLeaveBlow m_mayLeave;
   BlowNavigator* m_navigator = nullptr;
   CapacityByBlowView* m_chart = nullptr;
   QDockWidget* m_navigatorDock = nullptr;

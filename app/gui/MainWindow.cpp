@@ -31,6 +31,7 @@
 #include "ProjectDocument.h"
 #include "ProjectReportController.h"
 #include "QualityController.h"
+#include "SiteController.h"
 #include "SolutionsController.h"
 #include "TraceController.h"
 #include "delta/DeltaCurves.h"
@@ -173,6 +174,7 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   // Analysis and Tools follow View; the project and report actions go into File above Quit. Each
   // controller sees the document and its own widgets; what one tells another is wired here.
   m_projects = new ProjectController(m_document, this, file, before);
+  m_sites = new SiteController(m_document, this, file, before, view);
   m_analysis = new AnalysisController(m_document, this, m_tabs, file, before);
   m_solutions = new SolutionsController(m_document, this);
   m_blows = new BlowController(m_document, this, m_analysis->runner(),
@@ -181,6 +183,11 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   m_traces = new TraceController(m_document, this, m_trace, view);
   m_quality = new QualityController(m_document, this, m_trace, view);
   connect(m_projects, &ProjectController::fileUsed, m_recent, &RecentFiles::add);
+  connect(m_sites, &SiteController::fileUsed, m_recent, &RecentFiles::add);
+  // A site's blows are listed in the navigator: it is brought to the front; leaving a blow asks about its edits.
+  connect(m_document, &ProjectDocument::siteSessionChanged, this, [this] { m_blows->navigatorDock()->raise(); });
+  m_blows->setMayLeaveBlow([this] { return m_projects->maybeSave(); });
+  m_sites->setMayLeaveBlow([this] { return m_projects->maybeSave(); });
   connect(m_solutions, &SolutionsController::solutionShown, m_inspection, &InspectionController::showSolution);
   connect(m_solutions, &SolutionsController::solutionShown, m_analysis, &AnalysisController::showSolution);
   connect(m_solutions, &SolutionsController::compareRequested, m_inspection, &InspectionController::setCompared);
@@ -255,6 +262,7 @@ units::System MainWindow::unitSystem() const { return m_document->unitSystem(); 
 
 bool MainWindow::openFile(const QString& path, QString* error) {
   if (path.endsWith(QStringLiteral(".dmproj"), Qt::CaseInsensitive)) return m_projects->openProject(path, error, false);
+  if (path.endsWith(QStringLiteral(".dmsite"), Qt::CaseInsensitive)) return m_sites->openSite(path, error);
   return m_projects->openRecord(path, error);
 }
 
@@ -308,6 +316,10 @@ void MainWindow::openRecord(const QString& path) {
     if (!m_projects->openProject(path, &error, true)) showError(QStringLiteral("Cannot open project"), error);
     return;
   }
+  if (path.endsWith(QStringLiteral(".dmsite"), Qt::CaseInsensitive)) {
+    if (!m_sites->openSite(path, &error)) showError(QStringLiteral("Cannot open site"), error);
+    return;
+  }
   if (!m_projects->openRecord(path, &error)) showError(QStringLiteral("Cannot open record"), error);
 }
 
@@ -315,9 +327,9 @@ void MainWindow::openWithDialog() {
   const QString recordPath = m_document->recordPath();
   const QString dir = recordPath.isEmpty() ? QString() : QFileInfo(recordPath).absolutePath();
   const QString path = QFileDialog::getOpenFileName(
-      this, QStringLiteral("Open record or project"), dir,
-      QStringLiteral(
-          "Records and projects (*.csv *.dmproj);;deltamatch records (*.csv);;projects (*.dmproj);;All files (*)"));
+      this, QStringLiteral("Open record, project or site"), dir,
+      QStringLiteral("Records, projects and sites (*.csv *.dmproj *.dmsite);;deltamatch records (*.csv);;"
+                     "projects (*.dmproj);;sites (*.dmsite);;All files (*)"));
   if (!path.isEmpty()) openRecord(path);
 }
 

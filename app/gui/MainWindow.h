@@ -27,6 +27,7 @@ class ProjectController;
 class ProjectDocument;
 class QualityController;
 class RecentFiles;
+class SiteController;
 class SolutionsController;
 class TraceController;
 class DeltaView;
@@ -45,10 +46,11 @@ class MainWindow : public QMainWindow {
 
   ~MainWindow() override;
 
-  //! Opens a record, or a project (.dmproj) through the ProjectController, after offering to save unsaved
-  //! edits (Cancel opens nothing); a failure is reported in a message box.
+  //! Opens a record, a project (.dmproj) through the ProjectController or a site (.dmsite) through the
+  //! SiteController, after offering to save unsaved edits (Cancel opens nothing); a failure is reported in
+  //! a message box naming the file.
   void openRecord(const QString& path);
-  //! Opens a record or a project without dialogs (scripted runs, tests). Returns false and fills \p error.
+  //! Opens a record, a project or a site without dialogs (scripted runs, tests). False with \p error.
   bool openFile(const QString& path, QString* error);
 
   //! The document: the project, the blow shown and the undo history.
@@ -62,6 +64,8 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] const BlowSignals& blow() const;
   //! Projects: open, save, autosave and recovery (File menu).
   [[nodiscard]] ProjectController* projects() const { return m_projects; }
+  //! Sites: File \u2192 Open site and the Site dock.
+  [[nodiscard]] SiteController* sites() const { return m_sites; }
 
   //! The force / Z v view.
   [[nodiscard]] TraceView* traceView() const { return m_trace; }
@@ -122,6 +126,7 @@ class MainWindow : public QMainWindow {
   DeltaView* m_delta = nullptr;
   AnalysisController* m_analysis = nullptr;
   ProjectController* m_projects = nullptr;
+  SiteController* m_sites = nullptr;
   SolutionsController* m_solutions = nullptr;
   BlowController* m_blows = nullptr;
   InspectionController* m_inspection = nullptr;

@@ -17,6 +17,7 @@
 
 #include "ErrorText.h"
 #include "ProjectDocument.h"
+#include "SiteSession.h"
 #include "project/ProjectAutosave.h"
 #include "project/ProjectFile.h"
 #include "record/Conditioning.h"
@@ -68,6 +69,7 @@ ProjectController::ProjectController(ProjectDocument* document, QMainWindow* win
   connect(m_document, &ProjectDocument::modifiedChanged, this, &ProjectController::updateTitle);
   connect(m_document, &ProjectDocument::pathChanged, this, &ProjectController::updateTitle);
   connect(m_document, &ProjectDocument::projectReset, this, &ProjectController::updateTitle);
+  connect(m_document, &ProjectDocument::siteBlowsChanged, this, &ProjectController::updateTitle);
   connect(m_document, &ProjectDocument::loadTestFailed, this,
           [this](const QString& error) { showMessage(QStringLiteral("Load test not loaded: %1").arg(error)); });
 }
@@ -132,6 +134,17 @@ void ProjectController::startFromShownRecord() {
 bool ProjectController::showBlow(int index, QString* error) { return m_document->setCurrentBlow(index, error); }
 
 void ProjectController::updateTitle() {
+  if (const SiteSession* site = m_document->site()) {  // the site file, the pile, the event and the blow
+    const QString mark = m_document->modified() ? QStringLiteral("*") : QString();
+    const int row = site->row();
+    m_window->setWindowTitle(
+        QStringLiteral("DeltaMatch \u2014 %1: %2, %3, blow %4%5")
+            .arg(QFileInfo(QString::fromStdString(site->path())).fileName(), QString::fromStdString(site->pileName()),
+                 QString::fromStdString(describe(site->event().kind) + " " + site->event().dateTime))
+            .arg(row >= 0 ? site->blows()[static_cast<std::size_t>(row)].number : 0)
+            .arg(mark));
+    return;
+  }
   const QString& path = m_document->path();
   QString name =
       path.isEmpty() ? QString::fromStdString(m_document->project().name) : QFileInfo(path).completeBaseName();
@@ -305,6 +318,19 @@ bool ProjectController::saveWithDialog(bool askPath) {
 
 bool ProjectController::maybeSave() {
   if (!m_document->modified()) return true;
+  if (const SiteSession* site = m_document->site()) {
+    // Everything else of the blow is in the site already; only hand edits of its solutions are not.
+    QMessageBox box(QMessageBox::Warning, QStringLiteral("Edits not in the site"),
+                    QStringLiteral("Discard the edits of the solutions of blow %1?")
+                        .arg(site->blows()[static_cast<std::size_t>(site->row())].number),
+                    QMessageBox::Discard | QMessageBox::Cancel, m_window);
+    box.setObjectName(QStringLiteral("saveChangesBox"));
+    box.setInformativeText(QStringLiteral(
+        "A site stores matches, markers, channels, notes and the embedment at once; solutions renamed, deleted, "
+        "marked preferred or edited by inspection are not stored. Save project as\u2026 keeps them in a project."));
+    box.setDefaultButton(QMessageBox::Cancel);
+    return box.exec() == QMessageBox::Discard;
+  }
   const QString& path = m_document->path();
   const QString name = path.isEmpty() ? QStringLiteral("the untitled project") : QFileInfo(path).fileName();
   QMessageBox box(QMessageBox::Warning, QStringLiteral("Unsaved changes"),

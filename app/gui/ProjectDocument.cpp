@@ -12,10 +12,13 @@
 #include "NotesEditCommand.h"
 #include "SettingsEditCommand.h"
 #include "SiteEditCommand.h"
+#include "SiteSession.h"
 #include "match/InspectionModel.h"
 #include "match/SolutionSignals.h"
 #include "record/Conditioning.h"
 #include "record/RecordError.h"
+#include "site/SiteError.h"
+#include "site/SiteEventKind.h"
 #include "statics/FieldLoadTestReader.h"
 #include "widgets/SolutionListModel.h"
 
@@ -41,13 +44,34 @@ QString methodName(MatchMethod m) {
   return m == MatchMethod::Thesis ? QStringLiteral("thesis routine") : QStringLiteral("automatic");
 }
 
+bool sameVector(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() && (a.size() == 0 || (a.array() == b.array()).all());
+}
+
+//! The solutions the site holds: what a hand edit (rename, delete, preferred, inspection) changes.
+bool sameSolutions(const std::vector<ProjectSolution>& a, const std::vector<ProjectSolution>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const ProjectSolution& x = a[k];
+    const ProjectSolution& y = b[k];
+    if (x.name != y.name || x.method != y.method || x.preferred != y.preferred || x.hasResults != y.hasResults ||
+        x.precompression_N != y.precompression_N || !sameVector(x.soil.ultimate_N, y.soil.ultimate_N) ||
+        !sameVector(x.soil.quake_m, y.soil.quake_m) || !sameVector(x.soil.damping_Nspm, y.soil.damping_Nspm))
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 ProjectDocument::ProjectDocument(QObject* parent) : QObject(parent), m_undo(new QUndoStack(this)) {
   connect(m_undo, &QUndoStack::cleanChanged, this, [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
+  connect(m_undo, &QUndoStack::indexChanged, this, &ProjectDocument::syncSite);
 }
 
-ProjectDocument::~ProjectDocument() = default;
+ProjectDocument::~ProjectDocument() {
+  disconnect(m_undo, nullptr, this, nullptr);  // the stack clears itself when it goes, after the site
+}
 
 bool ProjectDocument::modified() const { return hasBlow() && !m_undo->isClean(); }
 
@@ -112,10 +136,11 @@ BlowSignals ProjectDocument::conditioned(int index, const std::optional<double>&
   return s;
 }
 
-bool ProjectDocument::reset(Project project, const QString& path, bool modified, QString* error) {
+std::optional<ProjectDocument::ResetNews> ProjectDocument::install(Project project, const QString& path, bool modified,
+                                                                   QString* error) {
   if (project.blows.empty()) {
     if (error) *error = path + QStringLiteral(": the project has no blows");
-    return false;
+    return std::nullopt;
   }
   BlowSignals first;
   try {
@@ -123,20 +148,21 @@ bool ProjectDocument::reset(Project project, const QString& path, bool modified,
     first = condition(b.record, b.conditioning());
   } catch (const std::exception& e) {
     if (error) *error = recordErrorText(e, QString::fromStdString(project.blows.front().recordPath));
-    return false;
+    return std::nullopt;
   }
-  QString loadTestError;
+  ResetNews news;
   std::optional<LoadTestCurve> loadTest;
   if (project.loadTestPath) {
     try {
       loadTest = FieldLoadTestReader().readFile(*project.loadTestPath);
     } catch (const std::exception& e) {
-      loadTestError = QString::fromStdString(e.what());
+      news.loadTestError = QString::fromStdString(e.what());
       project.loadTestPath.reset();  // a test that was not read is not the project's
     }
   }
-  const units::System oldUnits = m_project.units;
-  const PileModelKind oldModel = m_project.pileModel;
+  news.oldUnits = m_project.units;
+  news.oldModel = m_project.pileModel;
+  m_syncSite = false;  // clearing the history is no edit of the blow shown before
   m_project = std::move(project);
   m_path = path;
   m_current = 0;
@@ -148,15 +174,141 @@ bool ProjectDocument::reset(Project project, const QString& path, bool modified,
   m_loadTest = std::move(loadTest);
   m_undo->clear();
   if (modified) m_undo->resetClean();
+  m_syncSite = true;
+  return news;
+}
+
+void ProjectDocument::announceReset(const ResetNews& news) {
   Q_EMIT projectReset();
   Q_EMIT pathChanged(m_path);
-  if (m_project.units != oldUnits) Q_EMIT unitSystemChanged(m_project.units);
-  if (m_project.pileModel != oldModel) Q_EMIT pileModelChanged(m_project.pileModel);
+  if (m_project.units != news.oldUnits) Q_EMIT unitSystemChanged(m_project.units);
+  if (m_project.pileModel != news.oldModel) Q_EMIT pileModelChanged(m_project.pileModel);
   Q_EMIT loadTestChanged();
   Q_EMIT currentBlowChanged(0);
   Q_EMIT modifiedChanged(this->modified());
-  if (!loadTestError.isEmpty()) Q_EMIT loadTestFailed(loadTestError);
+  if (!news.loadTestError.isEmpty()) Q_EMIT loadTestFailed(news.loadTestError);
+}
+
+bool ProjectDocument::reset(Project project, const QString& path, bool modified, QString* error) {
+  const std::optional<ResetNews> news = install(std::move(project), path, modified, error);
+  if (!news) return false;
+  const bool closedSite = m_site != nullptr;
+  m_site.reset();
+  m_siteSolutions.clear();
+  if (closedSite) Q_EMIT siteSessionChanged();
+  announceReset(*news);
   return true;
+}
+
+bool ProjectDocument::openSite(const QString& path, QString* error) {
+  auto site = std::unique_ptr<SiteSession>();
+  try {
+    site = std::make_unique<SiteSession>(path.toStdString());
+    const std::int64_t event = site->firstEventWithBlows();
+    if (event == 0)
+      throw SiteError(path.toStdString(), "the site has no blows yet (deltamatch-cli site import adds a project)");
+    site->selectEvent(event);
+  } catch (const std::exception& e) {
+    if (error) *error = recordErrorText(e, path);
+    return false;
+  }
+  return showBlowOf(site, 0, error, true);
+}
+
+bool ProjectDocument::selectSiteEvent(std::int64_t eventId, QString* error) {
+  if (!m_site) {
+    if (error) *error = QStringLiteral("no site is open");
+    return false;
+  }
+  const std::int64_t before = m_site->event().id;
+  const int row = m_site->row();
+  try {
+    m_site->selectEvent(eventId);
+    if (m_site->blows().empty()) throw SiteError(m_site->path(), "the event has no blows");
+    if (showBlowOf(m_site, 0, error, true)) return true;
+  } catch (const std::exception& e) {
+    if (error) *error = recordErrorText(e, QString::fromStdString(m_site->path()));
+  }
+  try {
+    m_site->selectEvent(before);  // the blow shown is still of that event
+  } catch (const std::exception&) {
+    // Listed a moment ago; the navigator keeps its rows.
+  }
+  m_site->setRow(row);
+  return false;
+}
+
+bool ProjectDocument::showSiteBlow(int row, QString* error) {
+  if (!m_site) {
+    if (error) *error = QStringLiteral("no site is open");
+    return false;
+  }
+  if (row == m_site->row()) return true;
+  return showBlowOf(m_site, row, error, false);
+}
+
+bool ProjectDocument::showBlowOf(std::unique_ptr<SiteSession>& site, int row, QString* error, bool newList) {
+  SiteBlow loaded;
+  try {
+    loaded = site->load(row);
+  } catch (const std::exception& e) {
+    if (error) *error = recordErrorText(e, QString::fromStdString(site->path()));
+    return false;
+  }
+  const bool newSite = &site != &m_site;
+  const SiteEvent& event = site->event();
+  Project p;
+  p.name = site->pileName() + " " + describe(event.kind) + " " + event.dateTime;
+  // The display units and pile model are the user's choice for the session; a site starts in its own units.
+  p.units = newSite ? site->header().units : m_project.units;
+  p.pileModel = m_project.pileModel;
+  p.notes = event.notes;
+  p.site.site = site->header().name;
+  p.site.pile = site->pileName();
+  p.site.testDate = event.dateTime;
+  p.site.hammer = site->hammer();
+  p.blows.push_back(std::move(loaded.blow));
+  const std::optional<ResetNews> news = install(std::move(p), QString(), false, error);
+  if (!news) return false;
+  if (newSite) m_site = std::move(site);
+  m_site->setRow(row);
+  m_siteSolutions = m_project.blows.front().solutions;
+  if (newSite) Q_EMIT siteSessionChanged();
+  if (newList) Q_EMIT siteBlowsChanged();
+  announceReset(*news);
+  return true;
+}
+
+void ProjectDocument::syncSite() {
+  if (!m_site || !m_syncSite || m_current < 0) return;
+  try {
+    m_site->updateBlow(current());
+  } catch (const std::exception& e) {
+    Q_EMIT siteWriteFailed(fileErrorText(e, QString::fromStdString(m_site->path())));
+    return;
+  }
+  // Only hand edits of solutions are not in the file: without them there is nothing to save.
+  if (sameSolutions(current().solutions, m_siteSolutions) && !m_undo->isClean()) m_undo->setClean();
+}
+
+void ProjectDocument::storeSiteSolution(int row) {
+  const ProjectBlow& b = current();
+  try {
+    m_site->addSolution(b.solutions.at(static_cast<std::size_t>(row)), b.record.pile);
+  } catch (const std::exception& e) {
+    Q_EMIT siteWriteFailed(fileErrorText(e, QString::fromStdString(m_site->path())));
+    return;
+  }
+  m_siteSolutions = b.solutions;
+  // Stored at once and not undoable (an undo would leave the file and the document apart), as after a save.
+  m_syncSite = false;
+  m_undo->clear();
+  m_syncSite = true;
+  Q_EMIT modifiedChanged(modified());
+  Q_EMIT siteBlowsChanged();
+  Q_EMIT siteWritten(QStringLiteral("Match stored in %1 (pile %2, blow %3)")
+                         .arg(QString::fromStdString(m_site->path()), QString::fromStdString(m_site->pileName()))
+                         .arg(m_site->blows().at(static_cast<std::size_t>(m_site->row())).number));
 }
 
 void ProjectDocument::markSaved(const QString& path) {
@@ -310,6 +462,7 @@ int ProjectDocument::addMatch(int index, const MatchReport& report) {
   s.hasResults = true;
   const int row = addSolution(index, std::move(s), report.effects,
                               QStringLiteral("Match (%1)").arg(QString::fromLatin1(toString(report.method))));
+  if (m_site && index == m_current && row >= 0) storeSiteSolution(row);
   Q_EMIT matchAdded(index, row);
   return row;
 }

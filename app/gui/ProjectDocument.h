@@ -4,7 +4,9 @@
 //! blow shown with its conditioned signals, the field load test, and the one QUndoStack through which
 //! every edit goes. Controllers and views observe it; none of them keeps a copy of its state.
 
+#include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -21,12 +23,21 @@ class QUndoStack;
 
 namespace dm {
 
+class SiteSession;
+
 //! Owns the project being edited. Opening, starting and saving are not edits: they reset the history or
 //! mark the saved state clean. Everything else that changes the project (marker moves, channel switches,
 //! t_m, solutions added, renamed, deleted, marked preferred or edited by inspection, model effects, the
 //! embedment, imports, units, pile model, load test) is one undo command on undoStack(), and modified()
 //! is derived from the stack's clean state. A recovered or imported, never saved project is modified
 //! until it is saved (QUndoStack::resetClean).
+//!
+//! Site mode (openSite()): the project is the one blow of the site shown, loaded on demand in place of
+//! the previous one, so that memory does not grow with the site. What the site stores is written to its
+//! file at once: a match (not undoable: the history is cleared, as after a save), and the blow's markers,
+//! channels, conditioning, notes and embedment after every edit, its undo and its redo (undoable). Edits
+//! of solutions by hand (rename, delete, preferred, inspection) are not stored: they alone make the
+//! document modified, and the history of a blow ends when another blow is shown.
 class ProjectDocument : public QObject {
   Q_OBJECT
 
@@ -66,8 +77,19 @@ class ProjectDocument : public QObject {
   [[nodiscard]] QUndoStack* undoStack() const { return m_undo; }
   //! Unsaved edits since the last open or save.
   [[nodiscard]] bool modified() const;
+  //! The site opened (nullptr: a project or a record is edited).
+  [[nodiscard]] const SiteSession* site() const { return m_site.get(); }
+  //! Opens the site file \p path and shows the first blow of its first event with blows. False with
+  //! \p error naming the file (not a site, a newer schema, no blows, a blow that does not read): the
+  //! document is then unchanged.
+  bool openSite(const QString& path, QString* error);
+  //! Lists the blows of event \p eventId of the site and shows the first. False with \p error (unchanged).
+  bool selectSiteEvent(std::int64_t eventId, QString* error);
+  //! Shows blow \p row of the event listed: loads that blow alone, in place of the one shown. False with
+  //! \p error (unchanged).
+  bool showSiteBlow(int row, QString* error);
 
-  //! Makes \p project the document and shows its first blow (its load test is read from its path; one
+  //! Makes \p project the document (closing a site) and shows its first blow (its load test is read from its path; one
   //! that cannot be read is reported by loadTestFailed). Clears the history; \p modified (a recovered or
   //! imported project) stays modified until saved. False with \p error when it has no blow or its first
   //! blow cannot be conditioned: the document is then unchanged.
@@ -162,6 +184,13 @@ class ProjectDocument : public QObject {
   //! The modified state or the file changed (for the title).
   void modifiedChanged(bool modified);
   void pathChanged(const QString& path);
+  //! A site was opened or closed (site() changed).
+  void siteSessionChanged();
+  //! The blows listed for the site's event changed: another event, or a result stored.
+  void siteBlowsChanged();
+  //! \p what was written to the site file; \p error: a write failed (the edit stays in the document).
+  void siteWritten(const QString& what);
+  void siteWriteFailed(const QString& error);
 
  private:
   //! Conditions blow \p index with its markers and t_m; throws what condition() throws.
@@ -169,6 +198,22 @@ class ProjectDocument : public QObject {
   [[nodiscard]] std::optional<double> tMaxOverride() const;
   void pushBlowEdit(int index, BlowState after, unsigned changes, const QString& text, int mergeKey = -1);
   void pushSettings(const ProjectSettings& after, const QString& text);
+  //! What reset() announces once the new state is in place.
+  struct ResetNews {
+    units::System oldUnits = units::System::SI;
+    PileModelKind oldModel = PileModelKind::Characteristics;
+    QString loadTestError;
+  };
+  //! Checks that \p project's first blow conditions and makes it the document, without a signal.
+  std::optional<ResetNews> install(Project project, const QString& path, bool modified, QString* error);
+  void announceReset(const ResetNews& news);
+  //! Shows blow \p row of \p site (m_site, or a new session adopted on success); \p newList: the site's
+  //! event was listed anew.
+  bool showBlowOf(std::unique_ptr<SiteSession>& site, int row, QString* error, bool newList);
+  //! Site mode, after each edit, undo and redo: the blow's markers to the file; clean again when the
+  //! solutions are those the site holds.
+  void syncSite();
+  void storeSiteSolution(int row);
 
   Project m_project;
   QString m_path;
@@ -180,6 +225,9 @@ class ProjectDocument : public QObject {
   std::map<int, PhaseSummary> m_phases;                          //!< simplified methods per blow (this session)
   std::optional<LoadTestCurve> m_loadTest;
   QUndoStack* m_undo = nullptr;
+  std::unique_ptr<SiteSession> m_site;
+  std::vector<ProjectSolution> m_siteSolutions;  //!< the solutions the site holds of the blow shown
+  bool m_syncSite = true;                        //!< false while another blow is installed
 };
 
 }  // namespace dm

@@ -487,14 +487,53 @@ std::int64_t SiteDatabase::addBlow(const SiteBlow& blow) {
 }
 
 std::vector<SiteBlowSummary> SiteDatabase::blowSummaries(std::int64_t eventId) const {
+  // The shown result is the one the project's navigator shows (the preferred solution), or the newest
+  // result when none is preferred; solutions_blow makes it one index look-up per blow.
   SqliteStatement s = m_db.prepare(
-      "SELECT b.id, b.blow_number, b.depth_m,"
-      " EXISTS (SELECT 1 FROM solutions s JOIN results r ON r.solution_id = s.id WHERE s.blow_id = b.id)"
-      " FROM blows b WHERE b.event_id = ?1 ORDER BY b.blow_number");
+      "SELECT b.id, b.blow_number, b.depth_m, b.data_quality, r.capacity_N, r.match_quality"
+      " FROM blows b LEFT JOIN results r ON r.solution_id = (SELECT s.id FROM solutions s JOIN results x"
+      " ON x.solution_id = s.id WHERE s.blow_id = b.id ORDER BY s.preferred DESC, s.id DESC LIMIT 1)"
+      " WHERE b.event_id = ?1 ORDER BY b.blow_number");
   s.bind(1, eventId);
   std::vector<SiteBlowSummary> out;
-  while (s.step()) out.push_back({s.int64(0), static_cast<int>(s.int64(1)), s.optReal(2), s.int64(3) != 0});
+  while (s.step()) {
+    SiteBlowSummary b;
+    b.id = s.int64(0);
+    b.number = static_cast<int>(s.int64(1));
+    b.depth_m = s.optReal(2);
+    b.dataQuality = siteQualityOf(s, 3);
+    b.capacity_N = s.optReal(4);
+    b.matchQuality = s.optReal(5);
+    b.hasResult = b.capacity_N.has_value();  // capacity_N is NOT NULL in results
+    out.push_back(b);
+  }
   return out;
+}
+
+void SiteDatabase::updateBlowEdits(std::int64_t blowId, const ProjectBlow& blow) {
+  ProjectBlow withoutSolutions;  // the JSON of the markers and conditioning, as insertBlow() writes them
+  withoutSolutions.impactTime_s = blow.impactTime_s;
+  withoutSolutions.precompression_N = blow.precompression_N;
+  withoutSolutions.timeShift_s = blow.timeShift_s;
+  withoutSolutions.useForceChannel = blow.useForceChannel;
+  withoutSolutions.useMotionChannel = blow.useMotionChannel;
+  withoutSolutions.zeroLine = blow.zeroLine;
+  withoutSolutions.finalSet_m = blow.finalSet_m;
+  withoutSolutions.strainZeroAfterBlow = blow.strainZeroAfterBlow;
+  withoutSolutions.forceCalibration = blow.forceCalibration;
+  withoutSolutions.motionCalibration = blow.motionCalibration;
+  const json j = ProjectFile::blowToJson(withoutSolutions, "", false);
+  SqliteTransaction tx(m_db);
+  SqliteStatement s = m_db.prepare(
+      "UPDATE blows SET embedment_m = ?2, notes = ?3, markers_json = ?4, conditioning_json = ?5 WHERE id = ?1");
+  s.bind(1, blowId)
+      .bind(2, blow.embedment_m)
+      .bind(3, blow.notes)
+      .bind(4, j.at("markers").dump())
+      .bind(5, j.contains("conditioning") ? j["conditioning"].dump() : std::string("null"));
+  s.run();
+  if (m_db.changes() == 0) throw SiteError(path(), "no blow with id " + std::to_string(blowId));
+  tx.commit();
 }
 
 std::string SiteDatabase::recordText(std::int64_t blowId) const {

@@ -77,11 +77,15 @@ class SiteDatabase {
   //! in one transaction; returns its id. Throws std::invalid_argument for a number < 1 or an invalid
   //! record, dm::SiteError for a missing event or a number already used in the event.
   std::int64_t addBlow(const SiteBlow& blow);
-  //! The blows of an event by number: id, number, depth, has-result (no record is read).
+  //! The blows of an event by number: id, number, depth, data quality, and R_o and MQ of the shown result
+  //! (no record and no solution JSON is read).
   [[nodiscard]] std::vector<SiteBlowSummary> blowSummaries(std::int64_t eventId) const;
   //! One blow with its record and solutions. Throws dm::SiteError for a missing blow, dm::RecordError
   //! naming the site file and the blow when its stored record does not read.
   [[nodiscard]] SiteBlow loadBlow(std::int64_t blowId) const;
+  //! Writes what the user edits of a shown blow, its markers, conditioning, notes and embedment (not its
+  //! record or solutions), to blow \p blowId in one transaction. Throws dm::SiteError for a missing blow.
+  void updateBlowEdits(std::int64_t blowId, const ProjectBlow& blow);
   //! The stored record CSV text of a blow, as written (for checks and export).
   [[nodiscard]] std::string recordText(std::int64_t blowId) const;
 

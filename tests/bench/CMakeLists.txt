@@ -1,7 +1,15 @@
 dm_require_package(benchmark libbenchmark-dev)
 file(GLOB DM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The GUI benchmark drives the main window (off-screen) and links the GUI library: its own program.
+list(FILTER DM_BENCH_SOURCES EXCLUDE REGEX "/SiteGuiBench\\.cpp$")
 if(DM_BENCH_SOURCES)
   add_executable(dm_bench ${DM_BENCH_SOURCES})
   target_link_libraries(dm_bench PRIVATE DeltaMatch::core benchmark::benchmark_main dm_warnings)
   target_compile_definitions(dm_bench PRIVATE DM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+if(DM_BUILD_GUI)
+  add_executable(dm_gui_bench ${CMAKE_CURRENT_SOURCE_DIR}/SiteGuiBench.cpp)
+  target_link_libraries(dm_gui_bench PRIVATE dm_gui benchmark::benchmark_main dm_warnings)
+  target_compile_definitions(dm_gui_bench PRIVATE DM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

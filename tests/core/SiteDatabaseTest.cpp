@@ -120,6 +120,13 @@ TEST_F(SiteDatabaseTest, EveryTableRoundTripsThroughTheFile) {
   EXPECT_EQ(blows[0].number, 3);
   EXPECT_EQ(blows[0].depth_m, written.depth_m);
   EXPECT_TRUE(blows[0].hasResult);
+  // The listing's R_o and MQ are those of the blow's stored results row.
+  const auto stored = db.result(db.solutionIds(blowId).at(0));
+  ASSERT_TRUE(stored.has_value());
+  ASSERT_TRUE(blows[0].capacity_N.has_value());
+  EXPECT_DOUBLE_EQ(*blows[0].capacity_N, stored->capacity_N);
+  EXPECT_DOUBLE_EQ(blows[0].matchQuality.value_or(-1.0), stored->matchQuality);
+  EXPECT_EQ(blows[0].dataQuality, written.dataQuality);
 
   const dm::SiteBlow b = db.loadBlow(blowId);
   EXPECT_EQ(b.eventId, eventId);
@@ -182,6 +189,32 @@ TEST_F(SiteDatabaseTest, ResultsAreComputedFromTheSoil) {
   EXPECT_EQ(r.capacity_N, 1e6 + s.precompression_N);
 }
 
+TEST_F(SiteDatabaseTest, EditsOfAShownBlowAreWrittenWithoutItsRecordOrSolutions) {
+  dm::SiteDatabase db = dm::SiteDatabase::create(m_path, {"s", dm::units::System::SI, ""});
+  const std::int64_t eventId = makeSite(db);
+  const std::int64_t blowId = db.addBlow(dm::test::siteBlow(eventId, 1, 3));
+  const std::string record = db.recordText(blowId);
+  dm::ProjectBlow edited = db.loadBlow(blowId).blow;
+  edited.impactTime_s = 2.5e-3;
+  edited.precompression_N = 7.5e3;
+  edited.useForceChannel = {false, true};
+  edited.finalSet_m = 4e-3;
+  edited.notes = "moved impact";
+  edited.embedment_m = 11.0;
+  edited.solutions.clear();  // not written: the site keeps its solutions
+  db.updateBlowEdits(blowId, edited);
+  const dm::ProjectBlow b = dm::SiteDatabase::open(m_path).loadBlow(blowId).blow;
+  EXPECT_EQ(b.impactTime_s, 2.5e-3);
+  EXPECT_EQ(b.precompression_N, 7.5e3);
+  EXPECT_EQ(b.useForceChannel, (std::vector<bool>{false, true}));
+  EXPECT_EQ(b.finalSet_m, 4e-3);
+  EXPECT_EQ(b.notes, "moved impact");
+  EXPECT_EQ(b.embedment_m, 11.0);
+  EXPECT_EQ(b.solutions.size(), 1U);
+  EXPECT_EQ(db.recordText(blowId), record);
+  EXPECT_THROW(db.updateBlowEdits(blowId + 100, edited), dm::SiteError);
+}
+
 TEST_F(SiteDatabaseTest, DeletingAPileCascadesToEverythingBelowIt) {
   dm::SiteDatabase db = dm::SiteDatabase::create(m_path, {"s", dm::units::System::SI, ""});
   const std::int64_t eventId = makeSite(db);
@@ -238,6 +271,8 @@ TEST_F(SiteDatabaseTest, ListingsNeedNoRecord) {
   ASSERT_EQ(blows.size(), 4U);
   EXPECT_TRUE(blows[0].hasResult);
   EXPECT_FALSE(blows[2].hasResult);
+  EXPECT_FALSE(blows[2].capacity_N.has_value());
+  EXPECT_FALSE(blows[2].matchQuality.has_value());
   EXPECT_EQ(db.listPiles().at(0).blowCount, 4);
   // Loading the broken blow names the site file and the blow.
   try {

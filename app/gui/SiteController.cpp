@@ -1,0 +1,122 @@
+#include "SiteController.h"
+
+#include <exception>
+#include <utility>
+#include <vector>
+
+#include <QAction>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMessageBox>
+#include <QStatusBar>
+
+#include "ProjectDocument.h"
+#include "SiteSession.h"
+#include "widgets/SiteTree.h"
+
+namespace dm {
+
+SiteController::SiteController(ProjectDocument* document, QMainWindow* window, QMenu* fileMenu, QAction* before,
+                               QMenu* viewMenu)
+    : QObject(window), m_document(document), m_window(window), m_viewMenu(viewMenu) {
+  auto* open = new QAction(QStringLiteral("Open &site\u2026"), this);
+  open->setObjectName(QStringLiteral("actionOpenSite"));
+  open->setStatusTip(QStringLiteral("Open a site file (.dmsite): its piles, test events and blows"));
+  connect(open, &QAction::triggered, this, &SiteController::openWithDialog);
+  fileMenu->insertAction(before, open);
+
+  connect(document, &ProjectDocument::siteSessionChanged, this, [this] {
+    if (m_document->site()) {
+      ensureDock();
+      refreshTree();
+      m_dock->show();
+    } else if (m_dock) {
+      m_tree->setSite({});
+      m_dock->hide();  // a project or a record is edited now
+    }
+  });
+  connect(document, &ProjectDocument::siteBlowsChanged, this, &SiteController::refreshTree);  // matched counts
+  connect(document, &ProjectDocument::unitSystemChanged, this, [this](units::System system) {
+    if (m_tree) m_tree->setUnitSystem(system);
+  });
+  connect(document, &ProjectDocument::siteWritten, this, &SiteController::showMessage);
+  connect(document, &ProjectDocument::siteWriteFailed, this, [this](const QString& error) {
+    QMessageBox::warning(m_window, QStringLiteral("Cannot write to the site"),
+                         error + QStringLiteral("\n\nThe edit is kept in the blow shown, not in the site."));
+  });
+}
+
+void SiteController::ensureDock() {
+  if (m_dock) return;
+  // Made on the first site: a dock in the window before then would change the layout of every session.
+  m_tree = new SiteTree;
+  m_tree->setUnitSystem(m_document->unitSystem());
+  m_dock = new QDockWidget(QStringLiteral("Site"), m_window);
+  m_dock->setObjectName(QStringLiteral("siteDock"));
+  m_dock->setWidget(m_tree);
+  m_window->addDockWidget(Qt::LeftDockWidgetArea, m_dock);
+  m_window->resizeDocks({m_dock}, {300}, Qt::Horizontal);
+  m_viewMenu->addAction(m_dock->toggleViewAction());
+  connect(m_tree, &SiteTree::eventSelected, this, [this](std::int64_t eventId) {
+    QString error;
+    if (!selectEvent(eventId, &error)) {
+      if (!error.isEmpty()) QMessageBox::warning(m_window, QStringLiteral("Cannot show the event"), error);
+      if (const SiteSession* site = m_document->site()) m_tree->setCurrentEvent(site->event().id);
+    }
+  });
+}
+
+void SiteController::refreshTree() {
+  const SiteSession* site = m_document->site();
+  if (!site || !m_tree) return;
+  std::vector<SiteTree::PileEvents> piles;
+  try {
+    for (const SitePileSummary& p : site->database().listPiles()) piles.emplace_back(p, site->database().events(p.id));
+  } catch (const std::exception& e) {
+    showMessage(QStringLiteral("Cannot list the site: %1").arg(QString::fromStdString(e.what())));
+    return;
+  }
+  m_tree->setSite(std::move(piles));
+  m_tree->setCurrentEvent(site->event().id);
+  m_dock->setWindowTitle(QStringLiteral("Site: %1").arg(QString::fromStdString(site->header().name)));
+}
+
+bool SiteController::openSite(const QString& path, QString* error) {
+  if (!m_document->openSite(path, error)) return false;
+  Q_EMIT fileUsed(path);
+  showMessage(QStringLiteral("Opened site %1: edits are written to it at once.").arg(path));
+  return true;
+}
+
+bool SiteController::selectEvent(std::int64_t eventId, QString* error) {
+  const SiteSession* site = m_document->site();
+  if (!site) return false;
+  if (site->event().id == eventId) return true;
+  if (m_mayLeave && !m_mayLeave()) {
+    if (error) error->clear();  // the user chose to stay
+    return false;
+  }
+  return m_document->selectSiteEvent(eventId, error);
+}
+
+void SiteController::openWithDialog() {
+  if (m_mayLeave && !m_mayLeave()) return;
+  const QString path = QFileDialog::getOpenFileName(m_window, QStringLiteral("Open site"), QString(),
+                                                    QStringLiteral("DeltaMatch sites (*.dmsite);;All files (*)"));
+  if (path.isEmpty()) return;
+  QString error;
+  if (!openSite(path, &error)) {
+    QMessageBox box(QMessageBox::Warning, QStringLiteral("Cannot open site"), QStringLiteral("Cannot open site."),
+                    QMessageBox::Ok, m_window);
+    box.setInformativeText(error);
+    box.exec();
+  }
+}
+
+void SiteController::showMessage(const QString& text) {
+  if (QStatusBar* bar = m_window->statusBar()) bar->showMessage(text, 10000);
+}
+
+}  // namespace dm
