@@ -10,7 +10,21 @@
 namespace dm {
 
 namespace {
-constexpr int kEventRole = Qt::UserRole;  //!< an event's id (a pile item has none)
+constexpr int kEventRole = Qt::UserRole;     //!< an event's id (a pile item has none)
+constexpr int kPileRole = Qt::UserRole + 1;  //!< a pile's name
+
+//! The abbreviations of pile testing (the tooltip says it in full): EOD, BOR, restrike.
+std::string kindLabel(SiteEventKind kind) {
+  switch (kind) {
+    case SiteEventKind::EndOfDrive:
+      return "EOD";
+    case SiteEventKind::BeginningOfRestrike:
+      return "BOR";
+    case SiteEventKind::Restrike:
+      return "restrike";
+  }
+  return "EOD";
+}
 }  // namespace
 
 SiteTree::SiteTree(QWidget* parent) : QWidget(parent) {
@@ -49,30 +63,37 @@ void SiteTree::fill() {
   const QSignalBlocker block(m_tree);
   m_tree->clear();
   const bool us = m_system == units::System::US;
-  m_tree->setHeaderLabels({QStringLiteral("Pile / event"), QStringLiteral("Date"), QStringLiteral("Events / blows"),
-                           QStringLiteral("Matched"),
-                           us ? QStringLiteral("R required (kip)") : QStringLiteral("R required (kN)")});
+  m_tree->setHeaderLabels(
+      {QStringLiteral("Pile / event"), QStringLiteral("Date"), QStringLiteral("Blows"), QStringLiteral("Matched")});
   for (const auto& [pile, events] : m_piles) {
+    // A pile is one line over the columns ("P-1 \u00B7 2 events \u00B7 R_req 1800 kN"): the dock is narrow
+    // at 1366 px, and the events' columns say what they count.
     auto* p = new QTreeWidgetItem(m_tree);
-    p->setText(Name, QString::fromStdString(pile.name));
-    p->setText(Count, QString::number(pile.eventCount));
-    p->setToolTip(Count, QStringLiteral("%1 events, %2 blows").arg(pile.eventCount).arg(pile.blowCount));
+    QString text = QStringLiteral("%1 \u00B7 %2 %3")
+                       .arg(QString::fromStdString(pile.name))
+                       .arg(pile.eventCount)
+                       .arg(pile.eventCount == 1 ? QStringLiteral("event") : QStringLiteral("events"));
     if (pile.requiredCapacity_N)
-      p->setText(Required, QString::number(*pile.requiredCapacity_N / (us ? units::kip : units::kN), 'f', us ? 1 : 0));
-    if (!pile.hammer.empty())
-      p->setToolTip(Name, QStringLiteral("Hammer: %1").arg(QString::fromStdString(pile.hammer)));
+      text += QStringLiteral(" \u00B7 R_req %1 %2")
+                  .arg(*pile.requiredCapacity_N / (us ? units::kip : units::kN), 0, 'f', us ? 1 : 0)
+                  .arg(us ? QStringLiteral("kip") : QStringLiteral("kN"));
+    p->setText(Name, text);
+    p->setData(Name, kPileRole, QString::fromStdString(pile.name));
+    const QString hammer =
+        pile.hammer.empty() ? QString() : QStringLiteral("; hammer %1").arg(QString::fromStdString(pile.hammer));
+    p->setToolTip(Name, QStringLiteral("%1 events, %2 blows%3").arg(pile.eventCount).arg(pile.blowCount).arg(hammer));
+    p->setFirstColumnSpanned(true);
     for (const SiteEvent& e : events) {
       auto* item = new QTreeWidgetItem(p);
-      item->setText(Name, QString::fromStdString(describe(e.kind)));
+      item->setText(Name, QString::fromStdString(kindLabel(e.kind)));
+      item->setToolTip(Name, QString::fromStdString(describe(e.kind) + (e.notes.empty() ? "" : ": " + e.notes)));
       item->setText(Date, QString::fromStdString(e.dateTime).replace(QLatin1Char('T'), QLatin1Char(' ')));
       item->setText(Count, QString::number(e.blowCount));
       item->setText(Matched, QString::number(e.matchedCount));
       item->setData(Name, kEventRole, QVariant::fromValue<qlonglong>(e.id));
-      if (!e.notes.empty()) item->setToolTip(Name, QString::fromStdString(e.notes));
+      item->setTextAlignment(Count, Qt::AlignRight | Qt::AlignVCenter);
+      item->setTextAlignment(Matched, Qt::AlignRight | Qt::AlignVCenter);
     }
-    for (int c = Count; c <= Required; ++c) p->setTextAlignment(c, Qt::AlignRight | Qt::AlignVCenter);
-    for (int k = 0; k < p->childCount(); ++k)
-      for (int c = Count; c <= Required; ++c) p->child(k)->setTextAlignment(c, Qt::AlignRight | Qt::AlignVCenter);
   }
   m_tree->expandAll();
   if (QTreeWidgetItem* item = itemOf(m_current))

@@ -28,7 +28,9 @@ class SiteTree : public QWidget {
   //! A pile with its events, as listed (no record read).
   using PileEvents = std::pair<SitePileSummary, std::vector<SiteEvent>>;
   //! Columns.
-  enum Column { Name, Date, Count, Matched, Required, ColumnCount };
+  //! Columns of an event (a pile spans them: name, number of events, required capacity; its name in
+  //! Qt::UserRole + 1 of column Name, an event's id in Qt::UserRole).
+  enum Column { Name, Date, Count, Matched, ColumnCount };
 
   explicit SiteTree(QWidget* parent = nullptr);
 

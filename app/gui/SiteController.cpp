@@ -57,7 +57,7 @@ void SiteController::ensureDock() {
   m_dock->setObjectName(QStringLiteral("siteDock"));
   m_dock->setWidget(m_tree);
   m_window->addDockWidget(Qt::LeftDockWidgetArea, m_dock);
-  m_window->resizeDocks({m_dock}, {300}, Qt::Horizontal);
+  m_window->resizeDocks({m_dock}, {330}, Qt::Horizontal);  // the four columns of an event
   m_viewMenu->addAction(m_dock->toggleViewAction());
   connect(m_tree, &SiteTree::eventSelected, this, [this](std::int64_t eventId) {
     QString error;

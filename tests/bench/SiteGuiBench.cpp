@@ -5,7 +5,8 @@
 // The site is made once per run in a temporary file: one end-of-drive event of 10^4 blows, each a copy of
 // the bundled record data/toledo_slow_rise.csv (636 samples, 2 + 2 channels, a full-size record) scaled a
 // little per blow, every tenth blow with a stored solution and results (about 700 MB of file).
-// Counters: rss_MB (VmRSS after the switches of the run, at least 200), rss_open_MB (after opening).
+// Counters: rss_MB (VmRSS after the switches of the run, at least 200), rss_200_MB (after 200 switches),
+// rss_open_MB (after opening), file_MB (the site file).
 // Run: QT_QPA_PLATFORM=offscreen dm_gui_bench --benchmark_filter=Site
 
 #include <benchmark/benchmark.h>
@@ -139,6 +140,7 @@ void BM_SiteSwitchBlowInLargeEvent(benchmark::State& state) {
     return;
   }
   int switches = 0;
+  double rss200 = 0.0;
   bool forward = true;
   auto step = [&] {
     // Next blow, as PgDown or the navigator's button does; back again at the end of the event.
@@ -147,14 +149,17 @@ void BM_SiteSwitchBlowInLargeEvent(benchmark::State& state) {
       (void)(forward ? navigator->next() : navigator->previous());
     }
     QApplication::processEvents();  // the views' deferred layout and repaint belong to the switch
-    ++switches;
+    // What the event loop does after each event: objects the views gave up with deleteLater() go (outside
+    // exec() processEvents() keeps them, and they would look like memory growing with the blows seen).
+    QCoreApplication::sendPostedEvents(nullptr, QEvent::DeferredDelete);
+    if (++switches == kMinSwitches) rss200 = residentMB();
   };
   for (auto _ : state) step();
-  state.PauseTiming();
-  while (switches < kMinSwitches) step();
-  state.ResumeTiming();
+  while (switches < kMinSwitches) step();  // after the timed loop: for the memory after 200 switches
   state.counters["rss_open_MB"] = rssOpen;
+  state.counters["rss_200_MB"] = rss200;
   state.counters["rss_MB"] = residentMB();
+  state.counters["file_MB"] = static_cast<double>(fs::file_size(site.path())) / 1e6;
   state.counters["switches"] = switches;
   state.counters["blows"] = static_cast<double>(session->blows().size());
   state.counters["blow_shown"] = session->row() + 1;

@@ -104,12 +104,12 @@ TEST_F(SiteGui, OpensTheTreeListsAnEventAndLoadsOneBlowAtATime) {
   // The tree: piles by name with their required capacity and events, each event with kind, date, counts.
   ASSERT_EQ(tree()->topLevelItemCount(), 3);
   const QTreeWidgetItem* p1 = tree()->topLevelItem(0);
-  EXPECT_EQ(p1->text(dm::SiteTree::Name), QStringLiteral("P-1"));
-  EXPECT_EQ(p1->text(dm::SiteTree::Count), QStringLiteral("2"));
-  EXPECT_EQ(p1->text(dm::SiteTree::Required), QStringLiteral("1800"));
-  EXPECT_EQ(tree()->topLevelItem(1)->text(dm::SiteTree::Required), QString());
+  EXPECT_EQ(p1->data(dm::SiteTree::Name, Qt::UserRole + 1).toString(), QStringLiteral("P-1"));
+  EXPECT_EQ(p1->text(dm::SiteTree::Name), QStringLiteral("P-1 \u00B7 2 events \u00B7 R_req 1800 kN"));
+  EXPECT_EQ(tree()->topLevelItem(1)->text(dm::SiteTree::Name), QStringLiteral("P-2 \u00B7 1 event"));
   ASSERT_EQ(p1->childCount(), 2);
-  EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Name), QStringLiteral("end of drive"));
+  EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Name), QStringLiteral("EOD"));
+  EXPECT_EQ(p1->child(0)->toolTip(dm::SiteTree::Name), QStringLiteral("end of drive"));
   EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Date), QStringLiteral("2026-03-01 10:15"));
   EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Count), QStringLiteral("3"));
   EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Matched), QStringLiteral("0"));
@@ -125,7 +125,8 @@ TEST_F(SiteGui, OpensTheTreeListsAnEventAndLoadsOneBlowAtATime) {
   EXPECT_EQ(m_window->blows()->navigator()->current(), 0);
   EXPECT_EQ(doc()->project().blows.size(), 1U);
   EXPECT_EQ(doc()->record().name, m_names[0]);
-  EXPECT_TRUE(m_window->windowTitle().contains(QStringLiteral("harbour.dmsite: P-1, end of drive")))
+  EXPECT_TRUE(
+      m_window->windowTitle().contains(QStringLiteral("harbour.dmsite: P-1, end of drive 2026-03-01T10:15, blow 1")))
       << m_window->windowTitle().toStdString();
 
   // Another event from the tree: its blows in the navigator, its first blow shown.
@@ -200,6 +201,9 @@ TEST_F(SiteGui, AMatchAndMarkerEditsAreWrittenToTheSite) {
   EXPECT_NEAR(navigator()->data(navigator()->index(1, dm::BlowListModel::Quality), Qt::UserRole).toDouble(),
               solution.quality.quality, 1e-12);
   EXPECT_EQ(eventItem(m_eod)->text(dm::SiteTree::Matched), QStringLiteral("1"));
+  m_window->setUnitSystem(dm::units::System::US);  // the tree's required capacity follows View \u2192 Units
+  EXPECT_TRUE(tree()->topLevelItem(0)->text(dm::SiteTree::Name).endsWith(QStringLiteral("R_req 404.7 kip")))
+      << tree()->topLevelItem(0)->text(dm::SiteTree::Name).toStdString();
 
   // Away and back: the blow is loaded again from the file, with its match.
   ASSERT_TRUE(m_window->blows()->previousBlow());
