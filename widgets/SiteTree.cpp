@@ -1,5 +1,7 @@
 #include "widgets/SiteTree.h"
 
+#include <algorithm>
+
 #include <QHeaderView>
 #include <QSignalBlocker>
 #include <QTreeWidget>
@@ -35,6 +37,10 @@ SiteTree::SiteTree(QWidget* parent) : QWidget(parent) {
   m_tree->setUniformRowHeights(true);
   m_tree->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_tree->header()->setStretchLastSection(false);
+  // The first column is as wide as an event's kind: a pile's line spans the columns, and sized to it the
+  // first column pushed the counts out of a 300 px dock.
+  m_tree->setIndentation(14);
+  m_tree->header()->setSectionResizeMode(Name, QHeaderView::Fixed);
   connect(m_tree, &QTreeWidget::currentItemChanged, this, [this](QTreeWidgetItem* now, QTreeWidgetItem*) {
     if (!now) return;
     const std::int64_t id = now->data(Name, kEventRole).toLongLong();
@@ -42,6 +48,8 @@ SiteTree::SiteTree(QWidget* parent) : QWidget(parent) {
     m_current = id;
     Q_EMIT eventSelected(id);
   });
+  // The four columns of an event and a pile's line, so that nothing hides behind a scroll bar at first.
+  setMinimumWidth(370);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(m_tree);
@@ -64,7 +72,7 @@ void SiteTree::fill() {
   m_tree->clear();
   const bool us = m_system == units::System::US;
   m_tree->setHeaderLabels(
-      {QStringLiteral("Pile / event"), QStringLiteral("Date"), QStringLiteral("Blows"), QStringLiteral("Matched")});
+      {QStringLiteral("Event"), QStringLiteral("Date"), QStringLiteral("Blows"), QStringLiteral("Matched")});
   for (const auto& [pile, events] : m_piles) {
     // A pile is one line over the columns ("P-1 \u00B7 2 events \u00B7 R_req 1800 kN"): the dock is narrow
     // at 1366 px, and the events' columns say what they count.
@@ -87,7 +95,9 @@ void SiteTree::fill() {
       auto* item = new QTreeWidgetItem(p);
       item->setText(Name, QString::fromStdString(kindLabel(e.kind)));
       item->setToolTip(Name, QString::fromStdString(describe(e.kind) + (e.notes.empty() ? "" : ": " + e.notes)));
-      item->setText(Date, QString::fromStdString(e.dateTime).replace(QLatin1Char('T'), QLatin1Char(' ')));
+      // The day in the column (the width of a 1366 px screen's dock), the time of day in its tooltip.
+      item->setText(Date, QString::fromStdString(e.dateTime.substr(0, 10)));
+      item->setToolTip(Date, QString::fromStdString(e.dateTime).replace(QLatin1Char('T'), QLatin1Char(' ')));
       item->setText(Count, QString::number(e.blowCount));
       item->setText(Matched, QString::number(e.matchedCount));
       item->setData(Name, kEventRole, QVariant::fromValue<qlonglong>(e.id));
@@ -96,6 +106,10 @@ void SiteTree::fill() {
     }
   }
   m_tree->expandAll();
+  int kind = m_tree->fontMetrics().horizontalAdvance(QStringLiteral("Event"));
+  for (SiteEventKind k : {SiteEventKind::EndOfDrive, SiteEventKind::Restrike, SiteEventKind::BeginningOfRestrike})
+    kind = std::max(kind, m_tree->fontMetrics().horizontalAdvance(QString::fromStdString(kindLabel(k))));
+  m_tree->header()->resizeSection(Name, m_tree->indentation() + kind + 20);
   if (QTreeWidgetItem* item = itemOf(m_current))
     m_tree->setCurrentItem(item);
   else

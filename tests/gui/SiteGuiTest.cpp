@@ -5,6 +5,7 @@
 
 #include <QDockWidget>
 #include <QFile>
+#include <QHeaderView>
 #include <QTreeWidget>
 #include <QUndoStack>
 
@@ -94,6 +95,9 @@ class SiteGui : public dm::test::GuiFixture {
 
 TEST_F(SiteGui, OpensTheTreeListsAnEventAndLoadsOneBlowAtATime) {
   makeSite();
+  m_window->resize(1366, 768);  // shown first, as the program is, so that the docks get their sizes
+  m_window->show();
+  QCoreApplication::processEvents();
   QString error;
   ASSERT_TRUE(m_window->openFile(m_path, &error)) << error.toStdString();
   ASSERT_NE(doc()->site(), nullptr);
@@ -110,11 +114,17 @@ TEST_F(SiteGui, OpensTheTreeListsAnEventAndLoadsOneBlowAtATime) {
   ASSERT_EQ(p1->childCount(), 2);
   EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Name), QStringLiteral("EOD"));
   EXPECT_EQ(p1->child(0)->toolTip(dm::SiteTree::Name), QStringLiteral("end of drive"));
-  EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Date), QStringLiteral("2026-03-01 10:15"));
+  EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Date), QStringLiteral("2026-03-01"));
+  EXPECT_EQ(p1->child(0)->toolTip(dm::SiteTree::Date), QStringLiteral("2026-03-01 10:15"));
   EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Count), QStringLiteral("3"));
   EXPECT_EQ(p1->child(0)->text(dm::SiteTree::Matched), QStringLiteral("0"));
   EXPECT_EQ(p1->child(1)->text(dm::SiteTree::Name), QStringLiteral("restrike"));
   EXPECT_EQ(tree()->topLevelItem(1)->child(0)->text(dm::SiteTree::Matched), QStringLiteral("1"));
+  // At 1366x768 every column of an event is in view (no scrolling to see the counts).
+  for (int k = 0; k < 8; ++k) QCoreApplication::processEvents();
+  const QHeaderView* header = tree()->header();
+  EXPECT_LE(header->sectionViewportPosition(dm::SiteTree::Matched) + header->sectionSize(dm::SiteTree::Matched),
+            tree()->viewport()->width());
 
   // The first event is listed in the navigator and its first blow shown: one blow in memory.
   EXPECT_EQ(tree()->currentItem(), eventItem(m_eod));
@@ -156,8 +166,6 @@ TEST_F(SiteGui, OpensTheTreeListsAnEventAndLoadsOneBlowAtATime) {
   EXPECT_EQ(doc()->site()->row(), 1);
 
   if (const QByteArray shots = qgetenv("DM_SCREENSHOT_DIR"); !shots.isEmpty()) {
-    m_window->resize(1366, 768);
-    m_window->show();
     for (int k = 0; k < 8; ++k) QCoreApplication::processEvents();
     m_window->grab().save(QString::fromLocal8Bit(shots) + QStringLiteral("/site-gui.png"));
   }
