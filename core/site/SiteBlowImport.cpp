@@ -69,7 +69,11 @@ std::vector<SiteBlowSummary> SiteBlowImport::add(SiteDatabase& db, std::int64_t 
     }
     const std::int64_t id = db.addBlow(b);
     used.insert(b.number);
-    out.push_back({id, b.number, b.depth_m, false});
+    SiteBlowSummary summary;  // no result yet: capacity and MQ stay empty
+    summary.id = id;
+    summary.number = b.number;
+    summary.depth_m = b.depth_m;
+    out.push_back(summary);
   }
   return out;
 }
