@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <qwt_plot_curve.h>
 #include <qwt_scale_div.h>
+#include <qwt_text.h>
 #include <QImage>
 #include <QTemporaryDir>
 
