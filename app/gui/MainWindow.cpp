@@ -15,10 +15,12 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QShowEvent>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QUndoStack>
 
 #include "AboutDialog.h"
@@ -303,6 +305,18 @@ void MainWindow::showTMax() {
     return;
   }
   blowChanged();
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+  QMainWindow::showEvent(event);
+  // A message shown before the window (a file opened on the command line) left the blow summary drawn over it:
+  // QStatusBar hides its normal widgets only while they are visible. Shown again once they are.
+  QTimer::singleShot(0, this, [this] {
+    if (const QString message = statusBar()->currentMessage(); !message.isEmpty()) {
+      statusBar()->clearMessage();  // showMessage() ignores the message it already shows
+      statusBar()->showMessage(message);
+    }
+  });
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

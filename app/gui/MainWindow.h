@@ -106,6 +106,7 @@ class MainWindow : public QMainWindow {
  protected:
   //! Asks to save unsaved edits first (ProjectController::maybeSave); Cancel keeps the window open.
   void closeEvent(QCloseEvent* event) override;
+  void showEvent(QShowEvent* event) override;
 
  private:
   void createActions();

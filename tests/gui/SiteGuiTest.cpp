@@ -6,6 +6,8 @@
 #include <QDockWidget>
 #include <QFile>
 #include <QHeaderView>
+#include <QLabel>
+#include <QStatusBar>
 #include <QTreeWidget>
 #include <QUndoStack>
 
@@ -234,6 +236,23 @@ TEST_F(SiteGui, AMatchAndMarkerEditsAreWrittenToTheSite) {
   answer(QMessageBox::Discard, &text);
   EXPECT_TRUE(m_window->blows()->nextBlow());
   EXPECT_EQ(doc()->site()->row(), 2);
+}
+
+TEST_F(SiteGui, ASiteOpenedBeforeTheWindowIsShownLeavesNoMessageOverTheBlowSummary) {
+  // As `deltamatch SITE.dmsite --screenshot ...` does: open first, show after. The "Opened site" message was
+  // drawn over the blow summary, which QStatusBar had not hidden (it was not visible yet).
+  makeSite();
+  QString error;
+  ASSERT_TRUE(m_window->openFile(m_path, &error)) << error.toStdString();
+  m_window->resize(1366, 768);
+  m_window->show();
+  for (int k = 0; k < 5; ++k) QCoreApplication::processEvents();
+  QStatusBar* bar = m_window->statusBar();
+  bool summaryShown = false;
+  for (QLabel* label : bar->findChildren<QLabel*>())
+    if (label->isVisible() && label->text().startsWith(QStringLiteral("Blow "))) summaryShown = true;
+  EXPECT_FALSE(summaryShown && !bar->currentMessage().isEmpty())
+      << "message '" << bar->currentMessage().toStdString() << "' over the blow summary";
 }
 
 TEST_F(SiteGui, AFileThatIsNoSiteIsReportedByName) {
