@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "SiteTestData.h"
 #include "site/SiteDatabase.h"
 
 namespace {
@@ -43,23 +44,9 @@ dm::Record benchRecord(std::mt19937& rng) {
   return r;
 }
 
+// The tests' seeded solution (tests/support/SiteTestData.h), with the matcher's default N = 10.
 dm::ProjectSolution benchSolution(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.5, 1.5);
-  dm::ProjectSolution s;
-  s.name = "automatic";
-  s.method = "auto";
-  s.preferred = true;
-  const int n = 10;
-  s.soil.ultimate_N = Eigen::VectorXd(n);
-  s.soil.quake_m = Eigen::VectorXd(n);
-  s.soil.damping_Nspm = Eigen::VectorXd(n);
-  for (int i = 0; i < n; ++i) {
-    s.soil.ultimate_N(i) = 1e5 * u(rng);
-    s.soil.quake_m(i) = 2.5e-3 * u(rng);
-    s.soil.damping_Nspm(i) = 3e4 * u(rng);
-  }
-  s.quality.quality = 0.04 * u(rng);
-  return s;
+  return dm::test::siteSolution(static_cast<std::uint32_t>(rng()), 10);
 }
 
 //! The site file, made on first use and removed at exit.
@@ -85,10 +72,7 @@ class BenchSite {
     }
     for (const dm::SiteBlowSummary& b : db.blowSummaries(m_lastEvent)) m_blows.push_back(b.id);
   }
-  ~BenchSite() {
-    std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(m_path + suffix, ec);
-  }
+  ~BenchSite() { dm::test::removeSiteFiles(m_path); }
   BenchSite(const BenchSite&) = delete;
   BenchSite& operator=(const BenchSite&) = delete;
   BenchSite(BenchSite&&) = delete;

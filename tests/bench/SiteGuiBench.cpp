@@ -25,6 +25,7 @@
 #include "MainWindow.h"
 #include "ProjectDocument.h"
 #include "SiteSession.h"
+#include "SiteTestData.h"
 #include "record/RecordReader.h"
 #include "site/SiteDatabase.h"
 #include "widgets/BlowNavigator.h"
@@ -94,10 +95,7 @@ class BenchSite {
       db.addBlow(b);
     }
   }
-  ~BenchSite() {
-    std::error_code ec;
-    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(m_path + suffix, ec);
-  }
+  ~BenchSite() { dm::test::removeSiteFiles(m_path); }
   BenchSite(const BenchSite&) = delete;
   BenchSite& operator=(const BenchSite&) = delete;
   BenchSite(BenchSite&&) = delete;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <random>
 #include <string>
 
@@ -81,6 +82,12 @@ inline SiteBlow siteBlow(std::int64_t eventId, int number, std::uint32_t seed, i
   b.blow.notes = "blow " + std::to_string(number);
   b.blow.solutions.push_back(siteSolution(seed));
   return b;
+}
+
+//! Removes a site file and its WAL and shared-memory companions (temporary sites of tests and benchmarks).
+inline void removeSiteFiles(const std::string& path) {
+  std::error_code ec;
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(path + suffix, ec);
 }
 
 }  // namespace dm::test
