@@ -132,7 +132,7 @@ TEST(RestStateSolver, LongChainIsInEquilibrium) {
 }
 
 TEST(RestStateSolver, RejectsBadArguments) {
-  EXPECT_THROW(RestStateSolver(Eigen::VectorXd()), std::invalid_argument);
+  EXPECT_THROW(RestStateSolver{Eigen::VectorXd()}, std::invalid_argument);
   EXPECT_THROW(RestStateSolver(Eigen::VectorXd::Constant(2, -1.0)), std::invalid_argument);
   RestStateOptions o;
   o.maxIterations = 0;
