@@ -69,7 +69,8 @@ TEST(Uplift, ToeOnlyHasNoUpliftResistanceAndBadRatiosThrow) {
   const UniformSkin s;
   Eigen::VectorXd toeOnly = Eigen::VectorXd::Zero(s.n);
   toeOnly(s.n - 1) = 1.0e6;
-  EXPECT_THROW((void)StaticAnalysis().uplift(s.mesh, toeOnly, Eigen::VectorXd::Constant(s.n, s.q)), std::invalid_argument);
+  EXPECT_THROW((void)StaticAnalysis().uplift(s.mesh, toeOnly, Eigen::VectorXd::Constant(s.n, s.q)),
+               std::invalid_argument);
   for (double bad : {0.0, -1.0, std::nan("")}) {
     StaticAnalysisParams p;
     p.tensionRatio = bad;
