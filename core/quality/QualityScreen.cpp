@@ -534,7 +534,11 @@ QualityCheck pretrigger(const Context& c) {
 
 QualityCheck sampling(const Context& c) {
   const BlowSignals& b = c.blow;
-  const double rate = c.record.samplingRate();
+  // Loggers sample at whole hertz; a time column written as k * dt carries round-off that made 10 kHz read
+  // 9999.9999 Hz and warn against the 10 kHz limit. Within 1 ppm the rate is taken as the whole number.
+  const double measured = c.record.samplingRate();
+  const double whole = std::round(measured);
+  const double rate = std::abs(measured - whole) <= 1e-6 * measured ? whole : measured;
   const double per2Lc = rate * b.twoLoverC();
   const double afterLc = b.t(c.n - 1) / b.travelTime_s;
   const QualityStatus sRate = below(rate, c.lim.samplingRate_Hz);
@@ -547,10 +551,11 @@ QualityCheck sampling(const Context& c) {
     q.value = afterLc;
     q.unit = "L/c";
     setLimit(q, LimitRule::AtLeast, c.lim.lengthAfterImpact_Lc);
+    // Rounded down: a record 5.999 L/c long must not read "6.00" beside a limit of 6.
     q.message =
-        fmt("The record ends %.2f L/c after impact; signal matching needs at least 4 L/c: record longer "
-            "(raise the record length or lower the pretrigger).",
-            afterLc);
+        fmt("The record ends %.2f L/c after impact; %.3g L/c are recommended and signal matching needs at "
+            "least %.3g L/c: record longer (raise the record length or lower the pretrigger).",
+            std::floor(afterLc * 100.0) / 100.0, c.lim.lengthAfterImpact_Lc.warn, c.lim.lengthAfterImpact_Lc.fail);
   } else if (sPer >= sRate && sPer != QualityStatus::Pass) {
     q.status = sPer;
     q.value = per2Lc;

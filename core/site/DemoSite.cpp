@@ -123,7 +123,7 @@ DemoSite::DemoSite(const Params& params) : m_params(params) {
                      {"quake_m", skinQuake},
                      {"damping_Z", skinZ}}},
                    {"toe", {{"ultimate_N", toe}, {"quake_m", toeQuake}, {"damping_Z", toeZ}}}};
-      m["record"] = {{"sampling_Hz", 10000}, {"pre_impact_ms", 3.0}, {"duration_Lc", 6.0}};
+      m["record"] = {{"sampling_Hz", 10000}, {"pre_impact_ms", 3.0}, {"duration_Lc", 8.0}};
       m["effects"] = nlohmann::json::array();
       return m;
     };

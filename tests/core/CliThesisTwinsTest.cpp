@@ -65,6 +65,8 @@ TEST_P(ThesisTwinsBatch, BatchOverTheTwinsReproducesTheChapterIIIRegression) {
         json::parse(dm::test::slurp(dm::test::sourcePath("data/twins/" + twinStem(specs[i].dataSet) + ".truth.json")));
     const double x = t.at("capacity_N").get<double>();
     const double y = rows[i].at("capacity_N").get<double>();
+    // Null where the fit stopped on its time limit (seen under the sanitizers, 10x slower).
+    ASSERT_FALSE(rows[i].at("capacity_range_N").is_null()) << specs[i].dataSet << ": no range was searched";
     const double lo = rows[i].at("capacity_range_N")[0].get<double>(),
                  hi = rows[i].at("capacity_range_N")[1].get<double>();
     truth(static_cast<Eigen::Index>(i)) = x / dm::units::kip;

@@ -230,6 +230,53 @@ TEST(QualityScreen, ARecordShorterThanFourLOverCFailsSampling) {
   EXPECT_NEAR(q->value, 3.0, 0.05);
 }
 
+// Regression: the demonstration site's time columns, k * 1e-4 s with round-off, gave 9999.9999 Hz and a
+// sampling warning "10 kHz (limit >= 10 kHz)" on every blow of some piles.
+TEST(QualityScreen, RoundOffInTheTimeColumnDoesNotMakeTenKilohertzTooSlow) {
+  dm::Record rec = dm::RecordReader().readFile(dm::test::sourcePath("data/faults/clean_conc16.csv"));
+  ASSERT_NEAR(rec.samplingRate(), 20000.0, 1e-6) << "the test halves a 20 kHz record";
+  const Eigen::Index half = rec.time_s.size() / 2;
+  const auto everySecond = [half](Eigen::VectorXd& v) {
+    for (Eigen::Index k = 0; k < half; ++k) v(k) = v(2 * k);
+    v.conservativeResize(half);
+  };
+  everySecond(rec.time_s);
+  for (auto& c : rec.force_N) everySecond(c);
+  for (auto& c : rec.motion) everySecond(c);
+  const double dt = 1.0e-4;
+  double t = rec.time_s(0);
+  for (Eigen::Index k = 0; k < rec.time_s.size(); ++k, t += dt) rec.time_s(k) = t * (1.0 + 2e-9);
+  ASSERT_LT(rec.samplingRate(), 10000.0);  // what the limit used to see
+  const dm::BlowSignals blow = dm::condition(rec);
+  const dm::QualityCheck* q = dm::QualityScreen().screen(rec, blow).find("sampling");
+  ASSERT_NE(q, nullptr);
+  EXPECT_EQ(q->status, dm::QualityStatus::Pass) << q->message;
+  // A real 9990 Hz logger still warns.
+  for (Eigen::Index k = 0; k < rec.time_s.size(); ++k) rec.time_s(k) = static_cast<double>(k) / 9990.0;
+  const dm::BlowSignals slow = dm::condition(rec);
+  EXPECT_EQ(dm::QualityScreen().screen(rec, slow).find("sampling")->status, dm::QualityStatus::Warn);
+}
+
+// Regression: the demonstration site's records ended 5.999 L/c after impact and read "ends 6.00 L/c"
+// beside a warning at "limit >= 6 L/c", with "needs at least 4 L/c" in the same sentence.
+TEST(QualityScreen, ARecordJustShortOfTheRecommendedLengthSaysSoWithoutRoundingUp) {
+  dm::Record rec = dm::RecordReader().readFile(dm::test::sourcePath("data/faults/clean_conc16.csv"));
+  const dm::BlowSignals full = dm::condition(rec);
+  const int keep = full.impactIndex() + static_cast<int>(5.999 * full.travelTime_s / full.sampleInterval());
+  rec.time_s.conservativeResize(keep);
+  for (auto& c : rec.force_N) c.conservativeResize(keep);
+  for (auto& c : rec.motion) c.conservativeResize(keep);
+  const dm::BlowSignals blow = dm::condition(rec);
+  const dm::QualityReport report = dm::QualityScreen().screen(rec, blow);
+  const dm::QualityCheck* q = report.find("sampling");
+  ASSERT_NE(q, nullptr);
+  ASSERT_EQ(q->status, dm::QualityStatus::Warn) << q->message;
+  ASSERT_LT(q->value, 6.0);
+  EXPECT_EQ(q->message.find("6.00 L/c after"), std::string::npos) << q->message;
+  EXPECT_NE(q->message.find("6 L/c are recommended"), std::string::npos) << q->message;
+  EXPECT_NE(q->message.find("at least 4 L/c"), std::string::npos) << q->message;
+}
+
 TEST(QualityScreen, PostMatchChecksFollowTheVendorRatiosAndTheToeQuake) {
   const dm::QualityScreen screen;
   const auto status = [&](double ru, double fmx, double toe, double quake, const char* which) {
