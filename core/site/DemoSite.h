@@ -15,8 +15,9 @@
 //! restrike capacity times a draw of 0.85-1.15, so that some piles fail.
 //!
 //! The generator runs the lumped pile model at 100 elements (the site is matched with the characteristics
-//! model: no inverse crime) and writes SI records at 10 kHz, 3 ms before impact, 8 L/c after it (the quality screen recommends 6). All draws
-//! come from std::mt19937_64(seed) through a portable uniform (the same numbers on every platform).
+//! model: no inverse crime) and writes SI records at 10 kHz, 3 ms before impact, 8 L/c after it (the quality
+//! screen recommends 6). All draws come from std::mt19937_64(seed) through a portable uniform (the same
+//! numbers on every platform).
 
 #include <array>
 #include <cstdint>
