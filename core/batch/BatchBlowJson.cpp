@@ -6,9 +6,9 @@
 namespace dm {
 
 nlohmann::json batchBlowJson(const MatchReport& report, const Record& record, const BlowSignals& blow,
-                             const std::string& recordPath, int elements) {
+                             const std::string& recordPath, int elements, const ScreenOptions& screen) {
   nlohmann::json j = matchReportToJson(report, blow);
-  const MatchDataQuality dq = MatchDataQuality::assess(record, blow, report.solution, elements);
+  const MatchDataQuality dq = MatchDataQuality::assess(record, blow, report.solution, elements, {}, screen);
   j["data_quality"] = dq.toJson();
   j["warnings"] = dq.warnings;
   j["record"] = recordPath;

@@ -4,8 +4,10 @@
 #include <charconv>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
 
+#include "batch/SiteBlowRef.h"
 #include "record/CsvTokenizer.h"
 #include "record/LineReader.h"
 #include "record/RecordError.h"
@@ -15,7 +17,6 @@ namespace dm {
 namespace {
 
 constexpr long kMaxManifestLine = 1L << 16;  // a path or three per line: longer is not a manifest
-constexpr std::string_view kSitePrefix = "site:";
 
 std::string rowName(int index) { return "row " + std::to_string(index); }
 
@@ -71,10 +72,16 @@ BatchManifest BatchManifest::read(const std::string& path) {
           path, line, where + std::to_string(cells.size()) + " cells, the header has " + std::to_string(header.size()));
     row.record = cells[static_cast<std::size_t>(recordCol)];
     if (row.record.empty()) throw RecordError(path, line, where + "empty record");
-    if (row.record.starts_with(kSitePrefix))
-      throw RecordError(path, line,
-                        where + "'" + row.record + "': site: records need a site database; not supported yet");
-    row.recordPath = (folder / row.record).lexically_normal().string();
+    if (SiteBlowRef::isSiteRecord(row.record)) {
+      try {
+        row.site = SiteBlowRef::parse(row.record, folder);
+      } catch (const std::invalid_argument& e) {
+        throw RecordError(path, line, where + "'" + row.record + "': " + e.what());
+      }
+      row.recordPath = row.site->sitePath;
+    } else {
+      row.recordPath = (folder / row.record).lexically_normal().string();
+    }
     if (methodCol >= 0 && !cells[static_cast<std::size_t>(methodCol)].empty()) {
       const std::string& v = cells[static_cast<std::size_t>(methodCol)];
       if (v != "auto" && v != "thesis")

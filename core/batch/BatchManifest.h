@@ -1,8 +1,9 @@
 #pragma once
 //! \file BatchManifest.h
 //! The manifest of a cluster-ready batch (`deltamatch-cli batch --manifest`): a CSV file with a header and
-//! one row per blow. Columns: `record` (required; a record path relative to the manifest's folder),
-//! `method` (auto|thesis) and `elements` (N), both optional, an empty cell meaning the command's default.
+//! one row per blow. Columns: `record` (required; a record path relative to the manifest's folder, or a blow of
+//! a site database, `site:FILE.dmsite#PILE/EVENT/BLOW`: SiteBlowRef), `method` (auto|thesis) and `elements` (N),
+//! both optional, an empty cell meaning the command's default.
 
 #include <string>
 #include <vector>
@@ -14,8 +15,9 @@ namespace dm {
 class BatchManifest {
  public:
   //! Reads \p path. Throws dm::RecordError naming the file, the line and the problem: no `record` column,
-  //! unknown or repeated columns, a row with the wrong number of cells, an empty record, a bad method or
-  //! elements value, a `site:` record (needs the site database, not supported yet), no rows at all.
+  //! unknown or repeated columns, a row with the wrong number of cells, an empty record, a malformed `site:`
+  //! record (SiteBlowRef::parse: the site file, pile, event and blow are looked up when the row is run), a bad
+  //! method or elements value, no rows at all.
   //! Blank lines are skipped; they do not count as rows.
   static BatchManifest read(const std::string& path);
 

@@ -1,12 +1,14 @@
 #pragma once
 //! \file ManifestRow.h
-//! One blow of a batch manifest (BatchManifest): the record and the per-row match options.
+//! One blow of a batch manifest (BatchManifest): the record (a file, or a blow of a site database) and the
+//! per-row match options.
 
 #include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "batch/SiteBlowRef.h"
 #include "match/BlowMatcher.h"
 
 namespace dm {
@@ -15,7 +17,8 @@ struct ManifestRow {
   int index = 0;                      //!< 0-based among the manifest's data rows: the row's identity
   int line = 0;                       //!< 1-based line of the manifest file
   std::string record;                 //!< the `record` cell as written
-  std::string recordPath;             //!< record resolved against the manifest's folder
+  std::string recordPath;             //!< record resolved against the manifest's folder (a site row: the site file)
+  std::optional<SiteBlowRef> site;    //!< the blow of a `site:` record; nullopt: a record file
   std::optional<MatchMethod> method;  //!< the `method` cell; nullopt: empty or no such column
   std::optional<int> elements;        //!< the `elements` cell; nullopt: empty or no such column
 

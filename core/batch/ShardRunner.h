@@ -28,7 +28,10 @@ class ShardRunner {
   [[nodiscard]] const std::vector<const ManifestRow*>& rows() const { return m_rows; }
 
   //! Matches the shard's rows (\p onRow: progress). A row whose record cannot be read or matched gets a file
-  //! with its error and the others go on; the summary lists it. Throws std::runtime_error only when a result
+  //! with its error and the others go on; the summary lists it. A `site:` row reads its blow from the site file
+  //! (read-only; its stored markers, conditioning and embedment apply) and its file also gets `site`, what
+  //! `merge --site` stores; a site, pile, event or blow that is not there is the row's error, naming the
+  //! manifest's file and line. Throws std::runtime_error only when a result
   //! file cannot be written.
   ShardRunSummary run(const RowCallback& onRow = {}) const;
 

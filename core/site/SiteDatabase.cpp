@@ -221,10 +221,20 @@ SiteDatabase SiteDatabase::open(const std::string& path, const std::string& soft
   return db;
 }
 
-void SiteDatabase::configure() {
+SiteDatabase SiteDatabase::openReadOnly(const std::string& path) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw SiteError(path, "no such site file");
+  SiteDatabase db(SqliteConnection(path, SqliteConnection::Mode::ReadOnly), "");
   std::int64_t applicationId = 0;
   std::int64_t version = 0;
   std::int64_t objects = 0;
+  db.readSchemaInfo(applicationId, version, objects);
+  db.checkSiteFile(applicationId, version, objects);
+  if (version < 1) throw SiteError(path, "not a DeltaMatch site file (no site schema yet)");
+  return db;
+}
+
+void SiteDatabase::readSchemaInfo(std::int64_t& applicationId, std::int64_t& version, std::int64_t& objects) const {
   try {  // the first read: a file that is not SQLite fails here ("file is not a database")
     applicationId = m_db.queryInt("PRAGMA application_id");
     version = m_db.queryInt("PRAGMA user_version");
@@ -232,11 +242,22 @@ void SiteDatabase::configure() {
   } catch (const SiteError& e) {
     throw SiteError(path(), "not a DeltaMatch site file (" + e.reason() + ")");
   }
+}
+
+void SiteDatabase::checkSiteFile(std::int64_t applicationId, std::int64_t version, std::int64_t objects) const {
   if (applicationId != kApplicationId && (applicationId != 0 || version != 0 || objects != 0))
     throw SiteError(path(), "not a DeltaMatch site file (an SQLite database of another program)");
   if (version > kVersion)
     throw SiteError(path(), "written by a newer DeltaMatch (site version " + std::to_string(version) +
                                 "; this build reads up to " + std::to_string(kVersion) + ")");
+}
+
+void SiteDatabase::configure() {
+  std::int64_t applicationId = 0;
+  std::int64_t version = 0;
+  std::int64_t objects = 0;
+  readSchemaInfo(applicationId, version, objects);
+  checkSiteFile(applicationId, version, objects);
   // WAL: a reader never blocks the writer and a killed writer leaves the last commit intact. On a file
   // system without shared memory SQLite keeps its rollback journal, which is just as atomic.
   // synchronous FULL: a write is on disk when the call returns, also across a power cut (field data), at
@@ -441,6 +462,33 @@ std::int64_t SiteDatabase::addSolution(std::int64_t blowId, const ProjectSolutio
   return id;
 }
 
+int SiteDatabase::replaceSolutions(const std::vector<SiteSolutionWrite>& writes) {
+  SqliteTransaction tx(m_db);
+  int replaced = 0;
+  for (const SiteSolutionWrite& w : writes) {
+    SqliteStatement exists = m_db.prepare("SELECT 1 FROM blows WHERE id = ?1");
+    exists.bind(1, w.blowId);
+    if (!exists.step()) throw SiteError(path(), "no blow with id " + std::to_string(w.blowId));
+    // The results rows go with their solutions (ON DELETE CASCADE).
+    m_db.prepare("DELETE FROM solutions WHERE blow_id = ?1 AND name = ?2 AND method = ?3")
+        .bind(1, w.blowId)
+        .bind(2, w.solution.name)
+        .bind(3, w.solution.method)
+        .run();
+    replaced += m_db.changes();
+    insertSolution(w.blowId, w.solution, w.result);
+  }
+  tx.commit();
+  return replaced;
+}
+
+std::optional<std::int64_t> SiteDatabase::findBlow(std::int64_t eventId, int number) const {
+  SqliteStatement s = m_db.prepare("SELECT id FROM blows WHERE event_id = ?1 AND blow_number = ?2");
+  s.bind(1, eventId).bind(2, number);
+  if (!s.step()) return std::nullopt;
+  return s.int64(0);
+}
+
 std::int64_t SiteDatabase::insertBlow(const SiteBlow& blow) {
   if (blow.number < 1) throw std::invalid_argument("site blow: the blow number must be >= 1");
   siteCheckOptional(blow.depth_m, "the depth", false);
@@ -590,9 +638,14 @@ SiteBlow SiteDatabase::loadBlow(std::int64_t blowId) const {
     if (const std::optional<double> e = s.optReal(7)) j["embedment_m"] = *e;
     j["embedded_record"] = s.text(13);
     json solutions = json::array();
-    SqliteStatement sol = m_db.prepare("SELECT solution_json FROM solutions WHERE blow_id = ?1 ORDER BY id");
+    SqliteStatement sol = m_db.prepare("SELECT solution_json, preferred FROM solutions WHERE blow_id = ?1 ORDER BY id");
     sol.bind(1, blowId);
-    while (sol.step()) solutions.push_back(json::parse(sol.text(0)));
+    while (sol.step()) {
+      // The column decides: a later preferred solution clears the others' column, not their stored JSON.
+      json one = json::parse(sol.text(0));
+      one["preferred"] = sol.int64(1) != 0;
+      solutions.push_back(std::move(one));
+    }
     j["solutions"] = std::move(solutions);
   } catch (const json::exception& e) {
     throw SiteError(path(), where + ": invalid stored JSON: " + e.what());

@@ -32,6 +32,7 @@
 #include "site/SitePile.h"
 #include "site/SitePileSummary.h"
 #include "site/SiteResult.h"
+#include "site/SiteSolutionWrite.h"
 #include "site/SqliteConnection.h"
 
 namespace dm {
@@ -51,6 +52,10 @@ class SiteDatabase {
   //! dm::SiteError naming the file: missing, not an SQLite database, another program's database, written
   //! by a newer DeltaMatch.
   [[nodiscard]] static SiteDatabase open(const std::string& path, const std::string& softwareVersion = "");
+  //! Opens an existing site file for reading only (a batch shard's view: nothing is migrated or written, and
+  //! any number of processes may read at once). Throws dm::SiteError naming the file as open(), and for a site
+  //! of no schema version yet (an empty SQLite file). Every write method then throws dm::SiteError.
+  [[nodiscard]] static SiteDatabase openReadOnly(const std::string& path);
 
   [[nodiscard]] const std::string& path() const { return m_db.path(); }
   //! The connection, for checks (PRAGMA integrity_check) and tests.
@@ -96,6 +101,13 @@ class SiteDatabase {
   //! solution's id. A preferred solution takes the flag from the blow's others.
   std::int64_t addSolution(std::int64_t blowId, const ProjectSolution& solution,
                            const std::optional<SiteResult>& result);
+  //! Stores \p writes in one transaction (all or nothing, also when killed): for each, the blow's solutions of
+  //! the same name and method are deleted with their results, then the solution is added as addSolution() adds
+  //! it, so that storing the same writes again replaces them instead of adding copies. Returns how many earlier
+  //! solutions were replaced. Throws dm::SiteError for a missing blow (nothing is then stored).
+  int replaceSolutions(const std::vector<SiteSolutionWrite>& writes);
+  //! The blow numbered \p number in event \p eventId, if any.
+  [[nodiscard]] std::optional<std::int64_t> findBlow(std::int64_t eventId, int number) const;
   //! The results row of a solution, if any.
   [[nodiscard]] std::optional<SiteResult> result(std::int64_t solutionId) const;
   //! The ids of a blow's solutions in the order stored.
@@ -134,6 +146,8 @@ class SiteDatabase {
  private:
   SiteDatabase(SqliteConnection db, std::string softwareVersion);
   void configure();
+  void readSchemaInfo(std::int64_t& applicationId, std::int64_t& version, std::int64_t& objects) const;
+  void checkSiteFile(std::int64_t applicationId, std::int64_t version, std::int64_t objects) const;
   void migrate();
   std::int64_t insertPile(const SitePile& pile);
   std::int64_t insertEvent(const SiteEvent& event);

@@ -13,6 +13,16 @@ namespace dm {
 
 SiteMatcher::SiteMatcher(SiteMatchOptions options) : m_options(options) { m_options.validate(); }
 
+ProjectSolution SiteMatcher::solutionOf(const MatchReport& report, const std::string& origin) {
+  ProjectSolution solution;
+  static_cast<Solution&>(solution) = report.solution;
+  solution.method = toString(report.method);
+  solution.name = std::string(toString(report.method)) + " (" + origin + ")";
+  solution.preferred = true;
+  solution.hasResults = true;
+  return solution;
+}
+
 std::vector<SiteBlowResult> SiteMatcher::matchEvent(SiteDatabase& db, std::int64_t eventId,
                                                     const BlowDone& done) const {
   const std::vector<SiteBlowSummary> blows = db.blowSummaries(eventId);
@@ -34,12 +44,7 @@ std::vector<SiteBlowResult> SiteMatcher::matchEvent(SiteDatabase& db, std::int64
     const MatchReport report = matchBlow(signals, request);
     const MatchDataQuality quality =
         MatchDataQuality::assess(blow.blow.record, signals, report.solution, request.elements, {}, screen);
-    ProjectSolution solution;
-    static_cast<Solution&>(solution) = report.solution;
-    solution.method = toString(report.method);
-    solution.name = std::string(toString(report.method)) + " (site match)";
-    solution.preferred = true;
-    solution.hasResults = true;
+    const ProjectSolution solution = solutionOf(report, "site match");
     SiteResult result = SiteResult::of(solution, blow.blow.record.pile);
     result.dataQuality = quality.report.overall();
     SiteBlowResult stored;

@@ -4,8 +4,11 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
+#include "match/BlowMatcher.h"
+#include "project/Project.h"
 #include "site/SiteBlowResult.h"
 #include "site/SiteMatchOptions.h"
 
@@ -27,6 +30,10 @@ class SiteMatcher {
   //! blow: a kill loses at most the blow in progress. Returns the blows matched. Throws dm::SiteError for a
   //! missing event; a record that cannot be conditioned is a dm::RecordError naming the site and the blow.
   std::vector<SiteBlowResult> matchEvent(SiteDatabase& db, std::int64_t eventId, const BlowDone& done = {}) const;
+
+  //! The solution a site stores for \p report: its soil and quality, method toString(report.method), name
+  //! "METHOD (\p origin)" ("site match" here, "batch" for a merged manifest batch), preferred, with results.
+  [[nodiscard]] static ProjectSolution solutionOf(const MatchReport& report, const std::string& origin);
 
  private:
   SiteMatchOptions m_options;

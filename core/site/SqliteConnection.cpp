@@ -16,8 +16,8 @@ constexpr int kBusyTimeout_ms = 5000;
 }  // namespace
 
 SqliteConnection::SqliteConnection(std::string path, Mode mode) : m_path(std::move(path)) {
-  const int flags =
-      SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX | (mode == Mode::CreateIfMissing ? SQLITE_OPEN_CREATE : 0);
+  const int flags = (mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE) | SQLITE_OPEN_NOMUTEX |
+                    (mode == Mode::CreateIfMissing ? SQLITE_OPEN_CREATE : 0);
   const int rc = sqlite3_open_v2(m_path.c_str(), &m_db, flags, nullptr);
   if (rc != SQLITE_OK) {
     const std::string message = m_db ? sqlite3_errmsg(m_db) : sqlite3_errstr(rc);

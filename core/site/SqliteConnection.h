@@ -15,8 +15,9 @@ namespace dm {
 
 class SqliteConnection {
  public:
-  //! How to open: an existing file only (read-write), or create it when missing.
-  enum class Mode { OpenExisting, CreateIfMissing };
+  //! How to open: an existing file only (read-write), create it when missing, or an existing file for reading
+  //! only (every write fails with a dm::SiteError).
+  enum class Mode { OpenExisting, CreateIfMissing, ReadOnly };
 
   //! Opens \p path with extended result codes and a busy timeout (another process holding the write lock
   //! is waited for, not reported at once). Throws dm::SiteError.
