@@ -12,7 +12,7 @@ void registerSimulate(CLI::App& app);  // simulate MODEL.json --out RECORD.csv [
 void registerMatch(CLI::App& app);     // match RECORD [--method auto|thesis] [--elements N] [--json OUT] [--effect ..]
 void registerBatch(CLI::App& app);     // batch RECORD... [--jobs K] [--method ..] [--elements N] --json OUT
                                        // batch --manifest FILE.csv [--shard I/N] --out DIR [--resume] [--jobs K]
-void registerMerge(CLI::App& app);     // merge DIR --json OUT [--manifest FILE.csv]
+void registerMerge(CLI::App& app);     // merge DIR [--json OUT] [--site FILE.dmsite] [--manifest FILE.csv]
 void registerStats(
     CLI::App& app);  // stats TABLE.csv --x COLUMN --y COLUMN [--exclude ROWS] [--sigma n-2|n] [--json OUT]
 void registerTwins(CLI::App& app);        // twins [--thesis DIR] [--shear SPLIT.csv] [--out DIR]

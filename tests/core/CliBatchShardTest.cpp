@@ -156,7 +156,8 @@ TEST_F(CliBatchShard, BadManifestsAndShardsExitTwoNamingTheProblem) {
        "record",
        {good, "site:piles.dmsite#P1/E1/3"},
        "0/1",
-       "site.csv:3: row 1: 'site:piles.dmsite#P1/E1/3': site: records need a site database; not supported yet"},
+       "site.csv:3: row 1: 'site:piles.dmsite#P1/E1/3': event: unknown event kind \"E1\" (expected eod, restrike or "
+       "bor)"},
       {"method.csv",
        "record,method",
        {good + ",fast"},
