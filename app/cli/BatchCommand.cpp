@@ -189,8 +189,9 @@ void registerBatch(CLI::App& app) {
       ->check(CLI::Range(3, 200));
   auto* json = cmd->add_option("--json", a->json, "output JSON (RECORD form)");
   auto* manifest = cmd->add_option("--manifest", a->manifest,
-                                   "CSV manifest: header with record (path relative to the manifest's folder) "
-                                   "and optional method and elements, one row per blow");
+                                   "CSV manifest: header with record (path relative to the manifest's folder, or "
+                                   "site:FILE.dmsite#PILE/EVENT[@DATE]/BLOW, a blow of a site read read-only) and "
+                                   "optional method and elements, one row per blow");
   cmd->add_option("--shard", a->shard, "with --manifest: run shard I of N (0-based), the rows with index % N == I")
       ->needs(manifest);
   cmd->add_option("--out", a->out, "with --manifest: folder for the per-row results (row-NNNNNN.json)")

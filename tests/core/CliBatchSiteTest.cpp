@@ -2,7 +2,7 @@
 // is matched as `site match` and the record file match it, a bad reference fails its row naming the manifest
 // line, the site is only read by the shards, and merge --site stores each result once (a repeated merge
 // replaces it), where `site summary` and `site export-csv` show it; record-file rows are refused, storing
-// nothing.
+// nothing. On the demonstration site, site: rows give the capacities `site match` stored.
 
 #include <filesystem>
 #include <fstream>
@@ -198,6 +198,39 @@ TEST_F(CliBatchSite, MergeSiteRefusesABlowWhoseRecordChanged) {
   EXPECT_NE(r.err.find("pile P1, eod blow 1 has another record in"), std::string::npos) << r.err;
   const dm::SiteDatabase db = dm::SiteDatabase::openReadOnly(other.string());
   EXPECT_TRUE(db.blowResults(db.findEvent("P1", dm::SiteEventKind::EndOfDrive)).empty());
+}
+
+// On the demonstration site (core/site/DemoSite, `site demo`, matched there by `site match` with its defaults),
+// site: rows of every blow of a pile, both events, with the batch's defaults give the very R_o stored.
+TEST_F(CliBatchSite, DemoSiteRowsGiveTheCapacitiesSiteMatchStored) {
+  const CliResult demo = cli("site demo " + q(m_dir / "demo") + " --piles 1");
+  ASSERT_EQ(demo.exitCode, 0) << demo.err;
+  const fs::path site = m_dir / "demo" / "demo.dmsite";
+  std::vector<std::string> rows;
+  std::vector<double> stored;
+  {
+    const dm::SiteDatabase db = dm::SiteDatabase::openReadOnly(site.string());
+    for (const dm::SiteEvent& e : db.events(*db.findPile("P1")))
+      for (const dm::SiteBlowResult& b : db.blowResults(e.id)) {
+        rows.push_back("site:demo/demo.dmsite#P1/" + dm::toString(e.kind) + "@" + e.dateTime + "/" +
+                       std::to_string(b.number));
+        stored.push_back(b.result.capacity_N);
+      }
+  }
+  ASSERT_EQ(rows.size(), 6u);  // 4 end-of-drive blows and 2 restrike blows
+  const fs::path manifest = m_dir / "demo.csv";
+  {
+    std::ofstream out(manifest);
+    out << "record\n";
+    for (const std::string& r : rows) out << r << "\n";
+  }
+  const fs::path out = m_dir / "out";
+  const CliResult r = cli("batch --manifest " + q(manifest) + " --out " + q(out) + " --jobs 2");
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const double capacity = rowFile(out, static_cast<int>(i)).at("result").at("capacity_N").get<double>();
+    EXPECT_NEAR(capacity, stored[i], 1e-9 * stored[i]) << rows[i];
+  }
 }
 
 }  // namespace
