@@ -174,6 +174,13 @@ TEST_F(CliBatchSite, MergeSiteStoresEachResultOnceWhereSummaryAndExportShowIt) {
   EXPECT_NE(r.err.find("is a record file, not a site: row"), std::string::npos) << r.err;
   EXPECT_EQ(solutionCount(1), 1u);
   EXPECT_EQ(solutionCount(2), 1u);
+  // `site match` after the merge adds its own preferred solution; the blow still reads (one preferred: the
+  // newest), and the merged one is kept.
+  r = cli("site match " + q(sitePath()) + " --pile P1 --event eod --every 2" + kQuick);
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_EQ(solutionCount(1), 2u);
+  r = cli("site export " + q(sitePath()) + " --pile P1 --event eod --out " + q(m_dir / "p1.dmproj"));
+  EXPECT_EQ(r.exitCode, 0) << r.err;
   // merge needs somewhere to write.
   r = cli("merge " + q(out));
   EXPECT_EQ(r.exitCode, 2);
