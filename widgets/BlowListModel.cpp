@@ -71,6 +71,8 @@ void BlowListModel::setBlows(std::vector<BlowSummary> blows) {
   beginResetModel();
   m_blows = std::move(blows);
   m_hasDepths = std::any_of(m_blows.begin(), m_blows.end(), [](const BlowSummary& b) { return b.depth_m.has_value(); });
+  m_hasMaxDamping =
+      std::any_of(m_blows.begin(), m_blows.end(), [](const BlowSummary& b) { return b.maxDamping_N.has_value(); });
   endResetModel();
 }
 

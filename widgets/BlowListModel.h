@@ -56,6 +56,8 @@ class BlowListModel : public QAbstractTableModel {
   [[nodiscard]] const std::vector<BlowSummary>& blows() const { return m_blows; }
   //! Some row has a depth (the navigator shows the Depth column).
   [[nodiscard]] bool hasDepths() const { return m_hasDepths; }
+  //! Some row has a max D (a site's listing has none: SiteBlowSummary carries R_o and MQ only).
+  [[nodiscard]] bool hasMaxDamping() const { return m_hasMaxDamping; }
   //! Unit system of the force columns.
   void setUnitSystem(units::System system);
   [[nodiscard]] units::System unitSystem() const { return m_system; }
@@ -72,6 +74,7 @@ class BlowListModel : public QAbstractTableModel {
  private:
   std::vector<BlowSummary> m_blows;
   bool m_hasDepths = false;
+  bool m_hasMaxDamping = false;
   units::System m_system = units::System::SI;
 };
 

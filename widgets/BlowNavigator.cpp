@@ -73,6 +73,9 @@ void BlowNavigator::setBlows(std::vector<BlowSummary> blows) {
   const int keep = m_current;
   m_model->setBlows(std::move(blows));
   m_table->setColumnHidden(BlowListModel::Depth, !m_model->hasDepths());  // a project's blows have no depth
+  // A site's blows (those with depths) are listed with R_o and MQ alone: an empty max D column pushed the depth
+  // out of the 1366 px screen's dock. A project's keeps the column, to be filled as its blows are matched.
+  m_table->setColumnHidden(BlowListModel::MaxDamping, m_model->hasDepths() && !m_model->hasMaxDamping());
   m_current = -1;
   setCurrent(keep < m_model->rowCount() ? keep : -1);
 }

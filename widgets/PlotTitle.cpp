@@ -7,8 +7,9 @@
 
 namespace dm {
 
-void setBoldTitle(QwtPlot& plot, const QString& title, TitleSize size) {
+void setBoldTitle(QwtPlot& plot, const QString& title, TitleSize size, bool wordWrap) {
   QwtText text(title);
+  if (wordWrap) text.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
   QFont font;
   if (size == TitleSize::Compact) {
     font = text.font();

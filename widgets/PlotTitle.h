@@ -18,6 +18,8 @@ enum class TitleSize {
 //! size), so the layout reserves the height the title is drawn with: a QwtText in its default font was
 //! measured in the application font but drawn in the label's larger one, and was cut on Qt 6.
 //! TitleSize::Compact sets the size explicitly (1.1 x the application font), so it is measured as drawn too.
-void setBoldTitle(QwtPlot& plot, const QString& title, TitleSize size = TitleSize::Label);
+//! \p wordWrap breaks the title into lines as wide as the plot (a chart in a narrow dock); the plot layout
+//! gives it the height of those lines.
+void setBoldTitle(QwtPlot& plot, const QString& title, TitleSize size = TitleSize::Label, bool wordWrap = false);
 
 }  // namespace dm

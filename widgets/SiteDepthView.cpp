@@ -38,6 +38,12 @@ void SiteDepthView::setUnitSystem(units::System system) {
   redraw();
 }
 
+void SiteDepthView::setCompact(bool compact) {
+  m_compact = compact;
+  setAxisMaxMajor(QwtPlot::xBottom, compact ? 5 : 8);  // "1,400" labels touched in a 400 px dock
+  redraw();
+}
+
 void SiteDepthView::redraw() {
   for (const QString& id : {kCapacity, kShaft, kToe}) removeCurve(id);
   removeMarker(kRequired);
@@ -68,7 +74,9 @@ void SiteDepthView::redraw() {
     bottom = length.apply(depth.maxCoeff());
   }
   if (m_profile.requiredCapacity_N) {
-    setVerticalMarker(kRequired, force.apply(*m_profile.requiredCapacity_N), QStringLiteral("required"), palette::kRed);
+    // In a dock the label goes left of the line: on its right it ran off the narrow canvas.
+    setVerticalMarker(kRequired, force.apply(*m_profile.requiredCapacity_N), QStringLiteral("required"), palette::kRed,
+                      false, Qt::AlignTop | (m_compact ? Qt::AlignLeft : Qt::AlignRight));
     right = std::max(right, force.apply(*m_profile.requiredCapacity_N));
   }
   rescale();
@@ -78,9 +86,13 @@ void SiteDepthView::redraw() {
   const QString date = m_profile.eventDate.empty()
                            ? QStringLiteral("no end-of-drive event")
                            : QStringLiteral("end of drive %1").arg(QString::fromStdString(m_profile.eventDate));
-  setBoldTitle(*this, QStringLiteral("Pile %1: capacity against depth, %2 (%3 matched blows)")
-                          .arg(QString::fromStdString(m_profile.pileName), date)
-                          .arg(n));
+  const QString pile = QString::fromStdString(m_profile.pileName);
+  if (m_compact)  // broken into lines as wide as the dock
+    setBoldTitle(*this, QStringLiteral("Pile %1: %2, %3 matched blows").arg(pile, date).arg(n), TitleSize::Compact,
+                 true);
+  else
+    setBoldTitle(*this,
+                 QStringLiteral("Pile %1: capacity against depth, %2 (%3 matched blows)").arg(pile, date).arg(n));
   updateLegend();
   replot();
 }

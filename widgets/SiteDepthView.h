@@ -28,12 +28,16 @@ class SiteDepthView : public PlotView {
   void setUnitSystem(units::System system);
   [[nodiscard]] units::System unitSystem() const { return m_system; }
   [[nodiscard]] const SiteCapacityProfile& profile() const { return m_profile; }
+  //! A chart in a dock (the GUI's Site charts): the title in two lines in the compact font, fewer resistance
+  //! labels. Off (the figure of `site chart`) by default.
+  void setCompact(bool compact);
 
  private:
   void redraw();
 
   SiteCapacityProfile m_profile;
   units::System m_system = units::System::SI;
+  bool m_compact = false;
 };
 
 }  // namespace dm

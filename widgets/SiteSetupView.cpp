@@ -16,6 +16,7 @@ namespace dm {
 const QString SiteSetupView::kCapacity = QStringLiteral("R_o");
 const QString SiteSetupView::kShaft = QStringLiteral("shaft");
 const QString SiteSetupView::kToe = QStringLiteral("toe");
+const QString SiteSetupView::kRequired = QStringLiteral("required");
 
 SiteSetupView::SiteSetupView(QWidget* parent) : PlotView(parent) {
   setMinimumHeight(240);
@@ -25,9 +26,10 @@ SiteSetupView::SiteSetupView(QWidget* parent) : PlotView(parent) {
   setUnitSystem(units::System::SI);
 }
 
-void SiteSetupView::setAnalysis(const std::string& pileName, SetupAnalysis analysis) {
+void SiteSetupView::setAnalysis(const std::string& pileName, SetupAnalysis analysis, std::optional<double> required_N) {
   m_pileName = pileName;
   m_analysis = std::move(analysis);
+  m_required_N = required_N;
   redraw();
 }
 
@@ -35,6 +37,12 @@ void SiteSetupView::setUnitSystem(units::System system) {
   m_system = system;
   setAxisQuantities(QStringLiteral("time since end of drive"), QStringLiteral("days"), QStringLiteral("resistance"),
                     system == units::System::US ? QStringLiteral("kip") : QStringLiteral("kN"));
+  redraw();
+}
+
+void SiteSetupView::setCompact(bool compact) {
+  m_compact = compact;
+  setAxisMaxMajor(QwtPlot::xBottom, compact ? 5 : 8);  // half days crowded a 400 px dock
   redraw();
 }
 
@@ -50,8 +58,19 @@ QString SiteSetupView::setupText() const {
   return text;
 }
 
+QString SiteSetupView::compactSetupText() const {
+  // The ratio is named in the tab's tooltip; the title of a chart in a dock has two lines at most.
+  const std::optional<double> f = m_analysis.setupFactor();
+  if (!f) return setupText();
+  QString text = QStringLiteral("setup factor %1").arg(*f, 0, 'f', 2);
+  if (const std::optional<double> s = m_analysis.shaftSetupFactor())
+    text += QStringLiteral(" (shaft %1)").arg(*s, 0, 'f', 2);
+  return text;
+}
+
 void SiteSetupView::redraw() {
   for (const QString& id : {kCapacity, kShaft, kToe}) removeCurve(id);
+  removeMarker(kRequired);
   const SeriesMap force{1.0 / (m_system == units::System::US ? units::kip : units::kN), 0.0};
   const std::vector<SetupPoint>& points = m_analysis.points();
   const auto n = static_cast<Eigen::Index>(points.size());
@@ -76,10 +95,18 @@ void SiteSetupView::redraw() {
     top = force.apply(ro.maxCoeff());
     last = days.maxCoeff();
   }
+  if (m_required_N) {
+    setHorizontalMarker(kRequired, force.apply(*m_required_N), QStringLiteral("required"), palette::kRed);
+    top = std::max(top, force.apply(*m_required_N));
+  }
   rescale();
   setAxisScale(QwtPlot::yLeft, 0.0, top > 0.0 ? 1.25 * top : 1.0);
   setAxisScale(QwtPlot::xBottom, std::min(0.0, n > 0 ? points.front().days : 0.0) - 0.5, std::max(1.0, last) + 1.0);
-  setBoldTitle(*this, QStringLiteral("Pile %1: set-up\n%2").arg(QString::fromStdString(m_pileName), setupText()));
+  const QString pile = QString::fromStdString(m_pileName);
+  if (m_compact)  // broken into lines as wide as the dock
+    setBoldTitle(*this, QStringLiteral("Pile %1: %2").arg(pile, compactSetupText()), TitleSize::Compact, true);
+  else
+    setBoldTitle(*this, QStringLiteral("Pile %1: set-up\n%2").arg(pile, setupText()));
   updateLegend();
   replot();
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <QHeaderView>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -48,8 +49,6 @@ SiteTree::SiteTree(QWidget* parent) : QWidget(parent) {
     m_current = id;
     Q_EMIT eventSelected(id);
   });
-  // The four columns of an event and a pile's line, so that nothing hides behind a scroll bar at first.
-  setMinimumWidth(370);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->addWidget(m_tree);
@@ -110,10 +109,28 @@ void SiteTree::fill() {
   for (SiteEventKind k : {SiteEventKind::EndOfDrive, SiteEventKind::Restrike, SiteEventKind::BeginningOfRestrike})
     kind = std::max(kind, m_tree->fontMetrics().horizontalAdvance(QString::fromStdString(kindLabel(k))));
   m_tree->header()->resizeSection(Name, m_tree->indentation() + kind + 20);
+  updateMinimumWidth();
   if (QTreeWidgetItem* item = itemOf(m_current))
     m_tree->setCurrentItem(item);
   else
     m_current = 0;
+}
+
+void SiteTree::updateMinimumWidth() {
+  // The four columns of an event and a pile's line beside the vertical scroll bar, measured in the tree's font:
+  // a fixed 370 px cut the Matched column at the font of the off-screen platform (#19 at 1366 x 768).
+  const QHeaderView* header = m_tree->header();
+  int columns = header->sectionSize(Name);
+  for (int c = Date; c < ColumnCount; ++c)
+    columns +=
+        std::max(header->sectionSizeHint(c), static_cast<const QAbstractItemView*>(m_tree)->sizeHintForColumn(c));
+  int pileLine = 0;
+  for (int p = 0; p < m_tree->topLevelItemCount(); ++p)
+    pileLine = std::max(pileLine, m_tree->fontMetrics().horizontalAdvance(m_tree->topLevelItem(p)->text(Name)) +
+                                      m_tree->indentation() + 12);
+  const QMargins margins = layout()->contentsMargins();
+  setMinimumWidth(std::max(columns, pileLine) + m_tree->verticalScrollBar()->sizeHint().width() +
+                  2 * m_tree->frameWidth() + margins.left() + margins.right() + 2);
 }
 
 QTreeWidgetItem* SiteTree::itemOf(std::int64_t eventId) const {

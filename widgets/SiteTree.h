@@ -50,6 +50,8 @@ class SiteTree : public QWidget {
 
  private:
   void fill();
+  //! The width that shows every column without a sideways scroll bar.
+  void updateMinimumWidth();
   [[nodiscard]] QTreeWidgetItem* itemOf(std::int64_t eventId) const;
 
   QTreeWidget* m_tree = nullptr;

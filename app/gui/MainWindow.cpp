@@ -186,11 +186,8 @@ void MainWindow::createControllers(QMenu* file, QMenu* edit, QMenu* view, QActio
   m_quality = new QualityController(m_document, this, m_trace, view);
   connect(m_projects, &ProjectController::fileUsed, m_recent, &RecentFiles::add);
   connect(m_sites, &SiteController::fileUsed, m_recent, &RecentFiles::add);
-  // A site's blows are listed in the navigator: it is brought to the front; leaving a blow asks about its edits.
-  connect(m_document, &ProjectDocument::siteSessionChanged, this, [this] {
-    m_blows->navigatorDock()->raise();
-    resizeDocks({m_blows->navigatorDock(), m_solutions->resultsDock()}, {420, 250}, Qt::Vertical);
-  });
+  // A site's blows are listed in the navigator: the site mode brings it to the front, above the results.
+  m_sites->setRightDocks(m_blows->navigatorDock(), m_solutions->resultsDock());
   m_blows->setMayLeaveBlow([this] { return m_projects->maybeSave(); });
   m_sites->setMayLeaveBlow([this] { return m_projects->maybeSave(); });
   connect(m_solutions, &SolutionsController::solutionShown, m_inspection, &InspectionController::showSolution);

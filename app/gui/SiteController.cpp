@@ -1,5 +1,6 @@
 #include "SiteController.h"
 
+#include <algorithm>
 #include <exception>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <QStatusBar>
 
 #include "ProjectDocument.h"
+#include "SiteChartsController.h"
 #include "SiteSession.h"
 #include "widgets/SiteTree.h"
 
@@ -32,10 +34,12 @@ SiteController::SiteController(ProjectDocument* document, QMainWindow* window, Q
       ensureDock();
       refreshTree();
       m_dock->show();
+      layOutDocks();
     } else if (m_dock) {
       m_tree->setSite({});
       m_dock->hide();  // a project or a record is edited now
     }
+    if (m_blowsDock) m_blowsDock->raise();
   });
   connect(document, &ProjectDocument::siteBlowsChanged, this, &SiteController::refreshTree);  // matched counts
   connect(document, &ProjectDocument::unitSystemChanged, this, [this](units::System system) {
@@ -46,6 +50,7 @@ SiteController::SiteController(ProjectDocument* document, QMainWindow* window, Q
     QMessageBox::warning(m_window, QStringLiteral("Cannot write to the site"),
                          error + QStringLiteral("\n\nThe edit is kept in the blow shown, not in the site."));
   });
+  m_charts = new SiteChartsController(document, window, viewMenu);  // hears of a site after the tree does
 }
 
 void SiteController::ensureDock() {
@@ -57,8 +62,8 @@ void SiteController::ensureDock() {
   m_dock->setObjectName(QStringLiteral("siteDock"));
   m_dock->setWidget(m_tree);
   m_window->addDockWidget(Qt::LeftDockWidgetArea, m_dock);
-  m_window->resizeDocks({m_dock}, {330}, Qt::Horizontal);  // the four columns of an event
   m_viewMenu->addAction(m_dock->toggleViewAction());
+  m_charts->placeBelow(m_dock);
   connect(m_tree, &SiteTree::eventSelected, this, [this](std::int64_t eventId) {
     QString error;
     if (!selectEvent(eventId, &error)) {
@@ -66,6 +71,18 @@ void SiteController::ensureDock() {
       if (const SiteSession* site = m_document->site()) m_tree->setCurrentEvent(site->event().id);
     }
   });
+}
+
+void SiteController::layOutDocks() {
+  // Left: the four columns of an event (at 1920 px a little more, for the charts); the charts get the larger
+  // share of the height: the tree scrolls through its piles, a chart cannot.
+  m_window->resizeDocks({m_dock}, {std::max(m_tree->minimumWidth(), m_window->width() * 22 / 100)}, Qt::Horizontal);
+  m_window->resizeDocks({m_dock, m_charts->dock()}, {2, 3}, Qt::Vertical);
+  if (!m_blowsDock || !m_resultsDock) return;
+  // Right: the blows listed and the results of the one shown, halves; the results' ranges in full. At 1366 px
+  // the central area's minimum leaves the column about 450 px.
+  m_window->resizeDocks({m_blowsDock, m_resultsDock}, {1, 1}, Qt::Vertical);
+  m_window->resizeDocks({m_blowsDock}, {std::max(490, m_window->width() * 28 / 100)}, Qt::Horizontal);
 }
 
 void SiteController::refreshTree() {

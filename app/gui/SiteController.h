@@ -18,6 +18,7 @@ class QMenu;
 namespace dm {
 
 class ProjectDocument;
+class SiteChartsController;
 class SiteTree;
 
 //! Observes the document's site (ProjectDocument::site()): the tree follows what the file stores, and
@@ -40,8 +41,17 @@ class SiteController : public QObject {
   //! The Site dock and its tree (nullptr before a site was opened).
   [[nodiscard]] QDockWidget* dock() const { return m_dock; }
   [[nodiscard]] SiteTree* tree() const { return m_tree; }
+  //! The Site charts dock under the Site dock: capacity against depth and set-up of the pile listed.
+  [[nodiscard]] SiteChartsController* charts() const { return m_charts; }
   //! Set by the window (ProjectController::maybeSave).
   void setMayLeaveBlow(MayLeaveBlow check) { m_mayLeave = std::move(check); }
+  //! The docks of the right column: \p blows (the navigator, which lists the event's blows) is brought to the
+  //! front when a site opens or closes; with a site both share the column's height and the column is as wide
+  //! as for a project, beside the site's docks on the left.
+  void setRightDocks(QDockWidget* blows, QDockWidget* results) {
+    m_blowsDock = blows;
+    m_resultsDock = results;
+  }
 
  Q_SIGNALS:
   //! A site file was opened (for the recent files list).
@@ -50,6 +60,8 @@ class SiteController : public QObject {
  private:
   void openWithDialog();
   void ensureDock();
+  //! The site's layout: the tree above the charts on the left, the blows above the results on the right.
+  void layOutDocks();
   void refreshTree();
   void showMessage(const QString& text);
 
@@ -58,6 +70,9 @@ class SiteController : public QObject {
   QMenu* m_viewMenu;
   QDockWidget* m_dock = nullptr;
   SiteTree* m_tree = nullptr;
+  SiteChartsController* m_charts = nullptr;
+  QDockWidget* m_blowsDock = nullptr;
+  QDockWidget* m_resultsDock = nullptr;
   MayLeaveBlow m_mayLeave;
 };
 

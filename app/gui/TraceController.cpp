@@ -9,6 +9,8 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QStatusBar>
 
 #include "ProjectDocument.h"
@@ -23,7 +25,16 @@ TraceController::TraceController(ProjectDocument* document, QMainWindow* window,
   m_panel = new MarkerPanel;
   m_dock = new QDockWidget(QStringLiteral("Markers"), window);
   m_dock->setObjectName(QStringLiteral("markersDock"));
-  m_dock->setWidget(m_panel);
+  // Scrolled up and down: the panel's 430 px held the Results dock below it (tabbed with it) that tall, and the
+  // blows dock above had 3 rows at 1366 x 768 (#19). Its width is kept: it does not scroll sideways.
+  auto* scroll = new QScrollArea;
+  scroll->setObjectName(QStringLiteral("markersScroll"));
+  scroll->setWidget(m_panel);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  scroll->setMinimumWidth(m_panel->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
+  m_dock->setWidget(scroll);
   window->addDockWidget(Qt::RightDockWidgetArea, m_dock);
   viewMenu->addAction(m_dock->toggleViewAction());
 

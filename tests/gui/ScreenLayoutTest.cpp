@@ -3,10 +3,13 @@
 // no widget cut off by its parent, the editor's table showing several rows, no dock needing a scroll bar.
 // DM_SCREENSHOT_DIR=... saves each state as a PNG to look at.
 
+#include <qwt_text.h>
+#include <qwt_text_label.h>
 #include <QAbstractButton>
 #include <QAbstractSpinBox>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFile>
 #include <QHeaderView>
 #include <QLabel>
 #include <QScrollArea>
@@ -14,11 +17,22 @@
 #include <QStatusBar>
 #include <QTabWidget>
 #include <QTableView>
+#include <QTreeWidget>
 
+#include "BlowController.h"
 #include "GuiFixture.h"
 #include "InspectionController.h"
+#include "ProjectDocument.h"
+#include "SiteChartsController.h"
+#include "SiteController.h"
+#include "SiteSession.h"
+#include "site/SiteDatabase.h"
+#include "widgets/BlowNavigator.h"
 #include "widgets/DoctorView.h"
 #include "widgets/ResistanceEditor.h"
+#include "widgets/SiteDepthView.h"
+#include "widgets/SiteSetupView.h"
+#include "widgets/SiteTree.h"
 
 namespace {
 
@@ -192,6 +206,121 @@ TEST_F(ScreenLayout, EveryDockOfTheMainWindowFitsAtBothScreenSizes) {
     }
     // The central area keeps the larger share: the plots and the editor are the work, the docks the context.
     EXPECT_GE(m_window->centralWidget()->width(), size.width() * 55 / 100);
+  }
+}
+
+//! Problems of a chart in a dock: a title wider than the plot, a canvas too small to read, no points.
+QStringList chartProblems(const dm::PlotView* plot, const QString& curve) {
+  QStringList problems;
+  // The title as drawn: one line as wide as its text, or lines broken to the label's width.
+  const QwtTextLabel* title = plot->titleLabel();
+  const QwtText text = title->text();
+  const QSizeF need = (text.renderFlags() & Qt::TextWordWrap) != 0
+                          ? QSizeF(title->width(), text.heightForWidth(title->width(), title->font()))
+                          : text.textSize(title->font());
+  if (need.width() > title->width() + 1 || need.height() > title->height() + 1)
+    problems << QStringLiteral("title cut: %1x%2 px of %3x%4")
+                    .arg(title->width())
+                    .arg(title->height())
+                    .arg(need.width())
+                    .arg(need.height());
+  const QWidget* canvas = plot->canvas();
+  if (canvas->width() < 200 || canvas->height() < 150)
+    problems << QStringLiteral("canvas %1x%2").arg(canvas->width()).arg(canvas->height());
+  const QwtPlotCurve* c = plot->curve(curve);
+  if (!c || c->dataSize() == 0) problems << QStringLiteral("no points in ") + curve;
+  return problems;
+}
+
+TEST_F(ScreenLayout, SiteModeFitsAtBothScreenSizes) {
+  // The demonstration site (issue #19), copied: a site is written to at once.
+  const QString site = dir("demo.dmsite");
+  ASSERT_TRUE(QFile::copy(source("data/site/demo.dmsite"), site));
+  for (const QSize size : {QSize(1366, 768), QSize(1920, 1080)}) {
+    const QString tag = QStringLiteral("%1x%2").arg(size.width()).arg(size.height());
+    SCOPED_TRACE(tag.toStdString());
+    // A window of the screen's size, shown, then the site opened in it, as a user does.
+    newWindow();
+    m_window->resize(size);
+    m_window->show();
+    settle();
+    QString error;
+    ASSERT_TRUE(m_window->openFile(site, &error)) << error.toStdString();
+    settle();
+    EXPECT_EQ(m_window->size(), size) << "the site's docks grew the window";
+    dm::SiteChartsController* charts = m_window->sites()->charts();
+    ASSERT_NE(charts->dock(), nullptr);
+    const dm::SiteSession* session = m_window->document()->site();
+    ASSERT_NE(session, nullptr);
+    // The charts are the listed pile's: as many depth points as the file has matched blows of its end of drive.
+    std::size_t matched = 0;
+    for (const dm::SiteBlowSummary& b : session->blows()) matched += b.hasResult && b.depth_m ? 1U : 0U;
+    ASSERT_GT(matched, 0U);
+    ASSERT_TRUE(dm::test::waitFor([&] { return charts->pileId() == session->event().pileId; }, 2000));
+    const QwtPlotCurve* ro = charts->depthView()->curve(dm::SiteDepthView::kCapacity);
+    ASSERT_NE(ro, nullptr);
+    EXPECT_EQ(ro->dataSize(), matched);
+
+    // The site's docks: the tree, the charts and the blows listed, each raised as a user would.
+    for (QDockWidget* dock : {m_window->sites()->dock(), charts->dock(), m_window->blows()->navigatorDock()}) {
+      SCOPED_TRACE(dock->objectName().toStdString());
+      dock->raise();
+      settle();
+      EXPECT_TRUE(dock->isVisible());
+      EXPECT_FALSE(dock->isFloating());
+      const QStringList clipped = clippedWidgets(dock);
+      EXPECT_TRUE(clipped.isEmpty()) << clipped.join(QLatin1Char('\n')).toStdString();
+    }
+    // The tree: every column of an event in view, no sideways scrolling.
+    QTreeWidget* tree = m_window->sites()->tree()->tree();
+    const QHeaderView* header = tree->header();
+    EXPECT_LE(header->sectionViewportPosition(dm::SiteTree::Matched) + header->sectionSize(dm::SiteTree::Matched),
+              tree->viewport()->width());
+    EXPECT_FALSE(tree->horizontalScrollBar()->isVisible()) << "the site tree scrolls sideways";
+    // The blows of the event (four in the demonstration) all in view, their depth too.
+    QTableView* blows = m_window->blows()->navigator()->findChild<QTableView*>();
+    ASSERT_NE(blows, nullptr);
+    const int rowHeight = blows->verticalHeader()->sectionSize(0);
+    ASSERT_GT(rowHeight, 0);
+    EXPECT_GE(blows->viewport()->height(), blows->model()->rowCount() * rowHeight)
+        << "the Blows dock shows fewer than the event's " << blows->model()->rowCount() << " blows";
+    EXPECT_FALSE(blows->horizontalScrollBar()->isVisible()) << "the Blows dock scrolls sideways";
+
+    // Each chart in view and readable: its title whole, a canvas to read, the pile's points.
+    for (int tab = 0; tab < charts->tabs()->count(); ++tab) {
+      charts->tabs()->setCurrentIndex(tab);
+      settle();
+      SCOPED_TRACE(charts->tabs()->tabText(tab).toStdString());
+      const QStringList clipped = clippedWidgets(charts->dock());
+      EXPECT_TRUE(clipped.isEmpty()) << clipped.join(QLatin1Char('\n')).toStdString();
+      const dm::PlotView* plot =
+          tab == 0 ? static_cast<dm::PlotView*>(charts->depthView()) : static_cast<dm::PlotView*>(charts->setupView());
+      const QStringList problems = chartProblems(plot, dm::SiteDepthView::kCapacity);
+      EXPECT_TRUE(problems.isEmpty()) << problems.join(QLatin1Char('\n')).toStdString();
+      saveShot(m_window.get(),
+               QStringLiteral("site_%1_%2.png").arg(tab == 0 ? QStringLiteral("depth") : QStringLiteral("setup"), tag));
+    }
+    charts->tabs()->setCurrentIndex(0);
+
+    // The other docks of the window, each raised in turn, do not grow it; at 1920 px they fit beside the site's.
+    // At 1366 px the right column is held at the Markers dock's minimum (about 450 px, the central area being at
+    // its own): the Solutions name, the Results ranges and the Quality limits are cut there by 10 to 60 px.
+    for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
+      if (dock->isFloating()) continue;  // Results table and Extrema open floating (View menu)
+      const bool wasVisible = dock->isVisible();
+      dock->show();
+      dock->raise();
+      settle();
+      SCOPED_TRACE(dock->objectName().toStdString());
+      EXPECT_EQ(m_window->size(), size) << "the dock grew the window";
+      if (size.width() >= 1920) {
+        const QStringList clipped = clippedWidgets(dock);
+        EXPECT_TRUE(clipped.isEmpty()) << clipped.join(QLatin1Char('\n')).toStdString();
+      }
+      if (!wasVisible) dock->hide();
+    }
+    // The plots keep a third of the width beside the site's docks on the left and the right.
+    EXPECT_GE(m_window->centralWidget()->width(), size.width() * 35 / 100);
   }
 }
 

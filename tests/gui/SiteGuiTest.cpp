@@ -3,17 +3,20 @@
 // alone into the document; a match is stored in the site at once, and the markers with every edit.
 // DM_SCREENSHOT_DIR=... saves the window at 1366x768 as site-gui.png to look at.
 
+#include <qwt_text.h>
 #include <QDockWidget>
 #include <QFile>
 #include <QHeaderView>
 #include <QLabel>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTreeWidget>
 #include <QUndoStack>
 
 #include "BlowController.h"
 #include "GuiFixture.h"
 #include "ProjectDocument.h"
+#include "SiteChartsController.h"
 #include "SiteController.h"
 #include "SiteSession.h"
 #include "SiteTestData.h"
@@ -22,6 +25,8 @@
 #include "widgets/BlowListModel.h"
 #include "widgets/BlowNavigator.h"
 #include "widgets/RecentFiles.h"
+#include "widgets/SiteDepthView.h"
+#include "widgets/SiteSetupView.h"
 #include "widgets/SiteTree.h"
 
 namespace {
@@ -236,6 +241,92 @@ TEST_F(SiteGui, AMatchAndMarkerEditsAreWrittenToTheSite) {
   answer(QMessageBox::Discard, &text);
   EXPECT_TRUE(m_window->blows()->nextBlow());
   EXPECT_EQ(doc()->site()->row(), 2);
+}
+
+//! Points of curve \p id of \p view (0 when it has none).
+std::size_t points(const dm::PlotView* view, const QString& id) {
+  const QwtPlotCurve* c = view->curve(id);
+  return c ? c->dataSize() : 0U;
+}
+
+//! Matched blows with a depth of the first end-of-drive event of pile \p pileId, counted in the file itself.
+std::size_t matchedDrivingBlows(const QString& path, std::int64_t pileId) {
+  const dm::SiteDatabase db = dm::SiteDatabase::open(path.toStdString());
+  for (const dm::SiteEvent& e : db.events(pileId)) {
+    if (e.kind != dm::SiteEventKind::EndOfDrive) continue;
+    std::size_t n = 0;
+    for (const dm::SiteBlowSummary& b : db.blowSummaries(e.id))
+      if (b.hasResult && b.depth_m) ++n;
+    return n;
+  }
+  return 0;
+}
+
+TEST_F(SiteGui, TheSiteChartsFollowThePileListedAndEveryMatchStored) {
+  makeSite();
+  m_window->resize(1366, 768);
+  m_window->show();
+  QCoreApplication::processEvents();
+  QString error;
+  ASSERT_TRUE(m_window->openFile(m_path, &error)) << error.toStdString();
+  dm::SiteChartsController* charts = m_window->sites()->charts();
+  ASSERT_NE(charts->dock(), nullptr);
+  EXPECT_TRUE(charts->dock()->isVisible());
+  ASSERT_EQ(charts->tabs()->count(), 2);
+  EXPECT_EQ(charts->tabs()->tabText(0), QStringLiteral("Capacity vs depth"));
+  EXPECT_EQ(charts->tabs()->tabText(1), QStringLiteral("Setup"));
+  const dm::SiteDepthView* depth = charts->depthView();
+  const dm::SiteSetupView* setup = charts->setupView();
+  const std::int64_t p1 = doc()->site()->event().pileId;
+
+  // P-1: no blow matched yet, an empty depth chart with the required capacity of 1800 kN.
+  ASSERT_TRUE(dm::test::waitFor([&] { return charts->pileId() == p1; }, 2000));
+  EXPECT_EQ(matchedDrivingBlows(m_path, p1), 0U);
+  EXPECT_EQ(points(depth, dm::SiteDepthView::kCapacity), 0U);
+  ASSERT_TRUE(depth->markerValue(dm::SiteDepthView::kRequired).has_value());
+  EXPECT_NEAR(*depth->markerValue(dm::SiteDepthView::kRequired), 1800.0, 1e-9);
+  ASSERT_TRUE(setup->markerValue(dm::SiteSetupView::kRequired).has_value());
+  EXPECT_NEAR(*setup->markerValue(dm::SiteSetupView::kRequired), 1800.0, 1e-9);
+  EXPECT_TRUE(depth->title().text().startsWith(QStringLiteral("Pile P-1:"))) << depth->title().text().toStdString();
+
+  // Another pile from the tree: P-2 and its one matched blow at 12 m; it has no required capacity.
+  tree()->setCurrentItem(tree()->topLevelItem(1)->child(0));
+  const std::int64_t p2 = doc()->site()->event().pileId;
+  ASSERT_NE(p2, p1);
+  ASSERT_TRUE(dm::test::waitFor([&] { return charts->pileId() == p2; }, 2000));
+  EXPECT_EQ(matchedDrivingBlows(m_path, p2), 1U);
+  ASSERT_EQ(points(depth, dm::SiteDepthView::kCapacity), 1U);
+  EXPECT_NEAR(depth->curve(dm::SiteDepthView::kCapacity)->sample(0).y(), 12.0, 1e-9);
+  EXPECT_NEAR(depth->curve(dm::SiteDepthView::kCapacity)->sample(0).x(), dm::test::siteSolution(7).capacity() / 1e3,
+              1e-6);
+  EXPECT_FALSE(depth->hasMarker(dm::SiteDepthView::kRequired));
+  EXPECT_EQ(points(setup, dm::SiteSetupView::kCapacity), 1U) << "the end of drive";
+  EXPECT_FALSE(setup->hasMarker(dm::SiteSetupView::kRequired));
+  EXPECT_TRUE(setup->title().text().startsWith(QStringLiteral("Pile P-2:"))) << setup->title().text().toStdString();
+
+  // Back to P-1, blow 2 matched: stored in the site at once, and a point at its depth in the chart.
+  tree()->setCurrentItem(eventItem(m_eod));
+  ASSERT_TRUE(dm::test::waitFor([&] { return charts->pileId() == p1; }, 2000));
+  EXPECT_EQ(points(depth, dm::SiteDepthView::kCapacity), 0U);
+  ASSERT_TRUE(m_window->blows()->nextBlow());
+  const int row = match(QStringLiteral("thesis"));
+  ASSERT_GE(row, 0);
+  const double capacity_kN = doc()->current().solutions.at(static_cast<std::size_t>(row)).capacity() / 1e3;
+  EXPECT_EQ(matchedDrivingBlows(m_path, p1), 1U);
+  ASSERT_TRUE(dm::test::waitFor([&] { return points(depth, dm::SiteDepthView::kCapacity) == 1U; }, 2000));
+  EXPECT_NEAR(depth->curve(dm::SiteDepthView::kCapacity)->sample(0).y(), 10.6, 1e-9);
+  EXPECT_NEAR(depth->curve(dm::SiteDepthView::kCapacity)->sample(0).x(), capacity_kN, 1e-6);
+  EXPECT_EQ(points(setup, dm::SiteSetupView::kCapacity), 1U);
+  EXPECT_TRUE(setup->setupText().contains(QStringLiteral("no matched restrike"))) << setup->setupText().toStdString();
+  // View \u2192 Units: the charts follow.
+  m_window->setUnitSystem(dm::units::System::US);
+  EXPECT_NEAR(depth->curve(dm::SiteDepthView::kCapacity)->sample(0).y(), 10.6 / dm::units::ft, 1e-9);
+  EXPECT_NEAR(*setup->markerValue(dm::SiteSetupView::kRequired), 1.8e6 / dm::units::kip, 1e-9);
+
+  // Out of site mode the charts go with the Site dock.
+  ASSERT_TRUE(openToledo());
+  EXPECT_FALSE(charts->dock()->isVisible());
+  EXPECT_EQ(charts->pileId(), 0);
 }
 
 TEST_F(SiteGui, ASiteOpenedBeforeTheWindowIsShownLeavesNoMessageOverTheBlowSummary) {
