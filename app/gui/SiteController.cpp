@@ -12,6 +12,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTimer>
 
 #include "ProjectDocument.h"
 #include "SiteChartsController.h"
@@ -34,7 +35,8 @@ SiteController::SiteController(ProjectDocument* document, QMainWindow* window, Q
       ensureDock();
       refreshTree();
       m_dock->show();
-      layOutDocks();
+      // Once every controller has heard of the site (the Markers dock scrolls in a site, lifting its minimum).
+      QTimer::singleShot(0, this, &SiteController::layOutDocks);
     } else if (m_dock) {
       m_tree->setSite({});
       m_dock->hide();  // a project or a record is edited now
@@ -74,6 +76,7 @@ void SiteController::ensureDock() {
 }
 
 void SiteController::layOutDocks() {
+  if (!m_document->site()) return;
   // Left: the four columns of an event (at 1920 px a little more, for the charts); the charts get the larger
   // share of the height: the tree scrolls through its piles, a chart cannot.
   m_window->resizeDocks({m_dock}, {std::max(m_tree->minimumWidth(), m_window->width() * 22 / 100)}, Qt::Horizontal);

@@ -25,16 +25,27 @@ TraceController::TraceController(ProjectDocument* document, QMainWindow* window,
   m_panel = new MarkerPanel;
   m_dock = new QDockWidget(QStringLiteral("Markers"), window);
   m_dock->setObjectName(QStringLiteral("markersDock"));
-  // Scrolled up and down: the panel's 430 px held the Results dock below it (tabbed with it) that tall, and the
-  // blows dock above had 3 rows at 1366 x 768 (#19). Its width is kept: it does not scroll sideways.
-  auto* scroll = new QScrollArea;
+  // In a site the panel scrolls up and down: its 430 px, the minimum of the Results dock it is tabbed with, left
+  // the Blows dock above 3 rows at 1366 x 768 (#19). A project's layout keeps the panel itself (a scroll area's
+  // size hint moved the right column's split).
+  auto* scroll = new QScrollArea(m_dock);
   scroll->setObjectName(QStringLiteral("markersScroll"));
-  scroll->setWidget(m_panel);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  scroll->setMinimumWidth(m_panel->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
-  m_dock->setWidget(scroll);
+  scroll->hide();
+  m_dock->setWidget(m_panel);
+  connect(document, &ProjectDocument::siteSessionChanged, this, [this, scroll] {
+    const bool inSite = m_document->site() != nullptr;
+    if (inSite == (m_dock->widget() == scroll)) return;
+    if (inSite) {
+      scroll->setMinimumWidth(m_panel->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width());
+      scroll->setWidget(m_panel);
+      m_dock->setWidget(scroll);
+    } else {
+      m_dock->setWidget(scroll->takeWidget());
+    }
+  });
   window->addDockWidget(Qt::RightDockWidgetArea, m_dock);
   viewMenu->addAction(m_dock->toggleViewAction());
 
