@@ -88,7 +88,7 @@ void SiteDepthView::redraw() {
                            : QStringLiteral("end of drive %1").arg(QString::fromStdString(m_profile.eventDate));
   const QString pile = QString::fromStdString(m_profile.pileName);
   if (m_compact)  // broken into lines as wide as the dock
-    setBoldTitle(*this, QStringLiteral("Pile %1: %2, %3 matched blows").arg(pile, date).arg(n), TitleSize::Compact,
+    setBoldTitle(*this, QStringLiteral("Pile %1: %2\n%3 matched blows").arg(pile, date).arg(n), TitleSize::Compact,
                  true);
   else
     setBoldTitle(*this,

@@ -82,8 +82,9 @@ void SiteController::layOutDocks() {
   m_window->resizeDocks({m_dock}, {std::max(m_tree->minimumWidth(), m_window->width() * 22 / 100)}, Qt::Horizontal);
   m_window->resizeDocks({m_dock, m_charts->dock()}, {2, 3}, Qt::Vertical);
   if (!m_blowsDock || !m_resultsDock) return;
-  // Right: the blows listed and the results of the one shown, halves; the results' ranges in full. At 1366 px
-  // the central area's minimum leaves the column about 450 px.
+  // Right: the blows listed (four rows at 1366 x 768; 2 : 3 left three) and the results of the one shown, halves;
+  // as wide as for a project (the results' ranges in full), at 1366 px the central area's minimum leaves the
+  // column about 450 px.
   m_window->resizeDocks({m_blowsDock, m_resultsDock}, {1, 1}, Qt::Vertical);
   m_window->resizeDocks({m_blowsDock}, {std::max(490, m_window->width() * 28 / 100)}, Qt::Horizontal);
 }
