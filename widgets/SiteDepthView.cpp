@@ -83,9 +83,11 @@ void SiteDepthView::redraw() {
   // From zero on both axes: resistance in proportion, depth from grade; depth grows downward.
   setAxisScale(QwtPlot::xBottom, 0.0, right > 0.0 ? 1.15 * right : 1.0);
   setAxisScale(QwtPlot::yLeft, bottom > 0.0 ? 1.08 * bottom : 1.0, 0.0);
-  const QString date = m_profile.eventDate.empty()
-                           ? QStringLiteral("no end-of-drive event")
-                           : QStringLiteral("end of drive %1").arg(QString::fromStdString(m_profile.eventDate));
+  const QString date =
+      m_profile.eventDate.empty()
+          ? QStringLiteral("no end-of-drive event")
+          : (m_compact ? QStringLiteral("EOD %1") : QStringLiteral("end of drive %1"))  // EOD as in the site tree
+                .arg(QString::fromStdString(m_profile.eventDate));
   const QString pile = QString::fromStdString(m_profile.pileName);
   if (m_compact)  // broken into lines as wide as the dock
     setBoldTitle(*this, QStringLiteral("Pile %1: %2\n%3 matched blows").arg(pile, date).arg(n), TitleSize::Compact,

@@ -29,7 +29,7 @@ SiteSetupView::SiteSetupView(QWidget* parent) : PlotView(parent) {
 void SiteSetupView::setAnalysis(const std::string& pileName, SetupAnalysis analysis, std::optional<double> required_N) {
   m_pileName = pileName;
   m_analysis = std::move(analysis);
-  m_required_N = required_N;
+  m_requiredCapacity = required_N;
   redraw();
 }
 
@@ -64,7 +64,7 @@ QString SiteSetupView::compactSetupText() const {
   if (!f) return setupText();
   QString text = QStringLiteral("setup factor %1").arg(*f, 0, 'f', 2);
   if (const std::optional<double> s = m_analysis.shaftSetupFactor())
-    text += QStringLiteral(" (shaft %1)").arg(*s, 0, 'f', 2);
+    text += QStringLiteral("\n(shaft %1)").arg(*s, 0, 'f', 2);
   return text;
 }
 
@@ -95,9 +95,9 @@ void SiteSetupView::redraw() {
     top = force.apply(ro.maxCoeff());
     last = days.maxCoeff();
   }
-  if (m_required_N) {
-    setHorizontalMarker(kRequired, force.apply(*m_required_N), QStringLiteral("required"), palette::kRed);
-    top = std::max(top, force.apply(*m_required_N));
+  if (m_requiredCapacity) {
+    setHorizontalMarker(kRequired, force.apply(*m_requiredCapacity), QStringLiteral("required"), palette::kRed);
+    top = std::max(top, force.apply(*m_requiredCapacity));
   }
   rescale();
   setAxisScale(QwtPlot::yLeft, 0.0, top > 0.0 ? 1.25 * top : 1.0);

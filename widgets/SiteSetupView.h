@@ -44,7 +44,7 @@ class SiteSetupView : public PlotView {
 
   std::string m_pileName;
   SetupAnalysis m_analysis{{}};
-  std::optional<double> m_required_N;
+  std::optional<double> m_requiredCapacity;  //!< N
   units::System m_system = units::System::SI;
   bool m_compact = false;
 };

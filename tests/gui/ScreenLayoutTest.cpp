@@ -297,8 +297,9 @@ TEST_F(ScreenLayout, SiteModeFitsAtBothScreenSizes) {
           tab == 0 ? static_cast<dm::PlotView*>(charts->depthView()) : static_cast<dm::PlotView*>(charts->setupView());
       const QStringList problems = chartProblems(plot, dm::SiteDepthView::kCapacity);
       EXPECT_TRUE(problems.isEmpty()) << problems.join(QLatin1Char('\n')).toStdString();
-      saveShot(m_window.get(),
-               QStringLiteral("site_%1_%2.png").arg(tab == 0 ? QStringLiteral("depth") : QStringLiteral("setup"), tag));
+      const QString kind = tab == 0 ? QStringLiteral("depth") : QStringLiteral("setup");
+      saveShot(m_window.get(), QStringLiteral("site_%1_%2.png").arg(kind, tag));
+      saveShot(charts->dock(), QStringLiteral("site_dock_%1_%2.png").arg(kind, tag));  // data/site/gui_*.png
     }
     charts->tabs()->setCurrentIndex(0);
 
