@@ -180,7 +180,9 @@ bool BlowController::skipFailingBlows() const { return m_skipFailing->isChecked(
 
 bool BlowController::matchAll() {
   if (m_document->site()) {  // the batch walks the project's blows; a site's event is matched blow by blow
-    showMessage(QStringLiteral("Match all works on a project: export the event (deltamatch-cli site export)."));
+    showMessage(
+        QStringLiteral("Match all works on a project: in a site, match the event with deltamatch-cli site "
+                       "match (or export it as a project)."));
     return false;
   }
   if (m_running || m_runner->isRunning() || m_document->project().blows.empty()) return false;
