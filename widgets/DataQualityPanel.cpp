@@ -1,5 +1,6 @@
 #include "widgets/DataQualityPanel.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <QHeaderView>
@@ -105,6 +106,10 @@ void DataQualityPanel::setReport(const QualityReport& report, const QString& tit
     m_table->setItem(row, Limit, limit);
     ++row;
   }
+  // The style's margins around the icon differ (Qt 6's Fusion needs 27 px): at least 24, as much as it asks.
+  m_table->resizeColumnToContents(Light);
+  QHeaderView* header = m_table->horizontalHeader();
+  header->resizeSection(Light, std::max(24, header->sectionSize(Light)));
   m_message->setText(report.checks().empty()
                          ? QString()
                          : QStringLiteral("Select a check to see what it means and where the record is at fault."));
