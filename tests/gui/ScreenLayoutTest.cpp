@@ -12,6 +12,7 @@
 #include <QFile>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMainWindow>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QStatusBar>
@@ -112,6 +113,26 @@ QStringList clippedWidgets(QWidget* root) {
   return clipped;
 }
 
+// Raises every docked dock of \p window in turn: none may grow the window, and with \p checkClipping none may
+// have a widget cut (clippedWidgets). \p shot, with %1 for the dock's name, saves each (DM_SCREENSHOT_DIR).
+void checkEveryDockedDock(QMainWindow* window, QSize size, bool checkClipping, const QString& shot) {
+  for (QDockWidget* dock : window->findChildren<QDockWidget*>()) {
+    if (dock->isFloating()) continue;  // Results table and Extrema open floating (View menu)
+    const bool wasVisible = dock->isVisible();
+    dock->show();
+    dock->raise();
+    settle();
+    SCOPED_TRACE(dock->objectName().toStdString());
+    EXPECT_EQ(window->size(), size) << "the dock grew the window";
+    if (!shot.isEmpty()) saveShot(window, shot.arg(dock->objectName()));
+    if (checkClipping) {
+      const QStringList clipped = clippedWidgets(dock);
+      EXPECT_TRUE(clipped.isEmpty()) << clipped.join(QLatin1Char('\n')).toStdString();
+    }
+    if (!wasVisible) dock->hide();
+  }
+}
+
 class ScreenLayout : public dm::test::GuiFixture {};
 
 TEST_F(ScreenLayout, TheEditorIsUsableAtBothScreenSizes) {
@@ -191,19 +212,7 @@ TEST_F(ScreenLayout, EveryDockOfTheMainWindowFitsAtBothScreenSizes) {
     SCOPED_TRACE(tag.toStdString());
     m_window->resize(size);
     settle();
-    for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
-      if (dock->isFloating()) continue;  // Results table and Extrema open floating (View menu)
-      const bool wasVisible = dock->isVisible();
-      dock->show();
-      dock->raise();
-      settle();
-      SCOPED_TRACE(dock->objectName().toStdString());
-      EXPECT_EQ(m_window->size(), size) << "the dock grew the window";
-      saveShot(m_window.get(), QStringLiteral("layout_dock_%1_%2.png").arg(dock->objectName(), tag));
-      const QStringList clipped = clippedWidgets(dock);
-      EXPECT_TRUE(clipped.isEmpty()) << clipped.join(QLatin1Char('\n')).toStdString();
-      if (!wasVisible) dock->hide();
-    }
+    checkEveryDockedDock(m_window.get(), size, true, QStringLiteral("layout_dock_%1_") + tag + QStringLiteral(".png"));
     // The central area keeps the larger share: the plots and the editor are the work, the docks the context.
     EXPECT_GE(m_window->centralWidget()->width(), size.width() * 55 / 100);
   }
@@ -306,20 +315,7 @@ TEST_F(ScreenLayout, SiteModeFitsAtBothScreenSizes) {
     // The other docks of the window, each raised in turn, do not grow it; at 1920 px they fit beside the site's.
     // At 1366 px the right column is held at the Markers dock's minimum (about 450 px, the central area being at
     // its own): the Solutions name, the Results ranges and the Quality limits are cut there by 10 to 60 px.
-    for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
-      if (dock->isFloating()) continue;  // Results table and Extrema open floating (View menu)
-      const bool wasVisible = dock->isVisible();
-      dock->show();
-      dock->raise();
-      settle();
-      SCOPED_TRACE(dock->objectName().toStdString());
-      EXPECT_EQ(m_window->size(), size) << "the dock grew the window";
-      if (size.width() >= 1920) {
-        const QStringList clipped = clippedWidgets(dock);
-        EXPECT_TRUE(clipped.isEmpty()) << clipped.join(QLatin1Char('\n')).toStdString();
-      }
-      if (!wasVisible) dock->hide();
-    }
+    checkEveryDockedDock(m_window.get(), size, size.width() >= 1920, QString());
     // The plots keep a third of the width beside the site's docks on the left and the right.
     EXPECT_GE(m_window->centralWidget()->width(), size.width() * 35 / 100);
   }
