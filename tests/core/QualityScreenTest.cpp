@@ -248,13 +248,16 @@ TEST(QualityScreen, RoundOffInTheTimeColumnDoesNotMakeTenKilohertzTooSlow) {
   for (Eigen::Index k = 0; k < rec.time_s.size(); ++k, t += dt) rec.time_s(k) = t * (1.0 + 2e-9);
   ASSERT_LT(rec.samplingRate(), 10000.0);  // what the limit used to see
   const dm::BlowSignals blow = dm::condition(rec);
-  const dm::QualityCheck* q = dm::QualityScreen().screen(rec, blow).find("sampling");
+  const dm::QualityReport report = dm::QualityScreen().screen(rec, blow);  // q points into it
+  const dm::QualityCheck* q = report.find("sampling");
   ASSERT_NE(q, nullptr);
   EXPECT_EQ(q->status, dm::QualityStatus::Pass) << q->message;
   // A real 9990 Hz logger still warns.
   for (Eigen::Index k = 0; k < rec.time_s.size(); ++k) rec.time_s(k) = static_cast<double>(k) / 9990.0;
   const dm::BlowSignals slow = dm::condition(rec);
-  EXPECT_EQ(dm::QualityScreen().screen(rec, slow).find("sampling")->status, dm::QualityStatus::Warn);
+  const dm::QualityReport slowReport = dm::QualityScreen().screen(rec, slow);
+  ASSERT_NE(slowReport.find("sampling"), nullptr);
+  EXPECT_EQ(slowReport.find("sampling")->status, dm::QualityStatus::Warn);
 }
 
 // Regression: the demonstration site's records ended 5.999 L/c after impact and read "ends 6.00 L/c"
