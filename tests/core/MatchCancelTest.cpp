@@ -1,6 +1,8 @@
 // Cancellation of the thesis routine and of the optimizer: a request made while they run stops them
-// within 100 ms (the check sits between lumped-mass analyses, ~1 ms apart) and leaves the last complete
-// state: the parameters of the last snapshot, finite and non-negative.
+// after at most 2 more lumped-mass analyses (the check sits between analyses; one may be under way on each
+// of two threads) and leaves the last complete state: the parameters of the last snapshot, finite and
+// non-negative. The work is asserted, not the wall time (about 1-30 ms here, printed), which a loaded
+// machine or a sanitizer stretches: the 100 ms bound this test had failed under ASan at load 6.
 
 #include <gtest/gtest.h>
 
@@ -33,12 +35,20 @@ bool valid(const dm::SoilParameters& s) {
          (s.damping_Nspm.array() >= 0).all();
 }
 
-// Cancels at the k-th snapshot of type Snapshot; returns the time from the request to the return of run().
+// What a cancel request cost: the time from the request to the return of run() (printed only: a loaded
+// machine or a sanitizer stretches it) and the solver runs started after the request (asserted).
+struct CancelCost {
+  double latency_s = 0.0;
+  long solverRunsAfter = 0;
+};
+
+// Cancels at the k-th snapshot of type Snapshot.
 template <typename Snapshot, typename Run>
-double cancelAfterSnapshots(int k, Run run, Snapshot& lastSnapshot) {
+CancelCost cancelAfterSnapshots(int k, Run run, Snapshot& lastSnapshot) {
   std::atomic<bool> cancel{false};
   std::atomic<int> seen{0};
   Clock::time_point requested;
+  long runsAtRequest = 0;
   std::mutex m;
   dm::Progress p;
   p.isCancelled = [&] { return cancel.load(); };
@@ -48,6 +58,7 @@ double cancelAfterSnapshots(int k, Run run, Snapshot& lastSnapshot) {
     lastSnapshot = s;
     if (++seen == k) {
       requested = Clock::now();
+      runsAtRequest = dm::ForwardModel::solverRuns();
       cancel = true;
     }
   };
@@ -57,7 +68,8 @@ double cancelAfterSnapshots(int k, Run run, Snapshot& lastSnapshot) {
     p.optimizerSnapshot = onSnapshot;
   run(p);
   EXPECT_TRUE(cancel.load()) << "the run finished before the cancel request";
-  return std::chrono::duration<double>(Clock::now() - requested).count();
+  return {std::chrono::duration<double>(Clock::now() - requested).count(),
+          dm::ForwardModel::solverRuns() - runsAtRequest};
 }
 
 TEST(MatchCancel, OptimizerStopsQuicklyWithTheLastAcceptedParameters) {
@@ -66,10 +78,11 @@ TEST(MatchCancel, OptimizerStopsQuicklyWithTheLastAcceptedParameters) {
   const dm::SoilParameters start = dm::ThesisRoutine(model).run().solution.soil;
   dm::OptimizerResult result;
   dm::OptimizerSnapshot last;
-  const double latency = cancelAfterSnapshots(
+  const CancelCost cost = cancelAfterSnapshots(
       3, [&](const dm::Progress& p) { result = dm::Optimizer(model).run(start, &p); }, last);
-  std::printf("optimizer cancel latency %.1f ms\n", 1e3 * latency);
-  EXPECT_LE(latency, 0.100);
+  std::printf("optimizer cancel latency %.1f ms, %ld solver runs after the request\n", 1e3 * cost.latency_s,
+              cost.solverRunsAfter);
+  EXPECT_LE(cost.solverRunsAfter, 2);
   EXPECT_EQ(result.status, dm::OptimizerStatus::Cancelled);
   ASSERT_TRUE(valid(result.solution.soil));
   const dm::OptimizerSnapshot& snap = last;
@@ -108,10 +121,11 @@ TEST(MatchCancel, ThesisRoutineStopsQuicklyWithACompleteState) {
   const dm::ForwardModel model(b);
   dm::ThesisResult result;
   dm::ThesisSnapshot last;
-  const double latency = cancelAfterSnapshots(
+  const CancelCost cost = cancelAfterSnapshots(
       4, [&](const dm::Progress& p) { result = dm::ThesisRoutine(model).run(&p); }, last);
-  std::printf("thesis routine cancel latency %.1f ms\n", 1e3 * latency);
-  EXPECT_LE(latency, 0.100);
+  std::printf("thesis routine cancel latency %.1f ms, %ld solver runs after the request\n", 1e3 * cost.latency_s,
+              cost.solverRunsAfter);
+  EXPECT_LE(cost.solverRunsAfter, 2);
   EXPECT_TRUE(result.cancelled);
   EXPECT_TRUE(valid(result.solution.soil));
   EXPECT_GT(result.solution.shearTotal(), 0.0);
