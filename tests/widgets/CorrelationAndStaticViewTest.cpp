@@ -6,6 +6,7 @@
 #include <QImage>
 #include <QTemporaryDir>
 
+#include "ImageCounts.h"
 #include "pile/PileModel.h"
 #include "statics/Correlation.h"
 #include "statics/StaticAnalysis.h"
@@ -16,18 +17,7 @@
 
 namespace {
 
-//! Pixels of (about) this colour in the image.
-int countColour(const QImage& image, QColor c) {
-  int n = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const QColor p = image.pixelColor(x, y);
-      if (std::abs(p.red() - c.red()) < 12 && std::abs(p.green() - c.green()) < 12 &&
-          std::abs(p.blue() - c.blue()) < 12)
-        ++n;
-    }
-  return n;
-}
+using dm::test::countColour;
 
 TEST(CorrelationView, DrawsTheFitAndBandLinesOfThreeSix) {
   // y = 0.9 x - 10 kip exactly plus a known alternating residual.

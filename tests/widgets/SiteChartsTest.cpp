@@ -11,6 +11,7 @@
 #include <QImage>
 #include <QTemporaryDir>
 
+#include "ImageCounts.h"
 #include "units/Units.h"
 #include "widgets/FigureExporter.h"
 #include "widgets/SiteDepthView.h"
@@ -18,17 +19,7 @@
 
 namespace {
 
-int countColour(const QImage& image, QColor c) {
-  int n = 0;
-  for (int y = 0; y < image.height(); ++y)
-    for (int x = 0; x < image.width(); ++x) {
-      const QColor p = image.pixelColor(x, y);
-      if (std::abs(p.red() - c.red()) < 12 && std::abs(p.green() - c.green()) < 12 &&
-          std::abs(p.blue() - c.blue()) < 12)
-        ++n;
-    }
-  return n;
-}
+using dm::test::countColour;
 
 dm::SiteBlowResult blow(int number, double depth_m, double shaft_kN, double toe_kN) {
   dm::SiteBlowResult b;
