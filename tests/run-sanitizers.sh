@@ -23,8 +23,8 @@ echo "== core and CLI tests (labels core, cli) under ASan + UBSan"
 # regeneration of the bundled data, the drift-correction study and the f60_mixed doctor run (about 3 CPU
 # minutes instrumented); the threaded tests (Threads*) run under ThreadSanitizer below. Also left out: the
 # regeneration of the demonstration site (72 blows matched, 8 minutes under ASan, its matcher path is the one
-# above) and the RSA study (2.6 minutes; RsaEmbedment and RsaBundledRecords drive the same code).
-slow='CliSiteDemo\.BundledSite|RsaStudy\.|RecoveryStudy\.|ThesisTwinsCli\.|PileModels/ThesisTwinsBatch\.|CliMatch\.BatchOfTwentyRecords|MatchRecovery\.AutoRecovers|Property\.ThesisRoutine|DoctorRecovery\.|DoctorCancel\.|CliDiagnose\.(Writes|Screens)|CliEffect\.MatchWith|PrecompressionRampsCli\.|SynthCli\.SimulateReproduces|DriftCorrection\.AfterTheZeroLine|DoctorZeroLine\.|^Threads'
+# above) and the RSA study and the CLI RSA sequence (minutes; RsaEmbedment and RsaBundledRecords drive the same code).
+slow='CliSiteDemo\.BundledSite|RsaStudy\.|CliRsa\.ASequence|RecoveryStudy\.|ThesisTwinsCli\.|PileModels/ThesisTwinsBatch\.|CliMatch\.BatchOfTwentyRecords|MatchRecovery\.AutoRecovers|Property\.ThesisRoutine|DoctorRecovery\.|DoctorCancel\.|CliDiagnose\.(Writes|Screens)|CliEffect\.MatchWith|PrecompressionRampsCli\.|SynthCli\.SimulateReproduces|DriftCorrection\.AfterTheZeroLine|DoctorZeroLine\.|^Threads'
 (cd "$build" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest -L '^(core|cli)$' -E "$slow" --output-on-failure -j "$jobs" --timeout 900)
 echo "== fuzz smoke (${DM_FUZZ_SECONDS:-30} s per harness)"

@@ -21,12 +21,14 @@ namespace dm {
 
 namespace {
 
-enum class Shown { Lag, Gap, Depth, Force, Plain };
+enum class Shown { Lag, Gap, Depth, Force, Mass, Damping, Plain };
 
 Shown shownAs(const EffectParameter& p) {
   if (p.unit == "s") return Shown::Lag;
   if (p.unit == "m") return p.depthFraction ? Shown::Depth : Shown::Gap;
   if (p.unit == "N") return Shown::Force;
+  if (p.unit == "kg") return Shown::Mass;
+  if (p.unit == "N s/m") return Shown::Damping;
   return Shown::Plain;
 }
 
@@ -39,6 +41,10 @@ int decimalsOf(const EffectParameter& p, units::System system) {
     case Shown::Depth:
     case Shown::Force:
       return 2;
+    case Shown::Mass:
+      return 0;  // 1 kg or 1 lb: far below a plug's uncertainty
+    case Shown::Damping:
+      return 1;  // 0.1 kN s/m or 0.1 kip s/ft
     case Shown::Plain:
       break;
   }
@@ -89,8 +95,6 @@ EffectsPanel::EffectsPanel(InspectionSession* session, QWidget* parent) : QWidge
   grid->setVerticalSpacing(2);
   int r = 0;
   for (const EffectInfo& info : effectCatalogue()) {
-    // Not shown yet: a tenth row changes the editor's layout (golden gui_resistance_editor.png); #18 section 5.
-    if (info.kind == EffectKind::Plug) continue;
     Row row;
     row.kind = info.kind;
     const QString description = QString::fromStdString(info.description);
@@ -166,6 +170,10 @@ double EffectsPanel::displayFactor(const EffectParameter& p, units::System syste
       return us ? units::ft : 1.0;
     case Shown::Force:
       return us ? units::kip : units::kN;
+    case Shown::Mass:
+      return us ? units::lbm : 1.0;
+    case Shown::Damping:
+      return us ? units::kipPerFtPerS : units::kN;  // kN s/m
     case Shown::Plain:
       break;
   }
@@ -183,6 +191,10 @@ QString EffectsPanel::displayUnit(const EffectParameter& p, units::System system
       return us ? QStringLiteral("ft") : QStringLiteral("m");
     case Shown::Force:
       return us ? QStringLiteral("kip") : QStringLiteral("kN");
+    case Shown::Mass:
+      return us ? QStringLiteral("lb") : QStringLiteral("kg");
+    case Shown::Damping:
+      return us ? QStringLiteral("kip s/ft") : QStringLiteral("kN s/m");
     case Shown::Plain:
       break;
   }

@@ -157,8 +157,21 @@ MatchReport matchBlow(const BlowSignals& blow, const MatchRequest& request, cons
 
 namespace {
 
-// The analysis length of RSA's repeated blows, L/c after t_m.
-constexpr double kRsaAnalysis_Lc = 8.0;
+// The analysis length of RSA's repeated blows, L/c after t_m: the whole record up to the forward model's
+// limit. A short stiff pile still rings (and its skin still slips) at 8 L/c: the rest state taken there held
+// 161 kN at the toe of the RSA study's end-bearing pile, the whole record 95-114 kN, the generator's 101 kN.
+constexpr double kRsaAnalysis_Lc = 20.0;
+
+// The search of the matches from a residual state. The match without RSA puts the locked-in toe force into
+// the shaft (a toe far too small), so the basin of the soil that fits with RSA can lie far from that start:
+// the RSA matches take the user's restarts (none: the RSA study's friction pile stayed at toe 203 kN of 400).
+// And the quakes are freed (5 x the thesis's 0.12 in, ParameterizationOptions::freeQuakes): the residual toe
+// force grows with the toe quake (5 / 3.05 / 2 mm lock in 247 / 184 / 123 kN in that pile), so the thesis's
+// cap, set for analyses from an unstressed pile, forced a wrong trade of toe quake for toe resistance there.
+void rsaSearch(OptimizerParams& op, const OptimizerParams& user) {
+  op.restarts = user.restarts;
+  op.parameterization.freeQuakes = true;
+}
 
 // The match of RSA: see MatchRequest::rsa.
 MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, const Progress* progress) {
@@ -205,7 +218,7 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
       // The soil's first element as in the match without RSA: with an embedment the top element may carry
       // soil, and a parameterization without it would drop that soil from the start (A3.6 otherwise).
       if (request.embedment_m) op.parameterization.firstSoilElement = model.firstSoilElement();
-      op.restarts = 0;           // from the last solution
+      rsaSearch(op, request.optimizer);
       op.computeRanges = false;  // the profiles are made for the model without locked-in forces
       const RsaExtension ext(model, stateModel, ModelEffects{}, state.meshForce_N,
                              std::min(state.blows + 1, request.rsaOptions.maxBlows));
@@ -226,7 +239,7 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
       held.start = rep.solution.soil;
       held.lockedIn_N = state.meshForce_N;
       if (request.fitEffects) held.effects = rep.effects;  // go on from the fitted values
-      held.optimizer.restarts = 0;
+      rsaSearch(held.optimizer, request.optimizer);
       held.optimizer.computeRanges = false;
       Progress pk = stage(k);
       rep = matchBlow(blow, held, progress ? &pk : nullptr);

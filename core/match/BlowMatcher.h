@@ -59,7 +59,10 @@ struct MatchRequest {
   //! holds the residual forces of the last soil and is repeated from its solution, the residual state of the
   //! new soil recomputed, until that state changes by less than the same tolerance (at most rsaMatches
   //! matches after the one without RSA, which is reported beside it). Combines with every option and effect
-  //! except residual_force, the one-parameter stand-in for the same locked-in forces.
+  //! except residual_force, the one-parameter stand-in for the same locked-in forces. The RSA matches take
+  //! optimizer.restarts and free the quakes (5 x the thesis's cap): the residual toe force grows with the toe
+  //! quake. Their repeated blows run over the whole record (up to t_m + 20 L/c): condition with the zero line
+  //! (ZeroLine::FinalSet) so that the velocity drift does not move the rest state.
   bool rsa = false;
   RsaOptions rsaOptions;
   int rsaMatches = 4;

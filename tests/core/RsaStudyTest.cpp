@@ -7,6 +7,11 @@
 // - a long, flexible friction pile (40 m steel pipe, 80 % shaft): the skin locks a large toe force in, and a
 //   match that starts from zero must explain the early toe response with a larger toe (the bias);
 // - a short end-bearing pile (12 m concrete, 20 % shaft): little skin to hold a residual toe force.
+// Each record is conditioned with the zero line through the observed set (ZeroLine::FinalSet, the set of the
+// blow from the driving log; here the truth's final gauge displacement), as an engineer enters it: the
+// accelerometer noise integrates into a velocity drift (0.5 mm of displacement by 4 L/c), which moves the rest
+// state of the repeated blows (the true soil on the matcher's mesh: 248 kN at the toe with the zero line,
+// 287 kN without it on a 13 L/c record) and the late part of the match.
 
 #include <gtest/gtest.h>
 
@@ -64,7 +69,10 @@ Row study(const std::string& name, const nlohmann::json& model) {
   // The generated shaft starts at the gauges: without the embedment the top element carries no soil (A3.6)
   // and the true soil, its top share moved down, fits the blow 3x worse than the truth itself.
   req.embedment_m = b5.truth.pile.length();
-  const MatchReport rep = matchBlow(condition(b5.record), req);
+  ConditioningParams conditioning;
+  conditioning.zeroLine = ZeroLine::FinalSet;
+  conditioning.finalSet_m = b5.truth.finalTopDisplacement_m;
+  const MatchReport rep = matchBlow(condition(b5.record, conditioning), req);
   EXPECT_TRUE(rep.rsa.has_value());
   Row r;
   r.pile = name;
@@ -98,6 +106,7 @@ TEST(RsaStudy, Blow5OfASequenceWithAndWithoutRsa) {
       {"length_m", 40.0}, {"area_cm2", 150.0}, {"modulus_GPa", 210.0}, {"density_kgpm3", 7850.0}};
   const nlohmann::json concrete = {
       {"length_m", 12.0}, {"area_m2", 0.1225}, {"modulus_GPa", 35.0}, {"density_kgpm3", 2450.0}};
+  // (the acceptance, issue #18: with RSA, toe and shaft within 10 % and the residual toe force within 20 %)
   const Row friction =
       study("friction 40 m steel, 80 %", sequenceModel("RSA friction", steel, 1600.0, 400.0, 5.0, 4000.0, 1.0));
   const Row bearing =
@@ -114,14 +123,19 @@ TEST(RsaStudy, Blow5OfASequenceWithAndWithoutRsa) {
   EXPECT_TRUE(bearing.converged) << bearing.message;
   // When RSA matters: the truth locks in a larger part of the toe in the long friction pile ...
   EXPECT_GT(friction.truthResidualToe / friction.truthToe, bearing.truthResidualToe / bearing.truthToe);
-  // ... and there the match without RSA is biased (a toe far too small) and RSA removes part of that bias.
-  EXPECT_GT(std::fabs(err(friction.toeWithout, friction.truthToe)), 0.10);
-  EXPECT_LT(std::fabs(err(friction.toeWith, friction.truthToe)),
-            std::fabs(err(friction.toeWithout, friction.truthToe)));
-  // The issue's acceptance (toe and shaft within 10 %, residual toe force within 20 % with RSA) is NOT met on
-  // the friction pile yet (toe -37 %, residual toe -70 % at the time of writing): the matcher's model fits this
-  // blow better with a soil other than the truth, which locks in less toe force; printed above, not asserted
-  // here (README, RSA).
+  // ... and there the match without RSA is biased (a toe far too small, the locked-in toe force read as shaft)
+  // and RSA removes the bias. Without RSA the end-bearing pile's shaft is too large as well.
+  EXPECT_GT(std::fabs(err(friction.toeWithout, friction.truthToe)), 0.30);
+  EXPECT_GT(err(bearing.shaftWithout, bearing.truthShaft), 0.20);
+  for (const Row* r : {&friction, &bearing}) {
+    SCOPED_TRACE(r->pile);
+    EXPECT_LT(std::fabs(err(r->toeWith, r->truthToe)), 0.10);
+    EXPECT_LT(std::fabs(err(r->shaftWith, r->truthShaft)), 0.10);
+    EXPECT_LT(std::fabs(err(r->residualToe, r->truthResidualToe)), 0.20);
+    // RSA removes the bias: each error with RSA is smaller than without.
+    EXPECT_LT(std::fabs(err(r->toeWith, r->truthToe)), std::fabs(err(r->toeWithout, r->truthToe)));
+    EXPECT_LT(std::fabs(err(r->shaftWith, r->truthShaft)), std::fabs(err(r->shaftWithout, r->truthShaft)));
+  }
 }
 
 }  // namespace

@@ -273,6 +273,47 @@ TEST(EffectsPanel, UsUnitsShowTheDepthInFeetAndConvertExactly) {
   EXPECT_EQ(editor->effects().effects()[0].values[0], 40.0 * dm::units::ft);
 }
 
+// The soil plug (issue #18, section 5) is a row of the editor like every other effect of the catalogue: its mass
+// in kg or lb and its dashpot in kN s/m or kip s/ft, converted exactly; ticking it is one undo step, and the
+// editor's force is the doctor's with the plug.
+TEST(EffectsPanel, ThePlugIsARowWithItsMassAndDashpotInTheUsersUnits) {
+  auto editor = makeEditor();
+  EffectsPanel* panel = editor->effectsPanel();
+  QUndoStack* stack = editor->session()->undoStack();
+  ASSERT_NE(panel->checkBox(EffectKind::Plug), nullptr);
+  QDoubleSpinBox* m = panel->spinBox(EffectKind::Plug, 0);
+  QDoubleSpinBox* c = panel->spinBox(EffectKind::Plug, 1);
+  ASSERT_NE(m, nullptr);
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(m->suffix(), QStringLiteral(" kg"));
+  EXPECT_EQ(c->suffix(), QStringLiteral(" kN s/m"));
+  EXPECT_EQ(m->maximum(), 5000.0);
+  EXPECT_EQ(c->maximum(), 1000.0);  // 1e6 N s/m
+  const int before = stack->count();
+  panel->checkBox(EffectKind::Plug)->click();
+  EXPECT_EQ(stack->count(), before + 1);
+  ASSERT_EQ(editor->effects().effects().size(), 1u);
+  EXPECT_EQ(editor->effects().effects()[0].kind, EffectKind::Plug);
+  m->setValue(800.0);
+  c->setValue(100.0);
+  EXPECT_EQ(editor->effects().effects()[0].values[0], 800.0);
+  EXPECT_EQ(editor->effects().effects()[0].values[1], 100.0e3);
+  expectSameForce(editor->computedForce(), doctorForce(*editor));
+
+  editor->setUnitSystem(dm::units::System::US);
+  EXPECT_EQ(m->suffix(), QStringLiteral(" lb"));
+  EXPECT_EQ(c->suffix(), QStringLiteral(" kip s/ft"));
+  EXPECT_NEAR(m->value(), 800.0 / dm::units::lbm, 0.5);
+  EXPECT_NEAR(c->value(), 100.0e3 / dm::units::kipPerFtPerS, 0.05);
+  m->setValue(1000.0);
+  EXPECT_EQ(editor->effects().effects()[0].values[0], 1000.0 * dm::units::lbm);
+  EXPECT_EQ(editor->effects().effects()[0].values[1], 100.0e3);  // switching units changed no value
+
+  // Undo back to the model without the plug.
+  stack->setIndex(before);
+  EXPECT_TRUE(editor->effects().empty());
+}
+
 TEST(EffectsPanel, StartValuesAreNeutralMovedTowardsTheFartherBound) {
   const auto& lag = dm::effectInfo(EffectKind::SignalLag).parameters[0];
   EXPECT_DOUBLE_EQ(EffectsPanel::startValue(lag, 18.0), 0.1e-3);
