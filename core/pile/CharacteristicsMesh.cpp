@@ -36,10 +36,22 @@ void attach(const PileModel& pile, CharacteristicsMesh& m) {
   }
 }
 
+//! A zone cracked in tension is refused: a cell has one travel time dt, but the zone's would be dx / c in
+//! compression and dx / (c sqrt(r)) in tension, so no fixed characteristic grid carries both.
+void refuseCrackZones(const PileModel& pile) {
+  if (pile.crackZones().empty()) return;
+  const PileCrackZone& z = pile.crackZones().front();
+  throw std::invalid_argument(
+      "the characteristics pile model cannot carry a zone cracked in tension (" + std::to_string(z.top_m) + " to " +
+      std::to_string(z.bottom_m) + " m, tension ratio " + std::to_string(z.tensionRatio) +
+      "): its cells have one wave travel time for compression and tension; use the lumped pile model");
+}
+
 }  // namespace
 
 CharacteristicsMesh CharacteristicsMesh::build(const PileModel& pile, double maxCellTime_s) {
   if (pile.empty()) throw std::invalid_argument("characteristics mesh: empty pile model");
+  refuseCrackZones(pile);
   if (!(maxCellTime_s > 0.0) || !std::isfinite(maxCellTime_s))
     throw std::invalid_argument("characteristics mesh: the cell travel time must be positive");
   const auto& segs = pile.segments();
@@ -73,6 +85,7 @@ CharacteristicsMesh CharacteristicsMesh::build(const PileModel& pile, double max
 
 CharacteristicsMesh CharacteristicsMesh::buildBlended(const PileModel& pile, double maxCellTime_s) {
   if (pile.empty()) throw std::invalid_argument("characteristics mesh: empty pile model");
+  refuseCrackZones(pile);
   if (!(maxCellTime_s > 0.0) || !std::isfinite(maxCellTime_s))
     throw std::invalid_argument("characteristics mesh: the cell travel time must be positive");
   const double travel = pile.travelTime();

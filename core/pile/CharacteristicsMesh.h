@@ -38,14 +38,15 @@ struct CharacteristicsMesh {
   [[nodiscard]] double travelTime() const { return dt * cells(); }
 
   //! Cells of at most \p maxCellTime_s travel time (the rounding above). Throws std::invalid_argument if
-  //! the pile is empty, the time is not positive, or the mesh would have more than 20000 cells.
+  //! the pile is empty, the time is not positive, the mesh would have more than 20000 cells, or the pile has a
+  //! zone cracked in tension (PileCrackZone: its travel time depends on the sign of the strain; lumped only).
   static CharacteristicsMesh build(const PileModel& pile, double maxCellTime_s);
   //! Cells of equal travel time over the whole pile (round(L/c / maxCellTime_s), at least 1), each
   //! boundary between segments at its exact travel time: a cell across one takes the travel-time
   //! weighted impedance (its mass, Z dt, is exact; its length is the sum of the parts, c_k dtau_k). The
   //! properties then move continuously with a boundary's depth, which build() rounds to the grid; the
   //! doctor's impedance_change fits that depth (ForwardModelParams::blendSegmentBoundaries). A uniform
-  //! pile gives the same mesh as build().
+  //! pile gives the same mesh as build(). Refuses a crack zone as build() does.
   static CharacteristicsMesh buildBlended(const PileModel& pile, double maxCellTime_s);
   //! The same nodes as a spring-mass chain (mass rho A dx/2 from each adjacent cell, springs EA/dx):
   //! the exact static stiffness of the rod for loads at the nodes, for the static analysis (A2) and for

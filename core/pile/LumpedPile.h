@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "pile/CrackedSpring.h"
 #include "pile/PilePlug.h"
 #include "pile/SpliceJoint.h"
 
@@ -23,6 +24,8 @@ struct LumpedPile {
   Eigen::VectorXd depth_m;           //!< depth of the element's lower end below the gauges, (i + 1/2) dL; toe at L
   PilePlug plug;                     //!< moves with the toe mass (not in mass: M_{n-1} is the pile's)
   std::vector<SpliceJoint> splices;  //!< index: the spring across the splice
+  //! Springs softer in tension (PileCrackZone), in spring order; never a splice's spring.
+  std::vector<CrackedSpring> cracked;
 
   [[nodiscard]] int size() const { return static_cast<int>(mass.size()); }
   //! Largest stable step for phi = 1 (A1.12, A1.13): min over elements of dL/c_i.

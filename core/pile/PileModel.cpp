@@ -120,6 +120,22 @@ LumpedPile PileModel::discretize(int n) const {
     const int spring = std::clamp(static_cast<int>(std::floor(s.depth_m / dx)), 0, n - 2);
     p.splices.push_back({spring, s.slack_m, s.tensionLimit_N});
   }
+  for (int i = 0; !m_crackZones.empty() && i + 1 < n; ++i) {
+    // The spring's tension flexibility with E_t = r E inside the zones (in series, as the stiffness above); a
+    // splice's spring keeps the joint's law (PileSplice), which already governs its tension.
+    const bool splice =
+        std::any_of(p.splices.begin(), p.splices.end(), [i](const SpliceJoint& j) { return j.index == i; });
+    double softer = 0.0;  // the flexibility the zones add in tension
+    for (const PileCrackZone& z : m_crackZones) {
+      const double lo = std::max(z.top_m, i * dx), hi = std::min(z.bottom_m, (i + 1) * dx);
+      if (hi <= lo) continue;
+      softer += (1.0 / z.tensionRatio - 1.0) *
+                integrate(m_segments, lo, hi, [](const PileSegment& s) { return 1.0 / (s.modulus_Pa * s.area_m2); });
+    }
+    if (softer <= 0.0 || splice) continue;
+    const double flexibility = 1.0 / p.stiffness(i);
+    p.cracked.push_back({i, flexibility / (flexibility + softer)});
+  }
   return p;
 }
 
@@ -133,9 +149,22 @@ void PileModel::setSplices(std::vector<PileSplice> splices) {
   m_splices = std::move(splices);
 }
 
+void PileModel::setCrackZones(std::vector<PileCrackZone> zones) {
+  for (const PileCrackZone& z : zones) z.validate(length());
+  std::sort(zones.begin(), zones.end(),
+            [](const PileCrackZone& a, const PileCrackZone& b) { return a.top_m < b.top_m; });
+  for (std::size_t k = 1; k < zones.size(); ++k)
+    if (zones[k].top_m < zones[k - 1].bottom_m)
+      throw std::invalid_argument("crack zones overlap: " + std::to_string(zones[k - 1].top_m) + " to " +
+                                  std::to_string(zones[k - 1].bottom_m) + " m and " + std::to_string(zones[k].top_m) +
+                                  " to " + std::to_string(zones[k].bottom_m) + " m");
+  m_crackZones = std::move(zones);
+}
+
 void PileModel::copyAttachments(const PileModel& other) {
   setPlug(other.m_plug);
   setSplices(other.m_splices);
+  setCrackZones(other.m_crackZones);
 }
 
 bool PileModel::samePileAs(const PileModel& other) const {

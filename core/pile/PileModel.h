@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "pile/LumpedPile.h"
+#include "pile/PileCrackZone.h"
 #include "pile/PilePlug.h"
 #include "pile/PileSegment.h"
 #include "pile/PileSplice.h"
@@ -47,13 +48,19 @@ class PileModel {
   [[nodiscard]] const std::vector<PileSplice>& splices() const { return m_splices; }
   //! Throws std::invalid_argument for a splice outside the pile or a negative slack or limit.
   void setSplices(std::vector<PileSplice> splices);
-  //! The same plug and splices as \p other (after the segments were rebuilt, e.g. impedance_change).
+  //! Zones cracked in tension (none by default), sorted by depth; only the lumped model carries them
+  //! (PileCrackZone; CharacteristicsMesh::build refuses them, ForwardModel switches to the lumped model).
+  [[nodiscard]] const std::vector<PileCrackZone>& crackZones() const { return m_crackZones; }
+  //! Throws std::invalid_argument for a zone outside the pile, a ratio outside (0, 1] or overlapping zones.
+  void setCrackZones(std::vector<PileCrackZone> zones);
+  //! The same plug, splices and crack zones as \p other (after the segments were rebuilt, e.g. impedance_change).
   void copyAttachments(const PileModel& other);
 
  private:
   std::vector<PileSegment> m_segments;
   PilePlug m_plug;
   std::vector<PileSplice> m_splices;
+  std::vector<PileCrackZone> m_crackZones;
 };
 
 }  // namespace dm

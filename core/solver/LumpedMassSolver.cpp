@@ -30,6 +30,14 @@ LumpedMassSolver::LumpedMassSolver(LumpedPile pile, SolverParams params) : m_pil
   for (const SpliceJoint& j : m_pile.splices)
     if (j.index < 0 || j.index + 1 >= m_pile.size() || !(j.slack_m >= 0.0) || !(j.tensionLimit_N >= 0.0))
       throw std::invalid_argument("lumped pile: a splice must be on a spring, with slack and limit >= 0");
+  for (const CrackedSpring& c : m_pile.cracked) {
+    if (c.index < 0 || c.index + 1 >= m_pile.size() || !(c.tensionRatio > 0.0) || !(c.tensionRatio <= 1.0))
+      throw std::invalid_argument("lumped pile: a cracked spring must be a spring, with a tension ratio in (0, 1]");
+    for (const SpliceJoint& j : m_pile.splices)
+      if (j.index == c.index)
+        throw std::invalid_argument("lumped pile: spring " + std::to_string(c.index) +
+                                    " is both a splice and cracked (the splice's law governs its tension)");
+  }
   m_mass = m_pile.mass;
   m_mass(m_mass.size() - 1) += m_pile.plug.mass_kg;  // the plug moves with the toe
   m_dt = m_pile.criticalTimeStep() / m_params.phi;   // (A1.13)
@@ -45,7 +53,7 @@ SolverResult LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t,
 
 void LumpedMassSolver::run(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::VectorXd>& input,
                            const SoilModel& soil, SolverResult& res, const Progress* progress) const {
-  if (m_pile.splices.empty() && m_pile.plug.damping_Nspm == 0.0)
+  if (m_pile.splices.empty() && m_pile.cracked.empty() && m_pile.plug.damping_Nspm == 0.0)
     runImpl<false>(t, input, soil, res, progress);
   else
     runImpl<true>(t, input, soil, res, progress);
@@ -123,6 +131,10 @@ void LumpedMassSolver::runImpl(const Eigen::Ref<const Eigen::VectorXd>& t,
   const std::size_t nSplices = Attached ? m_pile.splices.size() : 0;
   std::vector<double> wT(nSplices, 0.0), corr(nSplices, 0.0);
   Eigen::VectorXd ext = Eigen::VectorXd::Zero(Attached ? n : 0);  // corr_below - corr_above per mass
+  // Cracked springs (PileCrackZone): r k w in tension (w < 0), k w in compression; the same kind of pair
+  // correction, (1 - r) k w in tension, whose slope is below k, so the fixed point converges as for a splice.
+  const std::size_t nCracked = Attached ? m_pile.cracked.size() : 0;
+  Eigen::VectorXd crackCorr = Eigen::VectorXd::Zero(nCracked > 0 ? n - 1 : 0);  // per spring
   const double plugC = Attached ? m_pile.plug.damping_Nspm : 0.0;
   const auto jointForce = [&](std::size_t s, double w) {
     const SpliceJoint& jt = m_pile.splices[s];
@@ -131,7 +143,7 @@ void LumpedMassSolver::runImpl(const Eigen::Ref<const Eigen::VectorXd>& t,
     if (w < wT[s]) return std::max(kk * (w - wT[s]), -jt.tensionLimit_N);
     return 0.0;
   };
-  const auto spliceCorrections = [&] {
+  const auto springCorrections = [&] {
     ext.setZero();
     for (std::size_t s = 0; s < nSplices; ++s) {
       const int i = m_pile.splices[s].index;
@@ -140,13 +152,24 @@ void LumpedMassSolver::runImpl(const Eigen::Ref<const Eigen::VectorXd>& t,
       ext(i) += corr[s];
       ext(i + 1) -= corr[s];
     }
+    for (std::size_t c = 0; c < nCracked; ++c) {
+      const CrackedSpring& cs = m_pile.cracked[c];
+      const int i = cs.index;
+      const double w = u(i) - u(i + 1);
+      const double cc = w < 0.0 ? (1.0 - cs.tensionRatio) * k(i) * w : 0.0;
+      crackCorr(i) = cc;
+      ext(i) += cc;
+      ext(i + 1) -= cc;
+    }
   };
   // Force in spring i at the current state.
   const auto springForce = [&](int i) {
     double f = k(i) * (u(i) - u(i + 1));
-    if constexpr (Attached)
+    if constexpr (Attached) {
       for (std::size_t s = 0; s < nSplices; ++s)
         if (m_pile.splices[s].index == i) f -= corr[s];
+      if (nCracked > 0) f -= crackCorr(i);
+    }
     return f;
   };
 
@@ -200,7 +223,7 @@ void LumpedMassSolver::runImpl(const Eigen::Ref<const Eigen::VectorXd>& t,
       fOld = f;
       double vMax = 0.0;
       double dvMax = 0.0;
-      if constexpr (Attached) spliceCorrections();
+      if constexpr (Attached) springCorrections();
       // Gauss-Seidel sweep top to bottom: u_{i-1} from this sweep, a_{i+1} from the last one (A1.7).
       for (int i = 0; i < n; ++i) {
         const double uPrev = u(i);
@@ -276,7 +299,7 @@ void LumpedMassSolver::runImpl(const Eigen::Ref<const Eigen::VectorXd>& t,
       }
     }
     if constexpr (Attached) {
-      spliceCorrections();  // the accepted state's joint forces; a joint pulled past its limit slips
+      springCorrections();  // the accepted state's joint forces; a joint pulled past its limit slips
       for (std::size_t s = 0; s < nSplices; ++s) {
         const SpliceJoint& jt = m_pile.splices[s];
         const double w = u(jt.index) - u(jt.index + 1);

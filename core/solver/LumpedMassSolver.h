@@ -3,7 +3,8 @@
 //! Lumped-mass pile under a prescribed top motion or force: Newmark beta = 1/6 (linear acceleration)
 //! with the predictor-corrector iteration of App. A1 (A1.3-A1.11). A plug (PilePlug) adds its mass to the
 //! toe mass and its dashpot to the toe equation; a splice (PileSplice) turns the spring across it into the
-//! joint's law with that spring's stiffness (series of spring and joint: compression k (w - s) once w > s).
+//! joint's law with that spring's stiffness (series of spring and joint: compression k (w - s) once w > s);
+//! a cracked spring (CrackedSpring, from a PileCrackZone) is bilinear, k w in compression, r k w in tension.
 
 #include <Eigen/Core>
 
@@ -39,7 +40,8 @@ class LumpedMassSolver final : public PileSolver {
   [[nodiscard]] PileModelKind kind() const override { return PileModelKind::Lumped; }
 
  private:
-  //! The run; Attached: with the pile's plug damping and splices (the plain chain costs nothing for them).
+  //! The run; Attached: with the pile's plug damping, splices and cracked springs (the plain chain costs nothing
+  //! for them).
   template <bool Attached>
   void runImpl(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::VectorXd>& input,
                const SoilModel& soil, SolverResult& result, const Progress* progress) const;
