@@ -73,10 +73,19 @@ double characteristicsCellTime(const BlowSignals& blow, double minCells) {
   return cell;
 }
 
+namespace {
+//! A pile cracked in tension (PileCrackZone) is always the lumped model's: the characteristics grid refuses it
+//! (CharacteristicsMesh::build). The model then reports Lumped (pileModel(), the solution's pile_model).
+ForwardModelParams pileModelFor(const PileModel& pile, ForwardModelParams params) {
+  if (!pile.crackZones().empty()) params.pileModel = PileModelKind::Lumped;
+  return params;
+}
+}  // namespace
+
 ForwardModel::ForwardModel(const BlowSignals& blow, ForwardModelParams params)
-    : m_blow(blow), m_params(params), m_sub(pickSubdivisions(params)) {
+    : m_blow(blow), m_params(pileModelFor(blow.pile, params)), m_sub(pickSubdivisions(params)) {
   const double duration = analysisEnd(blow, params.windowEnd_Lc) + analysisLead(blow, params) + 1e-9;
-  if (params.pileModel == PileModelKind::Lumped) {
+  if (m_params.pileModel == PileModelKind::Lumped) {
     m_pile = blow.pile.discretize(params.elements * m_sub);
     m_solver = std::make_shared<LumpedMassSolver>(m_pile, solverParams(params, duration, true));
     m_forceOnlySolver = std::make_shared<LumpedMassSolver>(m_pile, solverParams(params, duration, false));

@@ -31,7 +31,8 @@ struct ForwardModelParams {
   int subdivisions = 0;
   int minPileMasses = 40;
   //! The pile model. Characteristics (default): no numerical dispersion, so the resistance is not moved
-  //! between shaft and toe by the mesh; Lumped: App. A1 on elements x subdivisions masses.
+  //! between shaft and toe by the mesh; Lumped: App. A1 on elements x subdivisions masses. A pile with a zone
+  //! cracked in tension (PileCrackZone) is always lumped: ForwardModel::pileModel() then says Lumped.
   PileModelKind pileModel = PileModelKind::Characteristics;
   //! Characteristics cell travel time, s; 0 takes it from the record (characteristicsCellTime()).
   double cellTime_s = 0.0;
