@@ -111,6 +111,8 @@ std::vector<SynthResult> RecordGenerator::generateSequence(int blows) const {
     throw std::invalid_argument("a blow sequence does not take a precompression (the head is not free at rest)");
   if (!m_model.effects.empty() || !m_model.faults.empty())
     throw std::invalid_argument("a blow sequence takes the soil and gauges without effects or faults");
+  if (!m_model.pile.crackZones().empty())  // RestStateSolver's pile is linear; a cracked one is not
+    throw std::invalid_argument("a blow sequence takes a pile without crack zones (the rest state is linear)");
   std::vector<SynthResult> out;
   std::vector<double> skin;
   double toe = 0.0;
@@ -143,7 +145,16 @@ SynthResult RecordGenerator::generateBlow(const std::vector<double>& skinStart_N
   std::vector<PileSegment> chainSegs{pile.segments().front()};
   chainSegs.front().length_m = 0.5 * dx;
   chainSegs.insert(chainSegs.end(), pile.segments().begin(), pile.segments().end());
-  const LumpedPile chain = PileModel(chainSegs).discretize(n + 1);
+  PileModel chainPile(chainSegs);
+  if (!pile.crackZones().empty()) {  // the zones below the gauges, on the chain that starts dx/2 above them
+    std::vector<PileCrackZone> zones = pile.crackZones();
+    for (PileCrackZone& z : zones) {
+      z.top_m += 0.5 * dx;
+      z.bottom_m = std::min(z.bottom_m + 0.5 * dx, chainPile.length());
+    }
+    chainPile.setCrackZones(std::move(zones));
+  }
+  const LumpedPile chain = chainPile.discretize(n + 1);
   const int nodes = n + 1;  // node 0 above the gauges, node k+1 = soil element k
   const bool separateHelmet = h.pileCushion.has_value();
   Eigen::VectorXd mass = chain.mass;
@@ -298,6 +309,8 @@ SynthResult RecordGenerator::generateBlow(const std::vector<double>& skinStart_N
       const double Fpc = separateHelmet ? pileCushion->force(pcC) : 0.0;
 
       for (int i = 0; i + 1 < nodes; ++i) spring(i) = chain.stiffness(i) * (u(i) - u(i + 1));  // compression +
+      for (const CrackedSpring& c : chain.cracked)  // cracked in tension: r k w for w < 0 (PileCrackZone)
+        if (spring(c.index) < 0.0) spring(c.index) *= c.tensionRatio;
       f.setZero();
       f(0) = separateHelmet ? Fpc : Fc + P;
       for (int i = 0; i + 1 < nodes; ++i) {

@@ -282,6 +282,34 @@ SynthRecordParams parseRecord(Obj o) {
   return r;
 }
 
+//! "cracked": [{"top_m", "bottom_m", "tension_ratio"}, ...] inside "pile", each zone checked against the pile
+//! length of \p segs, its errors naming the key ("pile.cracked[0].tension_ratio: ...").
+std::vector<PileCrackZone> parseCrackZones(Obj& p, const std::vector<PileSegment>& segs) {
+  const json& arr = p.raw("cracked");
+  if (!arr.is_array()) Obj::failAt(p.at("cracked"), "expected an array");
+  double length_m = 0.0;
+  for (const PileSegment& s : segs) length_m += s.length_m;
+  std::vector<PileCrackZone> zones;
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    Obj z(arr[i], p.at("cracked") + "[" + std::to_string(i) + "]");
+    PileCrackZone zone;
+    zone.top_m = z.quantity("top", kLength);
+    zone.bottom_m = z.quantity("bottom", kLength);
+    zone.tensionRatio = z.number("tension_ratio");
+    z.finish();
+    if (zone.tensionRatio <= 0.0 || zone.tensionRatio > 1.0)
+      Obj::failAt(z.at("tension_ratio"),
+                  "must be in (0, 1] (E in tension / E), got " + std::to_string(zone.tensionRatio));
+    try {
+      zone.validate(length_m);
+    } catch (const std::invalid_argument& e) {
+      z.fail(e.what());
+    }
+    zones.push_back(zone);
+  }
+  return zones;
+}
+
 }  // namespace
 
 void SynthModel::validate() const {
@@ -298,6 +326,10 @@ void SynthModel::validate() const {
         "precompression must be below the total soil ultimate, or the pile plunges before impact");
   if (!std::isfinite(precompressionRamp_Lc) || precompressionRamp_Lc < 1.0 || precompressionRamp_Lc > 100.0)
     throw std::invalid_argument("precompression ramp must be in [1, 100] L/c");
+  if (pileModel == PileModelKind::Characteristics && !pile.crackZones().empty())
+    throw std::invalid_argument(
+        "pile.cracked: the characteristics pile model cannot carry a zone cracked in tension; "
+        "use the lumped pile model");
 }
 
 SynthModel SynthModel::fromJson(const nlohmann::json& j) {
@@ -339,8 +371,22 @@ SynthModel SynthModel::fromJson(const nlohmann::json& j) {
     const double n = p.number("elements", 100.0);
     if (n != std::floor(n) || n < 60.0 || n > 1000.0) Obj::failAt(p.at("elements"), "must be an integer in [60, 1000]");
     m.elements = static_cast<int>(n);
+    std::vector<PileCrackZone> zones;
+    if (p.has("cracked")) zones = parseCrackZones(p, segs);
     p.finish();
     m.pile = PileModel(std::move(segs));
+    if (!zones.empty()) {
+      try {
+        m.pile.setCrackZones(std::move(zones));
+      } catch (const std::invalid_argument& e) {
+        Obj::failAt(p.at("cracked"), e.what());  // overlapping zones
+      }
+      if (m.pileModel == PileModelKind::Characteristics)
+        Obj::failAt(p.at("cracked"),
+                    "the characteristics pile model cannot carry a zone cracked in tension (its "
+                    "cells have one travel time for both signs of the strain); use \"pile_model\": "
+                    "\"lumped\"");
+    }
   }
   std::string hammerName;
   if (!o.has("hammer")) o.fail("missing \"hammer\"");
@@ -421,6 +467,12 @@ nlohmann::json SynthModel::toJson() const {
                     {"modulus_Pa", s.modulus_Pa},
                     {"density_kgpm3", s.density_kgpm3}});
   j["pile"] = {{"segments", segs}, {"elements", elements}};
+  if (!pile.crackZones().empty()) {  // only then, so that models without zones keep their canonical JSON
+    json zones = json::array();
+    for (const PileCrackZone& z : pile.crackZones())
+      zones.push_back({{"top_m", z.top_m}, {"bottom_m", z.bottom_m}, {"tension_ratio", z.tensionRatio}});
+    j["pile"]["cracked"] = zones;
+  }
   j["pile_model"] = toString(pileModel);
   auto cushion = [](const CushionParams& c) {
     return json{{"stiffness_Npm", c.stiffness_Npm}, {"restitution", c.restitution}};

@@ -31,6 +31,12 @@ nlohmann::json SynthTruth::toJson() const {
                {"travel_time_s", pile.travelTime()},
                {"mass_kg", pile.mass()},
                {"segments", segs}};
+  if (!pile.crackZones().empty()) {  // only then, so that the truth of a sound pile keeps its bytes
+    json zones = json::array();
+    for (const PileCrackZone& z : pile.crackZones())
+      zones.push_back({{"top_m", z.top_m}, {"bottom_m", z.bottom_m}, {"tension_ratio", z.tensionRatio}});
+    j["pile"]["cracked"] = zones;
+  }
   json entries = json::array();
   for (const auto& e : soil)
     entries.push_back({{"depth_m", e.depth_m},
