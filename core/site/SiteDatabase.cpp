@@ -131,7 +131,44 @@ json sitePileJson(const PileModel& pile) {
       splices.push_back({{"depth_m", s.depth_m}, {"slack_m", s.slack_m}, {"tension_limit_N", s.tensionLimit_N}});
     out["splices"] = splices;
   }
+  if (!pile.crackZones().empty()) {
+    json zones = json::array();
+    for (const PileCrackZone& z : pile.crackZones())
+      zones.push_back({{"top_m", z.top_m}, {"bottom_m", z.bottom_m}, {"tension_ratio", z.tensionRatio}});
+    out["cracked"] = zones;
+  }
   return out;
+}
+
+//! "cracked": [{"top_m", "bottom_m", "tension_ratio"}], each value checked, the errors naming the key
+//! ("cracked[0].tension_ratio: ...").
+std::vector<PileCrackZone> siteCrackZones(const json& arr, double length_m) {
+  if (!arr.is_array()) throw std::invalid_argument("cracked: expected an array");
+  std::vector<PileCrackZone> zones;
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    const std::string at = "cracked[" + std::to_string(i) + "]";
+    const json& z = arr[i];
+    if (!z.is_object()) throw std::invalid_argument(at + ": expected an object");
+    for (auto it = z.begin(); it != z.end(); ++it)
+      if (it.key() != "top_m" && it.key() != "bottom_m" && it.key() != "tension_ratio")
+        throw std::invalid_argument(at + ": unknown key \"" + it.key() + "\"");
+    const auto number = [&](const char* key) {
+      if (!z.contains(key)) throw std::invalid_argument(at + ": missing \"" + key + "\"");
+      if (!z[key].is_number()) throw std::invalid_argument(at + "." + key + ": expected a number");
+      return z[key].get<double>();
+    };
+    PileCrackZone zone{number("top_m"), number("bottom_m"), number("tension_ratio")};
+    if (!(zone.tensionRatio > 0.0 && zone.tensionRatio <= 1.0))
+      throw std::invalid_argument(at + ".tension_ratio: must be in (0, 1] (E in tension / E), got " +
+                                  std::to_string(zone.tensionRatio));
+    try {
+      zone.validate(length_m);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(at + ": " + e.what());
+    }
+    zones.push_back(zone);
+  }
+  return zones;
 }
 
 PileModel sitePileFromJson(const std::string& text, const std::string& file, const std::string& where) {
@@ -152,6 +189,7 @@ PileModel sitePileFromJson(const std::string& text, const std::string& file, con
             {s.at("depth_m").get<double>(), s.at("slack_m").get<double>(), s.at("tension_limit_N").get<double>()});
       pile.setSplices(std::move(splices));
     }
+    if (j.contains("cracked")) pile.setCrackZones(siteCrackZones(j["cracked"], pile.length()));
     return pile;
   } catch (const json::exception& e) {
     throw SiteError(file, where + ": invalid pile data: " + e.what());
