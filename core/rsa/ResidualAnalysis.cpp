@@ -54,6 +54,8 @@ RsaResult residualState(const ForwardModel& model, const SoilParameters& soil, c
     throw std::invalid_argument("RSA: the forward model already holds locked-in forces");
   if (effects.has(EffectKind::ResidualForce))
     throw std::invalid_argument("RSA finds the residual forces itself: it does not combine with residual_force");
+  if (!model.pile().cracked.empty())  // RestStateSolver's chain is linear; a cracked one is not (PileCrackZone)
+    throw std::invalid_argument("RSA: the rest state is found on a linear pile, not one cracked in tension");
   const int points = model.meshPoints();
   if (start.size() != 0 && start.size() != points) throw std::invalid_argument("RSA: start has the wrong size");
   const SoilParameters mesh = model.pileMeshParameters(soil);

@@ -57,7 +57,8 @@ struct RsaResult {
 //! blow repeated from the rest state of the blow before, from \p start (mesh-point forces; empty: a pile
 //! without residual forces), until the criterion of RsaOptions. Each rest state: RestStateSolver on the mesh
 //! chain with every law's committed state, then the locked-in forces plus the change. \p model must hold no
-//! locked-in forces itself. Throws std::invalid_argument for bad arguments.
+//! locked-in forces itself. Throws std::invalid_argument for bad arguments and for a pile cracked in tension
+//! (PileCrackZone: the rest state's chain is linear).
 [[nodiscard]] RsaResult residualState(const ForwardModel& model, const SoilParameters& soil,
                                       const ModelEffects& effects, const RsaOptions& options = {},
                                       const Eigen::VectorXd& start = {}, const Progress* progress = nullptr);
