@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -11,8 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "TestHelpers.h"
+#include "match/BlowMatcher.h"
 #include "match/ForwardModel.h"
 #include "record/Conditioning.h"
+#include "rsa/ResidualAnalysis.h"
 #include "site/SiteDatabase.h"
 #include "site/SiteError.h"
 #include "synth/RecordGenerator.h"
@@ -136,6 +139,18 @@ TEST(PileCrackZoneGenerator, TheForwardModelSwitchesACrackedPileToTheLumpedModel
   p.pileModel = dm::PileModelKind::Characteristics;
   const dm::ForwardModel cracked(blow, p);
   EXPECT_EQ(cracked.pileModel(), dm::PileModelKind::Lumped);
+  // RSA's rest state is linear: refused rather than found on the sound pile.
+  dm::SoilParameters soil = dm::SoilParameters::zeros(cracked.elements());
+  soil.quake_m.setConstant(2.5e-3);
+  soil.ultimate_N.setConstant(1e4);
+  EXPECT_THROW((void)dm::residualState(cracked, soil, {}, {}), std::invalid_argument);
+  // And the matcher with its default (characteristics) request: a match on the lumped model, reported so.
+  dm::MatchRequest request;
+  const dm::MatchReport report = dm::matchBlow(blow, request);
+  std::printf("match of the cracked pile's record: pile model %s, MQ %.4f, capacity %.0f kN (truth %.0f kN)\n",
+              dm::toString(report.solution.pileModel), report.solution.quality.quality,
+              report.solution.capacity() / 1e3, gen.truth.capacity_N() / 1e3);
+  EXPECT_EQ(report.solution.pileModel, dm::PileModelKind::Lumped);
   blow.pile.setCrackZones({});
   const dm::ForwardModel sound(blow, p);
   EXPECT_EQ(sound.pileModel(), dm::PileModelKind::Characteristics);
