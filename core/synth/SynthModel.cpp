@@ -310,6 +310,42 @@ std::vector<PileCrackZone> parseCrackZones(Obj& p, const std::vector<PileSegment
   return zones;
 }
 
+//! "splices": [{"depth_m", "slack_mm", "tension_limit_kN"}, ...] inside "pile" (PileSplice; the site file's pile
+//! JSON writes the same SI keys, depth_m, slack_m, tension_limit_N). No tension limit: 0, the joint carries no
+//! tension at all (PileSplice's default). Errors name the key ("pile.splices[0].slack_mm: ...").
+std::vector<PileSplice> parseSplices(Obj& p, const std::vector<PileSegment>& segs) {
+  const json& arr = p.raw("splices");
+  if (!arr.is_array()) Obj::failAt(p.at("splices"), "expected an array");
+  double length_m = 0.0;
+  for (const PileSegment& s : segs) length_m += s.length_m;
+  std::vector<PileSplice> splices;
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    Obj z(arr[i], p.at("splices") + "[" + std::to_string(i) + "]");
+    PileSplice splice;
+    splice.depth_m = z.quantity("depth", kLength);
+    splice.slack_m = z.quantity("slack", kSmallLength);
+    splice.tensionLimit_N = z.quantity("tension_limit", kForce, 0.0);
+    z.finish();
+    // A bad value is named by the key the user wrote (slack_mm, not slack) and quoted in its unit.
+    const auto bad = [&z](const std::string& base, std::initializer_list<Unit> us, const std::string& rule) {
+      const auto found = z.findUnit(base, us);
+      if (!found) z.fail(base + " " + rule);  // not reached: the value was read from one of these keys
+      Obj::failAt(z.at(found->first), rule + ", got " + std::to_string(z.number(found->first)));
+    };
+    if (!(splice.depth_m > 0.0 && splice.depth_m < length_m))
+      bad("depth", kLength, "must lie inside the pile, 0 < depth < " + std::to_string(length_m) + " m");
+    if (splice.slack_m < 0.0) bad("slack", kSmallLength, "must be >= 0");
+    if (splice.tensionLimit_N < 0.0) bad("tension_limit", kForce, "must be >= 0 (0: no tension through the joint)");
+    try {
+      splice.validate(length_m);
+    } catch (const std::invalid_argument& e) {
+      z.fail(e.what());
+    }
+    splices.push_back(splice);
+  }
+  return splices;
+}
+
 }  // namespace
 
 void SynthModel::validate() const {
@@ -373,8 +409,17 @@ SynthModel SynthModel::fromJson(const nlohmann::json& j) {
     m.elements = static_cast<int>(n);
     std::vector<PileCrackZone> zones;
     if (p.has("cracked")) zones = parseCrackZones(p, segs);
+    std::vector<PileSplice> splices;
+    if (p.has("splices")) splices = parseSplices(p, segs);
     p.finish();
     m.pile = PileModel(std::move(segs));
+    if (!splices.empty()) {
+      try {
+        m.pile.setSplices(std::move(splices));
+      } catch (const std::invalid_argument& e) {
+        Obj::failAt(p.at("splices"), e.what());
+      }
+    }
     if (!zones.empty()) {
       try {
         m.pile.setCrackZones(std::move(zones));
@@ -472,6 +517,12 @@ nlohmann::json SynthModel::toJson() const {
     for (const PileCrackZone& z : pile.crackZones())
       zones.push_back({{"top_m", z.top_m}, {"bottom_m", z.bottom_m}, {"tension_ratio", z.tensionRatio}});
     j["pile"]["cracked"] = zones;
+  }
+  if (!pile.splices().empty()) {  // only then, so that models without splices keep their canonical JSON
+    json splices = json::array();
+    for (const PileSplice& s : pile.splices())
+      splices.push_back({{"depth_m", s.depth_m}, {"slack_m", s.slack_m}, {"tension_limit_N", s.tensionLimit_N}});
+    j["pile"]["splices"] = splices;
   }
   j["pile_model"] = toString(pileModel);
   auto cushion = [](const CushionParams& c) {

@@ -37,6 +37,12 @@ nlohmann::json SynthTruth::toJson() const {
       zones.push_back({{"top_m", z.top_m}, {"bottom_m", z.bottom_m}, {"tension_ratio", z.tensionRatio}});
     j["pile"]["cracked"] = zones;
   }
+  if (!pile.splices().empty()) {  // only then, so that the truth of a pile without splices keeps its bytes
+    json splices = json::array();
+    for (const PileSplice& s : pile.splices())
+      splices.push_back({{"depth_m", s.depth_m}, {"slack_m", s.slack_m}, {"tension_limit_N", s.tensionLimit_N}});
+    j["pile"]["splices"] = splices;
+  }
   json entries = json::array();
   for (const auto& e : soil)
     entries.push_back({{"depth_m", e.depth_m},
