@@ -65,6 +65,23 @@ void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& his
   const double plugImpedance = plug.damping_Nspm + 2.0 * plug.mass_kg / dt;
   double plugInertia = 0.0;
 
+  // Splices (PileSplice) at their mesh nodes, two faces rigid in contact as in CharacteristicsSolver: the soil
+  // and the node's state on the upper face, the lower face's state and the joint's here.
+  struct SpliceFace {
+    double slack = 0.0, limit = 0.0;
+    double wT = 0.0;              // tension engagement w_t (follows w down when the joint slips)
+    double uLo = 0.0, vLo = 0.0;  // the lower face
+    double force = 0.0;           // the joint force, compression +
+  };
+  std::vector<SpliceFace> faces;
+  std::vector<int> spliceAt(static_cast<std::size_t>(nodes), -1);
+  for (const SpliceJoint& jt : mesh.splices) {
+    if (spliceAt[static_cast<std::size_t>(jt.index)] >= 0)
+      throw std::invalid_argument("characteristics generator: two splices at one node; refine the mesh");
+    spliceAt[static_cast<std::size_t>(jt.index)] = static_cast<int>(faces.size());
+    faces.push_back({jt.slack_m, jt.tensionLimit_N});
+  }
+
   Eigen::VectorXd down = Eigen::VectorXd::Zero(cells), up = down, downNew = down, upNew = down;
   Eigen::VectorXd u = Eigen::VectorXd::Zero(nodes), v = u, vOld = u;
   double uh = 0.0, vh = 0.0, ur = 0.0, vr = 0.0;
@@ -112,16 +129,52 @@ void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& his
       const double zs = Z(i - 1) + (isToe ? 0.0 : Z(i)) + (plugHere ? plugImpedance : 0.0);
       const double drive = 2.0 * (wd - wu) + (plugHere ? 2.0 * plug.mass_kg / dt * vOld(i) + plugInertia : 0.0);
       const auto& laws = at[static_cast<std::size_t>(i)];
-      if (laws.empty()) {
-        v(i) = drive / zs;
-      } else {
+      // The node's velocity under impedance z and drive: z v + R(v) = drive.
+      const auto nodeVelocity = [&](double z, double drv) {
+        if (laws.empty()) return drv / z;
         const double uBase = u(i) + hh * vOld(i);
         const auto g = [&](double vv) {
           double r = 0.0;
           for (const ResistanceLaw* law : laws) r += law->trial(uBase + hh * vv, vv, tRec).total();
-          return zs * vv + r - drive;
+          return z * vv + r - drv;
         };
-        v(i) = solveNodeEquation(g, zs, vOld(i));
+        return solveNodeEquation(g, z, vOld(i));
+      };
+      const int sp = spliceAt[static_cast<std::size_t>(i)];
+      double jointForce = 0.0;
+      if (sp < 0) {
+        v(i) = nodeVelocity(zs, drive);
+      } else {
+        // The joint force F from the shortening w(F) = u_up(F) - u_lo(F), which falls as F grows (upper face
+        // Z_a v + R = 2 W_d - F, lower face Z_b v = F - 2 W_u): contact F > 0 with w = s; slack F = 0; tension
+        // F < 0 with w = w_t, at most T, beyond which the joint slips (CharacteristicsSolver's spliceStep).
+        SpliceFace& face = faces[static_cast<std::size_t>(sp)];
+        const double za = Z(i - 1), zb = Z(i);
+        const double uBase = u(i) + hh * vOld(i), loBase = face.uLo + hh * face.vLo;
+        const auto shortening = [&](double force) {
+          return uBase + hh * nodeVelocity(za, 2.0 * wd - force) - (loBase + hh * (force - 2.0 * wu) / zb);
+        };
+        const double compliance = hh * (1.0 / za + 1.0 / zb);  // -dw/dF without soil
+        const auto forceAt = [&](double w0, double target, double guess) {
+          if (laws.empty()) return (w0 - target) / compliance;
+          return solveNodeEquation([&](double force) { return target - shortening(force); }, hh / zb, guess);
+        };
+        const double w0 = shortening(0.0);
+        bool slip = false;
+        if (w0 > face.slack) {
+          jointForce = forceAt(w0, face.slack, std::max(face.force, 0.0));
+        } else if (w0 < face.wT) {
+          jointForce = forceAt(w0, face.wT, std::min(face.force, 0.0));
+          if (jointForce < -face.limit) {
+            jointForce = -face.limit;
+            slip = true;
+          }
+        }
+        v(i) = nodeVelocity(za, 2.0 * wd - jointForce);
+        face.vLo = (jointForce - 2.0 * wu) / zb;
+        face.uLo = loBase + hh * face.vLo;
+        if (slip) face.wT = uBase + hh * v(i) - face.uLo;
+        face.force = jointForce;
       }
       u(i) += hh * (vOld(i) + v(i));
       double nodeSoil = 0.0;
@@ -140,7 +193,10 @@ void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& his
       if (plugHere) plugInertia = 2.0 * wd - (Z(i - 1) + plug.damping_Nspm) * v(i) - nodeSoil;
       const double fAbove = 2.0 * wd - Z(i - 1) * v(i);
       upNew(i - 1) = fAbove - wd;
-      if (!isToe) downNew(i) = 2.0 * wu + Z(i) * v(i) - wu;
+      if (sp >= 0)
+        downNew(i) = jointForce - wu;  // the lower face carries the joint force into the cell below
+      else if (!isToe)
+        downNew(i) = 2.0 * wu + Z(i) * v(i) - wu;
     }
     down.swap(downNew);
     up.swap(upNew);
@@ -164,7 +220,11 @@ void runCharacteristicsPile(const CharacteristicsPileRun& run, SynthHistory& his
     toeS.push_back(toeStatic);
     toeD.push_back(toeDamping);
     soil.push_back(soilSum);
-    momentum.push_back(nodeMass.dot(v));  // the pile below the gauges
+    double pileMomentum = nodeMass.dot(v);      // the pile below the gauges
+    for (const SpliceJoint& jt : mesh.splices)  // a splice node's lower half moves with the lower face
+      pileMomentum += 0.5 * nodeMass(jt.index) *
+                      (faces[static_cast<std::size_t>(spliceAt[static_cast<std::size_t>(jt.index)])].vLo - v(jt.index));
+    momentum.push_back(pileMomentum);
     vOld = v;
   }
 

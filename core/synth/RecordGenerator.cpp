@@ -113,6 +113,8 @@ std::vector<SynthResult> RecordGenerator::generateSequence(int blows) const {
     throw std::invalid_argument("a blow sequence takes the soil and gauges without effects or faults");
   if (!m_model.pile.crackZones().empty())  // RestStateSolver's pile is linear; a cracked one is not
     throw std::invalid_argument("a blow sequence takes a pile without crack zones (the rest state is linear)");
+  if (!m_model.pile.splices().empty())  // nor is a joint with slack
+    throw std::invalid_argument("a blow sequence takes a pile without splices (the rest state is linear)");
   std::vector<SynthResult> out;
   std::vector<double> skin;
   double toe = 0.0;
@@ -153,6 +155,11 @@ SynthResult RecordGenerator::generateBlow(const std::vector<double>& skinStart_N
       z.bottom_m = std::min(z.bottom_m + 0.5 * dx, chainPile.length());
     }
     chainPile.setCrackZones(std::move(zones));
+  }
+  if (!pile.splices().empty()) {  // likewise the splices: the spring across each takes the joint's law
+    std::vector<PileSplice> splices = pile.splices();
+    for (PileSplice& sp : splices) sp.depth_m += 0.5 * dx;
+    chainPile.setSplices(std::move(splices));
   }
   const LumpedPile chain = chainPile.discretize(n + 1);
   const int nodes = n + 1;  // node 0 above the gauges, node k+1 = soil element k
@@ -285,6 +292,9 @@ SynthResult RecordGenerator::generateBlow(const std::vector<double>& skinStart_N
     Eigen::VectorXd u = Eigen::VectorXd::Zero(nodes), v = Eigen::VectorXd::Zero(nodes);
     Eigen::VectorXd f = Eigen::VectorXd::Zero(nodes), a = Eigen::VectorXd::Zero(nodes);
     Eigen::VectorXd spring(nodes - 1);
+    // Splices (PileSplice) on their springs: k (w - s) in contact, 0 in the slack, max(k (w - w_t), -T) in
+    // tension, w_t following w down when the joint slips, as LumpedMassSolver; explicit here like the cracks.
+    std::vector<double> spliceEngage(chain.splices.size(), 0.0);  // w_t per splice
     double uh = 0.0, vh = 0.0, ur = 0.0, vr = 0.0;
     bool ramActive = false;
 
@@ -311,6 +321,22 @@ SynthResult RecordGenerator::generateBlow(const std::vector<double>& skinStart_N
       for (int i = 0; i + 1 < nodes; ++i) spring(i) = chain.stiffness(i) * (u(i) - u(i + 1));  // compression +
       for (const CrackedSpring& c : chain.cracked)  // cracked in tension: r k w for w < 0 (PileCrackZone)
         if (spring(c.index) < 0.0) spring(c.index) *= c.tensionRatio;
+      for (std::size_t q = 0; q < chain.splices.size(); ++q) {
+        const SpliceJoint& jt = chain.splices[q];
+        const double kj = chain.stiffness(jt.index);
+        const double w = u(jt.index) - u(jt.index + 1);
+        double fj = 0.0;
+        if (w > jt.slack_m) {
+          fj = kj * (w - jt.slack_m);
+        } else if (w < spliceEngage[q]) {
+          fj = kj * (w - spliceEngage[q]);
+          if (fj < -jt.tensionLimit_N) {  // the joint slips open: the engagement follows w
+            fj = -jt.tensionLimit_N;
+            spliceEngage[q] = w + jt.tensionLimit_N / kj;
+          }
+        }
+        spring(jt.index) = fj;
+      }
       f.setZero();
       f(0) = separateHelmet ? Fpc : Fc + P;
       for (int i = 0; i + 1 < nodes; ++i) {
