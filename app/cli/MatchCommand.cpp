@@ -2,7 +2,7 @@
 // [--load-test FILE] [--zero-line none|velocity_zero_at_end|final_set] [--set-mm S | --set-in S]
 // [--strain-zero-after-blow] [--force-calibration F1,F2] [--motion-calibration A1,A2]
 // [--lumped-masses M] [--embedment-m E | --embedment-ft E]
-//                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects] [--rsa]
+//                          [--effect NAME[:PARAM=VALUE,...]]... [--fit-effects] [--rsa] [--time-limit-s T]
 //                          [--match-csv FILE] [--resistance-csv FILE] [--results-csv FILE] [--units si|us]
 //                          [--tension-ratio R] [--perimeter-m P | --perimeter-ft P]
 
@@ -111,6 +111,7 @@ void registerMatch(CLI::App& app) {
   auto effects = std::make_shared<std::vector<std::string>>();
   auto fitEffects = std::make_shared<bool>(false);
   auto rsa = std::make_shared<bool>(false);
+  auto timeLimit = std::make_shared<double>(OptimizerParams{}.timeLimit_s);
   auto pileModel = std::make_shared<std::string>("characteristics");
   auto conditioning = std::make_shared<ConditioningOptions>();
   auto pileOptions = std::make_shared<PileModelOptions>();
@@ -133,6 +134,9 @@ void registerMatch(CLI::App& app) {
   cmd->add_option("--effect", *effects,
                   "add a model effect by hand, e.g. toe_gap:g=0.002 (SI values; repeatable; method auto)");
   cmd->add_flag("--fit-effects", *fitEffects, "fit the --effect parameters with the soil (else they are held)");
+  cmd->add_option("--time-limit-s", *timeLimit,
+                  "wall-clock limit of each optimizer fit, s (default 60; a fit stopped by it is reported so)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--rsa", *rsa,
                 "residual stress analysis: the blow starts from the residual state of the soil model (the blow "
                 "repeated until the residual forces change by < 0.5 % of R_o, at most 10 blows); method auto");
@@ -175,6 +179,7 @@ void registerMatch(CLI::App& app) {
     if (req.embedment_m && !req.effects.empty())
       throw InputError("--embedment-m/-ft does not combine with --effect yet");
     req.fitEffects = *fitEffects && !req.effects.empty();  // --fit-effects alone fits nothing
+    req.optimizer.timeLimit_s = *timeLimit;
     req.rsa = *rsa;
     if (req.rsa && req.method != MatchMethod::Auto) throw InputError("--rsa needs --method auto");
     if (req.rsa && req.effects.has(EffectKind::ResidualForce))

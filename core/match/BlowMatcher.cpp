@@ -245,6 +245,14 @@ MatchReport matchWithRsa(const BlowSignals& blow, const MatchRequest& request, c
       rep = matchBlow(blow, held, progress ? &pk : nullptr);
     }
     rsa.matches = k;
+    if (rep.status == MatchStatus::TimeLimit) {
+      // A fit stopped by the clock has not found the soil of this residual state: the state it leaves would
+      // agree with the one it started from only because the soil hardly moved (seen on a loaded machine).
+      msg << "RSA stopped at match " << k << ": the optimizer reached its time limit of "
+          << request.optimizer.timeLimit_s << " s (" << rep.statusMessage << "); the residual state is not converged";
+      stopped = true;
+      break;
+    }
     RsaResult next = residualState(stateModel, rep.solution.soil, rep.effects, request.rsaOptions, state.meshForce_N);
     rsa.changeBetweenMatches_N = (next.meshForce_N - state.meshForce_N).cwiseAbs().maxCoeff();
     state = std::move(next);

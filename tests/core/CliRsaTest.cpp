@@ -70,9 +70,9 @@ TEST_F(CliRsa, ASequenceIsMatchedFromItsResidualState) {
   std::snprintf(setText, sizeof setText, "%.4f", set_mm);
 
   const fs::path out = m_dir / "b3.json";
-  const auto r =
-      cli("match \"" + (m_dir / "rec_b3.csv").string() + "\" --rsa --embedment-m 12 --zero-line final_set --set-mm " +
-          setText + " --json \"" + out.string() + "\"");
+  const auto r = cli("match \"" + (m_dir / "rec_b3.csv").string() +
+                     "\" --rsa --time-limit-s 900 --embedment-m 12 --zero-line final_set --set-mm " + setText +
+                     " --json \"" + out.string() + "\"");
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(slurp(out));
   ASSERT_TRUE(j.contains("rsa"));

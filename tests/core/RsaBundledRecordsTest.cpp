@@ -8,6 +8,7 @@
 #include <string>
 
 #include "TestHelpers.h"
+#include "match/BlowMatcher.h"
 #include "match/ForwardModel.h"
 #include "match/ThesisRoutine.h"
 #include "record/Conditioning.h"
@@ -37,6 +38,20 @@ TEST(RsaBundledRecords, ResidualStateConvergesOrSaysWhy) {
     EXPECT_GE(r.toeForce_N, 0.0);  // the toe carries no tension (C.5)
   }
   EXPECT_GE(records, 5);
+}
+
+// Regression: an RSA match whose fit stopped on the optimizer's time limit (a loaded machine) reported "RSA
+// converged", its soil hardly moved from the start, so its residual state agreed with the one it started from.
+TEST(RsaBundledRecords, AMatchStoppedByItsTimeLimitIsNotCalledConverged) {
+  const BlowSignals blow = condition(RecordReader().readFile(test::sourcePath("data/f60_mixed.csv")));
+  MatchRequest req;
+  req.rsa = true;
+  req.optimizer.timeLimit_s = 0.05;
+  const MatchReport rep = matchBlow(blow, req);
+  ASSERT_TRUE(rep.rsa.has_value());
+  EXPECT_EQ(rep.status, MatchStatus::TimeLimit);
+  EXPECT_FALSE(rep.rsa->converged);
+  EXPECT_NE(rep.rsa->message.find("time limit"), std::string::npos) << rep.rsa->message;
 }
 
 }  // namespace

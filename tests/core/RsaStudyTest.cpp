@@ -66,6 +66,7 @@ Row study(const std::string& name, const nlohmann::json& model) {
   EXPECT_EQ(b5.truth.sequenceBlow, 5);
   MatchRequest req;  // the matcher's defaults: characteristics, N = 10
   req.rsa = true;
+  req.optimizer.timeLimit_s = 900.0;  // the study measures accuracy: a loaded machine must not stop a fit
   // The generated shaft starts at the gauges: without the embedment the top element carries no soil (A3.6)
   // and the true soil, its top share moved down, fits the blow 3x worse than the truth itself.
   req.embedment_m = b5.truth.pile.length();
