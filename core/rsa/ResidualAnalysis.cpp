@@ -56,6 +56,8 @@ RsaResult residualState(const ForwardModel& model, const SoilParameters& soil, c
     throw std::invalid_argument("RSA finds the residual forces itself: it does not combine with residual_force");
   if (!model.pile().cracked.empty())  // RestStateSolver's chain is linear; a cracked one is not (PileCrackZone)
     throw std::invalid_argument("RSA: the rest state is found on a linear pile, not one cracked in tension");
+  if (!model.blow().pile.splices().empty())  // nor one with a splice's slack and tension limit (PileSplice)
+    throw std::invalid_argument("RSA: the rest state is found on a linear pile, not one with a splice");
   const int points = model.meshPoints();
   if (start.size() != 0 && start.size() != points) throw std::invalid_argument("RSA: start has the wrong size");
   const SoilParameters mesh = model.pileMeshParameters(soil);

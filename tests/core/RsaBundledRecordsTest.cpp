@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "TestHelpers.h"
@@ -38,6 +39,16 @@ TEST(RsaBundledRecords, ResidualStateConvergesOrSaysWhy) {
     EXPECT_GE(r.toeForce_N, 0.0);  // the toe carries no tension (C.5)
   }
   EXPECT_GE(records, 5);
+}
+
+// The rest state is found on a linear spring chain: a pile with a splice (slack, tension limit) is refused, not
+// analysed as if it were continuous.
+TEST(RsaBundledRecords, APileWithASpliceIsRefused) {
+  BlowSignals blow = condition(RecordReader().readFile(test::sourcePath("data/f60_mixed.csv")));
+  const SoilParameters soil = SoilParameters::zeros(10);
+  EXPECT_NO_THROW((void)residualState(ForwardModel(blow), soil, ModelEffects{}));
+  blow.pile.setSplices({PileSplice{0.5 * blow.pile.length(), 2e-3, 0.0}});
+  EXPECT_THROW((void)residualState(ForwardModel(blow), soil, ModelEffects{}), std::invalid_argument);
 }
 
 // Regression: an RSA match whose fit stopped on the optimizer's time limit (a loaded machine) reported "RSA
