@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CliTestFixture.h"
+#include "DropHammerModel.h"
 
 namespace {
 
@@ -24,25 +25,8 @@ class CliRsa : public dm::test::CliTestFixture {
  protected:
   //! Writes the 3-blow sequence (rec_b1..3.csv, truth_b1..3.json) into the test folder.
   void generate() {
-    const nlohmann::json model = {
-        {"name", "RSA CLI end bearing"},
-        {"seed", 1802},
-        {"units", "si"},
-        {"pile_model", "characteristics"},
-        {"pile",
-         {{"segments", {{{"length_m", 12.0}, {"area_m2", 0.1225}, {"modulus_GPa", 35.0}, {"density_kgpm3", 2450.0}}}},
-          {"elements", 60}}},
-        {"hammer",
-         {{"name", "drop hammer"},
-          {"ram_mass_kg", 5000.0},
-          {"drop_height_m", 0.6},
-          {"cushion", {{"stiffness_Npm", 1.5e9}, {"restitution", 0.8}}},
-          {"helmet_mass_kg", 800.0}}},
-        {"soil",
-         {{"shaft", {{"ultimate_kN", 250.0}, {"shape", "uniform"}, {"quake_mm", 2.5}, {"damping_Z", 0.3}}},
-          {"toe", {{"ultimate_kN", 1000.0}, {"quake_mm", 5.0}, {"damping_Z", 0.3}}}}},
-        {"record", {{"sampling_Hz", 20000}, {"pre_impact_ms", 5.0}, {"duration_Lc", 10.0}}},
-        {"effects", nlohmann::json::array()}};
+    const nlohmann::json model = dm::test::dropHammerModel("RSA CLI end bearing", 1802, dm::test::concretePile12m(), 60,
+                                                           {250.0, 1000.0, 5.0}, 5000.0, 0.6);
     std::ofstream(m_dir / "model.json") << model.dump(2);
     const auto r = cli("simulate \"" + (m_dir / "model.json").string() + "\" --out \"" + (m_dir / "rec.csv").string() +
                        "\" --truth \"" + (m_dir / "truth.json").string() + "\" --blows 3");

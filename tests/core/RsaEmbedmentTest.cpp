@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "DropHammerModel.h"
+
 #include <nlohmann/json.hpp>
 
 #include "match/BlowMatcher.h"
@@ -17,26 +19,8 @@ namespace {
 
 TEST(RsaEmbedment, TheTopElementKeepsItsSoilInTheRsaMatches) {
   // A short pile with skin friction from the gauges down (uniform shaft over the whole length).
-  const nlohmann::json model = {
-      {"name", "RSA embedment"},
-      {"blow", "1"},
-      {"seed", 1802},
-      {"units", "si"},
-      {"pile_model", "characteristics"},
-      {"pile",
-       {{"segments", {{{"length_m", 12.0}, {"area_m2", 0.1225}, {"modulus_GPa", 35.0}, {"density_kgpm3", 2450.0}}}},
-        {"elements", 60}}},
-      {"hammer",
-       {{"name", "drop hammer"},
-        {"ram_mass_kg", 5000.0},
-        {"drop_height_m", 0.6},
-        {"cushion", {{"stiffness_Npm", 1.5e9}, {"restitution", 0.8}}},
-        {"helmet_mass_kg", 800.0}}},
-      {"soil",
-       {{"shaft", {{"ultimate_kN", 600.0}, {"shape", "uniform"}, {"quake_mm", 2.5}, {"damping_Z", 0.3}}},
-        {"toe", {{"ultimate_kN", 600.0}, {"quake_mm", 2.5}, {"damping_Z", 0.3}}}}},
-      {"record", {{"sampling_Hz", 20000}, {"pre_impact_ms", 5.0}, {"duration_Lc", 10.0}}},
-      {"effects", nlohmann::json::array()}};
+  const nlohmann::json model =
+      test::dropHammerModel("RSA embedment", 1802, test::concretePile12m(), 60, {600.0, 600.0, 2.5}, 5000.0, 0.6);
   const SynthResult blow = RecordGenerator(SynthModel::fromJson(model)).generate();
   MatchRequest req;
   req.rsa = true;

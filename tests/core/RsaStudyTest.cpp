@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "DropHammerModel.h"
 #include "match/BlowMatcher.h"
 #include "record/Conditioning.h"
 #include "synth/RecordGenerator.h"
@@ -28,27 +29,6 @@
 
 namespace dm {
 namespace {
-
-nlohmann::json sequenceModel(const std::string& name, nlohmann::json segment, double shaft_kN, double toe_kN,
-                             double toeQuake_mm, double ramMass_kg, double drop_m) {
-  return {{"name", name},
-          {"blow", "1"},
-          {"seed", 1801},
-          {"units", "si"},
-          {"pile_model", "characteristics"},
-          {"pile", {{"segments", {segment}}, {"elements", 100}}},
-          {"hammer",
-           {{"name", "drop hammer"},
-            {"ram_mass_kg", ramMass_kg},
-            {"drop_height_m", drop_m},
-            {"cushion", {{"stiffness_Npm", 1.5e9}, {"restitution", 0.8}}},
-            {"helmet_mass_kg", 800.0}}},
-          {"soil",
-           {{"shaft", {{"ultimate_kN", shaft_kN}, {"shape", "uniform"}, {"quake_mm", 2.5}, {"damping_Z", 0.3}}},
-            {"toe", {{"ultimate_kN", toe_kN}, {"quake_mm", toeQuake_mm}, {"damping_Z", 0.3}}}}},
-          {"record", {{"sampling_Hz", 20000}, {"pre_impact_ms", 5.0}, {"duration_Lc", 10.0}}},
-          {"effects", nlohmann::json::array()}};
-}
 
 struct Row {
   std::string pile;
@@ -105,13 +85,12 @@ void print(const Row& r) {
 TEST(RsaStudy, Blow5OfASequenceWithAndWithoutRsa) {
   const nlohmann::json steel = {
       {"length_m", 40.0}, {"area_cm2", 150.0}, {"modulus_GPa", 210.0}, {"density_kgpm3", 7850.0}};
-  const nlohmann::json concrete = {
-      {"length_m", 12.0}, {"area_m2", 0.1225}, {"modulus_GPa", 35.0}, {"density_kgpm3", 2450.0}};
   // (the acceptance, issue #18: with RSA, toe and shaft within 10 % and the residual toe force within 20 %)
-  const Row friction =
-      study("friction 40 m steel, 80 %", sequenceModel("RSA friction", steel, 1600.0, 400.0, 5.0, 4000.0, 1.0));
-  const Row bearing =
-      study("end-bearing 12 m concrete", sequenceModel("RSA end bearing", concrete, 250.0, 1000.0, 5.0, 5000.0, 0.6));
+  const Row friction = study("friction 40 m steel, 80 %", test::dropHammerModel("RSA friction", 1801, steel, 100,
+                                                                                {1600.0, 400.0, 5.0}, 4000.0, 1.0));
+  const Row bearing = study(
+      "end-bearing 12 m concrete",
+      test::dropHammerModel("RSA end bearing", 1801, test::concretePile12m(), 100, {250.0, 1000.0, 5.0}, 5000.0, 0.6));
   std::printf(
       "RSA study: blow 5 of a 5-blow sequence; generated: characteristics pile, 100 soil elements; matched: "
       "characteristics, N = 10 (kN; errors against the truth)\n");
