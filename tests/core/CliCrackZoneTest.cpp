@@ -14,17 +14,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "CliTestFixture.h"
 #include "TestHelpers.h"
 #include "record/RecordReader.h"
 
 namespace {
-
-std::string readAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string tempPath(const std::string& name) {
   return (dm::test::tempRoot() / ("dm_crack_" + std::to_string(::getpid()) + "_" + name)).string();
@@ -32,7 +26,8 @@ std::string tempPath(const std::string& name) {
 
 // data/models/concrete20_cohesive.json with a zone cracked in tension from 6 to 12 m.
 std::string writeModel(const std::string& name, double ratio) {
-  nlohmann::json j = nlohmann::json::parse(readAll(dm::test::sourcePath("data/models/concrete20_cohesive.json")));
+  nlohmann::json j =
+      nlohmann::json::parse(dm::test::slurp(dm::test::sourcePath("data/models/concrete20_cohesive.json")));
   j["pile"]["cracked"] = nlohmann::json::array({{{"top_m", 6.0}, {"bottom_m", 12.0}, {"tension_ratio", ratio}}});
   const std::string path = tempPath(name);
   std::ofstream(path) << j.dump(2);
@@ -48,20 +43,20 @@ TEST(CrackZoneCli, SimulateWithACrackedZoneWritesTheRecordAndItsTruth) {
   const dm::Record rec = dm::RecordReader().readFile(out);
   EXPECT_GT(rec.sampleCount(), 100);
   EXPECT_NEAR(rec.pile.length(), 20.0, 1e-9);
-  const nlohmann::json t = nlohmann::json::parse(readAll(truth));
+  const nlohmann::json t = nlohmann::json::parse(dm::test::slurp(truth));
   ASSERT_TRUE(t["pile"].contains("cracked")) << t["pile"].dump();
   EXPECT_EQ(t["pile"]["cracked"][0]["tension_ratio"], 0.3);
   // The crack changes the record: the same model without it gives another one.
   const std::string soundModel = tempPath("sound.json"), soundOut = tempPath("sound.csv");
   {
-    nlohmann::json j = nlohmann::json::parse(readAll(model));
+    nlohmann::json j = nlohmann::json::parse(dm::test::slurp(model));
     j["pile"].erase("cracked");
     std::ofstream(soundModel) << j.dump(2);
   }
   const std::string cmd2 =
       std::string("\"") + DM_CLI_PATH + "\" simulate \"" + soundModel + "\" --out \"" + soundOut + "\"";
   ASSERT_EQ(std::system(cmd2.c_str()), 0) << cmd2;
-  EXPECT_NE(readAll(out), readAll(soundOut));
+  EXPECT_NE(dm::test::slurp(out), dm::test::slurp(soundOut));
   for (const std::string& f : {model, out, truth, soundModel, soundOut}) std::remove(f.c_str());
 }
 
@@ -74,7 +69,7 @@ TEST(CrackZoneCli, ABadTensionRatioExitsWithAnInputErrorNamingTheKey) {
     const int rc = std::system(cmd.c_str());
     ASSERT_TRUE(WIFEXITED(rc));
     EXPECT_EQ(WEXITSTATUS(rc), 2) << ratio;
-    const std::string text = readAll(err);
+    const std::string text = dm::test::slurp(err);
     std::printf("tension_ratio %.1f: %s", ratio, text.c_str());
     EXPECT_NE(text.find("pile.cracked[0].tension_ratio"), std::string::npos) << text;
     EXPECT_NE(text.find(model), std::string::npos) << text;
