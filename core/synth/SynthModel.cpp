@@ -287,8 +287,7 @@ SynthRecordParams parseRecord(Obj o) {
 std::vector<PileCrackZone> parseCrackZones(Obj& p, const std::vector<PileSegment>& segs) {
   const json& arr = p.raw("cracked");
   if (!arr.is_array()) Obj::failAt(p.at("cracked"), "expected an array");
-  double length_m = 0.0;
-  for (const PileSegment& s : segs) length_m += s.length_m;
+  const double length_m = PileModel(segs).length();
   std::vector<PileCrackZone> zones;
   for (std::size_t i = 0; i < arr.size(); ++i) {
     Obj z(arr[i], p.at("cracked") + "[" + std::to_string(i) + "]");
@@ -316,8 +315,7 @@ std::vector<PileCrackZone> parseCrackZones(Obj& p, const std::vector<PileSegment
 std::vector<PileSplice> parseSplices(Obj& p, const std::vector<PileSegment>& segs) {
   const json& arr = p.raw("splices");
   if (!arr.is_array()) Obj::failAt(p.at("splices"), "expected an array");
-  double length_m = 0.0;
-  for (const PileSegment& s : segs) length_m += s.length_m;
+  const double length_m = PileModel(segs).length();
   std::vector<PileSplice> splices;
   for (std::size_t i = 0; i < arr.size(); ++i) {
     Obj z(arr[i], p.at("splices") + "[" + std::to_string(i) + "]");
